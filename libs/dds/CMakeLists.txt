@@ -1,0 +1,11 @@
+# The only library that talks DDS: thin RAII C++ over the Cyclone DDS C API.
+file(READ ${PROJECT_SOURCE_DIR}/configs/cyclonedds/loopback.xml TRUSTFLY_LOOPBACK_XML)
+# Cyclone takes XML fragments; drop the prolog.
+string(REGEX REPLACE "<\\?xml[^>]*\\?>" "" TRUSTFLY_LOOPBACK_XML "${TRUSTFLY_LOOPBACK_XML}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/cyclonedds/loopback.xml)
+configure_file(src/builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp @ONLY)
+
+trustfly_library(NAME dds
+  SOURCES src/error.cpp src/qos.cpp src/participant.cpp src/topic_table.cpp src/types.cpp
+          src/endpoint.cpp src/raw.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp
+  DEPS trustfly::idl CycloneDDS::ddsc)

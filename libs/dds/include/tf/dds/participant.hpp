@@ -1,0 +1,43 @@
+#pragma once
+// A DDS domain participant. Unless told otherwise, it runs on trustfly's built-in
+// loopback-only configuration (configs/cyclonedds/loopback.xml), so that nothing we start
+// reaches the machine's real network by accident.
+#include <dds/dds.h>
+
+#include <cstdint>
+#include <string>
+
+#include "tf/dds/entity.hpp"
+
+namespace tf::dds {
+
+struct ParticipantOptions {
+  std::uint32_t domain_id = 0;
+  /// Cyclone configuration (an XML fragment or file:// URI). Empty: $CYCLONEDDS_URI if
+  /// set, else the built-in loopback configuration.
+  std::string config;
+};
+
+/// The loopback configuration built into this binary.
+const std::string& builtin_loopback_config();
+
+/// Which configuration a participant with these options uses, and a word on why
+/// (for the services' start-up log line).
+std::string describe_config_choice(const ParticipantOptions& options);
+
+class Participant {
+ public:
+  explicit Participant(const ParticipantOptions& options = {});
+  ~Participant();
+  Participant(Participant&&) noexcept = default;
+  Participant& operator=(Participant&&) noexcept = default;
+
+  dds_entity_t handle() const noexcept { return entity_.handle(); }
+  std::uint32_t domain_id() const noexcept { return domain_id_; }
+
+ private:
+  std::uint32_t domain_id_;
+  Entity entity_;
+};
+
+}  // namespace tf::dds

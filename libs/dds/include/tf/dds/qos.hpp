@@ -1,0 +1,43 @@
+#pragma once
+// QoS built from the topic table, with the few per-run adjustments services need.
+#include <dds/dds.h>
+
+#include <chrono>
+#include <optional>
+
+#include "tf/dds/topic_table.hpp"
+
+namespace tf::dds {
+
+/// Owning wrapper of a dds_qos_t.
+class Qos {
+ public:
+  Qos();
+  ~Qos();
+  Qos(const Qos&) = delete;
+  Qos& operator=(const Qos&) = delete;
+  Qos(Qos&& other) noexcept;
+  Qos& operator=(Qos&& other) noexcept;
+
+  const dds_qos_t* get() const noexcept { return qos_; }
+  dds_qos_t* get() noexcept { return qos_; }
+
+ private:
+  dds_qos_t* qos_;
+};
+
+/// How a service deviates from the table for one run.
+struct QosOverrides {
+  /// Replace the table's deadline (zero: no deadline). Lockstep runs pass zero.
+  std::optional<std::chrono::nanoseconds> deadline;
+  /// Replace the keep-last depth (0: keep all), e.g. the logger keeps all.
+  std::optional<std::int32_t> history_depth;
+  /// How long a reliable write may block when the history is full.
+  std::chrono::nanoseconds max_blocking{std::chrono::milliseconds(100)};
+};
+
+/// The QoS of the table row, adjusted by the overrides; the same for writer and reader
+/// so that what one offers the other can request.
+Qos make_qos(const TopicSpec& spec, const QosOverrides& overrides = {});
+
+}  // namespace tf::dds

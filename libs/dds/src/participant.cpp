@@ -1,0 +1,87 @@
+#include "tf/dds/participant.hpp"
+
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "tf/dds/error.hpp"
+
+namespace tf::dds {
+namespace {
+
+// A Cyclone domain can be created explicitly (with a configuration) only once per
+// process. Participants on the same domain share it; the last one out deletes it.
+class DomainRegistry {
+ public:
+  static DomainRegistry& instance() {
+    static DomainRegistry registry;
+    return registry;
+  }
+
+  void acquire(std::uint32_t domain_id, const std::string& config) {
+    std::lock_guard lock(mutex_);
+    auto& entry = domains_[domain_id];
+    if (entry.users++ > 0) return;
+    if (config.empty()) return;  // let Cyclone create it from $CYCLONEDDS_URI
+    const dds_entity_t domain = dds_create_domain(domain_id, config.c_str());
+    if (domain == DDS_RETCODE_PRECONDITION_NOT_MET) return;  // created by someone else
+    check(domain, "creating DDS domain " + std::to_string(domain_id));
+    entry.domain = domain;
+  }
+
+  void release(std::uint32_t domain_id) {
+    std::lock_guard lock(mutex_);
+    auto it = domains_.find(domain_id);
+    if (it == domains_.end()) return;
+    if (--it->second.users > 0) return;
+    if (it->second.domain > 0) dds_delete(it->second.domain);
+    domains_.erase(it);
+  }
+
+ private:
+  struct Entry {
+    int users = 0;
+    dds_entity_t domain = 0;
+  };
+  std::mutex mutex_;
+  std::map<std::uint32_t, Entry> domains_;
+};
+
+bool env_config_set() {
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  return uri != nullptr && uri[0] != '\0';
+}
+
+std::string effective_config(const ParticipantOptions& options) {
+  if (!options.config.empty()) return options.config;
+  if (env_config_set()) return {};
+  return builtin_loopback_config();
+}
+
+}  // namespace
+
+std::string describe_config_choice(const ParticipantOptions& options) {
+  if (!options.config.empty()) return "configuration given by the caller";
+  if (env_config_set()) return std::string("CYCLONEDDS_URI=") + std::getenv("CYCLONEDDS_URI");
+  return "built-in loopback-only configuration";
+}
+
+Participant::Participant(const ParticipantOptions& options) : domain_id_(options.domain_id) {
+  DomainRegistry::instance().acquire(domain_id_, effective_config(options));
+  const dds_entity_t handle = dds_create_participant(domain_id_, nullptr, nullptr);
+  if (handle < 0) {
+    DomainRegistry::instance().release(domain_id_);
+    check(handle, "creating DDS participant on domain " + std::to_string(domain_id_));
+  }
+  entity_ = Entity(handle);
+}
+
+Participant::~Participant() {
+  if (entity_) {
+    entity_.reset();
+    DomainRegistry::instance().release(domain_id_);
+  }
+}
+
+}  // namespace tf::dds

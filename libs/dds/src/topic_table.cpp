@@ -1,0 +1,109 @@
+#include "tf/dds/topic_table.hpp"
+
+#include <array>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace tf::dds {
+namespace {
+
+using std::chrono::milliseconds;
+using std::chrono::nanoseconds;
+using std::chrono::seconds;
+constexpr nanoseconds kNone{0};
+
+// Deadlines are the 500 Hz real-time defaults (period 2 ms): a state or command that
+// has not arrived in 5 periods is a missed deadline. Services running at other rates
+// scale them from their config (QosOverrides).
+constexpr std::array kTopics{
+    TopicSpec{"state_true", "trustfly/state/true", "trustfly::VehicleState", Reliability::kReliable,
+              Durability::kVolatile, 16, kNone, seconds(1), "plant", "every plant step",
+              "true vehicle state (ground truth, for metrics and logging)"},
+    TopicSpec{"state_measured", "trustfly/state/measured", "trustfly::VehicleState",
+              Reliability::kReliable, Durability::kVolatile, 16, milliseconds(10), seconds(1),
+              "plant", "every plant step",
+              "measured vehicle state (truth + sensor bias and noise); drives controller and learner"},
+    TopicSpec{"actuator_command", "trustfly/actuator/command", "trustfly::ActuatorCommand",
+              Reliability::kReliable, Durability::kVolatile, 16, milliseconds(10), seconds(1),
+              "controller", "once per measured state (same step)",
+              "thrust, body torques and rotor speed commands"},
+    TopicSpec{"disturbance_wrench", "trustfly/disturbance/wrench", "trustfly::DisturbanceWrench",
+              Reliability::kReliable, Durability::kVolatile, 16, kNone, seconds(1), "disturbance",
+              "once per true state (same step)",
+              "external force/torque, ground-effect thrust ratio, wind velocity, per-source components"},
+    TopicSpec{"reference_setpoint", "trustfly/reference/setpoint", "trustfly::ReferenceSetpoint",
+              Reliability::kReliable, Durability::kVolatile, 4, kNone, kNone,
+              "external program (offboard); optional",
+              "any rate; the newest sample takes over from the scenario trajectory",
+              "position/velocity/acceleration/jerk/snap/yaw reference or attitude reference"},
+    TopicSpec{"esn_weights", "trustfly/learner/esn_weights", "trustfly::EsnWeightSnapshot",
+              Reliability::kReliable, Durability::kTransientLocal, 1, seconds(1), seconds(2),
+              "learner", "after each retraining",
+              "ESN readout weights with version, reservoir fingerprint and training statistics"},
+    TopicSpec{"residual_estimate", "trustfly/learner/residual", "trustfly::ResidualEstimate",
+              Reliability::kReliable, Durability::kVolatile, 16, kNone, kNone, "learner",
+              "every step", "learner's residual force/torque estimate and its label"},
+    TopicSpec{"controller_status", "trustfly/controller/status", "trustfly::ControllerStatus",
+              Reliability::kReliable, Durability::kVolatile, 16, kNone, seconds(1), "controller",
+              "every control step",
+              "tracking errors, mass/inertia estimates, mode, snapshot use, loop latency"},
+    TopicSpec{"heartbeat", "trustfly/service/heartbeat", "trustfly::ServiceHeartbeat",
+              Reliability::kReliable, Durability::kTransientLocal, 1, seconds(2), seconds(2),
+              "every service", "2 Hz and on each state change", "service liveness and state"},
+    TopicSpec{"ground_effect_selection", "trustfly/disturbance/ground_effect_selection",
+              "trustfly::GroundEffectSelection", Reliability::kReliable,
+              Durability::kTransientLocal, 1, kNone, kNone, "any program (operator)",
+              "on change", "run-time choice of ground-effect model (0 none, 1 CB, 2 Conyers)"},
+};
+
+std::string format_duration(nanoseconds d) {
+  if (d == kNone) return "-";
+  const auto ms = std::chrono::duration_cast<milliseconds>(d).count();
+  if (ms % 1000 == 0) return std::to_string(ms / 1000) + " s";
+  return std::to_string(ms) + " ms";
+}
+
+}  // namespace
+
+std::span<const TopicSpec> topic_table() { return kTopics; }
+
+const TopicSpec& topic_spec(std::string_view id) {
+  for (const auto& spec : kTopics) {
+    if (spec.id == id) return spec;
+  }
+  std::string known;
+  for (const auto& spec : kTopics) known += (known.empty() ? "" : ", ") + std::string(spec.id);
+  throw std::out_of_range("unknown topic id '" + std::string(id) + "'; known: " + known);
+}
+
+const TopicSpec* find_topic_by_name(std::string_view name) {
+  for (const auto& spec : kTopics) {
+    if (spec.name == name) return &spec;
+  }
+  return nullptr;
+}
+
+std::string format_topic_table() {
+  std::ostringstream out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-46s %-32s %-11s %-15s %-9s %-9s %-9s %s\n", "TOPIC", "TYPE",
+                "RELIABILITY", "DURABILITY", "HISTORY", "DEADLINE", "LIVELINESS", "PUBLISHER");
+  out << line;
+  for (const auto& s : kTopics) {
+    const std::string history =
+        s.history_depth == 0 ? "all" : "last " + std::to_string(s.history_depth);
+    std::snprintf(line, sizeof line, "%-46.*s %-32.*s %-11s %-15s %-9s %-9s %-9s %.*s\n",
+                  static_cast<int>(s.name.size()), s.name.data(), static_cast<int>(s.type_name.size()),
+                  s.type_name.data(),
+                  s.reliability == Reliability::kReliable ? "reliable" : "best-effort",
+                  s.durability == Durability::kTransientLocal ? "transient-local" : "volatile",
+                  history.c_str(), format_duration(s.deadline).c_str(),
+                  format_duration(s.liveliness_lease).c_str(), static_cast<int>(s.publisher.size()),
+                  s.publisher.data());
+    out << line;
+  }
+  return out.str();
+}
+
+}  // namespace tf::dds

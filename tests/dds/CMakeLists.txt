@@ -1,0 +1,9 @@
+add_executable(roundtrip_peer roundtrip_peer.cpp)
+target_link_libraries(roundtrip_peer PRIVATE trustfly::dds)
+trustfly_warnings(roundtrip_peer)
+
+trustfly_test(NAME dds_process_test SOURCES dds_process_test.cpp DEPS trustfly::dds LABELS integration)
+target_compile_definitions(dds_process_test PRIVATE TRUSTFLY_ROUNDTRIP_PEER="$<TARGET_FILE:roundtrip_peer>")
+add_dependencies(dds_process_test roundtrip_peer)
+
+trustfly_test(NAME dds_unit_test SOURCES dds_unit_test.cpp DEPS trustfly::dds trustfly::idl_text)

@@ -1,0 +1,155 @@
+// Peer process for the DDS integration tests (tests/dds/dds_process_test.cpp).
+//
+//   roundtrip_peer write-all DOMAIN SEED COUNT   write COUNT seeded samples on every topic
+//   roundtrip_peer read-all DOMAIN SEED COUNT    receive them and compare every field
+//   roundtrip_peer heartbeat-then-stop DOMAIN    write heartbeats at 100 Hz for 1 s, then
+//                                                stay alive 3 s without writing
+// Exit code 0 on success; problems are printed to stderr.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "sample_fields.hpp"
+#include "tf/dds/endpoint.hpp"
+#include "tf/dds/type_dispatch.hpp"
+
+using namespace std::chrono_literals;
+namespace tfd = tf::dds;
+
+namespace {
+
+constexpr auto kMatchTimeout = 20s;
+
+std::uint64_t sample_seed(std::uint64_t seed, std::size_t topic_index, std::uint64_t i) {
+  return seed * 1'000'003ULL + topic_index * 10'007ULL + i;
+}
+
+template <class T>
+T make_sample(std::uint64_t seed, std::size_t topic_index, std::uint64_t i) {
+  T sample{};
+  tfd::testing::Filler filler(sample_seed(seed, topic_index, i));
+  tfd::testing::for_each_field(sample, sample, filler);
+  sample.step = i;  // lets the reader know which sample to regenerate
+  return sample;
+}
+
+// Lockstep-style QoS (no deadline) and keep-all so the test sees every sample.
+tfd::QosOverrides test_overrides() {
+  tfd::QosOverrides o;
+  o.deadline = std::chrono::nanoseconds(0);
+  o.history_depth = 0;
+  return o;
+}
+
+int write_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
+  tfd::Participant participant({domain, {}});
+  const auto table = tfd::topic_table();
+  std::vector<dds_entity_t> writers;
+  std::vector<std::shared_ptr<void>> keep_alive;
+  for (std::size_t t = 0; t < table.size(); ++t) {
+    tfd::dispatch_by_type(table[t].type_name, [&](auto tag) {
+      using T = typename decltype(tag)::type;
+      auto writer = std::make_shared<tfd::Writer<T>>(participant, table[t], test_overrides());
+      if (!writer->wait_for_readers(1, kMatchTimeout)) {
+        std::fprintf(stderr, "no reader matched on %s\n", std::string(table[t].name).c_str());
+        std::exit(3);
+      }
+      for (std::uint64_t i = 0; i < count; ++i) {
+        T sample = make_sample<T>(seed, t, i);
+        writer->write(sample);
+        dds_sample_free(&sample, tfd::TypeTraits<T>::descriptor(), DDS_FREE_CONTENTS);
+      }
+      writers.push_back(writer->handle());
+      keep_alive.push_back(writer);
+    });
+  }
+  for (dds_entity_t w : writers) tfd::check(dds_wait_for_acks(w, DDS_SECS(10)), "waiting for acks");
+  return 0;
+}
+
+int read_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
+  tfd::Participant participant({domain, {}});
+  const auto table = tfd::topic_table();
+  int failures = 0;
+  for (std::size_t t = 0; t < table.size(); ++t) {
+    tfd::dispatch_by_type(table[t].type_name, [&](auto tag) {
+      using T = typename decltype(tag)::type;
+      tfd::Reader<T> reader(participant, table[t], test_overrides());
+      std::map<std::uint64_t, int> seen;
+      const auto give_up = std::chrono::steady_clock::now() + kMatchTimeout;
+      while (seen.size() < count && std::chrono::steady_clock::now() < give_up) {
+        reader.wait(200ms);
+        reader.take_each([&](const T& received, const dds_sample_info_t&) {
+          T expected = make_sample<T>(seed, t, received.step);
+          tfd::testing::Comparer comparer;
+          tfd::testing::for_each_field(const_cast<T&>(received), expected, comparer);
+          if (!comparer.mismatch().empty()) {
+            std::fprintf(stderr, "%s step %llu: field %s differs\n", std::string(table[t].name).c_str(),
+                         static_cast<unsigned long long>(received.step), comparer.mismatch().c_str());
+            ++failures;
+          }
+          ++seen[received.step];
+          dds_sample_free(&expected, tfd::TypeTraits<T>::descriptor(), DDS_FREE_CONTENTS);
+        });
+      }
+      if (seen.size() != count) {
+        std::fprintf(stderr, "%s: received %zu of %llu distinct samples\n", std::string(table[t].name).c_str(),
+                     seen.size(), static_cast<unsigned long long>(count));
+        ++failures;
+      }
+      for (const auto& [step, times] : seen) {
+        if (times != 1) {
+          std::fprintf(stderr, "%s: step %llu received %d times\n", std::string(table[t].name).c_str(),
+                       static_cast<unsigned long long>(step), times);
+          ++failures;
+        }
+      }
+      std::printf("%s %s: %zu samples, every field equal\n", std::string(table[t].name).c_str(),
+                  std::string(table[t].type_name).c_str(), seen.size());
+    });
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+int heartbeat_then_stop(std::uint32_t domain) {
+  tfd::Participant participant({domain, {}});
+  tfd::QosOverrides overrides;
+  overrides.deadline = std::chrono::nanoseconds(50ms);
+  tfd::Writer<trustfly_ServiceHeartbeat> writer(participant, tfd::topic_spec("heartbeat"), overrides);
+  if (!writer.wait_for_readers(1, kMatchTimeout)) return 3;
+  trustfly_ServiceHeartbeat beat{};
+  std::strcpy(beat.service_name, "deadline-test");
+  for (int i = 0; i < 100; ++i) {
+    beat.step = static_cast<std::uint64_t>(i);
+    writer.write(beat);
+    std::this_thread::sleep_for(10ms);
+  }
+  std::this_thread::sleep_for(3s);  // alive but silent: the reader's deadline must fire
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc < 3) throw std::invalid_argument("usage: roundtrip_peer ROLE DOMAIN [SEED COUNT]");
+    const std::string role = argv[1];
+    const auto domain = static_cast<std::uint32_t>(std::stoul(argv[2]));
+    if (role == "heartbeat-then-stop") return heartbeat_then_stop(domain);
+    if (argc < 5) throw std::invalid_argument("write-all/read-all need SEED COUNT");
+    const auto seed = std::stoull(argv[3]);
+    const auto count = std::stoull(argv[4]);
+    if (role == "write-all") return write_all(domain, seed, count);
+    if (role == "read-all") return read_all(domain, seed, count);
+    throw std::invalid_argument("unknown role " + role);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "roundtrip_peer: %s\n", e.what());
+    return 2;
+  }
+}
