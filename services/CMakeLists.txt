@@ -1,1 +1,2 @@
-# placeholder: services
+# Thin executables: the `trustfly` command line and one process per service.
+add_subdirectory(trustfly)

@@ -7,3 +7,7 @@ target_compile_definitions(dds_process_test PRIVATE TRUSTFLY_ROUNDTRIP_PEER="$<T
 add_dependencies(dds_process_test roundtrip_peer)
 
 trustfly_test(NAME dds_unit_test SOURCES dds_unit_test.cpp DEPS trustfly::dds trustfly::idl_text)
+
+add_test(NAME dds_loopback_only_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/loopback_only_test.sh $<TARGET_FILE:roundtrip_peer>)
+set_tests_properties(dds_loopback_only_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS integration)

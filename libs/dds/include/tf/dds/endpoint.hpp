@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -115,7 +117,9 @@ class Reader : public EndpointBase {
     check(dds_waitset_attach(waitset_.handle(), condition_.handle(), 0), what("attaching read condition"));
   }
   ~Reader() {
-    // The waitset and condition are children of participant/reader; detach first.
+    // Stop callbacks before the callback holder goes away (dds_set_listener waits for a
+    // running callback), and detach the condition before the waitset is deleted.
+    if (callback_ && endpoint_) dds_set_listener(handle(), nullptr);
     if (waitset_ && condition_) dds_waitset_detach(waitset_.handle(), condition_.handle());
   }
   Reader(Reader&&) noexcept = default;
@@ -125,6 +129,26 @@ class Reader : public EndpointBase {
     const dds_return_t rc = dds_waitset_wait(waitset_.handle(), nullptr, 0, timeout.count());
     check(rc, what("waiting for data"));
     return rc > 0;
+  }
+
+  /// Calls `callback` on Cyclone's receive thread whenever data arrives (the lowest
+  /// latency path: no thread wake-up). Keep the callback short; it usually takes the
+  /// samples. Replaces a previous callback; an empty function removes it.
+  void on_data_available(std::function<void()> callback) {
+    if (!callback) {
+      check(dds_set_listener(handle(), nullptr), what("removing listener"));
+      callback_.reset();
+      return;
+    }
+    auto holder = std::make_unique<std::function<void()>>(std::move(callback));
+    dds_listener_t* listener = dds_create_listener(holder.get());
+    dds_lset_data_available(listener, [](dds_entity_t, void* arg) {
+      (*static_cast<std::function<void()>*>(arg))();
+    });
+    const dds_return_t rc = dds_set_listener(handle(), listener);
+    dds_delete_listener(listener);
+    check(rc, what("setting data-available listener"));
+    callback_ = std::move(holder);
   }
 
   /// Takes up to max_samples samples, calling f(const T&, const dds_sample_info_t&) for
@@ -194,6 +218,7 @@ class Reader : public EndpointBase {
  private:
   Entity waitset_;
   Entity condition_;
+  std::unique_ptr<std::function<void()>> callback_;
 };
 
 template <class Condition>

@@ -1,0 +1,3 @@
+add_executable(bench_dds_roundtrip dds_roundtrip_bench.cpp)
+target_link_libraries(bench_dds_roundtrip PRIVATE trustfly::dds)
+trustfly_warnings(bench_dds_roundtrip)

@@ -1,0 +1,21 @@
+#pragma once
+// Each `trustfly` subcommand lives in its own cmd_*.cpp and registers itself here.
+// A registered command sets `run` to the action to perform after parsing.
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace tf::cli {
+
+struct GlobalOptions {
+  std::string log_level = "info";
+};
+
+/// The action chosen on the command line; returns the process exit code.
+using Action = std::function<int()>;
+
+void register_topics(CLI::App& app, Action& action);
+void register_sim(CLI::App& app, const GlobalOptions& global, Action& action);
+
+}  // namespace tf::cli

@@ -1,0 +1,34 @@
+// trustfly: one command line for the whole stack. Services are their own executables;
+// this tool runs experiments and inspects the topic contract.
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+#include "tf/core/logging.hpp"
+#include "tf/core/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"trustfly: a DDS-based distributed flight stack for quadrotors", "trustfly"};
+  app.set_version_flag("--version", std::string(tf::core::version_string()));
+  app.require_subcommand(1);
+  tf::cli::GlobalOptions global;
+  app.add_option("--log-level", global.log_level, "log level: " + tf::core::log_level_names())
+      ->capture_default_str();
+
+  tf::cli::Action action;
+  tf::cli::register_topics(app, action);
+  tf::cli::register_sim(app, global, action);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    tf::core::init_logging("trustfly", global.log_level);
+    return action ? action() : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "trustfly: error: %s\n", e.what());
+    return 1;
+  }
+}

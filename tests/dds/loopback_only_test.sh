@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Proves that trustfly's default Cyclone configuration keeps all DDS traffic on loopback.
+#
+# Inside a network namespace made here, with lo and a veth pair that has an address and
+# a multicast route (so Cyclone *could* use it), two processes exchange every topic type
+# with the default configuration. The veth's packet counters must not move while lo's
+# do. A control run configured onto the veth must move them, which shows the
+# measurement can see DDS traffic at all. Needs root (CI runs as root).
+set -euo pipefail
+peer="$1"
+if [[ $(id -u) -ne 0 ]]; then echo "SKIP: needs root for ip netns"; exit 77; fi
+
+ns="tf-lo-$$"
+cleanup() { ip netns del "$ns" 2>/dev/null || true; }
+trap cleanup EXIT
+in_ns() { ip netns exec "$ns" "$@"; }
+
+ip netns add "$ns"
+in_ns sysctl -qw net.ipv6.conf.all.disable_ipv6=1
+in_ns sysctl -qw net.ipv6.conf.default.disable_ipv6=1
+in_ns ip link set lo up
+in_ns ip link add v0 type veth peer name v1
+in_ns ip addr add 10.77.0.1/24 dev v0
+in_ns ip link set v0 up
+in_ns ip link set v1 up
+in_ns ip route add 224.0.0.0/4 dev v0
+sleep 0.5
+
+# packets (rx + tx) on an interface, read inside the namespace
+packets() { in_ns awk -v dev="$1:" '$1 == dev { print $3 + $11 }' /proc/net/dev; }
+
+exchange() {  # domain
+  in_ns "$peer" read-all "$1" 5 10 > /dev/null & local reader=$!
+  in_ns "$peer" write-all "$1" 5 10
+  wait "$reader"
+}
+
+v0_before=$(packets v0); lo_before=$(packets lo)
+env -u CYCLONEDDS_URI bash -c "$(declare -f in_ns exchange); ns=$ns; peer=$peer; exchange 11"
+v0_after=$(packets v0); lo_after=$(packets lo)
+echo "default config: v0 packets +$((v0_after - v0_before)), lo packets +$((lo_after - lo_before))"
+if (( v0_after != v0_before )); then echo "FAIL: DDS traffic left loopback"; exit 1; fi
+if (( lo_after - lo_before < 50 )); then echo "FAIL: no DDS traffic seen on lo"; exit 1; fi
+
+# Control: the same exchange told to use v0 must be visible on v0. (Unicast to our own
+# address is routed over lo by the kernel, so what shows on v0 is the multicast
+# discovery traffic, which is exactly what would leak with a wrong configuration.)
+config=$(mktemp)
+cat > "$config" <<XML
+<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="v0" multicast="true"/></Interfaces><AllowMulticast>true</AllowMulticast></General></Domain></CycloneDDS>
+XML
+v0_before=$(packets v0)
+CYCLONEDDS_URI="file://$config" bash -c "$(declare -f in_ns exchange); ns=$ns; peer=$peer; exchange 12"
+v0_after=$(packets v0)
+rm -f "$config"
+echo "control (config on v0): v0 packets +$((v0_after - v0_before))"
+if (( v0_after - v0_before < 1 )); then echo "FAIL: control run not visible on v0; the check is blind"; exit 1; fi
+echo "PASS: default configuration keeps DDS on loopback"
