@@ -1,0 +1,41 @@
+# AirSim quadrotor of thesis Ch. 3 (Table 3.1), used for the PINN data sets and the
+# ground-effect plugin. Keys and ranges: configs/vehicles/README.md.
+# C++ twin: tf::dynamics::presets::airsim_quad() (keep both identical).
+name: airsim-quad
+
+mass_kg: 1.5                      # Table 3.1
+inertia_kgm2:                     # Table 3.1, body FRD, principal axes
+  - [1.469e-2, 0.0, 0.0]
+  - [0.0, 1.686e-2, 0.0]
+  - [0.0, 0.0, 3.093e-2]
+gravity_mps2: 9.81                # AirSim default
+moment_arm_m: 0.345               # Table 3.1: propeller spacing 2 l = 0.690 m (Conyers L = 690 mm)
+
+rotor:
+  # Table 3.1 C_T = 1.099e-1, C_P = 4.016e-2 (AirSim convention, n in rev/s:
+  # T = C_T rho n^2 D^4, Q = C_P rho n^2 D^5 / (2 pi)), rho = 1.225 kg/m^3 (AirSim
+  # sea level), D = 0.2286 m, converted by
+  # tf::dynamics::rotor_coefficients_from_propeller_convention():
+  #   c_T = C_T rho D^4 / (4 pi^2), c_Q = C_P rho D^5 / (8 pi^3).
+  thrust_coefficient_N_per_radps2: 9.312771532e-6
+  torque_coefficient_Nm_per_radps2: 1.238144458e-7
+  prop_radius_m: 0.1143           # Table 3.1: D = 0.2286 m
+  min_speed_radps: 0.0
+  # Choice: AirSim's default max_rpm 6396.667 (669.9 rad/s) would put hover of the
+  # 1.5 kg vehicle at 94 % speed / 88 % thrust, leaving almost no control authority.
+  # 890 rad/s (8499 rpm) puts hover (628.5 rad/s) at 50 % of the maximum thrust.
+  max_speed_radps: 890.0
+  # AirSim RotorParams::control_signal_filter_tc = 0.005 s (one first-order filter,
+  # same up and down).
+  time_constant_up_s: 0.005
+  time_constant_down_s: 0.005
+
+drag:
+  # Choice (AirSim's drag is a per-face quadratic model without a published lumped
+  # value): 0.4 N/(m/s) of horizontal rotor drag at hover, k = 0.4 / (4 * 628.5).
+  rotor_drag_coefficient_N_per_mps_per_radps: 1.6e-4
+  # Choice: k = 1/2 rho C_D A with C_D = 1.3 (AirSim's flat-plate value), frontal area
+  # 0.02 m^2 (x, y) and plan area 0.05 m^2 (z).
+  body_drag_coefficients_N_per_mps2: [0.016, 0.016, 0.04]
+  # Choice: weak rotational damping (roll time constant J_xx / k ~ 7 s).
+  angular_drag_coefficient_Nm_per_radps: 2.0e-3
