@@ -1,0 +1,24 @@
+#pragma once
+// Steady wind: a constant air-mass velocity, acting through drag.
+#include "tf/disturbance/source.hpp"
+
+namespace tf::disturbance {
+
+struct ConstantWindParams {
+  /// Velocity of the air mass in NED, m/s (the direction the wind blows towards).
+  Eigen::Vector3d wind_ned_mps = Eigen::Vector3d::Zero();
+  void validate() const;
+};
+
+class ConstantWind final : public DisturbanceSource {
+ public:
+  explicit ConstantWind(const ConstantWindParams& params);
+  [[nodiscard]] SourceOutput evaluate(double time_s,
+                                      const dynamics::RigidBodyState& state) const override;
+  [[nodiscard]] const ConstantWindParams& params() const { return params_; }
+
+ private:
+  ConstantWindParams params_;
+};
+
+}  // namespace tf::disturbance

@@ -1,0 +1,22 @@
+#include "tf/disturbance/constant_wind.hpp"
+
+#include "validation.hpp"
+
+namespace tf::disturbance {
+
+void ConstantWindParams::validate() const {
+  detail::require_finite("ConstantWindParams.wind_ned_mps", wind_ned_mps);
+}
+
+ConstantWind::ConstantWind(const ConstantWindParams& params) : params_(params) {
+  params_.validate();
+}
+
+SourceOutput ConstantWind::evaluate(double /*time_s*/,
+                                    const dynamics::RigidBodyState& /*state*/) const {
+  SourceOutput out;
+  out.wind_velocity_ned_mps = params_.wind_ned_mps;
+  return out;
+}
+
+}  // namespace tf::disturbance
