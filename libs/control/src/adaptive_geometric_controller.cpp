@@ -1,0 +1,284 @@
+// Robust adaptive geometric controller on SE(3), thesis Ch. 4. Equation numbers refer
+// to the thesis; the derivation of the inertia law (4.18) is in libs/control/README.md.
+#include "tf/control/adaptive_geometric_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "tf/control/desired_attitude.hpp"
+#include "tf/control/gain_condition.hpp"
+#include "tf/dynamics/presets.hpp"
+#include "tf/math/so3.hpp"
+#include "validation.hpp"
+
+namespace tf::control {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+}  // namespace
+
+void AdaptiveGeometricParams::validate() const {
+  const std::string p = "AdaptiveGeometricParams.";
+  detail::require_in_range(gravity_mps2, 0.0, 100.0, p + "gravity_mps2");
+  detail::require_positive(initial_mass_kg, p + "initial_mass_kg");
+  detail::require_spd(initial_inertia_kgm2, p + "initial_inertia_kgm2");
+  detail::require_spd(Kp_per_s, p + "Kp_per_s");
+  detail::require_spd(Kv_per_s, p + "Kv_per_s");
+  detail::require_spd(Kr_Nm_per_rad, p + "Kr_Nm_per_rad");
+  detail::require_spd(Kw_Nms_per_rad, p + "Kw_Nms_per_rad");
+  detail::require_positive(gamma_mass, p + "gamma_mass");
+  detail::require_positive(gamma_inertia, p + "gamma_inertia");
+  if (!(c_per_s > 0.0) || !std::isfinite(c_per_s)) {
+    throw std::invalid_argument(p + "c_per_s: expected finite > 0 (gain condition 4.19), got " +
+                                std::to_string(c_per_s));
+  }
+  detail::require_positive(mass_projection_center_kg, p + "mass_projection_center_kg");
+  mass_projection.validate((p + "mass_projection").c_str());
+  const double mass_lower = mass_projection_center_kg - mass_projection.radius - mass_projection.epsilon;
+  if (!(mass_lower > 0.0)) {
+    throw std::invalid_argument(p + "mass_projection: centre - radius - epsilon must be > 0 so "
+                                    "that m_bar stays positive, got " + std::to_string(mass_lower));
+  }
+  if (std::abs(initial_mass_kg - mass_projection_center_kg) > mass_projection.radius) {
+    throw std::invalid_argument(p + "initial_mass_kg: expected within mass_projection.radius of "
+                                    "mass_projection_center_kg (h(m_bar(0)) <= 0, Prop. 4.4.1)");
+  }
+  if (!inertia_projection_center_kgm2.allFinite()) {
+    throw std::invalid_argument(p + "inertia_projection_center_kgm2: expected finite entries");
+  }
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = p + "inertia_projection[" + std::to_string(i) + "]";
+    inertia_projection[static_cast<std::size_t>(i)].validate(name.c_str());
+    const double dist = (initial_inertia_kgm2.col(i) - inertia_projection_center_kgm2.col(i)).norm();
+    if (dist > inertia_projection[static_cast<std::size_t>(i)].radius) {
+      throw std::invalid_argument(p + "initial_inertia_kgm2: column " + std::to_string(i) +
+                                  " must lie within " + name + ".radius of the centre (Prop. 4.5.2)");
+    }
+  }
+  detail::require_positive(gain_check_inertia_min_eigenvalue_kgm2, p + "gain_check_inertia_min_eigenvalue_kgm2");
+  detail::require_positive(gain_check_inertia_max_eigenvalue_kgm2, p + "gain_check_inertia_max_eigenvalue_kgm2");
+  if (gain_check_inertia_max_eigenvalue_kgm2 < gain_check_inertia_min_eigenvalue_kgm2) {
+    throw std::invalid_argument(p + "gain_check_inertia_max_eigenvalue_kgm2: expected >= the minimum");
+  }
+  if (!(min_thrust_N >= 0.0) || !std::isfinite(min_thrust_N)) {
+    throw std::invalid_argument(p + "min_thrust_N: expected finite >= 0");
+  }
+  if (!(max_thrust_N > min_thrust_N)) {
+    throw std::invalid_argument(p + "max_thrust_N: expected > min_thrust_N (may be +infinity)");
+  }
+  detail::require_positive(min_force_N, p + "min_force_N");
+}
+
+AdaptiveGeometricParams AdaptiveGeometricParams::for_vehicle(double mass_kg, const Mat3& inertia_kgm2,
+                                                             double mass_min_kg, double mass_max_kg,
+                                                             const Vec3& inertia_max_diag_kgm2,
+                                                             double attitude_bandwidth_radps,
+                                                             double position_gain_per_s) {
+  AdaptiveGeometricParams p;
+  p.initial_mass_kg = mass_kg;
+  p.initial_inertia_kgm2 = inertia_kgm2;
+  const double wn = attitude_bandwidth_radps;
+  const double zeta = 0.9;
+  p.Kr_Nm_per_rad = wn * wn * inertia_kgm2;
+  p.Kw_Nms_per_rad = 2.0 * zeta * wn * inertia_kgm2;
+  p.Kp_per_s = position_gain_per_s * Mat3::Identity();
+  p.Kv_per_s = position_gain_per_s * Mat3::Identity();
+  const double half_width = 0.5 * (mass_max_kg - mass_min_kg);
+  p.mass_projection_center_kg = 0.5 * (mass_min_kg + mass_max_kg);
+  p.mass_projection = BallProjectionParams{half_width, 0.1 * half_width};
+  for (int i = 0; i < 3; ++i) {
+    const double j0 = 1.2 * inertia_max_diag_kgm2(i);
+    p.inertia_projection[static_cast<std::size_t>(i)] = BallProjectionParams{j0, 0.2 * j0};
+  }
+  p.inertia_projection_center_kgm2.setZero();
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia_kgm2, Eigen::EigenvaluesOnly);
+  p.gain_check_inertia_min_eigenvalue_kgm2 = eig.eigenvalues().minCoeff();
+  p.gain_check_inertia_max_eigenvalue_kgm2 =
+      std::max(eig.eigenvalues().maxCoeff(), inertia_max_diag_kgm2.maxCoeff());
+  // Adaptation rates relative to the nominal values (closed-loop runs on the plant at
+  // 500 Hz with motor lag): gamma_m = 0.15 m, gamma_J = 0.1 lambda_min(J). Larger
+  // gamma_J lets J_bar swing by multiples of J within one attitude transient and the
+  // feed-forward torques then exceed the rotors' authority.
+  p.gamma_mass = 0.15 * mass_kg;
+  p.gamma_inertia = 0.1 * eig.eigenvalues().minCoeff();
+  // c: half of the (4.19) bound for these gains, so the check passes with margin.
+  GainConditionInputs g;
+  g.Kr = p.Kr_Nm_per_rad;
+  g.Kw = p.Kw_Nms_per_rad;
+  g.inertia_min_eigenvalue_kgm2 = p.gain_check_inertia_min_eigenvalue_kgm2;
+  g.inertia_max_eigenvalue_kgm2 = p.gain_check_inertia_max_eigenvalue_kgm2;
+  p.c_per_s = 0.5 * evaluate_gain_condition(g).c_max;
+  return p;
+}
+
+AdaptiveGeometricParams AdaptiveGeometricParams::thesis_parrot_mini() {
+  const Mat3 J = 1e-4 * Vec3(0.5829, 0.7169, 1.0).asDiagonal();
+  AdaptiveGeometricParams p =
+      for_vehicle(0.063, J, 0.04, 0.12, Vec3(0.0030, 0.0037, 0.0051), 20.0, 3.0);
+  p.gravity_mps2 = 9.8;  // thesis 4.6.1
+  p.gamma_mass = 0.01;
+  p.gamma_inertia = 1e-5;
+  // Keep 10 % of the rotors' collective range for torques: allocation gives thrust
+  // priority, so a command at the rotor limit would leave no attitude authority.
+  const dynamics::VehicleParams vehicle = dynamics::presets::parrot_mini();
+  p.max_thrust_N = 0.9 * 4.0 * vehicle.rotor.thrust_coefficient_N_per_radps2 *
+                   vehicle.rotor.max_speed_radps * vehicle.rotor.max_speed_radps;
+  p.c_per_s = 0.1;       // (4.19) bound is 0.167 for these gains and J up to 0.0051 kg m^2
+  return p;
+}
+
+AdaptiveGeometricParams AdaptiveGeometricParams::without_adaptation() const {
+  AdaptiveGeometricParams p = *this;
+  p.adapt_mass = false;
+  p.adapt_inertia = false;
+  return p;
+}
+
+AdaptiveGeometricController::AdaptiveGeometricController(const AdaptiveGeometricParams& params)
+    : params_(params) {
+  params_.validate();
+  if (params_.adapt_inertia) {
+    GainConditionInputs g;
+    g.Kr = params_.Kr_Nm_per_rad;
+    g.Kw = params_.Kw_Nms_per_rad;
+    g.inertia_min_eigenvalue_kgm2 = params_.gain_check_inertia_min_eigenvalue_kgm2;
+    g.inertia_max_eigenvalue_kgm2 = params_.gain_check_inertia_max_eigenvalue_kgm2;
+    g.c = params_.c_per_s;
+    check_gain_condition(g, "AdaptiveGeometricController (AdaptiveGeometricParams.c_per_s, "
+                            "Kr_Nm_per_rad, Kw_Nms_per_rad)");
+  }
+  reset();
+}
+
+void AdaptiveGeometricController::reset() {
+  mass_estimate_kg_ = params_.initial_mass_kg;
+  inertia_estimate_kgm2_ = params_.initial_inertia_kgm2;
+  last_inertia_regressor_.setZero();
+  compensation_ = DisturbanceCompensation{};
+  status_ = ControllerStatus{};
+  status_.mass_estimate_kg = mass_estimate_kg_;
+  status_.inertia_estimate_kgm2 = inertia_estimate_kgm2_;
+}
+
+dynamics::ThrustTorque AdaptiveGeometricController::update(const dynamics::RigidBodyState& state,
+                                                           const ReferencePoint& ref, double dt_s) {
+  detail::require_dt(dt_s, "AdaptiveGeometricController::update");
+  const AdaptiveGeometricParams& P = params_;
+  const Vec3& p = state.position_ned_m;
+  const Vec3& v = state.velocity_ned_mps;
+  const Mat3& R = state.R_ned_from_body;
+  const Vec3& w = state.angular_velocity_body_radps;
+  const Vec3 ge3(0.0, 0.0, P.gravity_mps2);
+  const double m_bar = mass_estimate_kg_;
+
+  ControllerStatus& s = status_;
+  s.mode = ref.mode;
+  s.saturation = SaturationFlags{};
+  s.position_error_ned_m = p - ref.position_ned_m;  // (4.4)
+
+  DesiredAttitude desired;
+  double thrust_N = 0.0;
+  double mass_regressor = 0.0;  // y of Prop. 4.4.1
+  if (ref.mode == ReferenceMode::kPosition) {
+    const Mat3& Kp = P.Kp_per_s;
+    const Mat3& Kv = P.Kv_per_s;
+    // Backstepping (4.3)-(4.5).
+    const Vec3 e_p = s.position_error_ned_m;
+    const Vec3 v_r = ref.velocity_ned_mps - Kp * e_p;               // (4.3)
+    const Vec3 e_v = v - v_r;                                        // (4.5)
+    const Vec3 e_p1 = v - ref.velocity_ned_mps;                      // p~'
+    const Vec3 v_r1 = ref.acceleration_ned_mps2 - Kp * e_p1;         // v_r'
+    const Vec3 u = -Kv * e_v - e_p - ge3 + v_r1;                     // f / m_bar
+
+    ThrustVectorDerivatives f;
+    f.force_ned_N = m_bar * u - compensation_.force_ned_N;  // (4.1), (5.10)
+    // Flatness feed-forward: the derivatives of f are taken from the reference part
+    // m_bar a_ref alone (m_bar j_ref, m_bar s_ref), as in Mellinger & Kumar [105]. The
+    // feedback part's derivatives would need the measured acceleration; predicting them
+    // from the designed error dynamics biases R_d whenever an unmodelled force holds
+    // the errors away from zero. See libs/control/README.md.
+    f.force_rate_ned_Nps = m_bar * ref.jerk_ned_mps3;
+    f.force_acceleration_ned_Nps2 = m_bar * ref.snap_ned_mps4;
+    desired = desired_attitude_from_thrust(f, ref.yaw_rad, ref.yaw_rate_radps,
+                                           ref.yaw_acceleration_radps2, R.col(2), P.min_force_N);
+    thrust_N = f.force_ned_N.norm();  // (4.7)
+    s.velocity_error_ned_mps = e_v;
+    s.thrust_vector_ned_N = f.force_ned_N;
+    mass_regressor = -e_v.dot(u);  // v~^T (K_v v~ + p~ + g e3 - v_r'), (4.2)
+  } else {
+    desired.R_ned_from_desired = ref.attitude.R_ned_from_desired;
+    desired.angular_velocity_desired_radps = ref.attitude.angular_velocity_desired_radps;
+    desired.angular_acceleration_desired_radps2 = ref.attitude.angular_acceleration_desired_radps2;
+    thrust_N = ref.attitude.thrust_N.value_or(m_bar * P.gravity_mps2);
+    s.velocity_error_ned_mps = v - ref.velocity_ned_mps;
+    s.thrust_vector_ned_N = -thrust_N * desired.R_ned_from_desired.col(2);
+  }
+  s.saturation.thrust_direction_degenerate = desired.degenerate;
+  if (thrust_N < P.min_thrust_N) {
+    thrust_N = P.min_thrust_N;
+    s.saturation.thrust_at_min = true;
+  } else if (thrust_N > P.max_thrust_N) {
+    thrust_N = P.max_thrust_N;
+    s.saturation.thrust_at_max = true;
+  }
+
+  // Attitude errors (4.11), (4.12) in the body frame.
+  const Mat3& R_d = desired.R_ned_from_desired;
+  const Mat3 R_db = R.transpose() * R_d;
+  const Vec3 r = math::so3_log(R_db);
+  const Vec3 w_d = R_db * desired.angular_velocity_desired_radps;
+  const Vec3 a_d = R_db * desired.angular_acceleration_desired_radps2;
+  const Vec3 w_err = w_d - w;
+  const Mat3& J_bar = inertia_estimate_kgm2_;
+  const Mat3 Jl_inv = math::so3_left_jacobian_inverse(r);
+
+  // Torque (4.17) with the compensation (5.11).
+  const Vec3 torque = J_bar * a_d - J_bar * w.cross(w_d) + w.cross(J_bar * w) +
+                      Jl_inv.transpose() * (P.Kr_Nm_per_rad * r) + P.Kw_Nms_per_rad * w_err -
+                      compensation_.torque_body_Nm;
+
+  // Inertia adaptation (4.18) as re-derived from dV5/dt, projected per column (Prop. 4.5.2).
+  const Vec3 e = w_err + P.c_per_s * r;
+  last_inertia_regressor_ = e * a_d.transpose() + e * (w_d.transpose() * math::hat(w)) -
+                            math::hat(w) * e * w.transpose();
+  if (P.adapt_inertia && dt_s > 0.0) {
+    for (int i = 0; i < 3; ++i) {
+      const auto step = projected_euler_step<3>(
+          inertia_estimate_kgm2_.col(i), last_inertia_regressor_.col(i),
+          P.inertia_projection_center_kgm2.col(i), P.inertia_projection[static_cast<std::size_t>(i)],
+          P.gamma_inertia, dt_s);
+      inertia_estimate_kgm2_.col(i) = step.value;
+      s.saturation.inertia_projection_active |= step.active;
+    }
+  }
+  // Mass adaptation (4.2) with projection (Prop. 4.4.1); position mode only, and paused
+  // while the thrust is clamped (anti-windup).
+  const bool thrust_clamped = s.saturation.thrust_at_min || s.saturation.thrust_at_max;
+  if (P.adapt_mass && dt_s > 0.0 && ref.mode == ReferenceMode::kPosition && !thrust_clamped) {
+    const auto step = projected_euler_step<1>(
+        Eigen::Matrix<double, 1, 1>(mass_estimate_kg_), Eigen::Matrix<double, 1, 1>(mass_regressor),
+        Eigen::Matrix<double, 1, 1>(P.mass_projection_center_kg), P.mass_projection, P.gamma_mass, dt_s);
+    mass_estimate_kg_ = step.value(0);
+    s.saturation.mass_projection_active = step.active;
+  }
+
+  s.attitude_error_rad = r;
+  s.angular_velocity_error_body_radps = w_err;
+  s.attitude_error_angle_rad = r.norm();
+  s.R_ned_from_desired = R_d;
+  s.angular_velocity_desired_radps = desired.angular_velocity_desired_radps;
+  s.angular_acceleration_desired_radps2 = desired.angular_acceleration_desired_radps2;
+  s.mass_estimate_kg = mass_estimate_kg_;
+  s.inertia_estimate_kgm2 = inertia_estimate_kgm2_;
+  ++s.update_count;
+
+  dynamics::ThrustTorque out;
+  out.thrust_N = thrust_N;
+  out.torque_body_Nm = torque;
+  return out;
+}
+
+}  // namespace tf::control

@@ -1,0 +1,138 @@
+// Nominal geometric controller, thesis (5.6)-(5.11).
+#include "tf/control/nominal_geometric_controller.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "tf/control/desired_attitude.hpp"
+#include "tf/math/so3.hpp"
+#include "validation.hpp"
+
+namespace tf::control {
+namespace {
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+}  // namespace
+
+void NominalGeometricParams::validate() const {
+  const std::string p = "NominalGeometricParams.";
+  detail::require_in_range(gravity_mps2, 0.0, 100.0, p + "gravity_mps2");
+  detail::require_positive(mass_kg, p + "mass_kg");
+  detail::require_spd(inertia_kgm2, p + "inertia_kgm2");
+  detail::require_spd(Kp_N_per_m, p + "Kp_N_per_m");
+  detail::require_spd(Kv_N_per_mps, p + "Kv_N_per_mps");
+  detail::require_spd(Kr_Nm_per_rad, p + "Kr_Nm_per_rad");
+  detail::require_spd(Kw_Nms_per_rad, p + "Kw_Nms_per_rad");
+  if (!(min_thrust_N >= 0.0) || !std::isfinite(min_thrust_N)) {
+    throw std::invalid_argument(p + "min_thrust_N: expected finite >= 0");
+  }
+  if (!(max_thrust_N > min_thrust_N)) {
+    throw std::invalid_argument(p + "max_thrust_N: expected > min_thrust_N (may be +infinity)");
+  }
+  detail::require_positive(min_force_N, p + "min_force_N");
+}
+
+NominalGeometricParams NominalGeometricParams::for_vehicle(double mass_kg, const Mat3& inertia_kgm2,
+                                                           double position_bandwidth_radps,
+                                                           double attitude_bandwidth_radps) {
+  NominalGeometricParams p;
+  p.mass_kg = mass_kg;
+  p.inertia_kgm2 = inertia_kgm2;
+  const double wp = position_bandwidth_radps;
+  const double wa = attitude_bandwidth_radps;
+  p.Kp_N_per_m = mass_kg * wp * wp * Mat3::Identity();
+  p.Kv_N_per_mps = 2.0 * 1.0 * mass_kg * wp * Mat3::Identity();
+  p.Kr_Nm_per_rad = wa * wa * inertia_kgm2;
+  p.Kw_Nms_per_rad = 2.0 * 0.9 * wa * inertia_kgm2;
+  return p;
+}
+
+NominalGeometricParams NominalGeometricParams::thesis_ch5() {
+  const double m = 2.95;
+  // w_p = sqrt(10 / 2.95) so that K_p = 10 N/m exactly.
+  return for_vehicle(m, 0.5 * Mat3::Identity(), std::sqrt(10.0 / m), 10.0);
+}
+
+NominalGeometricController::NominalGeometricController(const NominalGeometricParams& params)
+    : params_(params) {
+  params_.validate();
+  reset();
+}
+
+void NominalGeometricController::reset() {
+  compensation_ = DisturbanceCompensation{};
+  status_ = ControllerStatus{};
+  status_.mass_estimate_kg = params_.mass_kg;
+  status_.inertia_estimate_kgm2 = params_.inertia_kgm2;
+}
+
+dynamics::ThrustTorque NominalGeometricController::update(const dynamics::RigidBodyState& state,
+                                                          const ReferencePoint& ref, double dt_s) {
+  detail::require_dt(dt_s, "NominalGeometricController::update");
+  const NominalGeometricParams& P = params_;
+  const Mat3& R = state.R_ned_from_body;
+  const Vec3& w = state.angular_velocity_body_radps;
+  const double m = P.mass_kg;
+  const Vec3 ge3(0.0, 0.0, P.gravity_mps2);
+
+  ControllerStatus& s = status_;
+  s.mode = ref.mode;
+  s.saturation = SaturationFlags{};
+  const Vec3 e_p = state.position_ned_m - ref.position_ned_m;  // (5.8a)
+  const Vec3 e_v = state.velocity_ned_mps - ref.velocity_ned_mps;  // (5.8b)
+  s.position_error_ned_m = e_p;
+  s.velocity_error_ned_mps = e_v;
+
+  DesiredAttitude desired;
+  double thrust_N = 0.0;
+  if (ref.mode == ReferenceMode::kPosition) {
+    const Mat3& Kp = P.Kp_N_per_m;
+    const Mat3& Kv = P.Kv_N_per_mps;
+    ThrustVectorDerivatives f;
+    f.force_ned_N = -Kp * e_p - Kv * e_v - m * ge3 + m * ref.acceleration_ned_mps2  // (5.6)
+                    - compensation_.force_ned_N;                                   // (5.10)
+    // Flatness feed-forward from the reference (Mellinger & Kumar [105]): f' ~ m j_ref,
+    // f'' ~ m s_ref; see the adaptive controller and libs/control/README.md.
+    f.force_rate_ned_Nps = m * ref.jerk_ned_mps3;
+    f.force_acceleration_ned_Nps2 = m * ref.snap_ned_mps4;
+    desired = desired_attitude_from_thrust(f, ref.yaw_rad, ref.yaw_rate_radps,
+                                           ref.yaw_acceleration_radps2, R.col(2), P.min_force_N);
+    thrust_N = -f.force_ned_N.dot(R.col(2));  // Mellinger: project on the current thrust axis
+    s.thrust_vector_ned_N = f.force_ned_N;
+  } else {
+    desired.R_ned_from_desired = ref.attitude.R_ned_from_desired;
+    desired.angular_velocity_desired_radps = ref.attitude.angular_velocity_desired_radps;
+    desired.angular_acceleration_desired_radps2 = ref.attitude.angular_acceleration_desired_radps2;
+    thrust_N = ref.attitude.thrust_N.value_or(m * P.gravity_mps2);
+    s.thrust_vector_ned_N = -thrust_N * desired.R_ned_from_desired.col(2);
+  }
+  s.saturation.thrust_direction_degenerate = desired.degenerate;
+  if (thrust_N < P.min_thrust_N) {
+    thrust_N = P.min_thrust_N;
+    s.saturation.thrust_at_min = true;
+  } else if (thrust_N > P.max_thrust_N) {
+    thrust_N = P.max_thrust_N;
+    s.saturation.thrust_at_max = true;
+  }
+
+  const Mat3& R_ref = desired.R_ned_from_desired;
+  const Vec3 r = 0.5 * math::vee(R_ref.transpose() * R - R.transpose() * R_ref);  // (5.8c)
+  const Vec3 w_err = w - R.transpose() * (R_ref * desired.angular_velocity_desired_radps);  // (5.8d)
+  const Vec3 torque = -P.Kr_Nm_per_rad * r - P.Kw_Nms_per_rad * w_err   // (5.7)
+                      - compensation_.torque_body_Nm;                    // (5.11)
+
+  s.attitude_error_rad = r;
+  s.angular_velocity_error_body_radps = w_err;
+  s.attitude_error_angle_rad = math::rotation_angle_between(R, R_ref);
+  s.R_ned_from_desired = R_ref;
+  s.angular_velocity_desired_radps = desired.angular_velocity_desired_radps;
+  s.angular_acceleration_desired_radps2 = desired.angular_acceleration_desired_radps2;
+  ++s.update_count;
+
+  dynamics::ThrustTorque out;
+  out.thrust_N = thrust_N;
+  out.torque_body_Nm = torque;
+  return out;
+}
+
+}  // namespace tf::control

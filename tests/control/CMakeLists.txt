@@ -1,0 +1,10 @@
+trustfly_test(NAME control_test
+  SOURCES
+    desired_attitude_test.cpp
+    projection_test.cpp
+    gain_condition_test.cpp
+    adaptive_controller_test.cpp
+    nominal_controller_test.cpp
+    allocation_test.cpp
+    allocation_free_test.cpp
+  DEPS trustfly::control trustfly::dynamics trustfly::trajectory trustfly::math)
