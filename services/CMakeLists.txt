@@ -1,2 +1,6 @@
 # Thin executables: the `trustfly` command line and one process per service.
+add_subdirectory(common)
 add_subdirectory(trustfly)
+add_subdirectory(plant)
+add_subdirectory(disturbance)
+add_subdirectory(controller)

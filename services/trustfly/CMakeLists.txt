@@ -1,4 +1,4 @@
 add_executable(trustfly main.cpp cmd_topics.cpp cmd_sim.cpp)
-target_link_libraries(trustfly PRIVATE trustfly::core trustfly::dds trustfly::idl_text CLI11::CLI11)
+target_link_libraries(trustfly PRIVATE trustfly::core trustfly::dds trustfly::idl_text trustfly::scenario CLI11::CLI11)
 trustfly_warnings(trustfly)
 install(TARGETS trustfly RUNTIME DESTINATION bin)

@@ -1,6 +1,132 @@
-// `trustfly sim`: placeholder until the embedded runner lands (libs/sim).
+// `trustfly sim SCENARIO`: the embedded batch runner (one process, no DDS). Flies the
+// scenario with each named controller over the scenario's seeds and prints the
+// tracking metrics (mean and std over seeds), beside published results if the scenario
+// lists any.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
 #include "commands.hpp"
+#include "tf/scenario/scenario_loader.hpp"
+#include "tf/sim/embedded_run.hpp"
+#include "tf/sim/summary.hpp"
 
 namespace tf::cli {
-void register_sim(CLI::App&, const GlobalOptions&, Action&) {}
+namespace {
+
+using sim::ControllerSummary;
+using sim::format_json;
+using sim::format_table;
+using sim::summarize;
+
+struct SimOptions {
+  std::string scenario;
+  std::vector<std::string> controllers;
+  std::optional<std::uint32_t> seeds;
+  std::optional<std::uint64_t> seed;
+  bool json = false;
+  std::string out_dir;
+  std::string trace_path;
+  std::optional<double> duration_s;
+  unsigned jobs = 0;
+};
+
+std::vector<sim::RunResult> run_seeds(const sim::ScenarioSpec& spec, const std::string& controller,
+                                      std::uint64_t first_seed, std::uint32_t count, unsigned jobs) {
+  std::vector<sim::RunResult> results(count);
+  std::vector<std::string> errors(count);
+  // Seeds are independent runs: spread them over the cores, each deterministic on its own.
+  const unsigned workers = std::max(1u, std::min<unsigned>(jobs, count));
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < workers; ++w) {
+    pool.emplace_back([&, w] {
+      for (std::uint32_t i = w; i < count; i += workers) {
+        try {
+          results[i] = sim::run_embedded(spec, controller, first_seed + i);
+        } catch (const std::exception& e) {
+          errors[i] = e.what();
+        }
+      }
+    });
+  }
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (!e.empty()) throw std::runtime_error(controller + ": " + e);
+  return results;
+}
+
+int run(const SimOptions& o) {
+  sim::ScenarioSpec spec = scenario::load_scenario(o.scenario);
+  if (o.duration_s) spec.duration_s = *o.duration_s;
+  const std::uint32_t seeds = o.seeds.value_or(spec.seed_count);
+  const std::uint64_t first_seed = o.seed.value_or(spec.seed);
+  std::vector<std::string> controllers = o.controllers;
+  if (controllers.empty()) controllers.push_back(spec.controllers.default_controller);
+  if (!o.trace_path.empty() && (controllers.size() != 1 || seeds != 1))
+    throw std::invalid_argument("--trace needs exactly one controller and one seed");
+  const unsigned jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+
+  if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
+  std::vector<ControllerSummary> summaries;
+  for (const auto& controller : controllers) {
+    spdlog::info("scenario '{}' ({}): controller {}, seeds {}..{}, {} steps of {} s", spec.name, o.scenario,
+                 controller, first_seed, first_seed + seeds - 1, spec.step_count(), spec.control_period_s);
+    const auto results = run_seeds(spec, controller, first_seed, seeds, jobs);
+    if (!o.trace_path.empty()) {
+      std::ofstream out(o.trace_path);
+      sim::write_exact_trace(out, results.front().rows);
+      if (!out) throw std::runtime_error("cannot write " + o.trace_path);
+    }
+    summaries.push_back(summarize(spec, controller, results));
+    const auto& s = summaries.back();
+    spdlog::info("controller {}: MAE [{:.4f}, {:.4f}, {:.4f}] m, {:.1f} simulated s per wall s", controller,
+                 s.mae_m[0], s.mae_m[1], s.mae_m[2], s.realtime_factor);
+    if (!o.out_dir.empty()) {
+      for (const auto& r : results) {
+        const auto file = std::filesystem::path(o.out_dir) / (controller + "_seed" + std::to_string(r.seed) + ".csv");
+        std::ofstream out(file);
+        sim::write_csv(out, r.rows);
+        if (!out) throw std::runtime_error("cannot write " + file.string());
+      }
+      spdlog::info("wrote {} CSV file(s) to {}", results.size(), o.out_dir);
+    }
+  }
+  const std::string text = o.json ? format_json(summaries) : format_table(spec, summaries);
+  std::fputs(text.c_str(), stdout);
+  if (!o.out_dir.empty()) {
+    std::ofstream(std::filesystem::path(o.out_dir) / "summary.json") << format_json(summaries);
+    std::ofstream(std::filesystem::path(o.out_dir) / "summary.txt") << format_table(spec, summaries);
+  }
+  for (const auto& s : summaries)
+    if (!s.all_finite) return 3;  // a run diverged: say so in the exit code too
+  return 0;
+}
+
+}  // namespace
+
+void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
+  auto options = std::make_shared<SimOptions>();
+  auto* cmd = app.add_subcommand("sim", "fly a scenario in one process (no DDS) and print tracking metrics");
+  cmd->add_option("scenario", options->scenario, "scenario file (configs/scenarios/*.yaml)")->required();
+  cmd->add_option("--controller", options->controllers,
+                  "controller(s) to fly, comma separated: none, nominal, adaptive, logmap (default: the scenario's)")
+      ->delimiter(',');
+  cmd->add_option("--seeds", options->seeds, "number of seeds (default: the scenario's 'seeds')");
+  cmd->add_option("--seed", options->seed, "first seed (default: the scenario's 'seed')");
+  cmd->add_flag("--json", options->json, "print a JSON list, one object per controller");
+  cmd->add_option("--out", options->out_dir, "write per-run CSV time series and the summary to this directory");
+  cmd->add_option("--trace", options->trace_path,
+                  "write the exact (hex-float) trace of the run, as trustfly-plant --trace does (one controller, one seed)");
+  cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", options->jobs, "worker threads for independent seeds (default: all cores)");
+  cmd->callback([&action, options] { action = [options] { return run(*options); }; });
+}
+
 }  // namespace tf::cli

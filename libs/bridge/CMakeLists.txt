@@ -1,0 +1,3 @@
+# IDL message structs <-> library value types (exact copies). No DDS calls here.
+trustfly_library(NAME bridge SOURCES src/messages.cpp src/reference.cpp DEPS trustfly::idl trustfly::trajectory Eigen3::Eigen)
+target_include_directories(trustfly_bridge PUBLIC ${PROJECT_SOURCE_DIR}/libs/dynamics/include)

@@ -1,0 +1,67 @@
+#pragma once
+// Conversions between idlc-generated message structs and library value types, in one
+// place. Every conversion is exact (doubles are copied, never recomputed), which is what
+// lets a distributed lockstep run reproduce an embedded run bit for bit.
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "tf/bridge/stamp.hpp"
+#include "tf/dynamics/types.hpp"
+#include "trustfly.h"
+
+namespace tf::bridge {
+
+// --- vehicle state ---------------------------------------------------------------
+struct VehicleStateExtras {
+  Eigen::Vector3d acceleration_ned_mps2 = Eigen::Vector3d::Zero();
+  dynamics::RotorSpeeds rotor_speed_radps{};
+  double mass_kg = 0.0;
+  bool on_ground = false;
+};
+
+trustfly_VehicleState to_message(const Stamp& stamp, const dynamics::RigidBodyState& state,
+                                 const VehicleStateExtras& extras);
+/// Uses R_ned_from_body_rowmajor (exact), not the quaternion.
+dynamics::RigidBodyState rigid_body_state(const trustfly_VehicleState& m);
+VehicleStateExtras vehicle_state_extras(const trustfly_VehicleState& m);
+
+// --- actuator command ---------------------------------------------------------------
+struct ActuatorCommand {
+  dynamics::ThrustTorque thrust_torque;
+  dynamics::RotorSpeeds rotor_speed_cmd_radps{};
+  trustfly_ControlMode mode = trustfly_CONTROL_MODE_POSITION;
+  std::string controller_id;
+};
+
+trustfly_ActuatorCommand to_message(const Stamp& stamp, const ActuatorCommand& command);
+ActuatorCommand actuator_command(const trustfly_ActuatorCommand& m);
+
+// --- disturbance wrench ---------------------------------------------------------------
+struct WrenchComponent {
+  std::string source;
+  Eigen::Vector3d force_ned_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_body_Nm = Eigen::Vector3d::Zero();
+};
+
+struct DisturbanceWrench {
+  dynamics::DisturbanceInput total;
+  trustfly_GroundEffectModel ground_effect_model = trustfly_GROUND_EFFECT_NONE;
+  std::vector<WrenchComponent> components;
+};
+
+/// The message's component sequence points into `storage`, which must outlive it.
+/// At most 8 components travel (the IDL bound); throws std::invalid_argument beyond.
+trustfly_DisturbanceWrench to_message(const Stamp& stamp, const DisturbanceWrench& wrench,
+                                      std::vector<trustfly_WrenchComponent>& storage);
+DisturbanceWrench disturbance_wrench(const trustfly_DisturbanceWrench& m);
+
+// --- helpers -------------------------------------------------------------------------
+/// Copies into a bounded IDL string; throws std::invalid_argument naming the field if it
+/// does not fit.
+template <std::size_t N>
+void copy_bounded(std::string_view text, char (&out)[N], std::string_view field);
+
+}  // namespace tf::bridge
+
+#include "tf/bridge/messages_inl.hpp"

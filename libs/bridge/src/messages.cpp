@@ -1,0 +1,124 @@
+#include "tf/bridge/messages.hpp"
+
+#include <Eigen/Geometry>
+
+namespace tf::bridge {
+namespace {
+
+void put(const Eigen::Vector3d& v, double (&out)[3]) {
+  for (int i = 0; i < 3; ++i) out[i] = v[i];
+}
+Eigen::Vector3d get(const double (&in)[3]) { return {in[0], in[1], in[2]}; }
+
+// Hamilton (w, x, y, z) with w >= 0, the convention of docs/conventions.md.
+void put_quaternion(const Eigen::Matrix3d& R, double (&out)[4]) {
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  if (q.w() < 0) q.coeffs() *= -1.0;
+  out[0] = q.w();
+  out[1] = q.x();
+  out[2] = q.y();
+  out[3] = q.z();
+}
+
+}  // namespace
+
+trustfly_VehicleState to_message(const Stamp& stamp, const dynamics::RigidBodyState& state,
+                                 const VehicleStateExtras& extras) {
+  trustfly_VehicleState m{};
+  write_stamp(stamp, m);
+  put(state.position_ned_m, m.position_ned_m);
+  put(state.velocity_ned_mps, m.velocity_ned_mps);
+  put_quaternion(state.R_ned_from_body, m.q_ned_from_body_wxyz);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m.R_ned_from_body_rowmajor[3 * r + c] = state.R_ned_from_body(r, c);
+  put(state.angular_velocity_body_radps, m.angular_velocity_body_radps);
+  put(extras.acceleration_ned_mps2, m.acceleration_ned_mps2);
+  for (int i = 0; i < 4; ++i) m.rotor_speed_radps[i] = extras.rotor_speed_radps[static_cast<std::size_t>(i)];
+  m.mass_kg = extras.mass_kg;
+  m.on_ground = extras.on_ground;
+  return m;
+}
+
+dynamics::RigidBodyState rigid_body_state(const trustfly_VehicleState& m) {
+  dynamics::RigidBodyState s;
+  s.position_ned_m = get(m.position_ned_m);
+  s.velocity_ned_mps = get(m.velocity_ned_mps);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) s.R_ned_from_body(r, c) = m.R_ned_from_body_rowmajor[3 * r + c];
+  s.angular_velocity_body_radps = get(m.angular_velocity_body_radps);
+  return s;
+}
+
+VehicleStateExtras vehicle_state_extras(const trustfly_VehicleState& m) {
+  VehicleStateExtras e;
+  e.acceleration_ned_mps2 = get(m.acceleration_ned_mps2);
+  for (int i = 0; i < 4; ++i) e.rotor_speed_radps[static_cast<std::size_t>(i)] = m.rotor_speed_radps[i];
+  e.mass_kg = m.mass_kg;
+  e.on_ground = m.on_ground;
+  return e;
+}
+
+trustfly_ActuatorCommand to_message(const Stamp& stamp, const ActuatorCommand& command) {
+  trustfly_ActuatorCommand m{};
+  write_stamp(stamp, m);
+  m.thrust_N = command.thrust_torque.thrust_N;
+  put(command.thrust_torque.torque_body_Nm, m.torque_body_Nm);
+  for (int i = 0; i < 4; ++i) m.rotor_speed_cmd_radps[i] = command.rotor_speed_cmd_radps[static_cast<std::size_t>(i)];
+  m.mode = command.mode;
+  copy_bounded(command.controller_id, m.controller_id, "ActuatorCommand.controller_id");
+  return m;
+}
+
+ActuatorCommand actuator_command(const trustfly_ActuatorCommand& m) {
+  ActuatorCommand c;
+  c.thrust_torque.thrust_N = m.thrust_N;
+  c.thrust_torque.torque_body_Nm = get(m.torque_body_Nm);
+  for (int i = 0; i < 4; ++i) c.rotor_speed_cmd_radps[static_cast<std::size_t>(i)] = m.rotor_speed_cmd_radps[i];
+  c.mode = m.mode;
+  c.controller_id = m.controller_id;
+  return c;
+}
+
+trustfly_DisturbanceWrench to_message(const Stamp& stamp, const DisturbanceWrench& wrench,
+                                      std::vector<trustfly_WrenchComponent>& storage) {
+  constexpr std::size_t kMaxComponents = 8;  // sequence<WrenchComponent, 8>
+  if (wrench.components.size() > kMaxComponents) {
+    throw std::invalid_argument("DisturbanceWrench.components: " + std::to_string(wrench.components.size()) +
+                                " sources, at most 8 travel on the wrench topic");
+  }
+  trustfly_DisturbanceWrench m{};
+  write_stamp(stamp, m);
+  put(wrench.total.force_ned_N, m.force_ned_N);
+  put(wrench.total.torque_body_Nm, m.torque_body_Nm);
+  m.thrust_ratio = wrench.total.thrust_ratio;
+  put(wrench.total.wind_velocity_ned_mps, m.wind_velocity_ned_mps);
+  m.ground_effect_model = wrench.ground_effect_model;
+  storage.resize(wrench.components.size());
+  for (std::size_t i = 0; i < wrench.components.size(); ++i) {
+    storage[i] = trustfly_WrenchComponent{};
+    copy_bounded(wrench.components[i].source, storage[i].source, "WrenchComponent.source");
+    put(wrench.components[i].force_ned_N, storage[i].force_ned_N);
+    put(wrench.components[i].torque_body_Nm, storage[i].torque_body_Nm);
+  }
+  m.components._length = m.components._maximum = static_cast<std::uint32_t>(storage.size());
+  m.components._buffer = storage.empty() ? nullptr : storage.data();
+  m.components._release = false;
+  return m;
+}
+
+DisturbanceWrench disturbance_wrench(const trustfly_DisturbanceWrench& m) {
+  DisturbanceWrench w;
+  w.total.force_ned_N = get(m.force_ned_N);
+  w.total.torque_body_Nm = get(m.torque_body_Nm);
+  w.total.thrust_ratio = m.thrust_ratio;
+  w.total.wind_velocity_ned_mps = get(m.wind_velocity_ned_mps);
+  w.ground_effect_model = m.ground_effect_model;
+  for (std::uint32_t i = 0; i < m.components._length; ++i) {
+    const auto& c = m.components._buffer[i];
+    w.components.push_back({c.source, get(c.force_ned_N), get(c.torque_body_Nm)});
+  }
+  return w;
+}
+
+}  // namespace tf::bridge

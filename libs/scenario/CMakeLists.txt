@@ -1,0 +1,6 @@
+# Scenario files (YAML) -> ScenarioSpec. The only place that knows both YAML and the
+# libraries' parameter structs.
+trustfly_library(NAME scenario
+  SOURCES src/vehicle_loader.cpp src/trajectory_loader.cpp src/controller_loader.cpp src/scenario_loader.cpp
+          src/disturbance_loader.cpp
+  DEPS trustfly::sim trustfly::config)

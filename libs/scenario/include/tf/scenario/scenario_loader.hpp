@@ -1,0 +1,24 @@
+#pragma once
+// A scenario file (configs/scenarios/*.yaml, keys in docs/scenarios.md) -> ScenarioSpec.
+#include <optional>
+#include <string>
+
+#include "tf/config/yaml_node.hpp"
+#include "tf/scenario/loaders.hpp"
+#include "tf/sim/scenario.hpp"
+
+namespace tf::scenario {
+
+/// Loads and validates a scenario. `vehicle:` names a file in the vehicles/ directory
+/// next to the scenario's directory (configs/vehicles/<name>.yaml) or a path relative to
+/// the scenario file. Any problem throws config::ConfigError naming file:line and key.
+sim::ScenarioSpec load_scenario(const std::string& path);
+
+/// The controllers: section (absent: defaults derived from the vehicle).
+sim::ControllerSettings load_controllers(const std::optional<config::Node>& node,
+                                         const dynamics::VehicleParams& vehicle);
+
+/// Resolves a vehicle reference relative to a scenario file.
+std::string resolve_vehicle_path(const std::string& scenario_path, const std::string& vehicle);
+
+}  // namespace tf::scenario

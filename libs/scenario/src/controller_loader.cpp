@@ -1,0 +1,126 @@
+// controllers: the gains of every law the scenario may be flown with. All laws use the
+// vehicle file's nominal mass and inertia as their model (the truth may change through
+// mass_schedule; the controllers are not told).
+#include <memory>
+
+#include "tf/control/adaptive_geometric_controller.hpp"
+#include "tf/control/nominal_geometric_controller.hpp"
+#include "tf/dynamics/mixer.hpp"
+#include "tf/scenario/scenario_loader.hpp"
+
+namespace tf::scenario {
+namespace {
+
+Eigen::Matrix3d diag3(const config::Node& node, std::string_view key) {
+  const auto v = node.numbers(key, 3);
+  return Eigen::Vector3d(v[0], v[1], v[2]).asDiagonal();
+}
+
+control::NominalGeometricParams load_nominal(const std::optional<config::Node>& node,
+                                             const dynamics::VehicleParams& vehicle) {
+  control::NominalGeometricParams p = control::NominalGeometricParams::for_vehicle(
+      vehicle.mass_kg, vehicle.inertia_kgm2, 1.84, 10.0);
+  if (node) {
+    node->expect_keys({"preset", "position_bandwidth_radps", "attitude_bandwidth_radps", "Kp_N_per_m",
+                       "Kv_N_per_mps", "Kr_Nm_per_rad", "Kw_Nms_per_rad"});
+    if (node->has("preset")) {
+      node->choice("preset", {"thesis_ch5"});
+      p = control::NominalGeometricParams::thesis_ch5();
+    }
+    if (node->has("position_bandwidth_radps") || node->has("attitude_bandwidth_radps")) {
+      p = control::NominalGeometricParams::for_vehicle(vehicle.mass_kg, vehicle.inertia_kgm2,
+                                                       node->number_or("position_bandwidth_radps", 1.84, 0.01, 100),
+                                                       node->number_or("attitude_bandwidth_radps", 10, 0.1, 1000));
+    }
+    if (node->has("Kp_N_per_m")) p.Kp_N_per_m = diag3(*node, "Kp_N_per_m");
+    if (node->has("Kv_N_per_mps")) p.Kv_N_per_mps = diag3(*node, "Kv_N_per_mps");
+    if (node->has("Kr_Nm_per_rad")) p.Kr_Nm_per_rad = diag3(*node, "Kr_Nm_per_rad");
+    if (node->has("Kw_Nms_per_rad")) p.Kw_Nms_per_rad = diag3(*node, "Kw_Nms_per_rad");
+  }
+  // The model is the vehicle's nominal one, whatever preset the gains came from.
+  p.gravity_mps2 = vehicle.gravity_mps2;
+  p.mass_kg = vehicle.mass_kg;
+  p.inertia_kgm2 = vehicle.inertia_kgm2;
+  p.max_thrust_N = 4.0 * vehicle.rotor.thrust_coefficient_N_per_radps2 * vehicle.rotor.max_speed_radps *
+                   vehicle.rotor.max_speed_radps;
+  if (node) validated_at(*node, [&] { p.validate(); });
+  return p;
+}
+
+control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>& node,
+                                               const dynamics::VehicleParams& vehicle) {
+  double mass_min = 0.5 * vehicle.mass_kg, mass_max = 2.0 * vehicle.mass_kg;
+  Eigen::Vector3d inertia_max = 2.0 * vehicle.inertia_kgm2.diagonal();
+  double attitude_bw = 20.0, position_gain = 3.0;
+  if (node) {
+    node->expect_keys({"preset", "mass_bounds_kg", "inertia_max_diag_kgm2", "attitude_bandwidth_radps",
+                       "position_gain_per_s", "gamma_mass", "gamma_inertia", "c_per_s"});
+    if (node->has("mass_bounds_kg")) {
+      const auto b = node->numbers("mass_bounds_kg", 2);
+      if (!(b[0] > 0 && b[0] < b[1])) node->child("mass_bounds_kg").fail("expected 0 < min < max");
+      mass_min = b[0];
+      mass_max = b[1];
+    }
+    if (node->has("inertia_max_diag_kgm2")) {
+      const auto v = node->numbers("inertia_max_diag_kgm2", 3);
+      inertia_max = {v[0], v[1], v[2]};
+    }
+    attitude_bw = node->number_or("attitude_bandwidth_radps", attitude_bw, 0.1, 1000);
+    position_gain = node->number_or("position_gain_per_s", position_gain, 0.01, 100);
+  }
+  control::AdaptiveGeometricParams p;
+  if (node && node->has("preset")) {
+    node->choice("preset", {"thesis_parrot_mini"});
+    p = control::AdaptiveGeometricParams::thesis_parrot_mini();
+  } else {
+    const config::Node where = node ? *node : config::Node::load_string("{}", "(defaults)");
+    p = validated_at(where, [&] {
+      return control::AdaptiveGeometricParams::for_vehicle(vehicle.mass_kg, vehicle.inertia_kgm2, mass_min, mass_max,
+                                                           inertia_max, attitude_bw, position_gain);
+    });
+  }
+  if (node) {
+    p.gamma_mass = node->number_or("gamma_mass", p.gamma_mass, 0, 1e6);
+    p.gamma_inertia = node->number_or("gamma_inertia", p.gamma_inertia, 0, 1e6);
+    p.c_per_s = node->number_or("c_per_s", p.c_per_s, 0, 1e3);
+  }
+  p.gravity_mps2 = vehicle.gravity_mps2;
+  p.max_thrust_N = 4.0 * vehicle.rotor.thrust_coefficient_N_per_radps2 * vehicle.rotor.max_speed_radps *
+                   vehicle.rotor.max_speed_radps;
+  if (node) validated_at(*node, [&] { p.validate(); });
+  return p;
+}
+
+}  // namespace
+
+sim::ControllerSettings load_controllers(const std::optional<config::Node>& node,
+                                         const dynamics::VehicleParams& vehicle) {
+  sim::ControllerSettings settings;
+  std::optional<config::Node> nominal_node, adaptive_node;
+  settings.open_loop_rotor_speed_radps = dynamics::hover_rotor_speeds(vehicle, vehicle.mass_kg);
+  if (node) {
+    node->expect_keys({"default", "nominal", "adaptive", "none"});
+    settings.default_controller = node->choice_or("default", "nominal", {"none", "nominal", "adaptive", "logmap"});
+    nominal_node = node->optional_child("nominal");
+    adaptive_node = node->optional_child("adaptive");
+    if (const auto none = node->optional_child("none")) {
+      none->expect_keys({"rotor_speed_radps"});
+      const auto w = none->numbers("rotor_speed_radps", 4);
+      for (std::size_t i = 0; i < 4; ++i) settings.open_loop_rotor_speed_radps[i] = w[i];
+    }
+  }
+  const auto nominal = load_nominal(nominal_node, vehicle);
+  const auto adaptive = load_adaptive(adaptive_node, vehicle);
+  // Construct each law once here so that a bad gain set (e.g. (4.19)) fails at load time.
+  const config::Node where = adaptive_node ? *adaptive_node : node ? *node : config::Node::load_string("{}", "(defaults)");
+  validated_at(where, [&] { control::AdaptiveGeometricController check(adaptive); });
+  settings.make = [nominal, adaptive](const std::string& name) -> std::unique_ptr<control::Controller> {
+    if (name == "nominal") return std::make_unique<control::NominalGeometricController>(nominal);
+    if (name == "adaptive") return std::make_unique<control::AdaptiveGeometricController>(adaptive);
+    if (name == "logmap") return std::make_unique<control::AdaptiveGeometricController>(adaptive.without_adaptation());
+    throw std::invalid_argument("unknown controller '" + name + "'; expected one of: none, nominal, adaptive, logmap");
+  };
+  return settings;
+}
+
+}  // namespace tf::scenario

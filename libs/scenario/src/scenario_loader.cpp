@@ -1,0 +1,70 @@
+#include "tf/scenario/scenario_loader.hpp"
+
+#include <filesystem>
+
+#include "tf/scenario/disturbance_loader.hpp"
+
+namespace tf::scenario {
+
+std::string resolve_vehicle_path(const std::string& scenario_path, const std::string& vehicle) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(scenario_path).parent_path();
+  if (vehicle.find('/') != std::string::npos || vehicle.ends_with(".yaml")) return (dir / vehicle).lexically_normal();
+  return (dir / ".." / "vehicles" / (vehicle + ".yaml")).lexically_normal();
+}
+
+sim::ScenarioSpec load_scenario(const std::string& path) {
+  const config::Node root = config::Node::load_file(path);
+  root.expect_keys({"name", "description", "vehicle", "vehicle_id", "seed", "seeds", "duration_s", "control_period_s",
+                    "physics_step_s", "initial_state", "sensors", "mass_schedule", "disturbances", "ground_effect",
+                    "trajectory", "controllers", "lockstep", "published_results"});
+  sim::ScenarioSpec spec;
+  spec.source_file = path;
+  spec.name = root.get<std::string>("name");
+  spec.vehicle_id = static_cast<std::uint32_t>(root.number_or("vehicle_id", 1, 0, 4294967295.0));
+  spec.seed = root.get_or<std::uint64_t>("seed", 1);
+  spec.seed_count = static_cast<std::uint32_t>(root.number_or("seeds", 1, 1, 10000));
+  spec.duration_s = root.number("duration_s", 1e-3, 1e6);
+  spec.control_period_s = root.number("control_period_s", 1e-5, 1.0);
+  spec.plant.physics_step_max_s = root.number_or("physics_step_s", 1e-3, 1e-6, 1e-3);
+
+  spec.vehicle_name = root.get<std::string>("vehicle");
+  const std::string vehicle_path = resolve_vehicle_path(path, spec.vehicle_name);
+  try {
+    spec.vehicle = load_vehicle_file(vehicle_path);
+  } catch (const config::ConfigError& e) {
+    root.child("vehicle").fail(std::string("cannot load the vehicle: ") + e.what());
+  }
+
+  if (const auto n = root.optional_child("initial_state")) spec.initial_state = load_initial_state(*n);
+  if (const auto n = root.optional_child("sensors")) spec.sensors = load_sensors(*n, spec.control_period_s);
+  if (const auto n = root.optional_child("mass_schedule")) spec.plant.mass_schedule = load_mass_schedule(*n);
+  validated_at(root, [&] { spec.plant.validate(); });
+
+  if (const auto n = root.optional_child("disturbances")) spec.disturbances = load_disturbances(*n);
+  if (const auto n = root.optional_child("ground_effect")) {
+    auto ge = load_ground_effect(*n, spec.vehicle.rotor.prop_radius_m, 2.0 * spec.vehicle.moment_arm_m);
+    spec.ground_effect = ge.params;
+    spec.ground_effect_switches = ge.switches;
+  }
+  spec.trajectory = load_trajectory(root.child("trajectory"));
+  spec.controllers = load_controllers(root.optional_child("controllers"), spec.vehicle);
+  if (const auto n = root.optional_child("published_results")) {
+    for (const auto& e : n->elements()) {
+      e.expect_keys({"controller", "mae_m", "source"});
+      sim::PublishedResult r;
+      r.controller = e.get<std::string>("controller");
+      const auto mae = e.numbers("mae_m", 3);
+      r.mae_m = {mae[0], mae[1], mae[2]};
+      r.source = e.get_or<std::string>("source", "");
+      spec.published_results.push_back(r);
+    }
+  }
+  if (const auto n = root.optional_child("lockstep")) {
+    n->expect_keys({"peer_timeout_s"});
+    spec.peer_timeout_s = n->number_or("peer_timeout_s", spec.peer_timeout_s, 0.01, 3600);
+  }
+  return spec;
+}
+
+}  // namespace tf::scenario

@@ -1,0 +1,27 @@
+#pragma once
+// One process, no DDS: the batch runner behind `trustfly sim`.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tf/sim/run_record.hpp"
+#include "tf/sim/scenario.hpp"
+
+namespace tf::sim {
+
+struct RunResult {
+  std::string controller;
+  std::uint64_t seed = 0;
+  std::vector<StepRecord> rows;  ///< steps 0..N (the last row has no command)
+  TrackingMetrics metrics;
+  double wall_time_s = 0.0;
+};
+
+/// Flies the scenario once with the named controller and run seed.
+RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, std::uint64_t run_seed);
+
+/// Fills the per-step observables shared by the embedded runner and the services.
+StepRecord make_step_record(std::uint64_t step, double time_s, const dynamics::RigidBodyState& truth,
+                            const dynamics::RigidBodyState& measured, const trajectory::ReferencePoint& reference);
+
+}  // namespace tf::sim

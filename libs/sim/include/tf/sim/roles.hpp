@@ -1,0 +1,98 @@
+#pragma once
+// The three roles of one lockstep step, shared by the embedded runner and the DDS
+// services, so both compute exactly the same thing in the same order:
+//
+//   step k at t_k = k Ts:
+//     PlantRole        publishes truth_k and measured_k
+//     DisturbanceRole  wrench_k      = f(t_k, truth_k), then advances its filters by Ts
+//     ControllerRole   command_k     = g(t_k, measured_k, reference(t_k))
+//     PlantRole        integrates [t_k, t_k + Ts] with command_k and wrench_k
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "tf/bridge/messages.hpp"
+#include "tf/control/allocation.hpp"
+#include "tf/control/controller.hpp"
+#include "tf/disturbance/disturbance_set.hpp"
+#include "tf/dynamics/plant.hpp"
+#include "tf/dynamics/sensors.hpp"
+#include "tf/sim/scenario.hpp"
+
+namespace tf::sim {
+
+class PlantRole {
+ public:
+  PlantRole(const ScenarioSpec& spec, std::uint64_t run_seed);
+
+  std::uint64_t step() const { return step_; }
+  double time_s() const { return plant_.time_s(); }
+  const dynamics::RigidBodyState& truth() const { return plant_.state(); }
+  const dynamics::RigidBodyState& measured() const { return measured_; }
+  bridge::VehicleStateExtras truth_extras() const;
+  bridge::VehicleStateExtras measured_extras() const;
+  const dynamics::Plant& plant() const { return plant_; }
+
+  /// Integrates one control period with the command and the disturbance of this step.
+  void advance(const dynamics::RotorSpeeds& command_radps, const dynamics::DisturbanceInput& disturbance);
+
+ private:
+  void measure();
+  double control_period_s_;
+  double nominal_mass_kg_;
+  dynamics::Plant plant_;
+  std::optional<dynamics::SensorModel> sensors_;
+  dynamics::RigidBodyState measured_;
+  Eigen::Vector3d measured_specific_force_ = Eigen::Vector3d::Zero();
+  std::uint64_t step_ = 0;
+};
+
+class DisturbanceRole {
+ public:
+  DisturbanceRole(const ScenarioSpec& spec, std::uint64_t run_seed);
+
+  /// The wrench for step k at t_k from the true state; advances the sources by Ts.
+  const bridge::DisturbanceWrench& compute(double time_s, const dynamics::RigidBodyState& truth);
+  /// Run-time switch (ground-effect selection topic); takes effect from the next step.
+  void select_ground_effect(disturbance::GroundEffectModel model) { set_.set_ground_effect_model(model); }
+
+ private:
+  double control_period_s_;
+  disturbance::DisturbanceSet set_;
+  std::vector<GroundEffectSwitch> switches_;
+  std::size_t next_switch_ = 0;
+  disturbance::DisturbanceSample sample_;
+  bridge::DisturbanceWrench wrench_;
+};
+
+class ControllerRole {
+ public:
+  /// controller_name: "none", or a name the scenario's controller factory knows.
+  ControllerRole(const ScenarioSpec& spec, const std::string& controller_name);
+
+  /// The command for step k from the measured state at t_k. `external` replaces the
+  /// scenario trajectory when present (offboard reference).
+  const bridge::ActuatorCommand& compute(double time_s, const dynamics::RigidBodyState& measured,
+                                         const trajectory::ReferencePoint* external = nullptr);
+
+  const trajectory::ReferencePoint& reference() const { return reference_; }
+  const control::ControllerStatus* status() const;
+  const std::string& name() const { return name_; }
+  /// How the last command was allocated to the rotors (saturation, scales).
+  const control::AllocationResult& allocation() const { return allocation_; }
+
+ private:
+  std::string name_;
+  std::shared_ptr<const trajectory::Trajectory> trajectory_;
+  std::unique_ptr<control::Controller> controller_;
+  dynamics::Mixer mixer_;
+  control::PriorityAllocator allocator_;
+  dynamics::RotorSpeeds open_loop_radps_;
+  control::AllocationResult allocation_;
+  std::optional<double> last_time_s_;
+  trajectory::ReferencePoint reference_;
+  bridge::ActuatorCommand command_;
+};
+
+}  // namespace tf::sim

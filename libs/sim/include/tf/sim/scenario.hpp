@@ -1,0 +1,94 @@
+#pragma once
+// A scenario: everything needed to fly one experiment, as plain values. Built from YAML
+// by tf::scenario (libs/scenario), or by hand in tests. Nothing here does I/O.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tf/control/adaptive_geometric_controller.hpp"
+#include "tf/control/controller.hpp"
+#include "tf/disturbance/disturbance_set.hpp"
+#include "tf/disturbance/source.hpp"
+#include "tf/dynamics/plant.hpp"
+#include "tf/dynamics/sensors.hpp"
+#include "tf/dynamics/vehicle_params.hpp"
+#include "tf/trajectory/trajectory.hpp"
+
+namespace tf::sim {
+
+/// Builds one disturbance source; called once per run so that stateful sources start fresh.
+struct DisturbanceSourceSpec {
+  std::string name;
+  std::string type;  ///< as written in the scenario file, for logs
+  std::function<std::unique_ptr<disturbance::DisturbanceSource>()> make;
+};
+
+/// A scheduled run-time switch of the ground-effect model (simSetGroundEffect).
+struct GroundEffectSwitch {
+  double time_s = 0.0;
+  disturbance::GroundEffectModel model = disturbance::GroundEffectModel::kNone;
+};
+
+/// The gains of every controller the scenario may be flown with; `trustfly sim
+/// --controller` picks one by name, so comparisons use identical settings.
+struct ControllerSettings {
+  /// Default controller when none is named on the command line.
+  std::string default_controller = "nominal";
+  /// Gains and nominal model of the nominal law (5.6-5.9), stored as the adaptive
+  /// controller's parameter set and interpreted by the controller factory.
+  std::function<std::unique_ptr<control::Controller>(const std::string& name)> make;
+  /// Rotor speeds for `controller: none` (open loop), rad/s.
+  dynamics::RotorSpeeds open_loop_rotor_speed_radps{};
+};
+
+/// A result published for this scenario (e.g. the thesis's Table 5.2), printed beside ours.
+struct PublishedResult {
+  std::string controller;
+  std::array<double, 3> mae_m{};
+  std::string source;
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::string source_file;  ///< where it came from (for messages and logs)
+  std::uint32_t vehicle_id = 1;
+  std::uint64_t seed = 1;
+  std::uint32_t seed_count = 1;  ///< `trustfly sim` runs seed, seed+1, ...
+
+  double duration_s = 10.0;
+  double control_period_s = 0.01;
+
+  std::string vehicle_name;
+  dynamics::VehicleParams vehicle;
+  dynamics::PlantOptions plant;
+  dynamics::RigidBodyState initial_state;
+  /// Unset: the controller sees the true state.
+  std::optional<dynamics::SensorParams> sensors;
+
+  disturbance::GroundEffectParams ground_effect;
+  std::vector<GroundEffectSwitch> ground_effect_switches;
+  std::vector<DisturbanceSourceSpec> disturbances;
+
+  std::shared_ptr<const trajectory::Trajectory> trajectory;
+  ControllerSettings controllers;
+
+  std::vector<PublishedResult> published_results;
+
+  /// Lockstep: how long the plant waits for a peer's sample before it gives up, s.
+  double peer_timeout_s = 10.0;
+
+  /// Number of control steps (duration / period, rounded).
+  std::uint64_t step_count() const;
+};
+
+/// Derived per-purpose seeds, so one scenario seed fixes the whole run while the
+/// random streams (sensors, turbulence, learner) stay independent.
+std::uint64_t sensor_seed(std::uint64_t run_seed);
+std::uint64_t disturbance_seed(std::uint64_t run_seed);
+std::uint64_t learner_seed(std::uint64_t run_seed);
+
+}  // namespace tf::sim

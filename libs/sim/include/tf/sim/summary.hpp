@@ -1,0 +1,39 @@
+#pragma once
+// Metrics of one controller over several seeds, and their text and JSON forms (shared by
+// `trustfly sim` and the distributed launcher so both print the same table).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "tf/sim/embedded_run.hpp"
+#include "tf/sim/scenario.hpp"
+
+namespace tf::sim {
+
+struct ControllerSummary {
+  std::string scenario;
+  std::string controller;
+  std::uint32_t seeds = 0;
+  double duration_s = 0.0;
+  std::array<double, 3> mae_m{};      ///< mean over seeds
+  std::array<double, 3> mae_std_m{};  ///< sample standard deviation over seeds (0 for one seed)
+  std::array<double, 3> rmse_m{};     ///< mean over seeds
+  double max_error_m = 0.0;           ///< worst over seeds
+  double final_error_m = 0.0;         ///< mean over seeds
+  std::uint64_t steps = 0;            ///< control steps per run
+  double wall_s = 0.0;                ///< summed over seeds
+  double realtime_factor = 0.0;       ///< simulated seconds per wall second
+  bool all_finite = true;
+};
+
+ControllerSummary summarize(const ScenarioSpec& spec, const std::string& controller,
+                            const std::vector<RunResult>& runs);
+
+/// Aligned table, one row per controller, with the scenario's published results beside.
+std::string format_table(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries);
+
+/// JSON list: {"scenario","controller","seeds","duration_s","mae_m","mae_std_m","rmse_m",
+/// "max_error_m","steps","wall_s"} per controller.
+std::string format_json(const std::vector<ControllerSummary>& summaries);
+
+}  // namespace tf::sim

@@ -1,0 +1,59 @@
+#include "tf/sim/embedded_run.hpp"
+
+#include <chrono>
+
+#include "tf/math/so3.hpp"
+#include "tf/sim/roles.hpp"
+
+namespace tf::sim {
+
+StepRecord make_step_record(std::uint64_t step, double time_s, const dynamics::RigidBodyState& truth,
+                            const dynamics::RigidBodyState& measured, const trajectory::ReferencePoint& reference) {
+  StepRecord r;
+  r.step = step;
+  r.time_s = time_s;
+  r.truth = truth;
+  r.measured = measured;
+  r.reference_position_ned_m = reference.position_ned_m;
+  r.reference_yaw_rad = reference.yaw_rad;
+  return r;
+}
+
+RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, std::uint64_t run_seed) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunResult result;
+  result.controller = controller;
+  result.seed = run_seed;
+
+  PlantRole plant(spec, run_seed);
+  DisturbanceRole disturbance(spec, run_seed);
+  ControllerRole control(spec, controller);
+
+  const std::uint64_t steps = spec.step_count();
+  result.rows.reserve(steps + 1);
+  for (std::uint64_t k = 0; k <= steps; ++k) {
+    const double t = plant.time_s();
+    const auto& wrench = disturbance.compute(t, plant.truth());
+    const auto& command = control.compute(t, plant.measured());
+    StepRecord row = make_step_record(k, t, plant.truth(), plant.measured(), control.reference());
+    row.rotor_speed_radps = plant.plant().rotor_speed_radps();
+    row.true_mass_kg = plant.plant().mass_kg();
+    if (const auto* status = control.status()) {
+      row.mass_estimate_kg = status->mass_estimate_kg;
+      row.inertia_estimate_diag_kgm2 = status->inertia_estimate_kgm2.diagonal();
+      row.attitude_error_angle_rad = status->attitude_error_angle_rad;
+    }
+    if (k < steps) {
+      row.command = command;
+      row.disturbance = wrench.total;
+    }
+    result.rows.push_back(std::move(row));
+    if (k == steps) break;
+    plant.advance(command.rotor_speed_cmd_radps, wrench.total);
+  }
+  result.metrics = tracking_metrics(result.rows);
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace tf::sim

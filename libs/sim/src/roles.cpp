@@ -1,0 +1,121 @@
+#include "tf/sim/roles.hpp"
+
+#include <stdexcept>
+
+#include "tf/trajectory/hover.hpp"
+
+namespace tf::sim {
+
+// --- plant ---------------------------------------------------------------------------
+
+PlantRole::PlantRole(const ScenarioSpec& spec, std::uint64_t run_seed)
+    : control_period_s_(spec.control_period_s),
+      nominal_mass_kg_(spec.vehicle.mass_kg),
+      plant_(spec.vehicle, spec.initial_state, spec.plant) {
+  if (spec.sensors) sensors_.emplace(*spec.sensors, sensor_seed(run_seed));
+  measure();
+}
+
+void PlantRole::measure() {
+  if (sensors_) {
+    const auto m = sensors_->measure(plant_.state(), plant_.specific_force_body_mps2());
+    measured_ = m.state;
+    measured_specific_force_ = m.specific_force_body_mps2;
+  } else {
+    measured_ = plant_.state();
+    measured_specific_force_ = plant_.specific_force_body_mps2();
+  }
+}
+
+bridge::VehicleStateExtras PlantRole::truth_extras() const {
+  bridge::VehicleStateExtras e;
+  const auto& g = plant_.vehicle().gravity_mps2;
+  e.acceleration_ned_mps2 = plant_.state().R_ned_from_body * plant_.specific_force_body_mps2() +
+                            Eigen::Vector3d(0, 0, g);
+  e.rotor_speed_radps = plant_.rotor_speed_radps();
+  e.mass_kg = plant_.mass_kg();
+  e.on_ground = plant_.on_ground();
+  return e;
+}
+
+bridge::VehicleStateExtras PlantRole::measured_extras() const {
+  bridge::VehicleStateExtras e;
+  const auto& g = plant_.vehicle().gravity_mps2;
+  e.acceleration_ned_mps2 = measured_.R_ned_from_body * measured_specific_force_ + Eigen::Vector3d(0, 0, g);
+  e.rotor_speed_radps = plant_.rotor_speed_radps();
+  e.mass_kg = nominal_mass_kg_;  // what the vehicle believes, not the scheduled truth
+  e.on_ground = plant_.on_ground();
+  return e;
+}
+
+void PlantRole::advance(const dynamics::RotorSpeeds& command_radps, const dynamics::DisturbanceInput& disturbance) {
+  plant_.step(control_period_s_, command_radps, disturbance);
+  ++step_;
+  measure();
+}
+
+// --- disturbance ---------------------------------------------------------------------
+
+DisturbanceRole::DisturbanceRole(const ScenarioSpec& spec, std::uint64_t run_seed)
+    : control_period_s_(spec.control_period_s), set_(spec.ground_effect), switches_(spec.ground_effect_switches) {
+  for (const auto& source : spec.disturbances) set_.add(source.name, source.make());
+  set_.reseed(disturbance_seed(run_seed));
+}
+
+const bridge::DisturbanceWrench& DisturbanceRole::compute(double time_s, const dynamics::RigidBodyState& truth) {
+  // Switches scheduled at or before t_k apply to step k (half a period of slack absorbs
+  // the rounding of k * Ts).
+  while (next_switch_ < switches_.size() && switches_[next_switch_].time_s <= time_s + 0.5 * control_period_s_) {
+    set_.set_ground_effect_model(switches_[next_switch_].model);
+    ++next_switch_;
+  }
+  set_.step(time_s, control_period_s_, truth, sample_);
+  wrench_.total = sample_.total;
+  wrench_.ground_effect_model = static_cast<trustfly_GroundEffectModel>(static_cast<int>(sample_.ground_effect_model));
+  wrench_.components.resize(sample_.components.size());
+  for (std::size_t i = 0; i < sample_.components.size(); ++i) {
+    wrench_.components[i].source = sample_.components[i].name;
+    wrench_.components[i].force_ned_N = sample_.components[i].output.force_ned_N;
+    wrench_.components[i].torque_body_Nm = sample_.components[i].output.torque_body_Nm;
+  }
+  return wrench_;
+}
+
+// --- controller ----------------------------------------------------------------------
+
+ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& controller_name)
+    : name_(controller_name), trajectory_(spec.trajectory), mixer_(spec.vehicle),
+      allocator_(mixer_, spec.vehicle.rotor.min_speed_radps, spec.vehicle.rotor.max_speed_radps),
+      open_loop_radps_(spec.controllers.open_loop_rotor_speed_radps) {
+  if (!trajectory_) throw std::invalid_argument("scenario '" + spec.name + "' has no trajectory");
+  if (name_ != "none") {
+    if (!spec.controllers.make) throw std::invalid_argument("scenario '" + spec.name + "' defines no controllers");
+    controller_ = spec.controllers.make(name_);
+  }
+  command_.controller_id = name_;
+}
+
+const control::ControllerStatus* ControllerRole::status() const {
+  return controller_ ? &controller_->status() : nullptr;
+}
+
+const bridge::ActuatorCommand& ControllerRole::compute(double time_s, const dynamics::RigidBodyState& measured,
+                                                       const trajectory::ReferencePoint* external) {
+  reference_ = external ? *external : trajectory_->sample(time_s);
+  if (!controller_) {
+    command_.rotor_speed_cmd_radps = open_loop_radps_;
+    command_.thrust_torque = mixer_.thrust_torque(open_loop_radps_);
+    command_.mode = trustfly_CONTROL_MODE_OPEN_LOOP;
+    return command_;
+  }
+  const double dt_s = last_time_s_ ? time_s - *last_time_s_ : 0.0;
+  last_time_s_ = time_s;
+  command_.thrust_torque = controller_->update(measured, reference_, dt_s);
+  allocation_ = allocator_.allocate(command_.thrust_torque);
+  command_.rotor_speed_cmd_radps = allocation_.rotor_speed_radps;
+  command_.mode = reference_.mode == trajectory::ReferenceMode::kAttitude ? trustfly_CONTROL_MODE_ATTITUDE
+                                                                           : trustfly_CONTROL_MODE_POSITION;
+  return command_;
+}
+
+}  // namespace tf::sim

@@ -1,0 +1,16 @@
+#include "tf/sim/scenario.hpp"
+
+#include <cmath>
+
+namespace tf::sim {
+
+std::uint64_t ScenarioSpec::step_count() const {
+  return static_cast<std::uint64_t>(std::llround(duration_s / control_period_s));
+}
+
+// Distinct odd constants mixed through SplitMix64: independent streams per purpose.
+std::uint64_t sensor_seed(std::uint64_t run_seed) { return disturbance::splitmix64(run_seed ^ 0x5e5e5e5e0001ULL); }
+std::uint64_t disturbance_seed(std::uint64_t run_seed) { return disturbance::splitmix64(run_seed ^ 0xd15707b0002ULL); }
+std::uint64_t learner_seed(std::uint64_t run_seed) { return disturbance::splitmix64(run_seed ^ 0x1ea43e40003ULL); }
+
+}  // namespace tf::sim

@@ -1,0 +1,1 @@
+# tests for bridge: see below

@@ -1,0 +1,94 @@
+// The same scenario and seed, flown once in this process (no DDS) and once as three
+// service processes over DDS in lockstep, give bit-identical trajectories. Processes are
+// pinned: plant and disturbance on core 0, controller on core 1.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../support/child_process.hpp"
+#include "tf/scenario/scenario_loader.hpp"
+#include "tf/sim/embedded_run.hpp"
+
+using namespace std::chrono_literals;
+using tf::testing::ChildProcess;
+
+namespace {
+
+std::string source(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_SOURCE_DIR")) + "/" + rel; }
+std::string binary(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_BINARY_DIR")) + "/" + rel; }
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> service(const std::string& name, const std::string& core, const std::string& scenario,
+                                 std::uint32_t domain, const std::string& duration) {
+  return {"/usr/bin/taskset", "-c", core, binary("services/" + name + "/trustfly-" + name), "--scenario", scenario,
+          "--domain", std::to_string(domain), "--duration", duration, "--log-level", "warn"};
+}
+
+void expect_distributed_equals_embedded(const std::string& scenario_rel, double duration_s, std::uint32_t offset) {
+  const std::string scenario = source(scenario_rel);
+  const auto domain = tf::testing::test_domain_id(offset);
+  const std::string trace = (std::filesystem::temp_directory_path() /
+                             ("tf-lockstep-" + std::to_string(::getpid()) + "-" + std::to_string(offset) + ".trace"))
+                                .string();
+  const std::string duration = std::to_string(duration_s);
+  auto plant_args = service("plant", "0", scenario, domain, duration);
+  plant_args.insert(plant_args.end(), {"--trace", trace});
+  ChildProcess controller(service("controller", "1", scenario, domain, duration));
+  ChildProcess disturbance(service("disturbance", "0", scenario, domain, duration));
+  ChildProcess plant(plant_args);
+  ASSERT_EQ(plant.wait(120s), 0);
+  ASSERT_EQ(controller.wait(30s), 0);
+  ASSERT_EQ(disturbance.wait(30s), 0);
+
+  auto spec = tf::scenario::load_scenario(scenario);
+  spec.duration_s = duration_s;
+  const auto embedded = tf::sim::run_embedded(spec, spec.controllers.default_controller, spec.seed);
+  std::ostringstream expected;
+  tf::sim::write_exact_trace(expected, embedded.rows);
+  const std::string distributed = read_file(trace);
+  std::filesystem::remove(trace);
+  ASSERT_EQ(std::count(distributed.begin(), distributed.end(), '\n'), static_cast<long>(spec.step_count() + 2));
+  // Compare line by line so a failure names the first differing step.
+  std::istringstream a(expected.str()), b(distributed);
+  std::string la, lb;
+  for (int line = 0; std::getline(a, la) && std::getline(b, lb); ++line) {
+    ASSERT_EQ(la, lb) << "first difference at trace line " << line;
+  }
+}
+
+}  // namespace
+
+TEST(LockstepEquivalence, ThesisScenarioAOverDdsMatchesEmbeddedBitForBit) {
+  expect_distributed_equals_embedded("configs/scenarios/thesis-5.6.3.yaml", 4.0, 11);
+}
+
+TEST(LockstepEquivalence, TurbulenceGroundEffectAndLandingMatchBitForBit) {
+  // Dryden filters (stateful, seeded), Conyers ground effect, take-off from the ground.
+  expect_distributed_equals_embedded("configs/scenarios/hover.yaml", 3.0, 12);
+}
+
+TEST(LockstepPeers, MissingControllerEndsTheRunNamingTheTopic) {
+  const auto domain = tf::testing::test_domain_id(13);
+  const std::string scenario = source("configs/scenarios/thesis-5.6.3.yaml");
+  ChildProcess disturbance(service("disturbance", "0", scenario, domain, "1"));
+  const std::string log = (std::filesystem::temp_directory_path() / ("tf-peer-" + std::to_string(::getpid()))).string();
+  std::vector<std::string> args = {"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>" + log};
+  for (auto& a : service("plant", "0", scenario, domain, "1")) args.push_back(a);
+  args.insert(args.end(), {"--peer-timeout", "1"});
+  ChildProcess plant(args);
+  const auto code = plant.wait(30s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_NE(*code, 0);
+  const std::string text = read_file(log);
+  std::filesystem::remove(log);
+  EXPECT_NE(text.find("trustfly/state/measured"), std::string::npos) << text;
+  EXPECT_NE(text.find("[plant]"), std::string::npos) << text;
+}
