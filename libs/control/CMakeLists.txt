@@ -9,4 +9,5 @@ trustfly_library(NAME control
     src/adaptive_geometric_controller.cpp
     src/nominal_geometric_controller.cpp
     src/allocation.cpp
+    src/failsafe.cpp
   DEPS Eigen3::Eigen trustfly::math trustfly::trajectory trustfly::dynamics)

@@ -7,4 +7,5 @@ trustfly_test(NAME control_test
     nominal_controller_test.cpp
     allocation_test.cpp
     allocation_free_test.cpp
+    slow_loop_disturbance_test.cpp
   DEPS trustfly::control trustfly::dynamics trustfly::trajectory trustfly::math)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "tf/control/desired_attitude.hpp"
@@ -51,7 +52,17 @@ void AdaptiveGeometricParams::validate() const {
   }
   for (int i = 0; i < 3; ++i) {
     const std::string name = p + "inertia_projection[" + std::to_string(i) + "]";
-    inertia_projection[static_cast<std::size_t>(i)].validate(name.c_str());
+    const BallProjectionParams& ball = inertia_projection[static_cast<std::size_t>(i)];
+    ball.validate(name.c_str());
+    // The outer ball (h = 1, Prop. 4.5.2) must exclude J_bar_ii <= 0: a non-positive
+    // diagonal entry is no inertia and turns the feed-forward of (4.17) against the loop.
+    const double diagonal_lower = inertia_projection_center_kgm2(i, i) - ball.radius - ball.epsilon;
+    if (!(diagonal_lower > 0.0)) {
+      throw std::invalid_argument(name + ": inertia_projection_center_kgm2(" + std::to_string(i) + ", " +
+                                  std::to_string(i) + ") - radius - epsilon must be > 0 so that J_bar(" +
+                                  std::to_string(i) + ", " + std::to_string(i) + ") stays positive, got " +
+                                  std::to_string(diagonal_lower));
+    }
     const double dist = (initial_inertia_kgm2.col(i) - inertia_projection_center_kgm2.col(i)).norm();
     if (dist > inertia_projection[static_cast<std::size_t>(i)].radius) {
       throw std::invalid_argument(p + "initial_inertia_kgm2: column " + std::to_string(i) +
@@ -89,20 +100,40 @@ AdaptiveGeometricParams AdaptiveGeometricParams::for_vehicle(double mass_kg, con
   const double half_width = 0.5 * (mass_max_kg - mass_min_kg);
   p.mass_projection_center_kg = 0.5 * (mass_min_kg + mass_max_kg);
   p.mass_projection = BallProjectionParams{half_width, 0.1 * half_width};
-  for (int i = 0; i < 3; ++i) {
-    const double j0 = 1.2 * inertia_max_diag_kgm2(i);
-    p.inertia_projection[static_cast<std::size_t>(i)] = BallProjectionParams{j0, 0.2 * j0};
-  }
+  // Inertia sets: column i of J_bar within a ball around diag entry c_i e_i, where c_i is
+  // the midpoint of [J_ii / 2, inertia_max_diag_i]. The thesis centres the ball at 0
+  // (radius j0(i)), which admits J_bar_ii <= 0: with the disturbance of thesis 5.6.3
+  // the estimate went to J_bar_yy = -0.29 kg m^2 and the feed-forward terms of (4.17)
+  // then push the attitude away from R_d. epsilon is capped at half the lower edge so
+  // that the outer ball (h = 1) still keeps every diagonal entry above J_ii / 4.
   p.inertia_projection_center_kgm2.setZero();
+  for (int i = 0; i < 3; ++i) {
+    const double lower = 0.5 * inertia_kgm2(i, i);
+    const double upper = inertia_max_diag_kgm2(i);
+    if (!(upper >= inertia_kgm2(i, i)) || !std::isfinite(upper)) {
+      throw std::invalid_argument("AdaptiveGeometricParams::for_vehicle: inertia_max_diag_kgm2(" +
+                                  std::to_string(i) + ") must be finite and >= inertia_kgm2(" + std::to_string(i) +
+                                  ", " + std::to_string(i) + "), got " + std::to_string(upper));
+    }
+    const double radius = 0.5 * (upper - lower);
+    p.inertia_projection_center_kgm2(i, i) = 0.5 * (upper + lower);
+    p.inertia_projection[static_cast<std::size_t>(i)] =
+        BallProjectionParams{radius, std::min(0.1 * radius, 0.5 * lower)};
+  }
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia_kgm2, Eigen::EigenvaluesOnly);
   p.gain_check_inertia_min_eigenvalue_kgm2 = eig.eigenvalues().minCoeff();
   p.gain_check_inertia_max_eigenvalue_kgm2 =
       std::max(eig.eigenvalues().maxCoeff(), inertia_max_diag_kgm2.maxCoeff());
-  // Adaptation rates relative to the nominal values (closed-loop runs on the plant at
-  // 500 Hz with motor lag): gamma_m = 0.15 m, gamma_J = 0.1 lambda_min(J). Larger
-  // gamma_J lets J_bar swing by multiples of J within one attitude transient and the
-  // feed-forward torques then exceed the rotors' authority.
-  p.gamma_mass = 0.15 * mass_kg;
+  // Mass rate. Near hover the regressor of (4.2) is y ~ g (p~_z' + k p~_z), so (4.2) acts
+  // on the vertical axis like an extra PI term with proportional gain gamma_m g^2 / m
+  // (1/s^2) on top of the backstepping stiffness K_v K_p + 1 = k^2 + 1. gamma_m is chosen
+  // so that this term is 20 % of that stiffness. The earlier 0.15 m (thesis 5.6.3:
+  // 14.4 1/s^2 against 10 1/s^2) let the estimate run to the projection bound within
+  // 0.5 s of the 1 m initial error and the loop diverged. gamma_J = 0.1 lambda_min(J):
+  // larger values let J_bar swing by multiples of J within one attitude transient and
+  // the feed-forward torques then exceed the rotors' authority.
+  const double k = position_gain_per_s;
+  p.gamma_mass = kMassAdaptationStiffnessShare * mass_kg * (k * k + 1.0) / (p.gravity_mps2 * p.gravity_mps2);
   p.gamma_inertia = 0.1 * eig.eigenvalues().minCoeff();
   // c: half of the (4.19) bound for these gains, so the check passes with margin.
   GainConditionInputs g;
@@ -112,6 +143,30 @@ AdaptiveGeometricParams AdaptiveGeometricParams::for_vehicle(double mass_kg, con
   g.inertia_max_eigenvalue_kgm2 = p.gain_check_inertia_max_eigenvalue_kgm2;
   p.c_per_s = 0.5 * evaluate_gain_condition(g).c_max;
   return p;
+}
+
+double AdaptiveGeometricParams::recommended_attitude_bandwidth_radps(double control_period_s) {
+  if (!(control_period_s > 0.0) || !std::isfinite(control_period_s)) {
+    throw std::invalid_argument("AdaptiveGeometricParams::recommended_attitude_bandwidth_radps: control_period_s: "
+                                "expected finite > 0, got " + std::to_string(control_period_s));
+  }
+  // w_n Ts <= 0.2: about 30 samples per closed-loop period. At 50 Hz (thesis 5.6.3) this
+  // is 10 rad/s, the bandwidth of the nominal thesis_ch5 gains (K_r = 50, K_w = 9 for
+  // J = 0.5 I); 20 rad/s there put K_r at 200 N m/rad against ~6 N m of roll authority at
+  // hover thrust and both the adaptive and the log-map law flipped the vehicle.
+  return std::min(kDefaultAttitudeBandwidthRadps, 0.2 / control_period_s);
+}
+
+double AdaptiveGeometricParams::recommended_position_gain_per_s(double attitude_bandwidth_radps) {
+  if (!(attitude_bandwidth_radps > 0.0) || !std::isfinite(attitude_bandwidth_radps)) {
+    throw std::invalid_argument("AdaptiveGeometricParams::recommended_position_gain_per_s: "
+                                "attitude_bandwidth_radps: expected finite > 0, got " +
+                                std::to_string(attitude_bandwidth_radps));
+  }
+  // K_p = K_v = k gives the position natural frequency sqrt(k^2 + 1); k = 0.15 w_n keeps
+  // it at ~1/5.5 of the attitude bandwidth (cascade separation), capped at the thesis-4.6
+  // value k = 3.
+  return std::min(kDefaultPositionGainPerS, 0.15 * attitude_bandwidth_radps);
 }
 
 AdaptiveGeometricParams AdaptiveGeometricParams::thesis_parrot_mini() {

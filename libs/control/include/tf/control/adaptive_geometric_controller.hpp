@@ -61,10 +61,12 @@ struct AdaptiveGeometricParams {
   double mass_projection_center_kg = 1.0;
   BallProjectionParams mass_projection{0.5, 0.1};
   /// Prop. 4.5.2: column i of J_bar stays within radius_i + epsilon_i of column i of the
-  /// centre (thesis: centre 0, radius j0(i), epsilon eps_J(i)).
-  Eigen::Matrix3d inertia_projection_center_kgm2 = Eigen::Matrix3d::Zero();
+  /// centre (thesis: centre 0, radius j0(i), epsilon eps_J(i)). validate() requires
+  /// centre(i, i) - radius_i - epsilon_i > 0, so the thesis's centre 0 is rejected: it
+  /// admits J_bar_ii <= 0 (see for_vehicle).
+  Eigen::Matrix3d inertia_projection_center_kgm2 = 2.0 * Eigen::Matrix3d::Identity();
   std::array<BallProjectionParams, 3> inertia_projection{
-      BallProjectionParams{2.0, 0.5}, BallProjectionParams{2.0, 0.5}, BallProjectionParams{2.0, 0.5}};
+      BallProjectionParams{1.5, 0.25}, BallProjectionParams{1.5, 0.25}, BallProjectionParams{1.5, 0.25}};
 
   /// Range of the eigenvalues of the TRUE inertia that the gain check (4.19) must cover
   /// (lambda_m, lambda_M), kg m^2. Only checked when adapt_inertia is on.
@@ -82,17 +84,35 @@ struct AdaptiveGeometricParams {
   /// (the controller constructor does, with a dedicated message).
   void validate() const;
 
+  /// Defaults of for_vehicle's bandwidths (thesis 4.6, 500 Hz control).
+  static constexpr double kDefaultAttitudeBandwidthRadps = 20.0;
+  static constexpr double kDefaultPositionGainPerS = 3.0;
+  /// Share of the position stiffness k^2 + 1 that the mass law (4.2) adds near hover
+  /// (for_vehicle's gamma_mass = share m (k^2 + 1) / g^2).
+  static constexpr double kMassAdaptationStiffnessShare = 0.2;
+
   /// Gains scaled to a vehicle: attitude K_r = w_n^2 J, K_w = 2 zeta w_n J with
-  /// w_n = attitude_bandwidth_radps, zeta = 0.9; K_p = K_v = position_gain_per_s I
-  /// (closed-loop eigenvalues -k +- i). Projection sets: mass in
-  /// [mass_min_kg, mass_max_kg] (centre the midpoint, epsilon 10 % of the half width),
-  /// inertia columns within 1.2 * inertia_max_diag (thesis form, centre 0); the gain
-  /// check covers [lambda_min(J), max(inertia_max_diag)].
+  /// w_n = attitude_bandwidth_radps, zeta = 0.9; K_p = K_v = k I with
+  /// k = position_gain_per_s (closed-loop eigenvalues -k +- i). Rates:
+  /// gamma_m = 0.2 m (k^2 + 1) / g^2, gamma_J = 0.1 lambda_min(J). Projection sets: mass in
+  /// [mass_min_kg, mass_max_kg] (centre the midpoint, epsilon 10 % of the half width);
+  /// column i of J_bar within a ball around diag entry (J_ii / 2 + inertia_max_diag_i) / 2
+  /// of radius (inertia_max_diag_i - J_ii / 2) / 2 (so J_bar_ii stays > J_ii / 4 > 0;
+  /// the thesis centres it at 0); the gain check covers
+  /// [lambda_min(J), max(inertia_max_diag)]. Throws std::invalid_argument if
+  /// inertia_max_diag_i < J_ii. For a slow control loop pick the bandwidths with
+  /// recommended_attitude_bandwidth_radps / recommended_position_gain_per_s.
   static AdaptiveGeometricParams for_vehicle(double mass_kg, const Eigen::Matrix3d& inertia_kgm2,
                                              double mass_min_kg, double mass_max_kg,
                                              const Eigen::Vector3d& inertia_max_diag_kgm2,
-                                             double attitude_bandwidth_radps = 20.0,
-                                             double position_gain_per_s = 3.0);
+                                             double attitude_bandwidth_radps = kDefaultAttitudeBandwidthRadps,
+                                             double position_gain_per_s = kDefaultPositionGainPerS);
+  /// min(20, 0.2 / control_period_s) rad/s: w_n Ts <= 0.2 for a discrete (zero-order
+  /// hold) attitude loop. 10 rad/s at 50 Hz (thesis 5.6.3), 20 rad/s at 500 Hz.
+  static double recommended_attitude_bandwidth_radps(double control_period_s);
+  /// min(3, 0.15 attitude_bandwidth_radps) 1/s: the position loop's natural frequency
+  /// sqrt(k^2 + 1) stays ~5x below the attitude bandwidth.
+  static double recommended_position_gain_per_s(double attitude_bandwidth_radps);
   /// Thesis Ch. 4 Parrot mini-drone (m 0.063 kg, J 1e-4 diag(0.5829, 0.7169, 1),
   /// g 9.8) with bounds covering the 4.6.3 changes (m to 0.093 kg,
   /// J to diag(0.0030, 0.0037, 0.0051)).
