@@ -11,6 +11,15 @@
 namespace tf::scenario {
 namespace {
 
+// Both laws get 90 % of the rotors' maximum collective: the allocator serves thrust first,
+// so a law allowed to ask for 100 % leaves no torque when its position loop saturates
+// (seen after the 4.6.2 flip and in the 4.6.4 figure-8).
+constexpr double kMaxThrustFraction = 0.9;
+double thrust_cap_N(const dynamics::VehicleParams& v) {
+  return kMaxThrustFraction * 4.0 * v.rotor.thrust_coefficient_N_per_radps2 * v.rotor.max_speed_radps *
+         v.rotor.max_speed_radps;
+}
+
 Eigen::Matrix3d diag3(const config::Node& node, std::string_view key) {
   const auto v = node.numbers(key, 3);
   return Eigen::Vector3d(v[0], v[1], v[2]).asDiagonal();
@@ -41,17 +50,19 @@ control::NominalGeometricParams load_nominal(const std::optional<config::Node>& 
   p.gravity_mps2 = vehicle.gravity_mps2;
   p.mass_kg = vehicle.mass_kg;
   p.inertia_kgm2 = vehicle.inertia_kgm2;
-  p.max_thrust_N = 4.0 * vehicle.rotor.thrust_coefficient_N_per_radps2 * vehicle.rotor.max_speed_radps *
-                   vehicle.rotor.max_speed_radps;
+  p.max_thrust_N = thrust_cap_N(vehicle);
   if (node) validated_at(*node, [&] { p.validate(); });
   return p;
 }
 
 control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>& node,
-                                               const dynamics::VehicleParams& vehicle) {
+                                               const dynamics::VehicleParams& vehicle, double control_period_s) {
   double mass_min = 0.5 * vehicle.mass_kg, mass_max = 2.0 * vehicle.mass_kg;
   Eigen::Vector3d inertia_max = 2.0 * vehicle.inertia_kgm2.diagonal();
-  double attitude_bw = 20.0, position_gain = 3.0;
+  // Defaults scale with the control rate (a 50 Hz loop cannot hold a 20 rad/s attitude
+  // bandwidth within the rotors' torque): see AdaptiveGeometricParams::recommended_*.
+  double attitude_bw = control::AdaptiveGeometricParams::recommended_attitude_bandwidth_radps(control_period_s);
+  double position_gain = control::AdaptiveGeometricParams::recommended_position_gain_per_s(attitude_bw);
   if (node) {
     node->expect_keys({"preset", "mass_bounds_kg", "inertia_max_diag_kgm2", "attitude_bandwidth_radps",
                        "position_gain_per_s", "gamma_mass", "gamma_inertia", "c_per_s"});
@@ -66,7 +77,9 @@ control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>
       inertia_max = {v[0], v[1], v[2]};
     }
     attitude_bw = node->number_or("attitude_bandwidth_radps", attitude_bw, 0.1, 1000);
-    position_gain = node->number_or("position_gain_per_s", position_gain, 0.01, 100);
+    position_gain = node->number_or(
+        "position_gain_per_s", control::AdaptiveGeometricParams::recommended_position_gain_per_s(attitude_bw), 0.01,
+        100);
   }
   control::AdaptiveGeometricParams p;
   if (node && node->has("preset")) {
@@ -85,8 +98,7 @@ control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>
     p.c_per_s = node->number_or("c_per_s", p.c_per_s, 0, 1e3);
   }
   p.gravity_mps2 = vehicle.gravity_mps2;
-  p.max_thrust_N = 4.0 * vehicle.rotor.thrust_coefficient_N_per_radps2 * vehicle.rotor.max_speed_radps *
-                   vehicle.rotor.max_speed_radps;
+  if (!(node && node->has("preset"))) p.max_thrust_N = thrust_cap_N(vehicle);
   if (node) validated_at(*node, [&] { p.validate(); });
   return p;
 }
@@ -94,7 +106,7 @@ control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>
 }  // namespace
 
 sim::ControllerSettings load_controllers(const std::optional<config::Node>& node,
-                                         const dynamics::VehicleParams& vehicle) {
+                                         const dynamics::VehicleParams& vehicle, double control_period_s) {
   sim::ControllerSettings settings;
   std::optional<config::Node> nominal_node, adaptive_node;
   settings.open_loop_rotor_speed_radps = dynamics::hover_rotor_speeds(vehicle, vehicle.mass_kg);
@@ -110,7 +122,7 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
     }
   }
   const auto nominal = load_nominal(nominal_node, vehicle);
-  const auto adaptive = load_adaptive(adaptive_node, vehicle);
+  const auto adaptive = load_adaptive(adaptive_node, vehicle, control_period_s);
   // Construct each law once here so that a bad gain set (e.g. (4.19)) fails at load time.
   const config::Node where = adaptive_node ? *adaptive_node : node ? *node : config::Node::load_string("{}", "(defaults)");
   validated_at(where, [&] { control::AdaptiveGeometricController check(adaptive); });

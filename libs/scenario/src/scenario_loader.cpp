@@ -48,7 +48,7 @@ sim::ScenarioSpec load_scenario(const std::string& path) {
     spec.ground_effect_switches = ge.switches;
   }
   spec.trajectory = load_trajectory(root.child("trajectory"));
-  spec.controllers = load_controllers(root.optional_child("controllers"), spec.vehicle);
+  spec.controllers = load_controllers(root.optional_child("controllers"), spec.vehicle, spec.control_period_s);
   if (const auto n = root.optional_child("published_results")) {
     for (const auto& e : n->elements()) {
       e.expect_keys({"controller", "mae_m", "source"});

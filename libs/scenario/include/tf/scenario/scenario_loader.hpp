@@ -14,9 +14,9 @@ namespace tf::scenario {
 /// the scenario file. Any problem throws config::ConfigError naming file:line and key.
 sim::ScenarioSpec load_scenario(const std::string& path);
 
-/// The controllers: section (absent: defaults derived from the vehicle).
+/// The controllers: section (absent: defaults derived from the vehicle and the rate).
 sim::ControllerSettings load_controllers(const std::optional<config::Node>& node,
-                                         const dynamics::VehicleParams& vehicle);
+                                         const dynamics::VehicleParams& vehicle, double control_period_s);
 
 /// Resolves a vehicle reference relative to a scenario file.
 std::string resolve_vehicle_path(const std::string& scenario_path, const std::string& vehicle);

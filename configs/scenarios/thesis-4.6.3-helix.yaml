@@ -1,0 +1,43 @@
+# Thesis 4.6.3, maneuver #2: elliptical helix under a jump of the inertia (10 s) and the
+# mass (20 s) of the Ch. 4 Parrot mini-drone. Keys: docs/scenarios.md.
+name: thesis-4.6.3-helix
+description: >
+  Hover at [0, 0, -5] m, yaw 0, then from 10 s track [t, sin(pi t / 7), -4 - cos(pi t / 7)]
+  m with yaw sin(0.3 t) (t since 10 s). The true inertia jumps to diag(0.0030, 0.0037,
+  0.0051) kg m^2 at 10 s and the true mass to 0.093 kg at 20 s; the controllers keep the
+  nominal model of the vehicle file as their start value (the adaptive one estimates).
+vehicle: parrot-mini          # m 0.063 kg, J 1e-4 diag(0.5829, 0.7169, 1), g 9.8, rotor lag on
+seed: 1
+seeds: 1
+duration_s: 40                # 30 s of helix: 30 m north, two periods of the ellipse
+control_period_s: 0.002       # 500 Hz control
+physics_step_s: 0.001         # 1 kHz physics
+# Choice: the thesis takes off first; we start in hover at the helix's start point.
+initial_state:
+  position_ned_m: [0, 0, -5]
+sensors: none
+mass_schedule:
+  - {time_s: 10, inertia_diag_kgm2: [0.0030, 0.0037, 0.0051]}   # thesis 4.6.3, ~51x nominal
+  - {time_s: 20, mass_kg: 0.093}                                # thesis 4.6.3, +48 %
+trajectory:
+  - {type: hover, position_ned_m: [0, 0, -5]}
+  # Choice: blend in over 3 s (C^4). The helix starts with velocity [1, pi/7, 0] m/s and yaw rate 0.3 rad/s; a step from hover tilts the drone by
+  # 0.6 rad at once, just as the inertia jumps.
+  - {type: helix_ch4, start_s: 10, blend_s: 3}
+controllers:
+  default: adaptive
+  # Gains (adaptive and logmap share them; logmap = adaptive with both laws off):
+  # K_r = w_n^2 J, K_w = 2 (0.9) w_n J of the NOMINAL J with w_n = 40 rad/s, K_p = K_v =
+  # 3 1/s, c = half the (4.19) bound for J up to 0.0051 kg m^2 (checked by the loader).
+  # Known limit: K_r, K_w are fixed, the inertia estimate only enters the feed-forward,
+  # so after the 51x inertia jump the attitude loop has w_n 5.6 rad/s and damping 0.9 /
+  # sqrt(51) = 0.13 whatever the adaptation does. With the 20/30 ms rotor lag this
+  # diverges for every controller here; jumps up to ~5x nominal J are flown by the
+  # adaptive law with mm errors (tests/sim). See the report / libs/control README.
+  adaptive:
+    # Projection sets cover the jumps: m_bar in [0.04, 0.12] kg (true 0.063 -> 0.093),
+    # J_bar columns within 1.2 x [0.0030, 0.0037, 0.0051] kg m^2 of 0 (thesis form).
+    mass_bounds_kg: [0.04, 0.12]
+    inertia_max_diag_kgm2: [0.0030, 0.0037, 0.0051]
+    attitude_bandwidth_radps: 40
+    position_gain_per_s: 3
