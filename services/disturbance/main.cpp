@@ -18,7 +18,7 @@ int run(const service::CommonOptions& common) {
   const std::uint64_t seed = service::run_seed(common, spec);
   dds::Participant participant({common.domain_id, common.dds_config});
   service::Heartbeat heartbeat(participant, "disturbance", spec.vehicle_id);
-  const auto qos = service::lockstep_qos();
+  const auto qos = service::stream_qos(common, spec);
   dds::Reader<trustfly_VehicleState> truth_reader(participant, dds::topic_spec("state_true"), qos);
   dds::Writer<trustfly_DisturbanceWrench> wrench_writer(participant, dds::topic_spec("disturbance_wrench"), qos);
   dds::Reader<trustfly_GroundEffectSelection> selection_reader(participant, dds::topic_spec("ground_effect_selection"));

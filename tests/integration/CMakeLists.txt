@@ -2,3 +2,8 @@
 trustfly_test(NAME lockstep_equivalence_test SOURCES lockstep_equivalence_test.cpp DEPS trustfly::scenario
               LABELS integration TIMEOUT 300)
 add_dependencies(lockstep_equivalence_test trustfly-plant trustfly-disturbance trustfly-controller)
+
+trustfly_test(NAME realtime_failsafe_test SOURCES realtime_failsafe_test.cpp DEPS trustfly::dds
+              LABELS integration TIMEOUT 120)
+add_dependencies(realtime_failsafe_test trustfly-plant trustfly-disturbance trustfly-controller)
+set_tests_properties(realtime_failsafe_test PROPERTIES RUN_SERIAL TRUE)  # wall-clock paced

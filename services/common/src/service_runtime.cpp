@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstring>
 
@@ -23,6 +24,8 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
   app.add_option("--seed", o.seed, "run seed (default: the scenario's)");
   app.add_option("--duration", o.duration_s, "override the scenario's duration, s");
+  app.add_option("--mode", o.mode, "lockstep or realtime")->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
   app.add_option("--peer-timeout", o.peer_timeout_s, "override the scenario's lockstep.peer_timeout_s, s");
   app.add_option("--log-level", o.log_level, "log level: " + core::log_level_names())->capture_default_str();
   app.add_option("--dds-config", o.dds_config,
@@ -60,6 +63,29 @@ dds::QosOverrides lockstep_qos() {
   o.history_depth = 0;
   o.max_blocking = std::chrono::seconds(10);
   return o;
+}
+
+dds::QosOverrides realtime_qos(double control_period_s, double deadline_periods) {
+  dds::QosOverrides o;
+  o.deadline = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(deadline_periods * control_period_s));
+  o.max_blocking = std::chrono::milliseconds(1);  // never stall a real-time loop on a slow reader
+  return o;
+}
+
+dds::QosOverrides stream_qos(const CommonOptions& options, const sim::ScenarioSpec& spec) {
+  return options.mode == "realtime" ? realtime_qos(spec.control_period_s) : lockstep_qos();
+}
+
+LatencyStats latency_stats(std::vector<double> samples_s) {
+  LatencyStats s;
+  s.count = samples_s.size();
+  if (samples_s.empty()) return s;
+  std::sort(samples_s.begin(), samples_s.end());
+  s.p50_s = samples_s[samples_s.size() / 2];
+  s.p99_s = samples_s[std::min(samples_s.size() - 1, samples_s.size() * 99 / 100)];
+  s.max_s = samples_s.back();
+  return s;
 }
 
 Heartbeat::Heartbeat(const dds::Participant& participant, std::string service_name, std::uint32_t vehicle_id)

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -24,6 +25,9 @@ struct CommonOptions {
   std::optional<double> duration_s;           ///< overrides the scenario's duration
   std::optional<double> peer_timeout_s;       ///< overrides the scenario's lockstep.peer_timeout_s
   std::string log_level = "info";
+  /// "lockstep": the plant waits for every peer each step; "realtime": the plant runs on
+  /// the wall clock and deadlines guard the streams.
+  std::string mode = "lockstep";
   std::string dds_config;                     ///< Cyclone XML/URI; empty: built-in loopback
 };
 
@@ -40,6 +44,18 @@ void install_stop_handlers();
 
 /// Lockstep QoS: no deadlines (the plant waits for its peers), keep every sample.
 dds::QosOverrides lockstep_qos();
+/// Real-time QoS for the per-step streams: a deadline of `deadline_periods` control
+/// periods (offered by the writer, requested by the reader), keep-last as in the table.
+dds::QosOverrides realtime_qos(double control_period_s, double deadline_periods = 5.0);
+/// The QoS of a per-step stream in the given mode.
+dds::QosOverrides stream_qos(const CommonOptions& options, const sim::ScenarioSpec& spec);
+
+/// Percentiles of a sample of durations (seconds), for the run summaries.
+struct LatencyStats {
+  double p50_s = 0, p99_s = 0, max_s = 0;
+  std::size_t count = 0;
+};
+LatencyStats latency_stats(std::vector<double> samples_s);
 
 /// Publishes the service's heartbeat at 2 Hz from its own thread, and on each state change.
 class Heartbeat {
