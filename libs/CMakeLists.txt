@@ -1,5 +1,6 @@
 # Pure libraries first (no DDS, no clock, no threads), then the DDS layer.
 add_subdirectory(core)
+add_subdirectory(params)
 add_subdirectory(math)
 add_subdirectory(config)
 add_subdirectory(dynamics)

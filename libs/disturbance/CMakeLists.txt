@@ -4,7 +4,6 @@
 # dynamics library target.
 trustfly_library(NAME disturbance
   SOURCES
-    src/validation.cpp
     src/constant_wind.cpp
     src/periodic_wind.cpp
     src/step_gust.cpp
@@ -16,5 +15,5 @@ trustfly_library(NAME disturbance
     src/dryden_turbulence.cpp
     src/disturbance_set.cpp
     src/thesis_scenarios.cpp
-  DEPS trustfly::math Eigen3::Eigen)
+  DEPS trustfly::math trustfly::params Eigen3::Eigen)
 target_include_directories(trustfly_disturbance PUBLIC ${PROJECT_SOURCE_DIR}/libs/dynamics/include)

@@ -10,4 +10,4 @@ trustfly_library(NAME dynamics
     src/ground_contact.cpp
     src/plant.cpp
     src/sensors.cpp
-  DEPS trustfly::math Eigen3::Eigen)
+  DEPS trustfly::math trustfly::params Eigen3::Eigen)

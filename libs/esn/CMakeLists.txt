@@ -16,4 +16,4 @@ trustfly_library(NAME esn
     src/snapshot_validation.cpp
     src/esp_index.cpp
     src/readout_history.cpp
-  DEPS trustfly::math Eigen3::Eigen)
+  DEPS trustfly::math trustfly::params Eigen3::Eigen)
