@@ -6,6 +6,7 @@
 #include "tf/control/adaptive_geometric_controller.hpp"
 #include "tf/control/nominal_geometric_controller.hpp"
 #include "tf/dynamics/mixer.hpp"
+#include "tf/scenario/esn_loader.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 
 namespace tf::scenario {
@@ -63,9 +64,12 @@ control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>
   // bandwidth within the rotors' torque): see AdaptiveGeometricParams::recommended_*.
   double attitude_bw = control::AdaptiveGeometricParams::recommended_attitude_bandwidth_radps(control_period_s);
   double position_gain = control::AdaptiveGeometricParams::recommended_position_gain_per_s(attitude_bw);
+  double yaw_bw = 0.0;  // 0: the attitude bandwidth
   if (node) {
     node->expect_keys({"preset", "mass_bounds_kg", "inertia_max_diag_kgm2", "attitude_bandwidth_radps",
-                       "position_gain_per_s", "gamma_mass", "gamma_inertia", "c_per_s"});
+                       "position_gain_per_s", "gamma_mass", "gamma_inertia", "c_per_s",
+                       "scale_attitude_gains_with_inertia_estimate", "yaw_bandwidth_radps",
+                       "attitude_error_saturation_rad"});
     if (node->has("mass_bounds_kg")) {
       const auto b = node->numbers("mass_bounds_kg", 2);
       if (!(b[0] > 0 && b[0] < b[1])) node->child("mass_bounds_kg").fail("expected 0 < min < max");
@@ -80,6 +84,7 @@ control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>
     position_gain = node->number_or(
         "position_gain_per_s", control::AdaptiveGeometricParams::recommended_position_gain_per_s(attitude_bw), 0.01,
         100);
+    yaw_bw = node->number_or("yaw_bandwidth_radps", 0.0, 0.0, 1000);
   }
   control::AdaptiveGeometricParams p;
   if (node && node->has("preset")) {
@@ -89,13 +94,18 @@ control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>
     const config::Node where = node ? *node : config::Node::load_string("{}", "(defaults)");
     p = validated_at(where, [&] {
       return control::AdaptiveGeometricParams::for_vehicle(vehicle.mass_kg, vehicle.inertia_kgm2, mass_min, mass_max,
-                                                           inertia_max, attitude_bw, position_gain);
+                                                           inertia_max, attitude_bw, position_gain, yaw_bw);
     });
   }
   if (node) {
     p.gamma_mass = node->number_or("gamma_mass", p.gamma_mass, 0, 1e6);
     p.gamma_inertia = node->number_or("gamma_inertia", p.gamma_inertia, 0, 1e6);
     p.c_per_s = node->number_or("c_per_s", p.c_per_s, 0, 1e3);
+    // Deviations from (4.17) documented in libs/control/README.md; both off by default.
+    if (node->has("scale_attitude_gains_with_inertia_estimate"))
+      p.scale_attitude_gains_with_inertia_estimate = node->get<bool>("scale_attitude_gains_with_inertia_estimate");
+    p.attitude_error_saturation_rad =
+        node->number_or("attitude_error_saturation_rad", p.attitude_error_saturation_rad, 1e-3, 3.141592653589793);
   }
   p.gravity_mps2 = vehicle.gravity_mps2;
   if (!(node && node->has("preset"))) p.max_thrust_N = thrust_cap_N(vehicle);
@@ -108,13 +118,15 @@ control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>
 sim::ControllerSettings load_controllers(const std::optional<config::Node>& node,
                                          const dynamics::VehicleParams& vehicle, double control_period_s) {
   sim::ControllerSettings settings;
-  std::optional<config::Node> nominal_node, adaptive_node;
+  std::optional<config::Node> nominal_node, adaptive_node, esn_node;
   settings.open_loop_rotor_speed_radps = dynamics::hover_rotor_speeds(vehicle, vehicle.mass_kg);
   if (node) {
-    node->expect_keys({"default", "nominal", "adaptive", "none"});
-    settings.default_controller = node->choice_or("default", "nominal", {"none", "nominal", "adaptive", "logmap"});
+    node->expect_keys({"default", "nominal", "adaptive", "esn", "none"});
+    settings.default_controller =
+        node->choice_or("default", "nominal", {"none", "nominal", "adaptive", "logmap", "esn", "adaptive+esn"});
     nominal_node = node->optional_child("nominal");
     adaptive_node = node->optional_child("adaptive");
+    esn_node = node->optional_child("esn");
     if (const auto none = node->optional_child("none")) {
       none->expect_keys({"rotor_speed_radps"});
       const auto w = none->numbers("rotor_speed_radps", 4);
@@ -126,11 +138,32 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
   // Construct each law once here so that a bad gain set (e.g. (4.19)) fails at load time.
   const config::Node where = adaptive_node ? *adaptive_node : node ? *node : config::Node::load_string("{}", "(defaults)");
   validated_at(where, [&] { control::AdaptiveGeometricController check(adaptive); });
+  const auto esn = load_esn(esn_node, vehicle, control_period_s);
   settings.make = [nominal, adaptive](const std::string& name) -> std::unique_ptr<control::Controller> {
     if (name == "nominal") return std::make_unique<control::NominalGeometricController>(nominal);
     if (name == "adaptive") return std::make_unique<control::AdaptiveGeometricController>(adaptive);
     if (name == "logmap") return std::make_unique<control::AdaptiveGeometricController>(adaptive.without_adaptation());
-    throw std::invalid_argument("unknown controller '" + name + "'; expected one of: none, nominal, adaptive, logmap");
+    if (name == "esn" || name == "adaptive+esn")
+      throw std::invalid_argument("controller '" + name + "' needs the run seed and period: use make_for_run");
+    throw std::invalid_argument("unknown controller '" + name +
+                                "'; expected one of: none, nominal, adaptive, logmap, esn, adaptive+esn");
+  };
+  // (5.10)-(5.12) around the nominal law (`esn`, the thesis) or the adaptive one; the
+  // run seed draws the reservoir, the run's period is the labels' T_s.
+  settings.make_for_run = [make = settings.make, nominal, adaptive, esn](
+                              const std::string& name,
+                              const sim::ControllerContext& context) -> std::unique_ptr<control::Controller> {
+    if (name != "esn" && name != "adaptive+esn") return make(name);
+    sim::LearningControllerParams p = esn;
+    p.reservoir.seed = sim::learner_seed(context.run_seed);
+    p.model.sample_time_s = context.control_period_s;
+    std::unique_ptr<control::Controller> base;
+    if (name == "esn") {
+      base = std::make_unique<control::NominalGeometricController>(nominal);
+    } else {
+      base = std::make_unique<control::AdaptiveGeometricController>(adaptive);
+    }
+    return std::make_unique<sim::LearningController>(std::move(base), p);
   };
   return settings;
 }

@@ -27,7 +27,7 @@ RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, 
 
   PlantRole plant(spec, run_seed);
   DisturbanceRole disturbance(spec, run_seed);
-  ControllerRole control(spec, controller);
+  ControllerRole control(spec, controller, run_seed);
 
   const std::uint64_t steps = spec.step_count();
   result.rows.reserve(steps + 1);
@@ -42,6 +42,21 @@ RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, 
       row.mass_estimate_kg = status->mass_estimate_kg;
       row.inertia_estimate_diag_kgm2 = status->inertia_estimate_kgm2.diagonal();
       row.attitude_error_angle_rad = status->attitude_error_angle_rad;
+    }
+    if (const auto* learning = control.learning()) {
+      const auto& ls = learning->learning_status();
+      row.compensation_force_ned_N = ls.compensation.force_ned_N;
+      row.compensation_torque_body_Nm = ls.compensation.torque_body_Nm;
+      row.esn_prediction_force_ned_N = ls.prediction.head<3>();
+      row.esn_prediction_torque_body_Nm = ls.prediction.tail<3>();
+      row.esn_version = ls.compensating ? ls.applied_version : 0;
+      // The label of step k-1 arrives with the state of step k.
+      if (ls.label_valid && ls.label_step + 1 == k) {
+        auto& previous = result.rows.back();
+        previous.esn_label_valid = true;
+        previous.esn_label_force_ned_N = ls.label.head<3>();
+        previous.esn_label_torque_body_Nm = ls.label.tail<3>();
+      }
     }
     if (k < steps) {
       row.command = command;

@@ -83,14 +83,19 @@ const bridge::DisturbanceWrench& DisturbanceRole::compute(double time_s, const d
 
 // --- controller ----------------------------------------------------------------------
 
-ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& controller_name)
+ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& controller_name, std::uint64_t run_seed)
     : name_(controller_name), trajectory_(spec.trajectory), mixer_(spec.vehicle),
       allocator_(mixer_, spec.vehicle.rotor.min_speed_radps, spec.vehicle.rotor.max_speed_radps),
       open_loop_radps_(spec.controllers.open_loop_rotor_speed_radps) {
   if (!trajectory_) throw std::invalid_argument("scenario '" + spec.name + "' has no trajectory");
   if (name_ != "none") {
     if (!spec.controllers.make) throw std::invalid_argument("scenario '" + spec.name + "' defines no controllers");
-    controller_ = spec.controllers.make(name_);
+    if (spec.controllers.make_for_run) {
+      controller_ = spec.controllers.make_for_run(name_, ControllerContext{run_seed, spec.control_period_s});
+    } else {
+      controller_ = spec.controllers.make(name_);
+    }
+    learning_ = dynamic_cast<LearningController*>(controller_.get());
   }
   command_.controller_id = name_;
 }
@@ -112,6 +117,8 @@ const bridge::ActuatorCommand& ControllerRole::compute(double time_s, const dyna
   last_time_s_ = time_s;
   command_.thrust_torque = controller_->update(measured, reference_, dt_s);
   allocation_ = allocator_.allocate(command_.thrust_torque);
+  // The learner labels the next interval with what the rotors were told to produce.
+  if (learning_) learning_->record_applied(allocation_.achieved);
   command_.rotor_speed_cmd_radps = allocation_.rotor_speed_radps;
   command_.mode = reference_.mode == trajectory::ReferenceMode::kAttitude ? trustfly_CONTROL_MODE_ATTITUDE
                                                                            : trustfly_CONTROL_MODE_POSITION;

@@ -57,7 +57,11 @@ void write_csv(std::ostream& out, const std::vector<StepRecord>& rows) {
          ",w1_radps,w2_radps,w3_radps,w4_radps"
          ",dist_f_n_N,dist_f_e_N,dist_f_d_N,dist_tau_x_Nm,dist_tau_y_Nm,dist_tau_z_Nm,thrust_ratio"
          ",wind_n_mps,wind_e_mps,wind_d_mps"
-         ",mass_est_kg,J_est_xx_kgm2,J_est_yy_kgm2,J_est_zz_kgm2,true_mass_kg,att_err_rad\n";
+         ",mass_est_kg,J_est_xx_kgm2,J_est_yy_kgm2,J_est_zz_kgm2,true_mass_kg,att_err_rad"
+         ",comp_f_n_N,comp_f_e_N,comp_f_d_N,comp_tau_x_Nm,comp_tau_y_Nm,comp_tau_z_Nm"
+         ",esn_pred_f_n_N,esn_pred_f_e_N,esn_pred_f_d_N,esn_pred_tau_x_Nm,esn_pred_tau_y_Nm,esn_pred_tau_z_Nm"
+         ",esn_label_valid,esn_label_f_n_N,esn_label_f_e_N,esn_label_f_d_N"
+         ",esn_label_tau_x_Nm,esn_label_tau_y_Nm,esn_label_tau_z_Nm,esn_version\n";
   for (const auto& r : rows) {
     out << r.step;
     put(out, r.time_s);
@@ -81,6 +85,14 @@ void write_csv(std::ostream& out, const std::vector<StepRecord>& rows) {
     put3(out, r.inertia_estimate_diag_kgm2);
     put(out, r.true_mass_kg);
     put(out, r.attitude_error_angle_rad);
+    put3(out, r.compensation_force_ned_N);
+    put3(out, r.compensation_torque_body_Nm);
+    put3(out, r.esn_prediction_force_ned_N);
+    put3(out, r.esn_prediction_torque_body_Nm);
+    out << ',' << (r.esn_label_valid ? 1 : 0);
+    put3(out, r.esn_label_force_ned_N);
+    put3(out, r.esn_label_torque_body_Nm);
+    out << ',' << r.esn_version;
     out << '\n';
   }
 }

@@ -18,6 +18,7 @@
 #include "tf/disturbance/disturbance_set.hpp"
 #include "tf/dynamics/plant.hpp"
 #include "tf/dynamics/sensors.hpp"
+#include "tf/sim/learning_controller.hpp"
 #include "tf/sim/scenario.hpp"
 
 namespace tf::sim {
@@ -69,7 +70,11 @@ class DisturbanceRole {
 class ControllerRole {
  public:
   /// controller_name: "none", or a name the scenario's controller factory knows.
-  ControllerRole(const ScenarioSpec& spec, const std::string& controller_name);
+  /// run_seed reaches controllers with their own random stream (the ESN reservoir,
+  /// through ControllerContext); the two-argument form flies the scenario's first seed.
+  ControllerRole(const ScenarioSpec& spec, const std::string& controller_name, std::uint64_t run_seed);
+  ControllerRole(const ScenarioSpec& spec, const std::string& controller_name)
+      : ControllerRole(spec, controller_name, spec.seed) {}
 
   /// The command for step k from the measured state at t_k. `external` replaces the
   /// scenario trajectory when present (offboard reference).
@@ -81,11 +86,14 @@ class ControllerRole {
   const std::string& name() const { return name_; }
   /// How the last command was allocated to the rotors (saturation, scales).
   const control::AllocationResult& allocation() const { return allocation_; }
+  /// The learning controller (`esn`, `adaptive+esn`), or nullptr for other laws.
+  const LearningController* learning() const { return learning_; }
 
  private:
   std::string name_;
   std::shared_ptr<const trajectory::Trajectory> trajectory_;
   std::unique_ptr<control::Controller> controller_;
+  LearningController* learning_ = nullptr;  ///< controller_ if it learns (gets the applied wrench)
   dynamics::Mixer mixer_;
   control::PriorityAllocator allocator_;
   dynamics::RotorSpeeds open_loop_radps_;

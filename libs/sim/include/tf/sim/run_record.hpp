@@ -26,6 +26,19 @@ struct StepRecord {
   Eigen::Vector3d inertia_estimate_diag_kgm2 = Eigen::Vector3d::Zero();
   double attitude_error_angle_rad = 0.0;
   double true_mass_kg = 0.0;
+  /// Learning controllers (`esn`, `adaptive+esn`) only, zero otherwise. The
+  /// compensation applied at this step (clipped; f_a_hat NED, tau_a_hat body, 5.10-5.11),
+  /// the learner's unclipped prediction y[k] (5.12), the label (5.5) of this step (made
+  /// one step later, from this row's and the next row's state) and the readout version
+  /// in use.
+  Eigen::Vector3d compensation_force_ned_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d compensation_torque_body_Nm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d esn_prediction_force_ned_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d esn_prediction_torque_body_Nm = Eigen::Vector3d::Zero();
+  bool esn_label_valid = false;
+  Eigen::Vector3d esn_label_force_ned_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d esn_label_torque_body_Nm = Eigen::Vector3d::Zero();
+  std::uint64_t esn_version = 0;
 };
 
 /// Position tracking error statistics of one run, per NED axis, over every row.

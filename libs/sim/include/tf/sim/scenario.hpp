@@ -33,6 +33,14 @@ struct GroundEffectSwitch {
   disturbance::GroundEffectModel model = disturbance::GroundEffectModel::kNone;
 };
 
+/// What a controller may need to know about the run it flies, beyond its gains.
+struct ControllerContext {
+  /// The run seed; a learning controller seeds its reservoir with learner_seed(run_seed).
+  std::uint64_t run_seed = 1;
+  /// T_s, the control period (the ESN labels (5.5) use it), s.
+  double control_period_s = 0.01;
+};
+
 /// The gains of every controller the scenario may be flown with; `trustfly sim
 /// --controller` picks one by name, so comparisons use identical settings.
 struct ControllerSettings {
@@ -41,6 +49,11 @@ struct ControllerSettings {
   /// Gains and nominal model of the nominal law (5.6-5.9), stored as the adaptive
   /// controller's parameter set and interpreted by the controller factory.
   std::function<std::unique_ptr<control::Controller>(const std::string& name)> make;
+  /// The factory with the run's context; ControllerRole uses it when set (else `make`).
+  /// Needed by controllers with their own random stream or sample-time model (`esn`,
+  /// `adaptive+esn`), which `make` refuses.
+  std::function<std::unique_ptr<control::Controller>(const std::string& name, const ControllerContext& context)>
+      make_for_run;
   /// Rotor speeds for `controller: none` (open loop), rad/s.
   dynamics::RotorSpeeds open_loop_rotor_speed_radps{};
 };
