@@ -29,15 +29,30 @@ controllers:
   # Gains (adaptive and logmap share them; logmap = adaptive with both laws off):
   # K_r = w_n^2 J, K_w = 2 (0.9) w_n J of the NOMINAL J with w_n = 40 rad/s, K_p = K_v =
   # 3 1/s, c = half the (4.19) bound for J up to 0.0051 kg m^2 (checked by the loader).
-  # Known limit: K_r, K_w are fixed, the inertia estimate only enters the feed-forward,
-  # so after the 51x inertia jump the attitude loop has w_n 5.6 rad/s and damping 0.9 /
-  # sqrt(51) = 0.13 whatever the adaptation does. With the 20/30 ms rotor lag this
-  # diverges for every controller here; jumps up to ~5x nominal J are flown by the
-  # adaptive law with mm errors (tests/sim). See the report / libs/control README.
+  # With these keys alone (thesis law (4.17): K_r, K_w fixed, J_bar only in the
+  # feed-forward) the attitude loop keeps w_n / sqrt(51) = 5.6 rad/s and damping 0.13
+  # after the 51x inertia jump and every law diverges (MAE ~2 m). The thesis result
+  # (adaptive bounded, log-map not) needs the deviation of libs/control README "Scheduled
+  # attitude gains": K_r, K_w follow J_bar and (4.18) gets the matching regressor terms.
+  # tests/sim/helix_adaptation_test.cpp flies it (MAE 0.1 / 0.4 / 17 mm, max 0.30 m;
+  # log-map MAE 1.4 / 1.7 / 1.7 m). Its three settings below wait for loader keys:
+  #   scale_attitude_gains_with_inertia_estimate: true
+  #   gamma_inertia: 0.02          # 0.01..0.1 work; 0.001..0.005 adapt too slowly
+  #   yaw_bandwidth_radps: 10      # 40 rad/s saturates the drag-torque yaw axis
   adaptive:
     # Projection sets cover the jumps: m_bar in [0.04, 0.12] kg (true 0.063 -> 0.093),
-    # J_bar columns within 1.2 x [0.0030, 0.0037, 0.0051] kg m^2 of 0 (thesis form).
+    # column i of J_bar within a ball around the midpoint of [J_ii / 2, max_i] with
+    # max = [0.0030, 0.0037, 0.0051] kg m^2 (for_vehicle; the thesis centres it at 0).
     mass_bounds_kg: [0.04, 0.12]
     inertia_max_diag_kgm2: [0.0030, 0.0037, 0.0051]
     attitude_bandwidth_radps: 40
     position_gain_per_s: 3
+    # Deviation from (4.17), documented in libs/control/README.md: with fixed K_r, K_w
+    # sized for the nominal J, the attitude loop loses its damping after the 51x inertia
+    # jump and every law diverges. Scheduling K_r, K_w with the inertia estimate (and the
+    # matching terms in (4.18)) lets the adaptive law track through the jump; logmap
+    # (no adaptation, so fixed gains) still fails, as the thesis reports.
+    scale_attitude_gains_with_inertia_estimate: true
+    gamma_inertia: 0.02
+    c_per_s: 0.03                # (4.19) with the 10 rad/s yaw loop needs c < 0.041
+    yaw_bandwidth_radps: 10      # the tiny yaw authority of the mini-drone saturates at 40 rad/s

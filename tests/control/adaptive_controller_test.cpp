@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "tf/control/adaptive_geometric_controller.hpp"
@@ -103,6 +105,92 @@ TEST(AdaptiveGeometric, InertiaLawCancelsTheTraceTermOfV5Derivative) {
     const double rhs = (J_tilde.transpose() * controller.last_inertia_regressor()).trace();
     EXPECT_NEAR(lhs, rhs, 1e-12 * (1.0 + std::abs(lhs))) << k;
   }
+}
+
+TEST(AdaptiveGeometric, ScheduledGainsLawCancelsTheExtendedTraceTerm) {
+  // scale_attitude_gains_with_inertia_estimate: K(J_bar) = diag(k) diag(J_bar), so
+  // -K(J_bar) = -K(J) + K(J~) adds J_l^-T diag(k_r) diag(J~) r~ + diag(k_w) diag(J~) w~ to
+  // the J~ terms of J w~'. The extended regressor must satisfy e^T (all J~ terms) =
+  // tr(J~^T G) for every J~; the gains must follow J_bar and equal the fixed ones at J_bar(0).
+  AdaptiveGeometricParams params = AdaptiveGeometricParams::thesis_parrot_mini();
+  params.scale_attitude_gains_with_inertia_estimate = true;
+  const Vec3 k_r = params.Kr_Nm_per_rad.diagonal().cwiseQuotient(params.initial_inertia_kgm2.diagonal());
+  const Vec3 k_w = params.Kw_Nms_per_rad.diagonal().cwiseQuotient(params.initial_inertia_kgm2.diagonal());
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto rv = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  for (int k = 0; k < 50; ++k) {
+    AdaptiveGeometricController controller(params);
+    dynamics::RigidBodyState x;
+    x.R_ned_from_body = math::so3_exp(2.0 * rv());
+    x.angular_velocity_body_radps = 3.0 * rv();
+    trajectory::ReferencePoint ref;
+    ref.mode = trajectory::ReferenceMode::kAttitude;
+    ref.attitude.R_ned_from_desired = math::so3_exp(2.0 * rv());
+    ref.attitude.angular_velocity_desired_radps = 2.0 * rv();
+    ref.attitude.angular_acceleration_desired_radps2 = 5.0 * rv();
+    controller.update(x, ref, 0.0);  // dt 0: J_bar stays J_bar(0)
+    EXPECT_LT((controller.last_Kr_Nm_per_rad() - params.Kr_Nm_per_rad).norm(), 1e-15);
+    EXPECT_LT((controller.last_Kw_Nms_per_rad() - params.Kw_Nms_per_rad).norm(), 1e-15);
+    const ControllerStatus& s = controller.status();
+    const Mat3 R_db = x.R_ned_from_body.transpose() * ref.attitude.R_ned_from_desired;
+    const Vec3 w = x.angular_velocity_body_radps;
+    const Vec3 w_d = R_db * ref.attitude.angular_velocity_desired_radps;
+    const Vec3 a_d = R_db * ref.attitude.angular_acceleration_desired_radps2;
+    const Vec3 r = s.attitude_error_rad;
+    const Vec3 w_err = s.angular_velocity_error_body_radps;
+    const Vec3 e = w_err + params.c_per_s * r;
+    const Mat3 J_tilde = Mat3::NullaryExpr([&](Eigen::Index, Eigen::Index) { return u(rng); });
+    const Mat3 Kr_tilde = k_r.cwiseProduct(J_tilde.diagonal()).asDiagonal();
+    const Mat3 Kw_tilde = k_w.cwiseProduct(J_tilde.diagonal()).asDiagonal();
+    const Mat3 Jl_inv = math::so3_left_jacobian_inverse(r);
+    const double lhs = e.dot(J_tilde * a_d - J_tilde * w.cross(w_d) + w.cross(J_tilde * w) +
+                             Jl_inv.transpose() * (Kr_tilde * r) + Kw_tilde * w_err);
+    const double rhs = (J_tilde.transpose() * controller.last_inertia_regressor()).trace();
+    EXPECT_NEAR(lhs, rhs, 1e-9 * (1.0 + std::abs(lhs))) << k;
+  }
+  // With a moved estimate the gains follow it axis by axis.
+  AdaptiveGeometricController controller(params);
+  dynamics::RigidBodyState x;
+  x.angular_velocity_body_radps = Vec3(2.0, -1.0, 0.5);
+  trajectory::ReferencePoint ref;
+  ref.mode = trajectory::ReferenceMode::kAttitude;
+  ref.attitude.R_ned_from_desired = math::so3_exp(Vec3(0.3, -0.2, 0.1));
+  for (int i = 0; i < 200; ++i) controller.update(x, ref, 0.002);
+  const Vec3 J_bar = controller.inertia_estimate_kgm2().diagonal();
+  ASSERT_GT((J_bar - params.initial_inertia_kgm2.diagonal()).norm(), 1e-9);  // it moved
+  controller.update(x, ref, 0.0);
+  EXPECT_LT((controller.last_Kr_Nm_per_rad().diagonal() - k_r.cwiseProduct(J_bar)).norm(), 1e-12);
+  EXPECT_LT((controller.last_Kw_Nms_per_rad().diagonal() - k_w.cwiseProduct(J_bar)).norm(), 1e-12);
+}
+
+TEST(AdaptiveGeometric, ThrustBlendKeepsTheThesisLawNearTheDesiredAttitude) {
+  // sigma(theta) of the large-error thrust blend: 1 up to start, raised cosine, 0 past end.
+  const double a = 0.25 * std::numbers::pi, b = 0.5 * std::numbers::pi;
+  EXPECT_EQ(AdaptiveGeometricController::thrust_axis_error_scale(0.0, a, b), 1.0);
+  EXPECT_EQ(AdaptiveGeometricController::thrust_axis_error_scale(a, a, b), 1.0);
+  EXPECT_NEAR(AdaptiveGeometricController::thrust_axis_error_scale(0.5 * (a + b), a, b), 0.5, 1e-15);
+  EXPECT_EQ(AdaptiveGeometricController::thrust_axis_error_scale(b, a, b), 0.0);
+  EXPECT_EQ(AdaptiveGeometricController::thrust_axis_error_scale(std::numbers::pi, a, b), 0.0);
+  // Position mode, hover reference: level body -> T = |f| (4.7) exactly; upside down ->
+  // T = min(|f|, m_bar g), flagged, and the mass law paused.
+  const AdaptiveGeometricParams params = AdaptiveGeometricParams::thesis_parrot_mini();
+  trajectory::ReferencePoint ref;
+  ref.position_ned_m = Vec3(0.0, 0.0, -5.0);
+  dynamics::RigidBodyState x;
+  x.position_ned_m = Vec3(0.0, 0.0, -4.0);  // 1 m low: |f| > m g
+  x.velocity_ned_mps = Vec3(0.0, 0.0, 1.0);
+  AdaptiveGeometricController level(params);
+  const double T_level = level.update(x, ref, 0.002).thrust_N;
+  EXPECT_NEAR(T_level, std::min(level.status().thrust_vector_ned_N.norm(), params.max_thrust_N), 1e-12);
+  EXPECT_FALSE(level.status().saturation.thrust_reduced_for_attitude);
+  x.R_ned_from_body = math::so3_exp(Vec3(std::numbers::pi * 0.99, 0.0, 0.0));
+  AdaptiveGeometricController inverted(params);
+  const double T_inv = inverted.update(x, ref, 0.002).thrust_N;
+  EXPECT_GT(inverted.status().thrust_vector_ned_N.norm(), params.initial_mass_kg * params.gravity_mps2);
+  EXPECT_NEAR(T_inv, params.initial_mass_kg * params.gravity_mps2, 1e-12);
+  EXPECT_TRUE(inverted.status().saturation.thrust_reduced_for_attitude);
+  EXPECT_EQ(inverted.mass_estimate_kg(), params.initial_mass_kg);
 }
 
 // Thm 4.5.1 on the real plant: attitude-only tracking of a tumbling reference with a

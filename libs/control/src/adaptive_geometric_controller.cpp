@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -19,7 +20,30 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
+bool is_diagonal(const Mat3& m) { return (m - Mat3(m.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0; }
+
+/// Gains per unit inertia of the scheduled law: k_i = K(i, i) / J_bar0(i, i).
+Vec3 gains_per_inertia(const Mat3& K, const Mat3& J0) { return K.diagonal().cwiseQuotient(J0.diagonal()); }
+
+/// (4.19) for the scheduled gains at a diagonal true inertia J: K = diag(k) J.
+void check_scheduled_gain_condition(const AdaptiveGeometricParams& P, const Vec3& J_diag, const char* where) {
+  GainConditionInputs g;
+  g.Kr = gains_per_inertia(P.Kr_Nm_per_rad, P.initial_inertia_kgm2).cwiseProduct(J_diag).asDiagonal();
+  g.Kw = gains_per_inertia(P.Kw_Nms_per_rad, P.initial_inertia_kgm2).cwiseProduct(J_diag).asDiagonal();
+  g.inertia_min_eigenvalue_kgm2 = J_diag.minCoeff();
+  g.inertia_max_eigenvalue_kgm2 = J_diag.maxCoeff();
+  g.c = P.c_per_s;
+  check_gain_condition(g, where);
+}
+
 }  // namespace
+
+double AdaptiveGeometricController::thrust_axis_error_scale(double theta_rad, double start_rad, double end_rad) {
+  if (theta_rad <= start_rad) return 1.0;
+  if (theta_rad >= end_rad) return 0.0;
+  // Raised cosine: C^1 at both ends, monotone.
+  return 0.5 * (1.0 + std::cos(std::numbers::pi * (theta_rad - start_rad) / (end_rad - start_rad)));
+}
 
 void AdaptiveGeometricParams::validate() const {
   const std::string p = "AdaptiveGeometricParams.";
@@ -81,13 +105,31 @@ void AdaptiveGeometricParams::validate() const {
     throw std::invalid_argument(p + "max_thrust_N: expected > min_thrust_N (may be +infinity)");
   }
   detail::require_positive(min_force_N, p + "min_force_N");
+  if (!(thrust_axis_error_blend_start_rad > 0.0) ||
+      !(thrust_axis_error_blend_end_rad > thrust_axis_error_blend_start_rad) ||
+      !(thrust_axis_error_blend_end_rad <= std::numbers::pi)) {
+    throw std::invalid_argument(p + "thrust_axis_error_blend_start_rad / thrust_axis_error_blend_end_rad: expected "
+                                    "0 < start < end <= pi, got " + std::to_string(thrust_axis_error_blend_start_rad) +
+                                " / " + std::to_string(thrust_axis_error_blend_end_rad));
+  }
+  if (!(attitude_error_saturation_rad > 0.0) || !(attitude_error_saturation_rad <= std::numbers::pi)) {
+    throw std::invalid_argument(p + "attitude_error_saturation_rad: expected in (0, pi] (pi = off), got " +
+                                std::to_string(attitude_error_saturation_rad));
+  }
+  if (scale_attitude_gains_with_inertia_estimate) {
+    if (!is_diagonal(Kr_Nm_per_rad) || !is_diagonal(Kw_Nms_per_rad)) {
+      throw std::invalid_argument(p + "Kr_Nm_per_rad, Kw_Nms_per_rad: expected diagonal matrices when "
+                                      "scale_attitude_gains_with_inertia_estimate is on (per-axis scheduling)");
+    }
+  }
 }
 
 AdaptiveGeometricParams AdaptiveGeometricParams::for_vehicle(double mass_kg, const Mat3& inertia_kgm2,
                                                              double mass_min_kg, double mass_max_kg,
                                                              const Vec3& inertia_max_diag_kgm2,
                                                              double attitude_bandwidth_radps,
-                                                             double position_gain_per_s) {
+                                                             double position_gain_per_s,
+                                                             double yaw_bandwidth_radps) {
   AdaptiveGeometricParams p;
   p.initial_mass_kg = mass_kg;
   p.initial_inertia_kgm2 = inertia_kgm2;
@@ -95,6 +137,17 @@ AdaptiveGeometricParams AdaptiveGeometricParams::for_vehicle(double mass_kg, con
   const double zeta = 0.9;
   p.Kr_Nm_per_rad = wn * wn * inertia_kgm2;
   p.Kw_Nms_per_rad = 2.0 * zeta * wn * inertia_kgm2;
+  if (!(yaw_bandwidth_radps >= 0.0) || !std::isfinite(yaw_bandwidth_radps)) {
+    throw std::invalid_argument("AdaptiveGeometricParams::for_vehicle: yaw_bandwidth_radps: expected finite >= 0 "
+                                "(0 = attitude_bandwidth_radps), got " + std::to_string(yaw_bandwidth_radps));
+  }
+  if (yaw_bandwidth_radps > 0.0) {
+    // Scale row and column 2 so K stays symmetric (J may have products of inertia).
+    const double q = yaw_bandwidth_radps / wn;
+    const Vec3 s_r(1.0, 1.0, q), s_w(1.0, 1.0, std::sqrt(q));
+    p.Kr_Nm_per_rad = s_r.asDiagonal() * p.Kr_Nm_per_rad * s_r.asDiagonal();
+    p.Kw_Nms_per_rad = s_w.asDiagonal() * p.Kw_Nms_per_rad * s_w.asDiagonal();
+  }
   p.Kp_per_s = position_gain_per_s * Mat3::Identity();
   p.Kv_per_s = position_gain_per_s * Mat3::Identity();
   const double half_width = 0.5 * (mass_max_kg - mass_min_kg);
@@ -195,7 +248,22 @@ AdaptiveGeometricParams AdaptiveGeometricParams::without_adaptation() const {
 AdaptiveGeometricController::AdaptiveGeometricController(const AdaptiveGeometricParams& params)
     : params_(params) {
   params_.validate();
-  if (params_.adapt_inertia) {
+  if (params_.adapt_inertia && params_.scale_attitude_gains_with_inertia_estimate) {
+    // The proof's gains are K(J) of the true J; check (4.19) at both ends of the set the
+    // true inertia may take: J_bar(0) and the largest diagonal the projection admits.
+    // (4.21), (4.22) are invariant under a uniform scaling of J, so this covers the thesis
+    // jump (51x on every axis to within 1 %).
+    Vec3 J_top;
+    for (int i = 0; i < 3; ++i) {
+      J_top(i) = params_.inertia_projection_center_kgm2(i, i) + params_.inertia_projection[static_cast<std::size_t>(i)].radius;
+    }
+    check_scheduled_gain_condition(params_, params_.initial_inertia_kgm2.diagonal(),
+                                   "AdaptiveGeometricController (scheduled gains at J_bar(0); "
+                                   "AdaptiveGeometricParams.c_per_s, Kr_Nm_per_rad, Kw_Nms_per_rad)");
+    check_scheduled_gain_condition(params_, J_top,
+                                   "AdaptiveGeometricController (scheduled gains at the largest projected J; "
+                                   "AdaptiveGeometricParams.c_per_s, Kr_Nm_per_rad, Kw_Nms_per_rad)");
+  } else if (params_.adapt_inertia) {
     GainConditionInputs g;
     g.Kr = params_.Kr_Nm_per_rad;
     g.Kw = params_.Kw_Nms_per_rad;
@@ -260,6 +328,20 @@ dynamics::ThrustTorque AdaptiveGeometricController::update(const dynamics::Rigid
     desired = desired_attitude_from_thrust(f, ref.yaw_rad, ref.yaw_rate_radps,
                                            ref.yaw_acceleration_radps2, R.col(2), P.min_force_N);
     thrust_N = f.force_ned_N.norm();  // (4.7)
+    if (thrust_N > P.min_force_N) {
+      // Large-error deviation from (4.7), see thrust_axis_error_blend_start_rad.
+      const double cos_theta = std::clamp(-R.col(2).dot(f.force_ned_N) / thrust_N, -1.0, 1.0);
+      const double scale = thrust_axis_error_scale(std::acos(cos_theta), P.thrust_axis_error_blend_start_rad,
+                                                   P.thrust_axis_error_blend_end_rad);
+      // T = sigma |f| + (1 - sigma) min(|f|, m_bar g): far from R_d the collective drops to
+      // at most the weight. Not to 0: with thrust-first allocation the collective sets
+      // the rotors' room for differential thrust, and at the lower rotor limit there is
+      // none; the hover collective (mid-range on a typical vehicle) gives about the
+      // largest torque while pushing the inverted vehicle down by at most 1 g.
+      const double recovery_N = std::min(thrust_N, m_bar * P.gravity_mps2);
+      s.saturation.thrust_reduced_for_attitude = scale < 1.0 && recovery_N < thrust_N;
+      thrust_N = scale * thrust_N + (1.0 - scale) * recovery_N;
+    }
     s.velocity_error_ned_mps = e_v;
     s.thrust_vector_ned_N = f.force_ned_N;
     mass_regressor = -e_v.dot(u);  // v~^T (K_v v~ + p~ + g e3 - v_r'), (4.2)
@@ -290,15 +372,37 @@ dynamics::ThrustTorque AdaptiveGeometricController::update(const dynamics::Rigid
   const Mat3& J_bar = inertia_estimate_kgm2_;
   const Mat3 Jl_inv = math::so3_left_jacobian_inverse(r);
 
-  // Torque (4.17) with the compensation (5.11).
+  // Gains: fixed (4.17), or scheduled with J_bar (scale_attitude_gains_with_inertia_estimate).
+  Vec3 k_r = Vec3::Zero(), k_w = Vec3::Zero();
+  if (P.scale_attitude_gains_with_inertia_estimate) {
+    k_r = gains_per_inertia(P.Kr_Nm_per_rad, P.initial_inertia_kgm2);
+    k_w = gains_per_inertia(P.Kw_Nms_per_rad, P.initial_inertia_kgm2);
+    last_Kr_ = k_r.cwiseProduct(J_bar.diagonal()).asDiagonal();
+    last_Kw_ = k_w.cwiseProduct(J_bar.diagonal()).asDiagonal();
+  } else {
+    last_Kr_ = P.Kr_Nm_per_rad;
+    last_Kw_ = P.Kw_Nms_per_rad;
+  }
+
+  // Torque (4.17) with the compensation (5.11); the proportional term saturated at large
+  // errors (attitude_error_saturation_rad).
+  const double r_norm = r.norm();
+  const Vec3 r_fb = r_norm > P.attitude_error_saturation_rad ? Vec3(r * (P.attitude_error_saturation_rad / r_norm)) : r;
   const Vec3 torque = J_bar * a_d - J_bar * w.cross(w_d) + w.cross(J_bar * w) +
-                      Jl_inv.transpose() * (P.Kr_Nm_per_rad * r) + P.Kw_Nms_per_rad * w_err -
-                      compensation_.torque_body_Nm;
+                      Jl_inv.transpose() * (last_Kr_ * r_fb) + last_Kw_ * w_err - compensation_.torque_body_Nm;
 
   // Inertia adaptation (4.18) as re-derived from dV5/dt, projected per column (Prop. 4.5.2).
   const Vec3 e = w_err + P.c_per_s * r;
   last_inertia_regressor_ = e * a_d.transpose() + e * (w_d.transpose() * math::hat(w)) -
                             math::hat(w) * e * w.transpose();
+  if (P.scale_attitude_gains_with_inertia_estimate) {
+    // Extension for the scheduled gains: -K(J_bar) = -K(J) + K(J~) puts
+    // e^T (J_l^-T diag(k_r) diag(J~) r~ + diag(k_w) diag(J~) w~) into dV5/dt, i.e.
+    // tr(J~^T diag(k_r (J_l^-1 e) r~ + k_w e w~)) elementwise on the diagonal.
+    const Vec3 Jl_inv_e = Jl_inv * e;
+    last_inertia_regressor_.diagonal() +=
+        k_r.cwiseProduct(Jl_inv_e).cwiseProduct(r_fb) + k_w.cwiseProduct(e).cwiseProduct(w_err);
+  }
   if (P.adapt_inertia && dt_s > 0.0) {
     for (int i = 0; i < 3; ++i) {
       const auto step = projected_euler_step<3>(
@@ -311,7 +415,8 @@ dynamics::ThrustTorque AdaptiveGeometricController::update(const dynamics::Rigid
   }
   // Mass adaptation (4.2) with projection (Prop. 4.4.1); position mode only, and paused
   // while the thrust is clamped (anti-windup).
-  const bool thrust_clamped = s.saturation.thrust_at_min || s.saturation.thrust_at_max;
+  const bool thrust_clamped =
+      s.saturation.thrust_at_min || s.saturation.thrust_at_max || s.saturation.thrust_reduced_for_attitude;
   if (P.adapt_mass && dt_s > 0.0 && ref.mode == ReferenceMode::kPosition && !thrust_clamped) {
     const auto step = projected_euler_step<1>(
         Eigen::Matrix<double, 1, 1>(mass_estimate_kg_), Eigen::Matrix<double, 1, 1>(mass_regressor),

@@ -8,6 +8,10 @@
 //   f  = m_bar (-K_v v~ - p~ - g e3 + v_r') - f_a_hat                      (4.1), (5.10)
 //   m_bar' = Proj_gamma_m(m_bar, v~^T (K_v v~ + p~ + g e3 - v_r'))        (4.2), Prop. 4.4.1
 //   T = |f| (4.7),  z_d = -f/|f| (4.8 in our sign convention),  R_d from z_d and psi_ref.
+//   Deviation (large attitude errors): T = sigma |f| + (1 - sigma) min(|f|, m_bar g),
+//   theta_f = angle between the body thrust axis -R e3 and f; sigma = 1 up to
+//   thrust_axis_error_blend_start_rad (45 deg: (4.7) unchanged near R_d), a raised-cosine
+//   blend to 0 at thrust_axis_error_blend_end_rad (90 deg) and 0 beyond. See the field.
 // w_d, w_d' are the flatness feed-forward: derivatives of R_d with f' and f'' replaced
 // by their reference parts m_bar j_ref, m_bar s_ref (Mellinger & Kumar [105]); see
 // libs/control/README.md. While the thrust is clamped (f not realised) the mass law is
@@ -19,6 +23,10 @@
 //         - tau_a_hat                                                       (4.17), (5.11)
 //   J_bar' = Proj_gamma_J(J_bar, e a_d^T + e w_d^T hat(w) - hat(w) e w^T), e = w~ + c r~
 //                                                    (4.18) re-derived, Prop. 4.5.2 per column
+// Optional deviation (scale_attitude_gains_with_inertia_estimate, default off): K_r, K_w
+// scheduled with J_bar per axis, K_r,ii = (K_r0,ii / J_bar0,ii) J_bar_ii (same for K_w),
+// and (4.18) extended by the exactly matching regressor terms; see the field comment and
+// libs/control/README.md.
 // with w_d = R_d^b (D w_d), a_d = R_d^b (D w_d') in the body frame.
 //
 // Attitude-only mode (reference.mode == kAttitude, thesis 4.6.2): the position loop and
@@ -54,6 +62,58 @@ struct AdaptiveGeometricParams {
 
   bool adapt_mass = true;
   bool adapt_inertia = true;
+
+  /// DEVIATION from (4.17)/(4.18), off by default (then the thesis law is unchanged).
+  /// When on, the attitude gains follow the inertia estimate per axis:
+  ///   K_r = diag(k_r) diag(J_bar),  K_w = diag(k_w) diag(J_bar),
+  ///   k_r,i = Kr_Nm_per_rad(i,i) / initial_inertia_kgm2(i,i)  (w_n^2 for for_vehicle's gains),
+  ///   k_w,i = Kw_Nms_per_rad(i,i) / initial_inertia_kgm2(i,i) (2 zeta w_n),
+  /// so the attitude loop keeps its bandwidth and damping when the true J changes (thesis
+  /// 4.6.3: 51x) instead of dropping to w_n / sqrt(51) with zeta / sqrt(51). Writing
+  /// K(J_bar) = K(J) - K(J~) (J~ = J - J_bar) the closed loop is that of Thm 4.5.1 with the
+  /// constant gains K(J) of the TRUE inertia plus terms linear in J~; (4.18) is extended by
+  /// their exact regressor, on the diagonal:
+  ///   G_ii += k_r,i (J_l(r~)^-1 e)_i r~_i + k_w,i e_i w~_i,
+  /// so dV5/dt keeps the thesis form with K(J) (4.19 checked at both ends of the inertia
+  /// set). These terms are the feedback acceleration times e, large whenever the loop rings:
+  /// unlike (4.18), which sees only desired accelerations and gyroscopic terms, the
+  /// extended law identifies J from the errors a wrong J causes. Requires diagonal
+  /// Kr_Nm_per_rad and Kw_Nms_per_rad (validate()). The thesis does not analyse time-
+  /// varying gains; with adapt_inertia off J_bar = J_bar(0) and the gains are the fixed ones.
+  bool scale_attitude_gains_with_inertia_estimate = false;
+
+  /// Collective thrust at large attitude errors (deviation from T = |f| (4.7)). theta_f is
+  /// the angle between the body thrust axis -R e3 and the commanded force f:
+  ///   T = sigma |f| + (1 - sigma) min(|f|, m_bar g),
+  ///   sigma = 1                                                theta_f <= start
+  ///   sigma = (1 + cos(pi (theta_f - start) / (end - start))) / 2  start < theta_f < end
+  ///   sigma = 0                                                theta_f >= end.
+  /// Why: with T = |f| an upside-down vehicle pushes itself towards the ground while its
+  /// position loop asks for ever more thrust; with thrust-first allocation that leaves
+  /// ~10 % of the rotor range for the torque that must turn it back (179 deg test: +-160
+  /// deg oscillation, never braked). The floor min(|f|, m_bar g) is deliberate: at T = 0
+  /// (e.g. T = max(0, f . (-R e3))) every rotor sits at its minimum speed and the same
+  /// allocator has NO room for differential thrust; the hover collective is near the
+  /// middle of the rotor range, where the roll/pitch authority is largest, and pushes the
+  /// inverted vehicle down by at most 1 g. Near R_d (theta_f <= 45 deg, every nominal flight) the
+  /// thesis law is unchanged; the stability result of Thm 4.4.1/4.5.1 is local in the
+  /// attitude anyway (V5 > 0 needs |r~| < pi and (4.19) is derived on that set), so the
+  /// blend only changes the recovery from attitudes where no guarantee exists. The mass
+  /// law pauses while T < |f| (f not realised, as for the clamp). Position mode only.
+  /// Radians, 0 < start < end <= pi.
+  double thrust_axis_error_blend_start_rad = 0.7853981633974483;  // 45 deg
+  double thrust_axis_error_blend_end_rad = 1.5707963267948966;    // 90 deg
+
+  /// Saturation of the proportional attitude term (deviation from (4.17) for large
+  /// errors): K_r r~ is replaced by K_r r~ min(1, attitude_error_saturation_rad / |r~|).
+  /// Why: from 179 deg the unsaturated term asks ~10x the rotors' torque; the vehicle
+  /// accelerates to ~36 rad/s before the sign change of K_r r~ + K_w w~ calls for braking,
+  /// and the 20/30 ms rotor lag then reverses the differential thrust ~3 rad too late
+  /// (it swung through level to -160 deg). With the saturation the rate at which the
+  /// damping term balances the proportional one is ~ (K_r / K_w) attitude_error_saturation_rad,
+  /// which the rotors can brake. For |r~| <= attitude_error_saturation_rad the thesis law
+  /// is unchanged (V5, Thm 4.5.1: local result). Radians, in (0, pi]; pi = off.
+  double attitude_error_saturation_rad = 3.141592653589793;
 
   /// Prop. 4.4.1: m_bar stays within |m_bar - centre| <= radius + epsilon. The thesis
   /// centre is 0; we centre at a nominal value so the set excludes m_bar <= 0
@@ -102,11 +162,16 @@ struct AdaptiveGeometricParams {
   /// [lambda_min(J), max(inertia_max_diag)]. Throws std::invalid_argument if
   /// inertia_max_diag_i < J_ii. For a slow control loop pick the bandwidths with
   /// recommended_attitude_bandwidth_radps / recommended_position_gain_per_s.
+  /// yaw_bandwidth_radps > 0 replaces w_n on the yaw axis (K_r,zz, K_w,zz); 0 = w_n. Yaw
+  /// authority is the rotors' drag torque, ~20x less than roll/pitch on the Parrot: a
+  /// 40 rad/s yaw loop saturates on any yaw error and its J_l^-T coupling then disturbs
+  /// roll/pitch (179 deg recovery, 4.6.3 helix with scheduled gains: 10 rad/s works).
   static AdaptiveGeometricParams for_vehicle(double mass_kg, const Eigen::Matrix3d& inertia_kgm2,
                                              double mass_min_kg, double mass_max_kg,
                                              const Eigen::Vector3d& inertia_max_diag_kgm2,
                                              double attitude_bandwidth_radps = kDefaultAttitudeBandwidthRadps,
-                                             double position_gain_per_s = kDefaultPositionGainPerS);
+                                             double position_gain_per_s = kDefaultPositionGainPerS,
+                                             double yaw_bandwidth_radps = 0.0);
   /// min(20, 0.2 / control_period_s) rad/s: w_n Ts <= 0.2 for a discrete (zero-order
   /// hold) attitude loop. 10 rad/s at 50 Hz (thesis 5.6.3), 20 rad/s at 500 Hz.
   static double recommended_attitude_bandwidth_radps(double control_period_s);
@@ -138,14 +203,22 @@ class AdaptiveGeometricController final : public Controller {
   const AdaptiveGeometricParams& params() const { return params_; }
   double mass_estimate_kg() const { return mass_estimate_kg_; }
   const Eigen::Matrix3d& inertia_estimate_kgm2() const { return inertia_estimate_kgm2_; }
-  /// Right-hand side of (4.18) before projection at the last update (for tests).
+  /// Right-hand side of (4.18) before projection at the last update (for tests); with
+  /// scale_attitude_gains_with_inertia_estimate it includes the extension terms.
   const Eigen::Matrix3d& last_inertia_regressor() const { return last_inertia_regressor_; }
+  /// K_r, K_w used at the last update (the fixed ones unless the gains are scheduled).
+  const Eigen::Matrix3d& last_Kr_Nm_per_rad() const { return last_Kr_; }
+  const Eigen::Matrix3d& last_Kw_Nms_per_rad() const { return last_Kw_; }
+  /// sigma(theta) of the thrust blend (1 for theta <= start, 0 for theta >= end).
+  static double thrust_axis_error_scale(double theta_rad, double start_rad, double end_rad);
 
  private:
   AdaptiveGeometricParams params_;
   double mass_estimate_kg_;
   Eigen::Matrix3d inertia_estimate_kgm2_;
   Eigen::Matrix3d last_inertia_regressor_ = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d last_Kr_ = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d last_Kw_ = Eigen::Matrix3d::Zero();
   DisturbanceCompensation compensation_;
   ControllerStatus status_;
 };

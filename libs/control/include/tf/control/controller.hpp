@@ -34,6 +34,9 @@ struct SaturationFlags {
   bool thrust_direction_degenerate = false;
   bool mass_projection_active = false;     ///< Prop. 4.4.1 projection changed m_bar'
   bool inertia_projection_active = false;  ///< Prop. 4.5.2 projection changed J_bar'
+  /// The collective was cut below |f| because the body thrust axis is far from the
+  /// commanded force direction (AdaptiveGeometricParams::thrust_axis_error_blend_*).
+  bool thrust_reduced_for_attitude = false;
 };
 
 /// Everything a log or a test wants to see after an update.
