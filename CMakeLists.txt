@@ -33,6 +33,7 @@ include(cmake/TrustflyTargets.cmake)
 add_subdirectory(idl)
 add_subdirectory(libs)
 add_subdirectory(services)
+add_subdirectory(foreign)  # Fast DDS participant; option TRUSTFLY_BUILD_FOREIGN (default ON) in foreign/CMakeLists.txt
 if(TRUSTFLY_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

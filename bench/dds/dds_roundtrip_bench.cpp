@@ -38,10 +38,12 @@ namespace {
 
 constexpr tfd::TopicSpec kPing{"bench_ping", "trustfly/bench/ping", "trustfly::GroundEffectSelection",
                                tfd::Reliability::kReliable, tfd::Durability::kVolatile, 1,
-                               std::chrono::nanoseconds(0), std::chrono::nanoseconds(0), "bench", "", ""};
+                               std::chrono::nanoseconds(0), std::chrono::nanoseconds(0), "bench", "", "",
+                               tfd::DestinationOrder::kBySourceTimestamp};
 constexpr tfd::TopicSpec kPong{"bench_pong", "trustfly/bench/pong", "trustfly::GroundEffectSelection",
                                tfd::Reliability::kReliable, tfd::Durability::kVolatile, 1,
-                               std::chrono::nanoseconds(0), std::chrono::nanoseconds(0), "bench", "", ""};
+                               std::chrono::nanoseconds(0), std::chrono::nanoseconds(0), "bench", "", "",
+                               tfd::DestinationOrder::kBySourceTimestamp};
 
 struct Stats {
   double median_us = 0, p99_us = 0, mean_us = 0;

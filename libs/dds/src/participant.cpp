@@ -5,6 +5,7 @@
 #include <mutex>
 #include <string>
 
+#include "tf/dds/compatibility.hpp"
 #include "tf/dds/error.hpp"
 
 namespace tf::dds {
@@ -75,9 +76,11 @@ Participant::Participant(const ParticipantOptions& options) : domain_id_(options
     check(handle, "creating DDS participant on domain " + std::to_string(domain_id_));
   }
   entity_ = Entity(handle);
+  if (options.watch_compatibility) watch_ = std::make_unique<CompatibilityWatch>(handle);
 }
 
 Participant::~Participant() {
+  watch_.reset();
   if (entity_) {
     entity_.reset();
     DomainRegistry::instance().release(domain_id_);

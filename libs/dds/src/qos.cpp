@@ -44,8 +44,11 @@ Qos make_qos(const TopicSpec& spec, const QosOverrides& overrides) {
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC,
                       spec.liveliness_lease.count() > 0 ? spec.liveliness_lease.count()
                                                         : DDS_INFINITY);
-  // Source timestamps order samples by when the writer produced them.
-  dds_qset_destination_order(q, DDS_DESTINATIONORDER_BY_SOURCE_TIMESTAMP);
+  // Source timestamps order samples by when the writer produced them; topics written by
+  // other vendors' programs keep the default (see TopicSpec::destination_order).
+  dds_qset_destination_order(q, spec.destination_order == DestinationOrder::kBySourceTimestamp
+                                    ? DDS_DESTINATIONORDER_BY_SOURCE_TIMESTAMP
+                                    : DDS_DESTINATIONORDER_BY_RECEPTION_TIMESTAMP);
   return qos;
 }
 

@@ -104,6 +104,7 @@ RawReader::RawReader(const Participant& participant, const TopicSpec& spec, cons
   const Qos qos = make_qos(spec, overrides);
   endpoint_ = Entity(check(dds_create_reader(participant.handle(), topic_.handle(), qos.get(), nullptr),
                            what("creating raw reader")));
+  watch_compatibility(false);
   waitset_ = Entity(check(dds_create_waitset(participant.handle()), what("creating waitset")));
   condition_ = Entity(check(dds_create_readcondition(handle(), DDS_ANY_STATE), what("creating read condition")));
   check(dds_waitset_attach(waitset_.handle(), condition_.handle(), 0), what("attaching read condition"));
@@ -142,6 +143,7 @@ RawWriter::RawWriter(const Participant& participant, const TopicSpec& spec, cons
   const Qos qos = make_qos(spec, overrides);
   endpoint_ = Entity(check(dds_create_writer(participant.handle(), topic_.handle(), qos.get(), nullptr),
                            what("creating raw writer")));
+  watch_compatibility(true);
 }
 
 void RawWriter::write(std::span<const std::byte> cdr, std::int64_t source_timestamp_ns) {

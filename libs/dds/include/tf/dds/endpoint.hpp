@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "tf/dds/compatibility.hpp"
 #include "tf/dds/entity.hpp"
 #include "tf/dds/error.hpp"
 #include "tf/dds/participant.hpp"
@@ -40,11 +41,24 @@ class EndpointBase {
   dds_entity_t handle() const noexcept { return endpoint_.handle(); }
   const TopicSpec& spec() const noexcept { return *spec_; }
 
+  /// Warnings about peers on this topic that can never match this endpoint (another
+  /// type, incompatible QoS), each also logged when found; empty without a watch.
+  std::vector<CompatibilityWarning> compatibility_warnings() const;
+
  protected:
   EndpointBase(const Participant& participant, const TopicSpec& spec,
                const dds_topic_descriptor_t* descriptor)
       : participant_(participant.handle()), spec_(&spec),
-        topic_(create_topic(participant, spec, descriptor)) {}
+        topic_(create_topic(participant, spec, descriptor)), watch_(participant.compatibility()) {}
+  ~EndpointBase() {
+    if (watch_ != nullptr && endpoint_) watch_->remove_local(endpoint_.handle());
+  }
+  EndpointBase(EndpointBase&&) noexcept = default;
+  EndpointBase& operator=(EndpointBase&&) noexcept = default;
+  /// Registers the created endpoint with the participant's compatibility watch.
+  void watch_compatibility(bool writer) {
+    if (watch_ != nullptr) watch_->add_local(handle(), spec_->name, spec_->type_name, writer);
+  }
   std::string what(std::string_view action) const {
     return std::string(action) + " on topic '" + std::string(spec_->name) + "'";
   }
@@ -53,6 +67,7 @@ class EndpointBase {
   const TopicSpec* spec_;
   Entity topic_;     // destroyed after endpoint_ (declaration order)
   Entity endpoint_;
+  CompatibilityWatch* watch_ = nullptr;
 };
 
 class RawWriterImpl;
@@ -66,6 +81,7 @@ class Writer : public EndpointBase {
     const Qos qos = make_qos(spec, overrides);
     endpoint_ = Entity(check(dds_create_writer(participant.handle(), topic_.handle(), qos.get(), nullptr),
                              what("creating writer")));
+    watch_compatibility(true);
   }
 
   /// Publishes with the current time as source timestamp.
@@ -115,6 +131,7 @@ class Reader : public EndpointBase {
     waitset_ = Entity(check(dds_create_waitset(participant.handle()), what("creating waitset")));
     condition_ = Entity(check(dds_create_readcondition(handle(), DDS_ANY_STATE), what("creating read condition")));
     check(dds_waitset_attach(waitset_.handle(), condition_.handle(), 0), what("attaching read condition"));
+    watch_compatibility(false);
   }
   ~Reader() {
     // Stop callbacks before the callback holder goes away (dds_set_listener waits for a

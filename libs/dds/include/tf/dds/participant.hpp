@@ -5,6 +5,7 @@
 #include <dds/dds.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "tf/dds/entity.hpp"
@@ -16,7 +17,12 @@ struct ParticipantOptions {
   /// Cyclone configuration (an XML fragment or file:// URI). Empty: $CYCLONEDDS_URI if
   /// set, else the built-in loopback configuration.
   std::string config;
+  /// Warn (spdlog) about remote endpoints on our topics that can never match ours:
+  /// another type name or incompatible QoS (tf/dds/compatibility.hpp).
+  bool watch_compatibility = true;
 };
+
+class CompatibilityWatch;
 
 /// The loopback configuration built into this binary.
 const std::string& builtin_loopback_config();
@@ -34,10 +40,14 @@ class Participant {
 
   dds_entity_t handle() const noexcept { return entity_.handle(); }
   std::uint32_t domain_id() const noexcept { return domain_id_; }
+  /// The participant's compatibility watch (nullptr when switched off). Writers and
+  /// Readers register with it.
+  CompatibilityWatch* compatibility() const noexcept { return watch_.get(); }
 
  private:
   std::uint32_t domain_id_;
   Entity entity_;
+  std::unique_ptr<CompatibilityWatch> watch_;  // reset before entity_ (its readers are children)
 };
 
 }  // namespace tf::dds

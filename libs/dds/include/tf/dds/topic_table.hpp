@@ -12,6 +12,8 @@ namespace tf::dds {
 
 enum class Reliability { kBestEffort, kReliable };
 enum class Durability { kVolatile, kTransientLocal };
+/// How readers order samples of one instance from several writers.
+enum class DestinationOrder { kBySourceTimestamp, kByReceptionTimestamp };
 
 struct TopicSpec {
   std::string_view id;         ///< short handle used in code and configs, e.g. "state_measured"
@@ -28,6 +30,10 @@ struct TopicSpec {
   std::string_view publisher;    ///< who writes it
   std::string_view rate;         ///< when it is written
   std::string_view description;  ///< what it carries
+  /// By source timestamp on our own streams. Topics that programs on other DDS vendors
+  /// write use the DDS default, by reception: a reader asking for source order never
+  /// matches a writer that cannot offer it (eProsima Fast DDS 2.9 cannot).
+  DestinationOrder destination_order;
 };
 
 /// Every topic, in a stable order.
