@@ -9,6 +9,7 @@ RUN_DIR ?= runs/$(shell date -u +%Y%m%dT%H%M%SZ)
 
 deps:
 	bash scripts/install-deps
+	bash scripts/install-node-deps
 
 build: deps
 	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release

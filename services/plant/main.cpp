@@ -6,12 +6,14 @@
 #include <time.h>
 
 #include <fstream>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
 #include "tf/bridge/messages.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
+#include "tf/dds/matched.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/roles.hpp"
@@ -40,16 +42,30 @@ struct PlantEndpoints {
     measured.write(bridge::to_message(stamp, plant.measured(), plant.measured_extras()));
   }
 
-  // Volatile topics: state 0 must not go out before the peers listen.
+  // Volatile topics: state 0 must not go out before the peers listen. "Some reader is
+  // matched" is not enough (a logger may be that reader): the participant that writes
+  // the wrench must be among the readers of the true state, and the one that writes the
+  // command among the readers of the measured state.
   void wait_for_peers(nanoseconds timeout) {
-    require(truth.wait_for_readers(1, timeout),
-            "no reader of 'trustfly/state/true' (the disturbance service) appeared within the peer timeout");
-    require(measured.wait_for_readers(1, timeout),
-            "no reader of 'trustfly/state/measured' (the controller) appeared within the peer timeout");
     require(command.wait_for_writers(1, timeout),
             "no writer of 'trustfly/actuator/command' (the controller) appeared within the peer timeout");
     require(wrench.wait_for_writers(1, timeout),
             "no writer of 'trustfly/disturbance/wrench' (the disturbance service) appeared within the peer timeout");
+    const auto give_up = Clock::now() + timeout;
+    auto listening = [&](const auto& writer, const auto& peer_reader) {
+      return dds::includes_all(dds::matched_participants(writer.handle()),
+                               dds::matched_participants(peer_reader.handle()));
+    };
+    while (!listening(truth, wrench)) {
+      require(Clock::now() < give_up,
+              "the disturbance service's reader of 'trustfly/state/true' did not appear within the peer timeout");
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    while (!listening(measured, command)) {
+      require(Clock::now() < give_up,
+              "the controller's reader of 'trustfly/state/measured' did not appear within the peer timeout");
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
   }
 
   dds::Writer<trustfly_VehicleState> truth;

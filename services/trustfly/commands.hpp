@@ -16,6 +16,8 @@ struct GlobalOptions {
 using Action = std::function<int()>;
 
 void register_topics(CLI::App& app, Action& action);
+/// `trustfly log info|recover` (cmd_log.cpp).
+void register_log(CLI::App& app, Action& action);
 void register_sim(CLI::App& app, const GlobalOptions& global, Action& action);
 
 }  // namespace tf::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   tf::cli::Action action;
   tf::cli::register_topics(app, action);
   tf::cli::register_sim(app, global, action);
+  tf::cli::register_log(app, action);
 
   try {
     app.parse(argc, argv);

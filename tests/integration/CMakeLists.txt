@@ -7,3 +7,6 @@ trustfly_test(NAME realtime_failsafe_test SOURCES realtime_failsafe_test.cpp DEP
               LABELS integration TIMEOUT 120)
 add_dependencies(realtime_failsafe_test trustfly-plant trustfly-disturbance trustfly-controller)
 set_tests_properties(realtime_failsafe_test PROPERTIES RUN_SERIAL TRUE)  # wall-clock paced
+
+trustfly_test(NAME logger_test SOURCES logger_test.cpp DEPS trustfly::mcap trustfly::dds trustfly::idl_text trustfly::scenario LABELS integration TIMEOUT 300)
+add_dependencies(logger_test trustfly-logger trustfly trustfly-plant trustfly-disturbance trustfly-controller)

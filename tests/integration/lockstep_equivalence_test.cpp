@@ -89,6 +89,6 @@ TEST(LockstepPeers, MissingControllerEndsTheRunNamingTheTopic) {
   EXPECT_NE(*code, 0);
   const std::string text = read_file(log);
   std::filesystem::remove(log);
-  EXPECT_NE(text.find("trustfly/state/measured"), std::string::npos) << text;
+  EXPECT_NE(text.find("(the controller)"), std::string::npos) << text;
   EXPECT_NE(text.find("[plant]"), std::string::npos) << text;
 }

@@ -1,0 +1,233 @@
+// bench_logger: how fast trustfly-logger records without loss, beside what DDS itself
+// carries on this machine, measured in one command.
+//   1. raw DDS: this process publishes as fast as reliable keep-all allows to a sink
+//      process (this binary, `sink` mode) that takes the samples as raw CDR and drops them;
+//   2. logger, flat out: the same publisher, trustfly-logger recording to a file;
+//   3. logger, paced: the target rate (default 10,000 samples/s over four topics) for a
+//      while, then the file is read back: recorded == published means no loss, and the
+//      logger's peak RSS is reported.
+// Usage: bench_logger [--seconds S] [--rate N] [--paced-seconds S] [--dir DIR]
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tf/dds/endpoint.hpp"
+#include "tf/dds/raw.hpp"
+#include "tf/mcap/reader.hpp"
+
+extern char** environ;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace tfd = tf::dds;
+std::atomic<bool> g_stop{false};
+
+tfd::QosOverrides keep_all() {
+  tfd::QosOverrides o;
+  o.history_depth = 0;
+  o.deadline = std::chrono::nanoseconds(0);
+  o.max_blocking = std::chrono::seconds(30);
+  return o;
+}
+
+const char* kTopics[] = {"state_true", "state_measured", "actuator_command", "controller_status"};
+
+pid_t spawn(std::vector<std::string> argv) {
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) {
+    std::perror("posix_spawn");
+    std::exit(1);
+  }
+  return pid;
+}
+
+int stop_and_wait(pid_t pid) {
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run_sink(std::uint32_t domain, const std::string& count_file) {
+  struct sigaction action {};
+  action.sa_handler = [](int) { g_stop.store(true); };
+  sigaction(SIGTERM, &action, nullptr);
+  tfd::Participant participant({domain, {}});
+  std::vector<std::unique_ptr<tfd::RawReader>> readers;
+  for (const char* id : kTopics) readers.push_back(std::make_unique<tfd::RawReader>(participant, tfd::topic_spec(id), keep_all()));
+  std::uint64_t count = 0, bytes = 0;
+  while (!g_stop.load()) {
+    bool any = false;
+    for (auto& r : readers) {
+      const auto n = r->take_each([&](const tfd::RawSample& s) { bytes += s.cdr.size(); }, 1u << 16);
+      count += n;
+      any = any || n > 0;
+    }
+    if (!any) readers.front()->wait(std::chrono::milliseconds(1));
+  }
+  for (auto& r : readers) count += r->take_each([&](const tfd::RawSample& s) { bytes += s.cdr.size(); }, 1u << 30);
+  std::ofstream(count_file) << count << " " << bytes << "\n";
+  return 0;
+}
+
+struct Publisher {
+  explicit Publisher(const tfd::Participant& p)
+      : truth(p, tfd::topic_spec("state_true"), keep_all()),
+        measured(p, tfd::topic_spec("state_measured"), keep_all()),
+        command(p, tfd::topic_spec("actuator_command"), keep_all()),
+        status(p, tfd::topic_spec("controller_status"), keep_all()) {}
+
+  bool wait_for_reader() {
+    using namespace std::chrono_literals;
+    return truth.wait_for_readers(1, 30s) && measured.wait_for_readers(1, 30s) && command.wait_for_readers(1, 30s) &&
+           status.wait_for_readers(1, 30s);
+  }
+
+  /// Publishes for `seconds` (at `rate` samples/s, or as fast as possible if 0); returns
+  /// samples and bytes published and the seconds until every one was acknowledged.
+  struct Result {
+    std::uint64_t samples = 0;
+    double seconds = 0;
+  };
+  Result publish(double seconds, double rate) {
+    trustfly_VehicleState s{};
+    trustfly_ActuatorCommand c{};
+    trustfly_ControllerStatus st{};
+    std::snprintf(c.controller_id, sizeof c.controller_id, "bench");
+    std::snprintf(st.controller_id, sizeof st.controller_id, "bench");
+    const auto start = Clock::now();
+    const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    Result r;
+    while (true) {
+      const auto now = Clock::now();
+      if (now >= end) break;
+      if (rate > 0) {
+        const double due = std::chrono::duration<double>(now - start).count() * rate;
+        if (static_cast<double>(r.samples) >= due) {
+          std::this_thread::sleep_for(std::chrono::microseconds(200));
+          continue;
+        }
+      }
+      // One "step": four samples, as a control loop writes them.
+      s.step = c.step = st.step = step++;
+      s.position_ned_m[0] = static_cast<double>(step);
+      truth.write(s);
+      measured.write(s);
+      command.write(c);
+      status.write(st);
+      r.samples += 4;
+    }
+    for (auto h : {truth.handle(), measured.handle(), command.handle(), status.handle()})
+      dds_wait_for_acks(h, DDS_SECS(60));
+    r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return r;
+  }
+
+  tfd::Writer<trustfly_VehicleState> truth, measured;
+  tfd::Writer<trustfly_ActuatorCommand> command;
+  tfd::Writer<trustfly_ControllerStatus> status;
+  std::uint64_t step = 0;
+};
+
+// Mean CDR bytes per sample (encapsulation header included), measured by the sink.
+double g_bytes_per_sample = 0.0;
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::uint64_t json_number(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? 0 : std::stoull(json.substr(at + key.size() + 4));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc >= 4 && std::string(argv[1]) == "sink") return run_sink(static_cast<std::uint32_t>(std::stoul(argv[2])), argv[3]);
+  double seconds = 3.0, rate = 10000.0, paced_seconds = 10.0;
+  std::filesystem::path dir = std::filesystem::temp_directory_path();
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--seconds") seconds = std::stod(argv[i + 1]);
+    else if (a == "--rate") rate = std::stod(argv[i + 1]);
+    else if (a == "--paced-seconds") paced_seconds = std::stod(argv[i + 1]);
+    else if (a == "--dir") dir = argv[i + 1];
+    else {
+      std::fprintf(stderr, "usage: bench_logger [--seconds S] [--rate N] [--paced-seconds S] [--dir DIR]\n");
+      return 2;
+    }
+  }
+  const std::uint32_t domain = 150 + static_cast<std::uint32_t>(::getpid() % 50);
+  const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+  tfd::Participant participant({domain, {}});
+  Publisher pub(participant);
+  std::printf("%-34s %12s %10s %10s %10s %12s\n", "phase", "samples/s", "MB/s", "published", "recorded", "peak RSS MB");
+
+  {  // 1. raw DDS
+    const auto counts = dir / ("bench-logger-sink-" + std::to_string(::getpid()));
+    const pid_t sink = spawn({self, "sink", std::to_string(domain), counts.string()});
+    if (!pub.wait_for_reader()) return 1;
+    const auto r = pub.publish(seconds, 0);
+    stop_and_wait(sink);
+    std::uint64_t received = 0, bytes = 0;
+    std::istringstream(read_text(counts)) >> received >> bytes;
+    g_bytes_per_sample = received > 0 ? static_cast<double>(bytes) / static_cast<double>(received) : 0.0;
+    std::filesystem::remove(counts);
+    const double sps = static_cast<double>(r.samples) / r.seconds;
+    std::printf("%-34s %12.0f %10.1f %10llu %10llu %12s\n", "raw DDS (raw-CDR sink process)", sps,
+                sps * g_bytes_per_sample / 1e6, static_cast<unsigned long long>(r.samples),
+                static_cast<unsigned long long>(received), "-");
+  }
+  auto logger_phase = [&](const char* name, double secs, double target_rate) {
+    const auto file = dir / ("bench-logger-" + std::to_string(::getpid()) + ".mcap");
+    const auto stats = dir / ("bench-logger-" + std::to_string(::getpid()) + ".json");
+    const pid_t logger = spawn({TRUSTFLY_LOGGER_EXE, "--out", file.string(), "--domain", std::to_string(domain),
+                                "--stop-on", "", "--log-level", "warn", "--stats", stats.string()});
+    if (!pub.wait_for_reader()) std::exit(1);
+    const auto r = pub.publish(secs, target_rate);
+    stop_and_wait(logger);
+    const std::string json = read_text(stats);
+    tf::mcap::Reader reader(file);
+    // Heartbeats are recorded too: count only the four benchmark topics.
+    std::uint64_t bench_recorded = 0;
+    for (const auto& [id, channel] : reader.summary().channels) {
+      for (const char* t : kTopics)
+        if (channel.topic == tfd::topic_spec(t).name) {
+          const auto& counts = reader.summary().statistics->channel_message_counts;
+          if (const auto it = counts.find(id); it != counts.end()) bench_recorded += it->second;
+        }
+    }
+    const double sps = static_cast<double>(r.samples) / r.seconds;
+    std::printf("%-34s %12.0f %10.1f %10llu %10llu %12.1f%s\n", name, sps, sps * g_bytes_per_sample / 1e6,
+                static_cast<unsigned long long>(r.samples), static_cast<unsigned long long>(bench_recorded),
+                static_cast<double>(json_number(json, "peak_rss_bytes")) / 1e6,
+                bench_recorded == r.samples ? "" : "  LOSS");
+    std::filesystem::remove(file);
+    std::filesystem::remove(stats);
+  };
+  logger_phase("logger, flat out", seconds, 0);
+  char label[64];
+  std::snprintf(label, sizeof label, "logger, paced %.0f/s for %.0f s", rate, paced_seconds);
+  logger_phase(label, paced_seconds, rate);
+  return 0;
+}

@@ -1,0 +1,227 @@
+#include "tf/mcap/writer.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "record_codec.hpp"
+#include "tf/mcap/crc32.hpp"
+
+namespace tf::mcap {
+
+using detail::ByteWriter;
+
+void WriterOptions::validate() const {
+  if (chunk_size_bytes < 1024 || chunk_size_bytes > (1ull << 30)) {
+    throw std::invalid_argument("WriterOptions.chunk_size_bytes: expected 1024 .. 1073741824 bytes, got " +
+                                std::to_string(chunk_size_bytes));
+  }
+}
+
+Writer::Writer(const std::filesystem::path& path, WriterOptions options) : path_(path), options_(std::move(options)) {
+  options_.validate();
+  file_ = std::fopen(path.c_str(), "wb");
+  if (file_ == nullptr) throw std::runtime_error(path.string() + ": cannot create: " + std::strerror(errno));
+  chunk_records_.reserve(static_cast<std::size_t>(options_.chunk_size_bytes) + 4096);
+  std::vector<std::byte> head(kMagic.size());
+  std::memcpy(head.data(), kMagic.data(), kMagic.size());
+  ByteWriter w(head);
+  detail::encode(w, Header{options_.profile, options_.library});
+  write_bytes(head, true);
+}
+
+Writer::~Writer() {
+  if (file_ == nullptr) return;
+  try {
+    close();
+  } catch (...) {
+    std::fclose(file_);
+    file_ = nullptr;
+  }
+}
+
+void Writer::require_open(const char* action) const {
+  if (file_ == nullptr) throw std::logic_error(path_.string() + ": " + action + " after close()");
+}
+
+void Writer::write_bytes(std::span<const std::byte> bytes, bool data_section) {
+  if (bytes.empty()) return;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    throw std::runtime_error(path_.string() + ": write failed at offset " + std::to_string(offset_) + ": " +
+                             std::strerror(errno));
+  }
+  if (data_section) data_crc_ = crc32_update(data_crc_, bytes);
+  offset_ += bytes.size();
+}
+
+std::uint16_t Writer::add_schema(const std::string& name, const std::string& encoding, std::span<const std::byte> data) {
+  require_open("add_schema");
+  if (schemas_.size() >= std::numeric_limits<std::uint16_t>::max())
+    throw std::length_error(path_.string() + ": too many schemas");
+  Schema schema{static_cast<std::uint16_t>(schemas_.size() + 1), name, encoding, {data.begin(), data.end()}};
+  scratch_.clear();
+  ByteWriter w(scratch_);
+  detail::encode(w, schema);
+  write_bytes(scratch_, true);
+  schemas_.push_back(std::move(schema));
+  statistics_.schema_count = static_cast<std::uint16_t>(schemas_.size());
+  return schemas_.back().id;
+}
+
+std::uint16_t Writer::add_channel(std::uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
+                                  const Metadata& metadata) {
+  require_open("add_channel");
+  if (schema_id > schemas_.size())
+    throw std::invalid_argument(path_.string() + ": channel '" + topic + "' names unknown schema id " +
+                                std::to_string(schema_id));
+  if (channels_.size() >= std::numeric_limits<std::uint16_t>::max())
+    throw std::length_error(path_.string() + ": too many channels");
+  Channel channel{static_cast<std::uint16_t>(channels_.size()), schema_id, topic, message_encoding, metadata};
+  scratch_.clear();
+  ByteWriter w(scratch_);
+  detail::encode(w, channel);
+  write_bytes(scratch_, true);
+  channels_.push_back(std::move(channel));
+  next_sequence_.push_back(0);
+  statistics_.channel_count = static_cast<std::uint32_t>(channels_.size());
+  return channels_.back().id;
+}
+
+void Writer::write_message(std::uint16_t channel_id, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+                           std::span<const std::byte> data) {
+  if (channel_id >= channels_.size())
+    throw std::invalid_argument(path_.string() + ": message on unknown channel id " + std::to_string(channel_id));
+  write_message(MessageView{channel_id, next_sequence_[channel_id], log_time_ns, publish_time_ns, data});
+}
+
+void Writer::write_message(const MessageView& message) {
+  require_open("write_message");
+  if (message.channel_id >= channels_.size())
+    throw std::invalid_argument(path_.string() + ": message on unknown channel id " +
+                                std::to_string(message.channel_id));
+  next_sequence_[message.channel_id] = message.sequence + 1;
+  if (chunk_records_.empty()) {
+    chunk_start_ns_ = message.log_time_ns;
+    chunk_end_ns_ = message.log_time_ns;
+  }
+  chunk_start_ns_ = std::min(chunk_start_ns_, message.log_time_ns);
+  chunk_end_ns_ = std::max(chunk_end_ns_, message.log_time_ns);
+  chunk_message_index_[message.channel_id].emplace_back(message.log_time_ns, chunk_records_.size());
+  ByteWriter w(chunk_records_);
+  detail::encode(w, message);
+
+  if (statistics_.message_count == 0) {
+    statistics_.message_start_time_ns = message.log_time_ns;
+    statistics_.message_end_time_ns = message.log_time_ns;
+  }
+  statistics_.message_start_time_ns = std::min(statistics_.message_start_time_ns, message.log_time_ns);
+  statistics_.message_end_time_ns = std::max(statistics_.message_end_time_ns, message.log_time_ns);
+  ++statistics_.message_count;
+  ++statistics_.channel_message_counts[message.channel_id];
+
+  if (chunk_records_.size() >= options_.chunk_size_bytes) write_chunk();
+}
+
+void Writer::write_chunk() {
+  if (chunk_records_.empty()) return;
+  ChunkIndex index;
+  index.message_start_time_ns = chunk_start_ns_;
+  index.message_end_time_ns = chunk_end_ns_;
+  index.chunk_start_offset = offset_;
+  index.compression = "";
+  index.compressed_size = chunk_records_.size();
+  index.uncompressed_size = chunk_records_.size();
+
+  // Chunk prefix; the records follow straight from the chunk buffer (no copy).
+  scratch_.clear();
+  ByteWriter w(scratch_);
+  w.u8(static_cast<std::uint8_t>(Opcode::kChunk));
+  const std::uint64_t content = 8 + 8 + 8 + 4 + 4 + 8 + chunk_records_.size();
+  w.u64(content);
+  w.u64(chunk_start_ns_);
+  w.u64(chunk_end_ns_);
+  w.u64(chunk_records_.size());
+  w.u32(crc32(chunk_records_));
+  w.string("");
+  w.u64(chunk_records_.size());
+  write_bytes(scratch_, true);
+  write_bytes(chunk_records_, true);
+  index.chunk_length = kRecordPrefixBytes + content;
+
+  const std::uint64_t indexes_start = offset_;
+  scratch_.clear();
+  for (auto& [channel, entries] : chunk_message_index_) {
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    index.message_index_offsets[channel] = indexes_start + scratch_.size();
+    ByteWriter iw(scratch_);
+    detail::encode_message_index(iw, channel, entries);
+  }
+  write_bytes(scratch_, true);
+  index.message_index_length = offset_ - indexes_start;
+  chunk_indexes_.push_back(std::move(index));
+  statistics_.chunk_count = static_cast<std::uint32_t>(chunk_indexes_.size());
+
+  chunk_records_.clear();
+  chunk_message_index_.clear();
+  if (std::fflush(file_) != 0)
+    throw std::runtime_error(path_.string() + ": flush failed: " + std::strerror(errno));
+}
+
+void Writer::flush() {
+  require_open("flush");
+  write_chunk();
+  if (std::fflush(file_) != 0)
+    throw std::runtime_error(path_.string() + ": flush failed: " + std::strerror(errno));
+}
+
+void Writer::close() {
+  require_open("close");
+  write_chunk();
+  scratch_.clear();
+  {
+    ByteWriter w(scratch_);
+    detail::encode_data_end(w, data_crc_);
+  }
+  write_bytes(scratch_, false);
+
+  // Summary: each group's records, with a SummaryOffset for every non-empty group.
+  const std::uint64_t summary_start = offset_;
+  std::vector<std::byte> summary;
+  ByteWriter w(summary);
+  std::vector<SummaryOffset> groups;
+  auto group = [&](Opcode opcode, auto&& emit) {
+    const std::uint64_t start = summary_start + summary.size();
+    emit();
+    const std::uint64_t length = summary_start + summary.size() - start;
+    if (length > 0) groups.push_back({static_cast<std::uint8_t>(opcode), start, length});
+  };
+  group(Opcode::kSchema, [&] {
+    for (const auto& s : schemas_) detail::encode(w, s);
+  });
+  group(Opcode::kChannel, [&] {
+    for (const auto& c : channels_) detail::encode(w, c);
+  });
+  group(Opcode::kStatistics, [&] { detail::encode(w, statistics_); });
+  group(Opcode::kChunkIndex, [&] {
+    for (const auto& c : chunk_indexes_) detail::encode(w, c);
+  });
+  const std::uint64_t summary_offset_start = summary_start + summary.size();
+  for (const auto& g : groups) detail::encode(w, g);
+  // The summary CRC covers the summary and the footer up to (not including) the CRC.
+  Footer footer{summary_start, summary_offset_start, 0};
+  detail::encode(w, footer);
+  const std::uint32_t crc = crc32(std::span<const std::byte>(summary).first(summary.size() - 4));
+  summary.resize(summary.size() - 4);
+  w.u32(crc);
+  for (unsigned char b : kMagic) summary.push_back(static_cast<std::byte>(b));
+  write_bytes(summary, false);
+
+  std::FILE* f = file_;
+  file_ = nullptr;
+  if (std::fclose(f) != 0) throw std::runtime_error(path_.string() + ": close failed: " + std::strerror(errno));
+}
+
+}  // namespace tf::mcap

@@ -1,0 +1,167 @@
+// trustfly-logger: records every selected trustfly topic as raw CDR into an indexed MCAP
+// file that Foxglove, @mcap/core and `trustfly log` open. SIGINT/SIGTERM, --max-duration,
+// or the end of the run (the --stop-on service's heartbeat turning FINISHED, after
+// --linger seconds for the last samples) finalise the file; a crash leaves complete
+// chunks that `trustfly log recover` turns into a valid file.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "recorder.hpp"
+#include "tf/core/logging.hpp"
+#include "tf/service/service_runtime.hpp"
+#include "topic_filter.hpp"
+
+namespace {
+
+using namespace tf;
+using Clock = std::chrono::steady_clock;
+
+struct LoggerOptions {
+  std::string out;
+  std::uint32_t domain_id = 0;
+  std::string dds_config;
+  std::string log_level = "info";
+  std::string include;
+  std::string exclude;
+  std::uint64_t chunk_size_bytes = 1u << 20;
+  double flush_interval_s = 1.0;
+  std::string stop_on = "plant";
+  double linger_s = 0.5;
+  double max_duration_s = 0.0;
+  std::string stats_path;
+  std::uint32_t vehicle_id = 0;
+};
+
+std::string json_escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string stats_json(const logger::Recorder& recorder, const std::string& stop_reason, double wall_s) {
+  const auto memory = logger::memory_use();
+  std::ostringstream o;
+  o << "{\"file\": \"" << json_escape(recorder.writer().path().string()) << "\", \"stop_reason\": \""
+    << json_escape(stop_reason) << "\", \"wall_s\": " << wall_s << ", \"samples\": " << recorder.total_samples()
+    << ", \"file_bytes\": " << recorder.writer().bytes_written() << ", \"peak_rss_bytes\": " << memory.peak_rss_bytes
+    << ", \"topics\": [";
+  bool first = true;
+  for (const auto& [spec, c] : recorder.counters()) {
+    o << (first ? "" : ", ") << "{\"topic\": \"" << spec->name << "\", \"samples\": " << c.samples
+      << ", \"bytes\": " << c.bytes << ", \"writers\": " << c.writers_seen << ", \"gaps\": " << c.gaps
+      << ", \"missing_steps\": " << c.missing_steps << ", \"lost_by_dds\": " << c.lost_by_dds << "}";
+    first = false;
+  }
+  o << "]}\n";
+  return o.str();
+}
+
+int run(const LoggerOptions& o) {
+  logger::RecorderOptions ro;
+  ro.out = o.out;
+  ro.chunk_size_bytes = o.chunk_size_bytes;
+  ro.flush_interval_s = o.flush_interval_s;
+  ro.topics = logger::select_topics(o.include, o.exclude);
+
+  // The run ends when the watched service reports FINISHED after having been seen in
+  // another state (a FINISHED left over from an earlier run does not count).
+  std::map<std::int32_t, bool> seen_working;  // pid -> seen a state other than FINISHED
+  std::optional<Clock::time_point> finished_at;
+  ro.on_heartbeat = [&](const logger::HeartbeatPeek& beat) {
+    if (o.stop_on.empty() || beat.service_name != o.stop_on) return;
+    if (beat.state != trustfly_SERVICE_STATE_FINISHED) {
+      seen_working[beat.pid] = true;
+    } else if (seen_working[beat.pid] && !finished_at) {
+      finished_at = Clock::now();
+      spdlog::info("{} (pid {}) finished; recording {} s more", beat.service_name, beat.pid, o.linger_s);
+    }
+  };
+
+  dds::Participant participant({o.domain_id, o.dds_config});
+  service::Heartbeat heartbeat(participant, "logger", o.vehicle_id);
+  logger::Recorder recorder(participant, ro);
+  spdlog::info("recording {} topic(s) to {} (DDS domain {}, {}; chunks of {} bytes)", ro.topics.size(), o.out,
+               o.domain_id, dds::describe_config_choice({o.domain_id, o.dds_config}), o.chunk_size_bytes);
+  heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, "recording to " + o.out);
+
+  const auto started = Clock::now();
+  auto last_status = started;
+  std::string stop_reason;
+  while (stop_reason.empty()) {
+    const std::size_t n = recorder.poll(std::chrono::milliseconds(100));
+    const auto now = Clock::now();
+    if (service::stop_requested()) stop_reason = "signal";
+    if (finished_at) {
+      const double since = std::chrono::duration<double>(now - *finished_at).count();
+      // Quiet (a 100 ms wait brought nothing) after the linger, or a hard stop at 10x.
+      if ((since >= o.linger_s && n == 0) || since >= 10.0 * o.linger_s) stop_reason = o.stop_on + " finished";
+    }
+    if (o.max_duration_s > 0 && std::chrono::duration<double>(now - started).count() >= o.max_duration_s)
+      stop_reason = "max duration";
+    if (now - last_status >= std::chrono::seconds(5)) {
+      last_status = now;
+      const auto memory = logger::memory_use();
+      spdlog::info("{} samples, {:.1f} MB written, RSS {:.1f} MB", recorder.total_samples(),
+                   static_cast<double>(recorder.writer().bytes_written()) / 1e6,
+                   static_cast<double>(memory.rss_bytes) / 1e6);
+      heartbeat.set_progress(recorder.total_samples(), 0.0);
+    }
+  }
+  heartbeat.set_state(trustfly_SERVICE_STATE_STOPPING, stop_reason);
+  recorder.finish();
+  const double wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+
+  std::uint64_t gaps = 0, lost = 0;
+  for (const auto& [spec, c] : recorder.counters()) {
+    spdlog::info("  {:<46} {:>9} samples {:>11} bytes  gaps {} (missing {})  lost {}", spec->name, c.samples, c.bytes,
+                 c.gaps, c.missing_steps, c.lost_by_dds);
+    gaps += c.gaps;
+    lost += c.lost_by_dds;
+  }
+  const auto memory = logger::memory_use();
+  spdlog::info("stopped ({}): {} samples in {:.2f} s, {} bytes to {}, peak RSS {:.1f} MB, {} gap(s), {} lost",
+               stop_reason, recorder.total_samples(), wall_s, recorder.writer().bytes_written(), o.out,
+               static_cast<double>(memory.peak_rss_bytes) / 1e6, gaps, lost);
+  if (!o.stats_path.empty()) {
+    std::ofstream(o.stats_path) << stats_json(recorder, stop_reason, wall_s);
+  }
+  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, stop_reason);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"trustfly-logger: record trustfly topics as raw CDR into an indexed MCAP file", "trustfly-logger"};
+  LoggerOptions o;
+  app.add_option("--out", o.out, "MCAP file to write (replaced if it exists)")->required();
+  app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
+  app.add_option("--dds-config", o.dds_config,
+                 "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
+  app.add_option("--log-level", o.log_level, "log level: " + tf::core::log_level_names())->capture_default_str();
+  app.add_option("--include", o.include, "record only topics whose name matches this regex (default: all)");
+  app.add_option("--exclude", o.exclude, "skip topics whose name matches this regex");
+  app.add_option("--chunk-size", o.chunk_size_bytes, "MCAP chunk size, bytes (memory use is about one chunk)")
+      ->capture_default_str();
+  app.add_option("--flush-interval", o.flush_interval_s, "write the open chunk at least this often, s")
+      ->capture_default_str();
+  app.add_option("--stop-on", o.stop_on, "stop when this service's heartbeat turns FINISHED (\"\": never)")
+      ->capture_default_str();
+  app.add_option("--linger", o.linger_s, "after that, keep recording this long for the last samples, s")
+      ->capture_default_str();
+  app.add_option("--max-duration", o.max_duration_s, "stop after this many seconds (0: no limit)");
+  app.add_option("--stats", o.stats_path, "write per-topic counts, gaps, losses and peak RSS as JSON to this file");
+  app.add_option("--vehicle-id", o.vehicle_id, "vehicle id of the logger's own heartbeat")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  tf::core::init_logging("logger", o.log_level);
+  tf::service::install_stop_handlers();
+  return tf::service::run_service("logger", [&] { return run(o); });
+}

@@ -1,0 +1,193 @@
+#include "recorder.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+
+#include "tf/core/wall_clock.hpp"
+#include "tf/dds/qos.hpp"
+#include "tf/idl/idl_text.hpp"
+
+namespace tf::logger {
+namespace {
+
+std::string ns_text(std::chrono::nanoseconds d) { return std::to_string(d.count()); }
+
+/// Keep every sample, request no deadline (a slow topic is not an error for a
+/// recorder); reliability, durability and liveliness stay as the table says, so the
+/// logger matches every writer that follows the table.
+dds::QosOverrides recording_qos() {
+  dds::QosOverrides o;
+  o.history_depth = 0;
+  o.deadline = std::chrono::nanoseconds(0);
+  return o;
+}
+
+}  // namespace
+
+void RecorderOptions::validate() const {
+  if (out.empty()) throw std::invalid_argument("RecorderOptions.out: expected an output file path");
+  if (!(flush_interval_s > 0.0 && flush_interval_s <= 3600.0))
+    throw std::invalid_argument("RecorderOptions.flush_interval_s: expected (0, 3600] s, got " +
+                                std::to_string(flush_interval_s));
+  if (topics.empty()) throw std::invalid_argument("RecorderOptions.topics: expected at least one topic");
+  mcap::WriterOptions w;
+  w.chunk_size_bytes = chunk_size_bytes;
+  w.validate();
+}
+
+bool is_per_step_topic(const dds::TopicSpec& spec) {
+  static const std::set<std::string_view> kPerStep{"state_true",         "state_measured",    "actuator_command",
+                                                   "disturbance_wrench", "residual_estimate", "controller_status"};
+  return kPerStep.count(spec.id) > 0;
+}
+
+mcap::Metadata channel_metadata(const dds::TopicSpec& spec) {
+  mcap::Metadata m;
+  m["topic_id"] = std::string(spec.id);
+  m["type"] = std::string(spec.type_name);
+  m["reliability"] = spec.reliability == dds::Reliability::kReliable ? "reliable" : "best_effort";
+  m["durability"] = spec.durability == dds::Durability::kTransientLocal ? "transient_local" : "volatile";
+  m["history"] = spec.history_depth == 0 ? "keep_all" : "keep_last";
+  m["history_depth"] = std::to_string(spec.history_depth);
+  m["deadline_ns"] = ns_text(spec.deadline);
+  m["liveliness_lease_ns"] = ns_text(spec.liveliness_lease);
+  m["publisher"] = std::string(spec.publisher);
+  m["rate"] = std::string(spec.rate);
+  m["recorded_with"] = "keep_all, no deadline";
+  return m;
+}
+
+struct Recorder::Topic {
+  Topic(const dds::Participant& p, const dds::TopicSpec& s) : spec(&s), reader(p, s, recording_qos()) {}
+  const dds::TopicSpec* spec;
+  dds::RawReader reader;
+  dds::Entity condition;
+  std::uint16_t channel_id = 0;
+  bool per_step = false;
+  bool heartbeat = false;
+  TopicCounters counters;
+  std::map<dds_instance_handle_t, std::uint64_t> last_step;  // per writer
+};
+
+Recorder::Recorder(const dds::Participant& participant, RecorderOptions options)
+    : options_((options.validate(), std::move(options))),
+      participant_(participant),
+      writer_(options_.out, [&] {
+        mcap::WriterOptions w;
+        w.chunk_size_bytes = options_.chunk_size_bytes;
+        w.library = "trustfly-logger";
+        return w;
+      }()) {
+  const std::string_view idl = idl::trustfly_idl_text();
+  const std::span<const std::byte> idl_bytes(reinterpret_cast<const std::byte*>(idl.data()), idl.size());
+  std::map<std::string_view, std::uint16_t> schema_ids;
+  waitset_ = dds::Entity(dds::check(dds_create_waitset(participant.handle()), "creating the logger's waitset"));
+  for (const dds::TopicSpec* spec : options_.topics) {
+    auto topic = std::make_unique<Topic>(participant, *spec);
+    auto [it, inserted] = schema_ids.try_emplace(spec->type_name, 0);
+    if (inserted) it->second = writer_.add_schema(std::string(spec->type_name), "omgidl", idl_bytes);
+    topic->channel_id = writer_.add_channel(it->second, std::string(spec->name), "cdr", channel_metadata(*spec));
+    topic->per_step = is_per_step_topic(*spec);
+    topic->heartbeat = spec->id == "heartbeat";
+    topic->condition = dds::Entity(dds::check(dds_create_readcondition(topic->reader.handle(), DDS_ANY_STATE),
+                                              "creating a read condition for " + std::string(spec->name)));
+    dds::check(dds_waitset_attach(waitset_.handle(), topic->condition.handle(), 0),
+               "attaching " + std::string(spec->name) + " to the logger's waitset");
+    topics_.push_back(std::move(topic));
+  }
+}
+
+Recorder::~Recorder() {
+  for (auto& t : topics_) {
+    if (t->condition) dds_waitset_detach(waitset_.handle(), t->condition.handle());
+  }
+}
+
+std::size_t Recorder::drain(Topic& t) {
+  std::size_t taken = 0;
+  while (true) {
+    const std::size_t n = t.reader.take_each([&](const dds::RawSample& s) {
+      // Read per sample, after the take: a clock read before it can precede the arrival.
+      const std::int64_t receive_ns = core::wall_time_ns();
+      writer_.write_message(t.channel_id, static_cast<std::uint64_t>(receive_ns),
+                            static_cast<std::uint64_t>(s.source_timestamp_ns < 0 ? 0 : s.source_timestamp_ns), s.cdr);
+      ++t.counters.samples;
+      t.counters.bytes += s.cdr.size();
+      if (t.per_step) {
+        if (const auto stamp = peek_stamp(s.cdr)) {
+          auto [it, first] = t.last_step.try_emplace(s.publication_handle, stamp->step);
+          if (first) {
+            ++t.counters.writers_seen;
+          } else {
+            if (stamp->step > it->second + 1) {
+              ++t.counters.gaps;
+              t.counters.missing_steps += stamp->step - it->second - 1;
+              spdlog::warn("{}: gap after step {}: next sample from that writer is step {} ({} missing)",
+                           t.spec->name, it->second, stamp->step, stamp->step - it->second - 1);
+            }
+            it->second = stamp->step;
+          }
+        }
+      }
+      if (t.heartbeat && options_.on_heartbeat) {
+        if (const auto beat = peek_heartbeat(s.cdr)) options_.on_heartbeat(*beat);
+      }
+    });
+    taken += n;
+    if (n == 0) break;
+  }
+  return taken;
+}
+
+std::size_t Recorder::poll(std::chrono::nanoseconds timeout) {
+  if (finished_) throw std::logic_error("Recorder::poll after finish()");
+  dds::check(dds_waitset_wait(waitset_.handle(), nullptr, 0, timeout.count()), "waiting for samples");
+  std::size_t taken = 0;
+  for (auto& t : topics_) taken += drain(*t);
+  total_samples_ += taken;
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - last_flush_).count() >= options_.flush_interval_s) {
+    writer_.flush();
+    last_flush_ = now;
+  }
+  return taken;
+}
+
+void Recorder::finish() {
+  if (finished_) return;
+  for (auto& t : topics_) total_samples_ += drain(*t);
+  for (auto& t : topics_) t->counters.lost_by_dds = t->reader.sample_lost_status().total_count;
+  writer_.close();
+  finished_ = true;
+}
+
+std::vector<std::pair<const dds::TopicSpec*, TopicCounters>> Recorder::counters() const {
+  std::vector<std::pair<const dds::TopicSpec*, TopicCounters>> out;
+  for (const auto& t : topics_) {
+    TopicCounters c = t->counters;
+    if (!finished_) c.lost_by_dds = t->reader.sample_lost_status().total_count;
+    out.emplace_back(t->spec, c);
+  }
+  return out;
+}
+
+MemoryUse memory_use() {
+  MemoryUse m;
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string key;
+    std::uint64_t kib = 0;
+    fields >> key >> kib;
+    if (key == "VmHWM:") m.peak_rss_bytes = kib * 1024;
+    if (key == "VmRSS:") m.rss_bytes = kib * 1024;
+  }
+  return m;
+}
+
+}  // namespace tf::logger

@@ -1,0 +1,90 @@
+#pragma once
+// The logger's core: one raw-CDR reader per selected topic (keep-all, reliable as the
+// table says, no deadline), one waitset over all of them, and an MCAP writer that stores
+// each sample's bytes as they arrived. Schema: the scoped IDL type with the complete IDL
+// text (`omgidl`); message encoding `cdr`; log time = receive time (CLOCK_REALTIME),
+// publish time = the writer's source timestamp. Channel metadata records the topic's
+// table QoS and type, so replay can republish with the same QoS.
+//
+// Loss it can see is reported: sequence gaps in the `step` stamp per writer on the
+// per-step topics, and DDS's sample-lost status.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cdr_peek.hpp"
+#include "tf/dds/raw.hpp"
+#include "tf/mcap/writer.hpp"
+
+namespace tf::logger {
+
+struct RecorderOptions {
+  std::filesystem::path out;
+  std::uint64_t chunk_size_bytes = 1u << 20;
+  /// The open chunk is written at least this often, so a crash loses at most this much.
+  double flush_interval_s = 1.0;
+  std::vector<const dds::TopicSpec*> topics;
+  /// Called for every heartbeat sample recorded (e.g. to stop when the plant finishes).
+  std::function<void(const HeartbeatPeek&)> on_heartbeat;
+  void validate() const;
+};
+
+struct TopicCounters {
+  std::uint64_t samples = 0;
+  std::uint64_t bytes = 0;
+  std::uint64_t gaps = 0;           ///< jumps in `step` from one writer
+  std::uint64_t missing_steps = 0;  ///< steps skipped over by those jumps
+  std::uint64_t lost_by_dds = 0;    ///< sample-lost status (total_count)
+  std::uint32_t writers_seen = 0;
+};
+
+/// The channel metadata for a table topic (its QoS and type, and what the logger asked for).
+mcap::Metadata channel_metadata(const dds::TopicSpec& spec);
+
+/// Whether a topic carries exactly one sample per plant step, so that a jump in `step`
+/// from one writer is a lost sample.
+bool is_per_step_topic(const dds::TopicSpec& spec);
+
+class Recorder {
+ public:
+  Recorder(const dds::Participant& participant, RecorderOptions options);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  /// Waits up to `timeout` for data, then records everything available. Returns the
+  /// number of samples recorded.
+  std::size_t poll(std::chrono::nanoseconds timeout);
+  /// Records what is left and finalises the file.
+  void finish();
+
+  struct Topic;
+  std::vector<std::pair<const dds::TopicSpec*, TopicCounters>> counters() const;
+  std::uint64_t total_samples() const noexcept { return total_samples_; }
+  const mcap::Writer& writer() const noexcept { return writer_; }
+
+ private:
+  std::size_t drain(Topic& topic);
+  RecorderOptions options_;
+  const dds::Participant& participant_;
+  mcap::Writer writer_;
+  std::vector<std::unique_ptr<Topic>> topics_;
+  dds::Entity waitset_;
+  std::uint64_t total_samples_ = 0;
+  std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
+  bool finished_ = false;
+};
+
+/// Peak and current resident set size of this process, in bytes (from /proc/self/status).
+struct MemoryUse {
+  std::uint64_t peak_rss_bytes = 0;
+  std::uint64_t rss_bytes = 0;
+};
+MemoryUse memory_use();
+
+}  // namespace tf::logger

@@ -1,0 +1,209 @@
+// A recording made by trustfly-logger, read by an independent implementation: Node.js
+// with @mcap/core (indexed reader + CRC-checking stream reader) and
+// @foxglove/omgidl-serialization decoding each message with the IDL stored in the file.
+// Every decoded value must equal what this test published.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "../integration/logger_harness.hpp"
+#include "tf/dds/endpoint.hpp"
+
+using namespace std::chrono_literals;
+using tf::testing::ChildProcess;
+using tf::testing::source_path;
+
+namespace {
+
+constexpr std::uint64_t kSamples = 25;
+
+/// One decoded message: topic, sequence and its flattened fields (path -> text).
+struct Decoded {
+  std::string topic;
+  std::uint64_t sequence = 0;
+  std::map<std::string, std::string> fields;
+};
+
+std::vector<Decoded> parse(const std::string& text, std::string& summary) {
+  std::vector<Decoded> out;
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("SUMMARY ", 0) == 0) summary = line;
+    if (line.rfind("MSG ", 0) != 0) continue;
+    std::istringstream words(line.substr(4));
+    Decoded d;
+    std::string log_time, publish_time, fields;
+    words >> d.topic >> d.sequence >> log_time >> publish_time;
+    std::getline(words >> std::ws, fields);
+    std::istringstream parts(fields);
+    std::string part;
+    while (std::getline(parts, part, ';')) {
+      const auto eq = part.find('=');
+      if (eq != std::string::npos) d.fields[part.substr(0, eq)] = part.substr(eq + 1);
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+double number(const Decoded& d, const std::string& path) {
+  const auto it = d.fields.find(path);
+  if (it == d.fields.end()) {
+    ADD_FAILURE() << d.topic << " #" << d.sequence << ": no field " << path;
+    return 0.0;
+  }
+  return std::strtod(it->second.c_str(), nullptr);  // shortest round-trip text: exact
+}
+
+std::string text(const Decoded& d, const std::string& path) {
+  const auto it = d.fields.find(path);
+  return it == d.fields.end() ? "<missing " + path + ">" : it->second;
+}
+
+std::string idx(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
+
+tf::dds::QosOverrides keep_all() {
+  tf::dds::QosOverrides o;
+  o.history_depth = 0;
+  o.deadline = std::chrono::nanoseconds(0);
+  return o;
+}
+
+}  // namespace
+
+TEST(NodeIndependentReader, DecodesEveryMessageWithTheStoredSchema) {
+  const std::string node_dir = source_path("tests/node");
+  ASSERT_TRUE(std::filesystem::exists(node_dir + "/node_modules/@mcap/core/package.json") &&
+              std::filesystem::exists(node_dir + "/node_modules/@foxglove/omgidl-serialization/package.json"))
+      << "tests/node/node_modules is missing: run scripts/install-node-deps (npm ci from package-lock.json)";
+  ASSERT_EQ(std::system("node --version > /dev/null"), 0) << "node (Node.js 20) is not installed";
+
+  const auto domain = tf::testing::test_domain_id(31);
+  const auto file = tf::testing::temp_path("node.mcap");
+  tf::dds::Participant participant({domain, {}});
+  ChildProcess logger(tf::testing::logger_command(
+      file, domain,
+      {"--stop-on", "", "--include", "trustfly/(state/true|actuator/command|disturbance/wrench)"}));
+  tf::dds::Writer<trustfly_VehicleState> states(participant, tf::dds::topic_spec("state_true"), keep_all());
+  tf::dds::Writer<trustfly_ActuatorCommand> commands(participant, tf::dds::topic_spec("actuator_command"), keep_all());
+  tf::dds::Writer<trustfly_DisturbanceWrench> wrenches(participant, tf::dds::topic_spec("disturbance_wrench"),
+                                                      keep_all());
+  ASSERT_TRUE(states.wait_for_readers(1, 30s));
+  ASSERT_TRUE(commands.wait_for_readers(1, 30s));
+  ASSERT_TRUE(wrenches.wait_for_readers(1, 30s));
+
+  std::mt19937_64 rng(424242);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  std::vector<trustfly_VehicleState> sent_states;
+  std::vector<trustfly_ActuatorCommand> sent_commands;
+  std::vector<std::vector<trustfly_WrenchComponent>> sent_components;
+  const char* sources[] = {"wind_const", "dryden", "ground_effect", "force"};
+  for (std::uint64_t k = 0; k < kSamples; ++k) {
+    trustfly_VehicleState s{};
+    s.vehicle_id = 3;
+    s.step = k;
+    s.sim_time_s = u(rng);
+    s.source_wall_time_ns = static_cast<std::int64_t>(k) * 1'000'000 - 5;
+    for (double& v : s.position_ned_m) v = u(rng);
+    for (double& v : s.R_ned_from_body_rowmajor) v = u(rng) * 1e-300;  // subnormal-adjacent values too
+    for (double& v : s.rotor_speed_radps) v = u(rng);
+    s.mass_kg = u(rng);
+    s.on_ground = (k % 2) == 1;
+    states.write(s);
+    sent_states.push_back(s);
+
+    trustfly_ActuatorCommand c{};
+    c.vehicle_id = 3;
+    c.step = k;
+    c.thrust_N = u(rng);
+    for (double& v : c.rotor_speed_cmd_radps) v = u(rng);
+    c.mode = static_cast<trustfly_ControlMode>(k % 5);
+    std::snprintf(c.controller_id, sizeof c.controller_id, "ctrl-%llu", static_cast<unsigned long long>(k));
+    commands.write(c);
+    sent_commands.push_back(c);
+
+    std::vector<trustfly_WrenchComponent> components(k % 5);
+    for (std::size_t j = 0; j < components.size(); ++j) {
+      std::snprintf(components[j].source, sizeof components[j].source, "%s", sources[j % 4]);
+      for (double& v : components[j].force_ned_N) v = u(rng);
+      for (double& v : components[j].torque_body_Nm) v = u(rng);
+    }
+    trustfly_DisturbanceWrench w{};
+    w.vehicle_id = 3;
+    w.step = k;
+    w.thrust_ratio = u(rng);
+    w.ground_effect_model = static_cast<trustfly_GroundEffectModel>(k % 3);
+    w.components._length = w.components._maximum = static_cast<std::uint32_t>(components.size());
+    w.components._buffer = components.data();
+    w.components._release = false;
+    wrenches.write(w);
+    sent_components.push_back(components);
+  }
+  for (auto h : {states.handle(), commands.handle(), wrenches.handle()})
+    ASSERT_EQ(dds_wait_for_acks(h, DDS_SECS(30)), DDS_RETCODE_OK);
+  ::kill(logger.pid(), SIGTERM);
+  ASSERT_EQ(logger.wait(30s), 0);
+
+  const std::string command = "cd " + node_dir + " && node read_mcap.mjs " + file.string() + " 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char buffer[8192];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = ::pclose(pipe);
+  ASSERT_EQ(status, 0) << output;
+  std::string summary;
+  const auto decoded = parse(output, summary);
+  EXPECT_EQ(summary, "SUMMARY messages=" + std::to_string(3 * kSamples) + " channels=3") << output.substr(0, 2000);
+
+  std::map<std::string, std::vector<const Decoded*>> by_topic;
+  for (const auto& d : decoded) by_topic[d.topic].push_back(&d);
+  const auto& ds = by_topic["trustfly/state/true"];
+  const auto& dc = by_topic["trustfly/actuator/command"];
+  const auto& dw = by_topic["trustfly/disturbance/wrench"];
+  ASSERT_EQ(ds.size(), kSamples);
+  ASSERT_EQ(dc.size(), kSamples);
+  ASSERT_EQ(dw.size(), kSamples);
+  for (std::size_t k = 0; k < kSamples; ++k) {
+    const Decoded& s = *ds[k];
+    const trustfly_VehicleState& e = sent_states[k];
+    EXPECT_EQ(s.sequence, k);
+    EXPECT_EQ(text(s, "vehicle_id"), "3");
+    EXPECT_EQ(text(s, "step"), std::to_string(k));
+    EXPECT_EQ(text(s, "source_wall_time_ns"), std::to_string(e.source_wall_time_ns));
+    EXPECT_EQ(number(s, "sim_time_s"), e.sim_time_s);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(number(s, idx("position_ned_m", i)), e.position_ned_m[i]);
+    for (std::size_t i = 0; i < 9; ++i)
+      EXPECT_EQ(number(s, idx("R_ned_from_body_rowmajor", i)), e.R_ned_from_body_rowmajor[i]);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(number(s, idx("rotor_speed_radps", i)), e.rotor_speed_radps[i]);
+    EXPECT_EQ(number(s, "mass_kg"), e.mass_kg);
+    EXPECT_EQ(text(s, "on_ground"), e.on_ground ? "true" : "false");
+
+    const Decoded& c = *dc[k];
+    const trustfly_ActuatorCommand& ec = sent_commands[k];
+    EXPECT_EQ(number(c, "thrust_N"), ec.thrust_N);
+    for (std::size_t i = 0; i < 4; ++i)
+      EXPECT_EQ(number(c, idx("rotor_speed_cmd_radps", i)), ec.rotor_speed_cmd_radps[i]);
+    EXPECT_EQ(text(c, "mode"), std::to_string(static_cast<int>(ec.mode)));
+    EXPECT_EQ(text(c, "controller_id"), ec.controller_id);
+
+    const Decoded& w = *dw[k];
+    const auto& components = sent_components[k];
+    EXPECT_EQ(text(w, "ground_effect_model"), std::to_string(k % 3));
+    EXPECT_EQ(w.fields.count(idx("components", components.size()) + ".source"), 0u) << "too many components";
+    for (std::size_t j = 0; j < components.size(); ++j) {
+      const std::string base = idx("components", j);
+      EXPECT_EQ(text(w, base + ".source"), components[j].source);
+      for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(number(w, idx(base + ".force_ned_N", i)), components[j].force_ned_N[i]);
+        EXPECT_EQ(number(w, idx(base + ".torque_body_Nm", i)), components[j].torque_body_Nm[i]);
+      }
+    }
+  }
+  std::filesystem::remove(file);
+}
