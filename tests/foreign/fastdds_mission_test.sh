@@ -13,7 +13,7 @@
 #   3. `trustfly topics --discover` lists the foreign participant with vendor eProsima
 #      and its endpoint on trustfly/reference/setpoint, and no mismatch,
 #   4. no service logged a compatibility warning,
-#   5. the logger records the foreign topic (skipped while services/logger does not exist).
+#   5. the logger records the foreign topic (trustfly log info lists it with samples).
 # Needs root for ip netns (CI runs as root).
 set -euo pipefail
 build="$1"
@@ -69,13 +69,12 @@ disturbance_pid=$!; pids+=("$disturbance_pid")
 # only afterwards, so the lockstep run cannot end before this looks.
 in_ns "$trustfly" topics --discover --domain "$domain" --wait 3 --dds-config "$cyclone" > "$work/discover.txt" 2>&1 || true
 
-logger_dir="$src/services/logger"
-if [[ -d $logger_dir ]]; then
-  echo "NOTE: services/logger exists, but this test does not yet know its command line; the logger check is skipped"
-  echo "      (extend tests/foreign/fastdds_mission_test.sh to run it and look for trustfly/reference/setpoint in its log)"
-else
-  echo "SKIP (logger part): services/logger does not exist yet, so the logger's record of the foreign topic is not checked"
-fi
+# The logger records every trustfly topic, the foreign one included; it stops when the
+# plant's heartbeat says FINISHED.
+in_ns "$build/services/logger/trustfly-logger" --domain "$domain" --dds-config "$cyclone" --out "$work/run.mcap" \
+  > "$work/logger.log" 2>&1 &
+logger_pid=$!; pids+=("$logger_pid")
+sleep 1
 
 in_ns "$build/services/plant/trustfly-plant" "${common[@]}" > "$work/plant.log" 2>&1 &
 plant_pid=$!; pids+=("$plant_pid")
@@ -86,17 +85,28 @@ peer_status=$status
 status=0; wait "$plant_pid" || status=$?; plant_status=$status
 status=0; wait "$controller_pid" || status=$?; controller_status=$status
 status=0; wait "$disturbance_pid" || status=$?; disturbance_status=$status
+status=0; wait "$logger_pid" || status=$?; logger_status=$status
 pids=()
 
 echo "---- Fast DDS peer (exit $peer_status)"; cat "$work/peer.log"
 echo "---- trustfly topics --discover"; cat "$work/discover.txt"
-echo "---- exit codes: plant $plant_status, controller $controller_status, disturbance $disturbance_status"
+echo "---- exit codes: plant $plant_status, controller $controller_status, disturbance $disturbance_status, logger $logger_status"
+"$trustfly" log info "$work/run.mcap" > "$work/log-info.txt" 2>&1 || true
+echo "---- trustfly log info"; cat "$work/log-info.txt"
 
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 show_logs() { for f in plant controller disturbance; do echo "---- $f log (tail)"; tail -n 15 "$work/$f.log"; done; }
 
 [[ $peer_status -eq 0 ]] || fail "the Fast DDS program exited with $peer_status"
+[[ $logger_status -eq 0 ]] || fail "the logger exited with $logger_status"
+"$trustfly" log info --json "$work/run.mcap" 2>/dev/null | python3 -c '
+import json, sys
+info = json.load(sys.stdin)
+topics = {t["topic"]: t for t in info["topics"]} if isinstance(info.get("topics"), list) else info["topics"]
+ref = topics.get("trustfly/reference/setpoint")
+sys.exit(0 if ref and ref.get("count", ref.get("messages", 0)) > 0 else 1)' ||
+  fail "the logger did not record the foreign topic trustfly/reference/setpoint"
 waypoints=$(grep -c "^fastdds-peer: waypoint [0-9]/3 .* reached at sim t" "$work/peer.log" || true)
 [[ $waypoints -eq 3 ]] || fail "the Fast DDS program reported $waypoints of 3 waypoints reached"
 grep -q "^fastdds-peer: MISSION COMPLETE: 3/3 waypoints reached" "$work/peer.log" || fail "no MISSION COMPLETE line"
