@@ -16,8 +16,10 @@ struct GlobalOptions {
 using Action = std::function<int()>;
 
 void register_topics(CLI::App& app, Action& action);
+void register_sim(CLI::App& app, const GlobalOptions& global, Action& action);
 /// `trustfly log info|recover` (cmd_log.cpp).
 void register_log(CLI::App& app, Action& action);
-void register_sim(CLI::App& app, const GlobalOptions& global, Action& action);
+void register_up(CLI::App& app, const GlobalOptions& global, Action& action);
+void register_status(CLI::App& app, const GlobalOptions& global, Action& action);
 
 }  // namespace tf::cli

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   tf::cli::register_topics(app, action);
   tf::cli::register_sim(app, global, action);
   tf::cli::register_log(app, action);
+  tf::cli::register_up(app, global, action);
+  tf::cli::register_status(app, global, action);
 
   try {
     app.parse(argc, argv);

@@ -10,3 +10,6 @@ set_tests_properties(realtime_failsafe_test PROPERTIES RUN_SERIAL TRUE)  # wall-
 
 trustfly_test(NAME logger_test SOURCES logger_test.cpp DEPS trustfly::mcap trustfly::dds trustfly::idl_text trustfly::scenario LABELS integration TIMEOUT 300)
 add_dependencies(logger_test trustfly-logger trustfly trustfly-plant trustfly-disturbance trustfly-controller)
+
+trustfly_test(NAME up_test SOURCES up_test.cpp LABELS integration TIMEOUT 300)
+add_dependencies(up_test trustfly trustfly-plant trustfly-disturbance trustfly-controller)

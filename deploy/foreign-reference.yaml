@@ -1,0 +1,22 @@
+# An offboard program flies the vehicle: trustfly/reference/setpoint is written by a
+# participant this launcher does not start (a ground station, a planner on another
+# host). `trustfly up` waits until a writer of it is discovered on the domain (at most
+# foreign_timeout_s), then starts the set; the controller follows the newest setpoint
+# instead of the scenario's trajectory, and the result says an external reference was
+# active (the tracking errors are still against the scenario's trajectory).
+# Manifest keys: deploy/README.md.
+#   trustfly up deploy/foreign-reference.yaml      # then start the setpoint publisher
+description: hover.yaml in real time, reference from an offboard publisher
+domain: 46
+mode: realtime
+scenario: ../configs/scenarios/hover.yaml
+foreign_roles: [trustfly/reference/setpoint]
+foreign_timeout_s: 60
+
+services:
+  controller: {executable: trustfly-controller, cpu: [1]}
+  disturbance: {executable: trustfly-disturbance, cpu: [0]}
+  plant:
+    executable: trustfly-plant
+    cpu: [0]
+    after: [disturbance]   # the controller is READY only once it hears the plant

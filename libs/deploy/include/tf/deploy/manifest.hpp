@@ -1,0 +1,103 @@
+#pragma once
+// A deploy manifest (deploy/*.yaml) as plain values: which services `trustfly up` starts,
+// how (CPU affinity, scheduling, environment, restart policy, readiness, start order) and
+// on which DDS domain, scenario and mode. Built by load_manifest (manifest_loader.hpp);
+// paths in it are already resolved against the manifest's directory.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tf::deploy {
+
+enum class RunMode { kLockstep, kRealtime };
+const char* to_string(RunMode mode);
+
+enum class RestartPolicy { kNever, kOnFailure };
+const char* to_string(RestartPolicy policy);
+
+/// What a failed service gets. "Failed" means it exited non-zero or was killed while the
+/// launcher was not stopping it; a service that exits 0 has finished and is never restarted.
+struct RestartSpec {
+  RestartPolicy policy = RestartPolicy::kNever;
+  double backoff_s = 1.0;          ///< wait before each restart, [0, 600] s
+  std::uint32_t max_restarts = 3;  ///< restarts allowed over the run, [0, 100]
+  /// Throws std::invalid_argument naming the field and its range.
+  void validate() const;
+};
+
+/// When a started service counts as ready (its dependents start only then).
+enum class Readiness {
+  kHeartbeat,  ///< its heartbeat (same pid) was seen with state READY or RUNNING
+  kStarted,    ///< as soon as its process is running
+};
+const char* to_string(Readiness readiness);
+
+/// Scheduling request, applied best effort (a warning when not permitted).
+struct Priority {
+  enum class Kind { kFifo, kNice };
+  Kind kind = Kind::kNice;
+  int value = 0;  ///< SCHED_FIFO priority in [1, 99], or nice value in [-20, 19]
+  void validate() const;
+};
+
+/// A configuration file handed to a service as `--<option> <absolute path>`.
+struct ConfigFile {
+  std::string option;  ///< without the leading dashes, e.g. "learner-config"
+  std::string path;    ///< absolute (resolved against the manifest's directory)
+};
+
+struct EnvVar {
+  std::string name;
+  std::string value;
+};
+
+struct ServiceSpec {
+  std::string name;        ///< unique within the manifest; log prefix and log file name
+  std::string executable;  ///< a known trustfly service executable (executables.hpp)
+  std::vector<std::string> args;  ///< extra arguments, after the ones the launcher sets
+  std::vector<ConfigFile> config_files;
+  std::vector<int> cpus;  ///< affinity; empty: not pinned
+  std::optional<Priority> priority;
+  std::vector<EnvVar> env;
+  RestartSpec restart;
+  Readiness ready = Readiness::kHeartbeat;
+  double ready_timeout_s = 30.0;
+  std::vector<std::string> after;  ///< names that must be ready before this one starts
+  std::string where;        ///< "file:line:col" of the entry, for messages
+  std::string after_where;  ///< "file:line:col" of its `after:` (or of the entry)
+};
+
+struct Manifest {
+  std::string source_file;
+  std::string description;
+  std::uint32_t domain_id = 0;
+  std::string cyclonedds_config;  ///< absolute path of a Cyclone XML file; empty: built-in loopback
+  RunMode mode = RunMode::kLockstep;
+  std::string scenario_path;      ///< absolute
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration_s;
+  std::optional<double> peer_timeout_s;
+  std::vector<ServiceSpec> services;  ///< in manifest order
+  /// Topics whose writers are foreign participants (another host, an offboard program):
+  /// the launcher waits until a writer of each is discovered before starting the set.
+  std::vector<std::string> foreign_roles;
+  double foreign_timeout_s = 30.0;
+  /// After SIGTERM to a service's process group, SIGKILL follows after this long.
+  double stop_timeout_s = 5.0;
+
+  /// The service with this name, or nullptr.
+  const ServiceSpec* find(const std::string& name) const;
+  /// Index of the plant service (the one that owns simulation time), if any.
+  std::optional<std::size_t> plant_index() const;
+};
+
+/// The arguments the launcher passes to a service after its executable path: the common
+/// service options from the manifest's top level (--scenario, --domain, --mode, --seed,
+/// --duration, --peer-timeout, --dds-config), its config files, then its own `args`.
+std::vector<std::string> service_arguments(const Manifest& manifest, const ServiceSpec& service);
+
+/// Options the launcher sets from the manifest's top level; a service's `args` may not.
+const std::vector<std::string>& launcher_owned_options();
+
+}  // namespace tf::deploy

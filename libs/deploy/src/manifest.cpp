@@ -1,0 +1,74 @@
+#include "tf/deploy/manifest.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "tf/deploy/executables.hpp"
+
+namespace tf::deploy {
+
+const char* to_string(RunMode mode) { return mode == RunMode::kLockstep ? "lockstep" : "realtime"; }
+const char* to_string(RestartPolicy policy) { return policy == RestartPolicy::kNever ? "never" : "on-failure"; }
+const char* to_string(Readiness readiness) { return readiness == Readiness::kHeartbeat ? "heartbeat" : "started"; }
+
+void RestartSpec::validate() const {
+  if (!(backoff_s >= 0.0 && backoff_s <= 600.0))
+    throw std::invalid_argument("restart.backoff_s: expected a number of seconds in [0, 600]");
+  if (max_restarts > 100) throw std::invalid_argument("restart.max_restarts: expected an integer in [0, 100]");
+}
+
+void Priority::validate() const {
+  if (kind == Kind::kFifo && (value < 1 || value > 99))
+    throw std::invalid_argument("priority.fifo: expected a SCHED_FIFO priority in [1, 99]");
+  if (kind == Kind::kNice && (value < -20 || value > 19))
+    throw std::invalid_argument("priority.nice: expected a nice value in [-20, 19]");
+}
+
+const ServiceSpec* Manifest::find(const std::string& name) const {
+  for (const auto& s : services)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::optional<std::size_t> Manifest::plant_index() const {
+  for (std::size_t i = 0; i < services.size(); ++i)
+    if (services[i].executable == kPlantExecutable) return i;
+  return std::nullopt;
+}
+
+namespace {
+// Shortest text that reads back as the same double (the services parse it with CLI11),
+// so a duration override means exactly the same step count in every process.
+std::string exact_number(double v) {
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::ostringstream out;
+    out.precision(digits);
+    out << v;
+    if (std::stod(out.str()) == v) return out.str();
+  }
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+}  // namespace
+
+std::vector<std::string> service_arguments(const Manifest& m, const ServiceSpec& s) {
+  std::vector<std::string> a{"--scenario", m.scenario_path, "--domain", std::to_string(m.domain_id),
+                             "--mode", to_string(m.mode)};
+  if (m.seed) a.insert(a.end(), {"--seed", std::to_string(*m.seed)});
+  if (m.duration_s) a.insert(a.end(), {"--duration", exact_number(*m.duration_s)});
+  if (m.peer_timeout_s) a.insert(a.end(), {"--peer-timeout", exact_number(*m.peer_timeout_s)});
+  if (!m.cyclonedds_config.empty()) a.insert(a.end(), {"--dds-config", "file://" + m.cyclonedds_config});
+  for (const auto& c : s.config_files) a.insert(a.end(), {"--" + c.option, c.path});
+  a.insert(a.end(), s.args.begin(), s.args.end());
+  return a;
+}
+
+const std::vector<std::string>& launcher_owned_options() {
+  static const std::vector<std::string> options{"--scenario", "--domain",       "--mode",      "--seed",
+                                                "--duration", "--peer-timeout", "--dds-config"};
+  return options;
+}
+
+}  // namespace tf::deploy

@@ -1,0 +1,103 @@
+// `trustfly status`: the live services of a DDS domain, from their heartbeats
+// (trustfly/service/heartbeat, 2 Hz, transient-local: a new reader gets each live
+// service's latest at once).
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "run_monitor.hpp"
+#include "tf/core/wall_clock.hpp"
+#include "tf/dds/endpoint.hpp"
+
+namespace tf::cli {
+namespace {
+
+struct StatusOptions {
+  std::uint32_t domain = 0;
+  double wait_s = 1.0;
+  std::string dds_config;
+  bool json = false;
+};
+
+struct Row {
+  std::string name;
+  std::int32_t pid = 0;
+  std::uint32_t vehicle_id = 0;
+  trustfly_ServiceState state = trustfly_SERVICE_STATE_STARTING;
+  std::uint64_t step = 0;
+  double sim_time_s = 0, uptime_s = 0, age_s = 0;
+  std::string detail;
+};
+
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
+  }
+  return out;
+}
+
+int run(const StatusOptions& o) {
+  dds::Participant participant({o.domain, o.dds_config});
+  dds::Reader<trustfly_ServiceHeartbeat> reader(participant, dds::topic_spec("heartbeat"));
+  // Keyed by (name, pid): a restarted service shows once, with its new pid.
+  std::map<std::pair<std::string, std::int32_t>, Row> rows;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.wait_s);
+  while (std::chrono::steady_clock::now() < until) {
+    reader.wait(std::chrono::milliseconds(50));
+    reader.take_each([&](const trustfly_ServiceHeartbeat& b, const dds_sample_info_t& info) {
+      if (info.instance_state != DDS_IST_ALIVE) return;
+      Row& r = rows[{b.service_name, b.pid}];
+      r = Row{b.service_name, b.pid, b.vehicle_id, b.state, b.step, b.sim_time_s, b.uptime_s, 0.0, b.detail};
+      r.age_s = static_cast<double>(core::wall_time_ns() - b.source_wall_time_ns) * 1e-9;
+    });
+  }
+  if (o.json) {
+    std::printf("[");
+    bool first = true;
+    for (const auto& [key, r] : rows) {
+      std::printf("%s\n  {\"name\": \"%s\", \"pid\": %d, \"vehicle_id\": %u, \"state\": \"%s\", \"step\": %llu, "
+                  "\"sim_time_s\": %.6g, \"uptime_s\": %.3f, \"age_s\": %.3f, \"detail\": \"%s\"}",
+                  first ? "" : ",", escaped(r.name).c_str(), r.pid, r.vehicle_id, to_string(r.state),
+                  static_cast<unsigned long long>(r.step), r.sim_time_s, r.uptime_s, r.age_s, escaped(r.detail).c_str());
+      first = false;
+    }
+    std::printf("%s]\n", rows.empty() ? "" : "\n");
+    return 0;
+  }
+  if (rows.empty()) {
+    std::printf("no service heartbeats on DDS domain %u within %.1f s\n", o.domain, o.wait_s);
+    return 0;
+  }
+  std::printf("%-14s %8s %7s %-9s %10s %10s %10s  %s\n", "service", "pid", "vehicle", "state", "step", "sim [s]",
+              "uptime [s]", "detail");
+  for (const auto& [key, r] : rows) {
+    // A heartbeat older than two periods is from a service that stopped publishing.
+    const std::string detail = r.age_s > 1.5 ? "(stale: last heartbeat " + std::to_string(static_cast<int>(r.age_s)) +
+                                                   " s ago) " + r.detail
+                                             : r.detail;
+    std::printf("%-14s %8d %7u %-9s %10llu %10.3f %10.1f  %s\n", r.name.c_str(), r.pid, r.vehicle_id,
+                to_string(r.state), static_cast<unsigned long long>(r.step), r.sim_time_s, r.uptime_s, detail.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_status(CLI::App& app, const GlobalOptions&, Action& action) {
+  auto options = std::make_shared<StatusOptions>();
+  auto* cmd = app.add_subcommand("status", "list the live services of a DDS domain from their heartbeats");
+  cmd->add_option("--domain", options->domain, "DDS domain id")->capture_default_str();
+  cmd->add_option("--wait", options->wait_s, "listen this long for heartbeats, s (they come at 2 Hz)")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--dds-config", options->dds_config,
+                  "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
+  cmd->add_flag("--json", options->json, "print a JSON list");
+  cmd->callback([&action, options] { action = [options] { return run(*options); }; });
+}
+
+}  // namespace tf::cli

@@ -1,0 +1,479 @@
+// `trustfly up MANIFEST`: starts the service set of a deploy manifest (deploy/*.yaml) in
+// its start order, each once the services it comes after are ready (heartbeat READY or
+// RUNNING from its pid), prefixes their output with their names, restarts failed ones
+// per policy, and ends the run when the plant ends the scenario, when a service fails,
+// or on SIGINT/SIGTERM, stopping every process group it started. Meanwhile it records
+// the true state stream and prints the tracking metrics exactly as `trustfly sim` does.
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "run_monitor.hpp"
+#include "supervisor.hpp"
+#include "tf/dds/participant.hpp"
+#include "tf/deploy/executables.hpp"
+#include "tf/deploy/manifest_loader.hpp"
+#include "tf/deploy/start_order.hpp"
+#include "tf/scenario/scenario_loader.hpp"
+#include "tf/sim/summary.hpp"
+
+namespace tf::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+struct UpOptions {
+  std::string manifest;
+  bool json = false;
+  std::string log_dir;
+  std::optional<std::uint32_t> domain;
+  std::optional<double> duration_s;
+  std::optional<std::uint64_t> seed;
+  bool dry_run = false;
+};
+
+enum class Outcome { kFinished, kFailed, kStopped };
+const char* outcome_name(Outcome o) {
+  return o == Outcome::kFinished ? "finished" : o == Outcome::kFailed ? "failed" : "stopped";
+}
+
+// Where each service is in its life, as the launcher sees it.
+enum class Life { kWaiting, kStarting, kReady, kFinished, kRestartPending, kEnded };
+
+struct Tracked {
+  const deploy::ServiceSpec* spec = nullptr;
+  std::size_t id = 0;  // in the supervisor
+  Life life = Life::kWaiting;
+  Clock::time_point started_at{}, restart_at{};
+  unsigned restarts = 0;
+  std::optional<ExitStatus> last_exit;
+  std::vector<pid_t> pids;
+};
+
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f s", s);
+  return buf;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string command_line(const ChildSpec& c) {
+  std::string line = c.executable.string();
+  for (const auto& a : c.args) line += " " + a;
+  return line;
+}
+
+std::string placement(const deploy::ServiceSpec& s) {
+  std::string out;
+  if (!s.cpus.empty()) {
+    out += "cpu ";
+    for (std::size_t i = 0; i < s.cpus.size(); ++i) out += (i ? "," : "") + std::to_string(s.cpus[i]);
+  }
+  if (s.priority) {
+    out += std::string(out.empty() ? "" : ", ") +
+           (s.priority->kind == deploy::Priority::Kind::kFifo ? "SCHED_FIFO " : "nice ") +
+           std::to_string(s.priority->value);
+  }
+  return out.empty() ? "unpinned" : out;
+}
+
+class Launcher {
+ public:
+  Launcher(const UpOptions& options) : options_(options) {}
+
+  int run() {
+    load();
+    if (options_.dry_run) return print_plan();
+    dds::Participant participant({manifest_.domain_id, dds_config()});
+    RunMonitor monitor(participant, spec_, seed_);
+    ForeignWriterWatch foreign(participant, manifest_.foreign_roles);
+    Supervisor supervisor(options_.log_dir.empty() ? std::nullopt : std::optional<fs::path>(options_.log_dir));
+    for (std::size_t i = 0; i < manifest_.services.size(); ++i) {
+      services_[i].id = supervisor.add(children_[i]);
+    }
+    spdlog::info("{}: {} service(s) on DDS domain {} ({}), {} mode, scenario '{}' ({} steps), seed {}",
+                 manifest_.source_file, manifest_.services.size(), manifest_.domain_id,
+                 dds::describe_config_choice({manifest_.domain_id, dds_config()}), deploy::to_string(manifest_.mode),
+                 spec_.name, spec_.step_count(), seed_);
+
+    if (wait_for_foreign_roles(supervisor, foreign)) supervise(supervisor, monitor);
+    wind_down(supervisor, monitor);
+    return report(monitor);
+  }
+
+ private:
+  void load() {
+    deploy::LoadOptions lo;
+    lo.cpu_count = std::max(1u, std::thread::hardware_concurrency());
+    for (const auto& t : dds::topic_table()) lo.known_topics.emplace_back(t.name);
+    manifest_ = deploy::load_manifest(options_.manifest, lo);
+    if (options_.domain) manifest_.domain_id = *options_.domain;
+    if (options_.duration_s) manifest_.duration_s = *options_.duration_s;
+    if (options_.seed) manifest_.seed = *options_.seed;
+    // The launcher loads the scenario too: a bad scenario fails here, before any process
+    // starts, and its trajectory is the reference of the metrics.
+    spec_ = scenario::load_scenario(manifest_.scenario_path);
+    if (manifest_.duration_s) spec_.duration_s = *manifest_.duration_s;
+    if (manifest_.peer_timeout_s) spec_.peer_timeout_s = *manifest_.peer_timeout_s;
+    seed_ = manifest_.seed.value_or(spec_.seed);
+    order_ = deploy::start_order(manifest_);
+    std::error_code ec;
+    fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw std::runtime_error("cannot find the trustfly executable (/proc/self/exe): " + ec.message());
+    for (const auto& s : manifest_.services) {
+      ChildSpec c;
+      c.name = s.name;
+      c.executable = deploy::find_executable(s.executable, self);
+      c.args = deploy::service_arguments(manifest_, s);
+      c.cpus = s.cpus;
+      c.priority = s.priority;
+      c.env = s.env;
+      children_.push_back(std::move(c));
+      Tracked t;
+      t.spec = &s;
+      services_.push_back(t);
+    }
+    plant_ = manifest_.plant_index();
+  }
+
+  std::string dds_config() const {
+    return manifest_.cyclonedds_config.empty() ? std::string() : "file://" + manifest_.cyclonedds_config;
+  }
+
+  int print_plan() const {
+    std::printf("%s: DDS domain %u, %s, scenario %s (%llu steps), seed %llu\n", manifest_.source_file.c_str(),
+                manifest_.domain_id, deploy::to_string(manifest_.mode), manifest_.scenario_path.c_str(),
+                static_cast<unsigned long long>(spec_.step_count()), static_cast<unsigned long long>(seed_));
+    for (const auto& role : manifest_.foreign_roles)
+      std::printf("  wait for a foreign writer of %s (at most %s)\n", role.c_str(), seconds(manifest_.foreign_timeout_s).c_str());
+    for (std::size_t n = 0; n < order_.size(); ++n) {
+      const auto& s = manifest_.services[order_[n]];
+      std::string after;
+      for (const auto& a : s.after) after += (after.empty() ? "" : ", ") + a;
+      std::printf("  %zu. %s [%s; ready: %s; restart: %s%s]%s\n     %s\n", n + 1, s.name.c_str(), placement(s).c_str(),
+                  deploy::to_string(s.ready), deploy::to_string(s.restart.policy),
+                  s.restart.policy == deploy::RestartPolicy::kOnFailure
+                      ? (", at most " + std::to_string(s.restart.max_restarts)).c_str()
+                      : "",
+                  after.empty() ? "" : (" after " + after).c_str(), command_line(children_[order_[n]]).c_str());
+    }
+    return 0;
+  }
+
+  bool stopping_signal(const Supervisor& supervisor) {
+    if (supervisor.stop_signal() == 0) return false;
+    outcome_ = Outcome::kStopped;
+    stop_signal_ = supervisor.stop_signal();
+    failure_ = std::string("stopped by SIG") + sigabbrev_np(stop_signal_);
+    return true;
+  }
+
+  // Before anything starts: every foreign role needs a discovered writer.
+  bool wait_for_foreign_roles(Supervisor& supervisor, ForeignWriterWatch& foreign) {
+    if (manifest_.foreign_roles.empty()) return true;
+    for (const auto& r : manifest_.foreign_roles) spdlog::info("waiting for a foreign writer of '{}'", r);
+    const auto give_up = Clock::now() + std::chrono::duration<double>(manifest_.foreign_timeout_s);
+    while (true) {
+      supervisor.poll(milliseconds(50));
+      foreign.poll();
+      if (stopping_signal(supervisor)) return false;
+      const std::string* missing = foreign.first_missing();
+      if (!missing) return true;
+      if (Clock::now() >= give_up) {
+        outcome_ = Outcome::kFailed;
+        failure_ = "no writer of the foreign role '" + *missing + "' was discovered on DDS domain " +
+                   std::to_string(manifest_.domain_id) + " within " + seconds(manifest_.foreign_timeout_s) +
+                   " (foreign_timeout_s): start the participant that publishes it, on the same domain and network";
+        return false;
+      }
+    }
+  }
+
+  bool ready_to_start(const Tracked& t) const {
+    for (const auto& dep : t.spec->after) {
+      const auto& d = services_[static_cast<std::size_t>(manifest_.find(dep) - manifest_.services.data())];
+      if (d.life != Life::kReady && d.life != Life::kFinished) return false;
+    }
+    return true;
+  }
+
+  void start(Supervisor& supervisor, Tracked& t) {
+    const pid_t pid = supervisor.start(t.id);
+    t.pids.push_back(pid);
+    t.started_at = Clock::now();
+    t.life = t.spec->ready == deploy::Readiness::kStarted ? Life::kReady : Life::kStarting;
+    spdlog::info("started {} (pid {}, {}{}): {}", t.spec->name, pid, placement(*t.spec),
+                 t.restarts ? ", restart " + std::to_string(t.restarts) : "", command_line(supervisor.spec(t.id)));
+  }
+
+  void fail(std::string why) {
+    if (!failure_.empty()) return;  // keep the first cause
+    outcome_ = Outcome::kFailed;
+    failure_ = std::move(why);
+  }
+
+  // Handles a process end during the run; returns true when the run is over.
+  bool on_exit(const Supervisor::Exit& e, Tracked& t) {
+    const bool before_ready = t.life == Life::kStarting;
+    t.last_exit = e.status;
+    const bool is_plant = plant_ && &t == &services_[*plant_];
+    if (e.status.success()) {
+      t.life = Life::kFinished;
+      if (is_plant) {
+        spdlog::info("{} (pid {}) ended the scenario", t.spec->name, e.pid);
+        outcome_ = Outcome::kFinished;
+        return true;
+      }
+      spdlog::info("{} (pid {}) finished", t.spec->name, e.pid);
+      return false;
+    }
+    const auto& r = t.spec->restart;
+    if (r.policy == deploy::RestartPolicy::kOnFailure && t.restarts < r.max_restarts) {
+      ++t.restarts;
+      t.life = Life::kRestartPending;
+      t.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(r.backoff_s));
+      spdlog::warn("{} (pid {}) {}: restarting it in {} (restart {} of {})", t.spec->name, e.pid,
+                   e.status.describe(), seconds(r.backoff_s), t.restarts, r.max_restarts);
+      return false;
+    }
+    t.life = Life::kEnded;
+    fail("service '" + t.spec->name + "' (" + t.spec->executable + ", pid " + std::to_string(e.pid) + ") " +
+         e.status.describe() +
+         (before_ready ? " before it was ready (its last lines are above)" : "") +
+         (r.policy == deploy::RestartPolicy::kOnFailure ? " after " + std::to_string(t.restarts) + " restart(s)" : ""));
+    return true;
+  }
+
+  void supervise(Supervisor& supervisor, RunMonitor& monitor) {
+    std::optional<Clock::time_point> plant_finished_at;
+    while (true) {
+      const auto exits = supervisor.poll(milliseconds(10));
+      monitor.poll();
+      if (stopping_signal(supervisor)) return;
+      for (const auto& e : exits) {
+        Tracked& t = *std::find_if(services_.begin(), services_.end(), [&](const Tracked& x) { return x.id == e.id; });
+        if (on_exit(e, t)) return;
+      }
+      const auto now = Clock::now();
+      for (std::size_t i : order_) {
+        Tracked& t = services_[i];
+        if (t.life == Life::kStarting) {
+          const HeartbeatSeen* hb = monitor.heartbeat(supervisor.pid(t.id));
+          if (hb && (hb->state == trustfly_SERVICE_STATE_READY || hb->state == trustfly_SERVICE_STATE_RUNNING ||
+                     hb->state == trustfly_SERVICE_STATE_FINISHED)) {
+            t.life = Life::kReady;
+            spdlog::info("{} is ready (heartbeat {} after {}{})", t.spec->name, to_string(hb->state),
+                         seconds(std::chrono::duration<double>(now - t.started_at).count()),
+                         hb->detail.empty() ? "" : ": " + hb->detail);
+          } else if (now - t.started_at > std::chrono::duration<double>(t.spec->ready_timeout_s)) {
+            fail("service '" + t.spec->name + "' (pid " + std::to_string(supervisor.pid(t.id)) + ") was not ready within " +
+                 seconds(t.spec->ready_timeout_s) + " (ready_timeout_s): " +
+                 (hb ? std::string("its last heartbeat says ") + to_string(hb->state) +
+                           (hb->detail.empty() ? "" : " ('" + hb->detail + "')")
+                     : "no heartbeat from its pid on DDS domain " + std::to_string(manifest_.domain_id)));
+            return;
+          }
+        }
+        if ((t.life == Life::kWaiting && ready_to_start(t)) || (t.life == Life::kRestartPending && now >= t.restart_at)) {
+          try {
+            start(supervisor, t);
+          } catch (const std::exception& ex) {
+            fail(ex.what());
+            return;
+          }
+        }
+      }
+      if (plant_) {
+        const Tracked& p = services_[*plant_];
+        // RUNNING: the plant has matched its peers (see RunMonitor::observe_states).
+        const HeartbeatSeen* beat = supervisor.running(p.id) ? monitor.heartbeat(supervisor.pid(p.id)) : nullptr;
+        if (beat && (beat->state == trustfly_SERVICE_STATE_RUNNING || beat->state == trustfly_SERVICE_STATE_FINISHED))
+          monitor.observe_states();
+        const HeartbeatSeen* hb = p.life == Life::kReady ? monitor.heartbeat(supervisor.pid(p.id)) : nullptr;
+        if (hb && hb->state == trustfly_SERVICE_STATE_FINISHED && !plant_finished_at) plant_finished_at = now;
+        // The plant said FINISHED; its exit normally follows within a few seconds (it waits
+        // for its last states to be acknowledged). If it hangs, the run is over anyway.
+        if (plant_finished_at && now - *plant_finished_at > std::chrono::duration<double>(manifest_.stop_timeout_s + 5.0)) {
+          spdlog::warn("{} said FINISHED but has not exited; stopping it", p.spec->name);
+          outcome_ = Outcome::kFinished;
+          return;
+        }
+      } else if (std::all_of(services_.begin(), services_.end(), [](const Tracked& t) { return t.life == Life::kFinished; })) {
+        outcome_ = Outcome::kFinished;
+        return;
+      }
+    }
+  }
+
+  void wind_down(Supervisor& supervisor, RunMonitor& monitor) {
+    auto record = [&](const std::vector<Supervisor::Exit>& exits, bool stopped_by_us) {
+      for (const auto& e : exits) {
+        Tracked& t = *std::find_if(services_.begin(), services_.end(), [&](const Tracked& x) { return x.id == e.id; });
+        t.last_exit = e.status;
+        t.life = e.status.success() ? Life::kFinished : Life::kEnded;
+        if (!e.status.success() && !stopped_by_us)
+          fail("service '" + t.spec->name + "' (pid " + std::to_string(e.pid) + ") " + e.status.describe() +
+               " after the plant ended the scenario");
+        spdlog::info("{} (pid {}) {}", t.spec->name, e.pid, e.status.describe());
+      }
+    };
+    if (outcome_ == Outcome::kFinished) {
+      // The others end by themselves after the last step; give them the stop timeout.
+      const auto give_up = Clock::now() + std::chrono::duration<double>(manifest_.stop_timeout_s);
+      auto any_running = [&] {
+        for (const auto& t : services_)
+          if (supervisor.running(t.id)) return true;
+        return false;
+      };
+      while (any_running() && Clock::now() < give_up && supervisor.stop_signal() == 0) {
+        record(supervisor.poll(milliseconds(10)), false);
+        monitor.poll();
+      }
+    }
+    std::vector<std::size_t> reverse;
+    for (auto it = order_.rbegin(); it != order_.rend(); ++it) reverse.push_back(services_[*it].id);
+    const auto grace = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(manifest_.stop_timeout_s));
+    for (const auto id : reverse)
+      if (supervisor.running(id)) spdlog::info("stopping {} (pid {})", supervisor.spec(id).name, supervisor.pid(id));
+    record(supervisor.stop_all(reverse, grace), true);
+    monitor.poll();
+    std::string pids;
+    for (pid_t p : supervisor.started_pids()) pids += (pids.empty() ? "" : " ") + std::to_string(p);
+    spdlog::info("all services stopped (pids {})", pids);
+  }
+
+  int report(RunMonitor& monitor) {
+    int exit_code = outcome_ == Outcome::kFinished ? 0 : outcome_ == Outcome::kFailed ? 1 : 128 + stop_signal_;
+    if (outcome_ == Outcome::kFinished) {
+      spdlog::info("run finished: {}", plant_ ? "the plant ended the scenario" : "every service finished");
+    } else {
+      spdlog::error("run {}: {}", outcome_name(outcome_), failure_);
+    }
+    std::vector<sim::ControllerSummary> summaries;
+    const std::string controller = monitor.controller_id().empty() ? spec_.controllers.default_controller
+                                                                   : monitor.controller_id();
+    monitor.complete_prefix(controller, manifest_.mode == deploy::RunMode::kLockstep);
+    const auto& rows = monitor.rows();
+    std::vector<std::string> notes;
+    if (!rows.empty()) {
+      sim::RunResult run;
+      run.controller = controller;
+      run.seed = seed_;
+      run.rows = rows;
+      run.metrics = sim::tracking_metrics(rows);
+      run.wall_time_s = monitor.wall_s();
+      summaries.push_back(sim::summarize(spec_, controller, {run}));
+      if (!summaries.back().all_finite && exit_code == 0) exit_code = 3;  // diverged, as `trustfly sim`
+      if (rows.size() != spec_.step_count() + 1 || monitor.missing_states() > 0) {
+        notes.push_back("partial run: " + std::to_string(rows.size()) + " of " + std::to_string(spec_.step_count() + 1) +
+                        " states (steps " + std::to_string(rows.front().step) + ".." + std::to_string(rows.back().step) +
+                        ", " + std::to_string(monitor.missing_states()) + " missing)");
+      }
+    } else {
+      notes.push_back("no state was received from the plant");
+    }
+    if (monitor.external_reference_active())
+      notes.push_back("an external reference (trustfly/reference/setpoint) was active: the controller followed it, "
+                      "the errors are against the scenario's trajectory");
+    if (monitor.plant_restarts() > 0)
+      notes.push_back("the plant restarted the scenario " + std::to_string(monitor.plant_restarts()) +
+                      " time(s); the metrics are of its last run");
+
+    if (options_.json) {
+      std::ostringstream out;
+      out << "{\"manifest\": " << json_string(manifest_.source_file) << ", \"result\": " << json_string(outcome_name(outcome_))
+          << ", \"exit_code\": " << exit_code << ", \"failure\": " << json_string(failure_)
+          << ", \"domain\": " << manifest_.domain_id << ", \"mode\": " << json_string(deploy::to_string(manifest_.mode))
+          << ", \"seed\": " << seed_ << ", \"states\": " << rows.size()
+          << ", \"missing_states\": " << monitor.missing_states()
+          << ", \"reconstructed_states\": " << monitor.reconstructed_states()
+          << ", \"external_reference_active\": " << (monitor.external_reference_active() ? "true" : "false")
+          << ", \"services\": [";
+      for (std::size_t n = 0; n < order_.size(); ++n) {
+        const auto& t = services_[order_[n]];
+        out << (n ? ", " : "") << "{\"name\": " << json_string(t.spec->name)
+            << ", \"executable\": " << json_string(t.spec->executable) << ", \"pids\": [";
+        for (std::size_t k = 0; k < t.pids.size(); ++k) out << (k ? ", " : "") << t.pids[k];
+        out << "], \"restarts\": " << t.restarts
+            << ", \"exit\": " << json_string(t.last_exit ? t.last_exit->describe() : "not started") << "}";
+      }
+      std::string summary = sim::format_json(summaries);
+      while (!summary.empty() && summary.back() == '\n') summary.pop_back();
+      out << "], \"notes\": [";
+      for (std::size_t n = 0; n < notes.size(); ++n) out << (n ? ", " : "") << json_string(notes[n]);
+      out << "], \"summary\": " << summary << "}\n";
+      std::fputs(out.str().c_str(), stdout);
+    } else {
+      std::printf("trustfly up %s: %s%s\n", manifest_.source_file.c_str(), outcome_name(outcome_),
+                  failure_.empty() ? "" : (" (" + failure_ + ")").c_str());
+      if (!summaries.empty()) std::fputs(sim::format_table(spec_, summaries).c_str(), stdout);
+      for (const auto& n : notes) std::printf("note: %s\n", n.c_str());
+      std::string line = "services:";
+      for (std::size_t n = 0; n < order_.size(); ++n) {
+        const auto& t = services_[order_[n]];
+        line += std::string(n ? ";" : "") + " " + t.spec->name + " " +
+                (t.last_exit ? t.last_exit->describe() : std::string("not started")) +
+                (t.restarts ? " (" + std::to_string(t.restarts) + " restart(s))" : "");
+      }
+      std::printf("%s\n", line.c_str());
+    }
+    std::fflush(stdout);
+    return exit_code;
+  }
+
+  UpOptions options_;
+  deploy::Manifest manifest_;
+  sim::ScenarioSpec spec_;
+  std::uint64_t seed_ = 0;
+  std::vector<std::size_t> order_;
+  std::vector<ChildSpec> children_;
+  std::vector<Tracked> services_;
+  std::optional<std::size_t> plant_;
+  Outcome outcome_ = Outcome::kFailed;
+  std::string failure_;
+  int stop_signal_ = 0;
+};
+
+}  // namespace
+
+void register_up(CLI::App& app, const GlobalOptions&, Action& action) {
+  auto options = std::make_shared<UpOptions>();
+  auto* cmd = app.add_subcommand("up", "start, supervise and stop the service set of a deploy manifest (deploy/*.yaml), "
+                                       "then print the run's tracking metrics");
+  cmd->add_option("manifest", options->manifest, "deploy manifest, e.g. deploy/default.yaml")->required();
+  cmd->add_flag("--json", options->json, "print the result as one JSON object (the summary as `trustfly sim --json`)");
+  cmd->add_option("--log-dir", options->log_dir, "also write each service's output to DIR/<service>.log");
+  cmd->add_option("--domain", options->domain, "override the manifest's DDS domain");
+  cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", options->seed, "override the run seed");
+  cmd->add_flag("--dry-run", options->dry_run, "check the manifest and print the start plan; start nothing");
+  cmd->callback([&action, options] { action = [options] { return Launcher(*options).run(); }; });
+}
+
+}  // namespace tf::cli

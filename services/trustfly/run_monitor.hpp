@@ -1,0 +1,107 @@
+#pragma once
+// What `trustfly up` watches on DDS during a run: the services' heartbeats (readiness,
+// the plant's FINISHED), every true state (the run's tracking metrics, computed as
+// `trustfly sim` computes them), the controller's status (its name, whether an external
+// reference took over), and the discovery of writers left to foreign participants.
+#include <sys/types.h>
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tf/dds/endpoint.hpp"
+#include "tf/sim/run_record.hpp"
+#include "tf/sim/scenario.hpp"
+
+namespace tf::cli {
+
+struct HeartbeatSeen {
+  std::string service_name;
+  trustfly_ServiceState state = trustfly_SERVICE_STATE_STARTING;
+  std::string detail;
+  std::uint64_t step = 0;
+  double sim_time_s = 0.0;
+  double uptime_s = 0.0;
+};
+
+const char* to_string(trustfly_ServiceState state);
+
+class RunMonitor {
+ public:
+  /// `run_seed`: the plant's and the disturbance's (for complete_prefix).
+  RunMonitor(const dds::Participant& participant, const sim::ScenarioSpec& spec, std::uint64_t run_seed);
+
+  /// Creates the reader of the true state; call it once the plant is RUNNING. Not
+  /// earlier: in lockstep the plant starts once it sees *a* reader of the true state,
+  /// taking it for the disturbance service's, so an earlier reader of ours could let it
+  /// publish state 0 before the disturbance listens (and then wait for its answer in
+  /// vain). The states published before this reader matched are filled in afterwards by
+  /// complete_prefix.
+  void observe_states();
+
+  /// Takes everything that arrived.
+  void poll();
+
+  /// The newest heartbeat of the process `pid`, if one was seen.
+  const HeartbeatSeen* heartbeat(pid_t pid) const;
+
+  /// Rows of the plant's current run (steps 0..k), as the embedded runner records them
+  /// for the metrics: the true state and the scenario's reference at its sim time.
+  const std::vector<sim::StepRecord>& rows() const { return rows_; }
+  /// States that did not arrive in sequence (a gap, or the run started before the reader).
+  std::uint64_t missing_states() const { return missing_states_; }
+  /// Times the plant restarted the scenario (its state went back to step 0).
+  unsigned plant_restarts() const { return plant_restarts_; }
+  /// Fills in the states the plant published before the state reader matched (see
+  /// observe_states), steps 0..s-1, after the run:
+  ///  - lockstep: by flying steps 0..s-1 with the same roles in this process (the run is
+  ///    deterministic; that is what makes it bit-identical to `trustfly sim`), accepted
+  ///    only if the state it reaches at step s equals the received state s bit for bit;
+  ///  - real time: only state 0 (s == 1), which is the scenario's initial state.
+  /// Returns the number of states filled in (0 if none was missing or the check failed).
+  std::uint64_t complete_prefix(const std::string& controller, bool lockstep);
+  std::uint64_t reconstructed_states() const { return reconstructed_states_; }
+  /// Wall time from the first state to the last, s.
+  double wall_s() const;
+
+  /// The controller's name from its status (empty if no status was seen).
+  const std::string& controller_id() const { return controller_id_; }
+  /// Whether any controller status said an external reference was active.
+  bool external_reference_active() const { return external_reference_active_; }
+
+ private:
+  const sim::ScenarioSpec& spec_;
+  std::uint64_t run_seed_;
+  const dds::Participant& participant_;
+  std::optional<dds::Reader<trustfly_VehicleState>> truth_;
+  dds::Reader<trustfly_ControllerStatus> status_;
+  dds::Reader<trustfly_ServiceHeartbeat> heartbeats_;
+  std::map<pid_t, HeartbeatSeen> beats_;
+  std::vector<sim::StepRecord> rows_;
+  std::uint64_t reconstructed_states_ = 0;
+  std::uint64_t missing_states_ = 0;
+  unsigned plant_restarts_ = 0;
+  std::optional<std::chrono::steady_clock::time_point> first_state_, last_state_;
+  std::string controller_id_;
+  bool external_reference_active_ = false;
+};
+
+/// Watches DDS discovery (the built-in DCPSPublication topic) for writers of the given
+/// topic names, whatever their QoS and participant.
+class ForeignWriterWatch {
+ public:
+  ForeignWriterWatch(const dds::Participant& participant, std::vector<std::string> topics);
+  void poll();
+  bool discovered(const std::string& topic) const;
+  /// The first topic without a discovered writer, or nullptr when all have one.
+  const std::string* first_missing() const;
+
+ private:
+  std::vector<std::string> topics_;
+  std::vector<bool> found_;
+  dds::Entity reader_;
+};
+
+}  // namespace tf::cli

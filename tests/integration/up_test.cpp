@@ -1,0 +1,246 @@
+// `trustfly up` over real processes and real DDS (loopback, a domain per test):
+//  (a) the default manifest, shortened, completes, prints the table, and its metrics are
+//      those of `trustfly sim` for the same seed (lockstep is bit-identical);
+//  (b) SIGTERM to the launcher mid-run stops every process it started;
+//  (c) the plant killed mid-run: the launcher names it, exits non-zero, nothing remains;
+//  (d) a service that cannot start (bad scenario, bad arguments, missing executable):
+//      a clear error, nothing left running.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "../support/child_process.hpp"
+
+using namespace std::chrono_literals;
+using tf::testing::ChildProcess;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string source(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_SOURCE_DIR")) + "/" + rel; }
+std::string binary(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_BINARY_DIR")) + "/" + rel; }
+std::string trustfly() { return binary("services/trustfly/trustfly"); }
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A scratch directory for one test, removed at the end.
+struct Scratch {
+  explicit Scratch(const std::string& tag)
+      : dir(fs::temp_directory_path() / ("tf-up-" + tag + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() { fs::remove_all(dir); }
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  }
+  fs::path dir;
+};
+
+// Runs `argv` with stdout and stderr into files of the scratch directory.
+std::unique_ptr<ChildProcess> run_to_files(const std::vector<std::string>& argv, const Scratch& s) {
+  std::vector<std::string> args{"/bin/sh", "-c",
+                                "exec \"$0\" \"$@\" >" + (s.dir / "out").string() + " 2>" + (s.dir / "err").string()};
+  args.insert(args.end(), argv.begin(), argv.end());
+  return std::make_unique<ChildProcess>(args);
+}
+
+// Waits until the file contains `text` (or the process ended); returns whether it does.
+bool wait_for_text(const fs::path& file, const std::string& text, ChildProcess& process) {
+  for (int i = 0; i < 6000; ++i) {
+    if (read_file(file).find(text) != std::string::npos) return true;
+    if (process.wait(0ms)) return read_file(file).find(text) != std::string::npos;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
+
+// The pids the launcher logged ("started <name> (pid N, ...").
+std::map<std::string, pid_t> started_pids(const std::string& log) {
+  std::map<std::string, pid_t> pids;
+  const std::regex line(R"(\[trustfly\] started ([a-z0-9_-]+) \(pid ([0-9]+))");
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), line); it != std::sregex_iterator(); ++it)
+    pids[(*it)[1]] = static_cast<pid_t>(std::stol((*it)[2]));
+  return pids;
+}
+
+// Neither the process nor its process group (each service leads its own) exists.
+void expect_gone(const std::map<std::string, pid_t>& pids) {
+  for (const auto& [name, pid] : pids) {
+    errno = 0;
+    EXPECT_EQ(::kill(pid, 0), -1) << name << " (pid " << pid << ") is still running";
+    EXPECT_EQ(errno, ESRCH) << name;
+    errno = 0;
+    EXPECT_EQ(::kill(-pid, 0), -1) << "process group of " << name << " (" << pid << ") still has members";
+    EXPECT_EQ(errno, ESRCH) << name;
+    EXPECT_FALSE(fs::exists("/proc/" + std::to_string(pid))) << name;
+  }
+}
+
+// The numbers of a JSON array or number field, as printed.
+std::string json_field(const std::string& text, const std::string& key) {
+  const std::regex field("\"" + key + "\": (\\[[^\\]]*\\]|[-0-9.e]+)");
+  std::smatch m;
+  return std::regex_search(text, m, field) ? m[1].str() : "<no " + key + ">";
+}
+
+// The metric columns of the "nominal" table row (everything but the "x real" column).
+std::string table_row(const std::string& text) {
+  const std::regex row(R"(\nnominal +1 +((?:-?[0-9.]+ +){10}-?[0-9.]+) +[0-9]+\n)");
+  std::smatch m;
+  return std::regex_search(text, m, row) ? m[1].str() : "<no nominal row in:\n" + text + ">";
+}
+
+const std::string kScenario = "configs/scenarios/thesis-5.6.3.yaml";
+
+TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
+  Scratch s("default");
+  const std::string domain = std::to_string(tf::testing::test_domain_id(31));
+  const std::string logs = (s.dir / "logs").string();
+  auto up = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "10",
+                          "--log-dir", logs},
+                         s);
+  ASSERT_EQ(up->wait(120s), 0) << read_file(s.dir / "err");
+  const std::string up_table = read_file(s.dir / "out");
+  const std::string up_log = read_file(s.dir / "err");
+  EXPECT_NE(up_table.find("trustfly up"), std::string::npos);
+  EXPECT_NE(up_table.find(": finished"), std::string::npos) << up_table;
+  // Each service's lines, prefixed with its name, and in its log file.
+  for (const std::string name : {"plant", "controller", "disturbance"}) {
+    EXPECT_NE(up_log.find("\n[" + name + "] "), std::string::npos) << name;
+    EXPECT_NE(read_file(fs::path(logs) / (name + ".log")).find("[" + name + "]"), std::string::npos) << name;
+  }
+  EXPECT_NE(read_file(fs::path(logs) / "plant.log").find("scenario finished: 500 steps"), std::string::npos);
+
+  Scratch sim("sim");
+  auto embedded = run_to_files({trustfly(), "sim", source(kScenario), "--seeds", "1", "--duration", "10"}, sim);
+  ASSERT_EQ(embedded->wait(60s), 0);
+  EXPECT_EQ(table_row(up_table), table_row(read_file(sim.dir / "out"))) << up_table << up_log;
+
+  // The JSON forms agree to all nine printed digits.
+  Scratch json("json");
+  auto up_json = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "10",
+                               "--json"},
+                              json);
+  ASSERT_EQ(up_json->wait(120s), 0) << read_file(json.dir / "err");
+  auto sim_json = run_to_files({trustfly(), "sim", source(kScenario), "--seeds", "1", "--duration", "10", "--json"}, sim);
+  ASSERT_EQ(sim_json->wait(60s), 0);
+  const std::string a = read_file(json.dir / "out"), b = read_file(sim.dir / "out");
+  EXPECT_NE(a.find("\"result\": \"finished\""), std::string::npos) << a;
+  EXPECT_NE(a.find("\"states\": 501"), std::string::npos) << a;
+  EXPECT_NE(a.find("\"missing_states\": 0"), std::string::npos) << a;
+  for (const std::string key : {"mae_m", "rmse_m", "max_error_m", "steps"}) {
+    EXPECT_EQ(json_field(a, key), json_field(b, key)) << key << "\n" << a;
+  }
+}
+
+TEST(Up, SigtermMidRunStopsEveryService) {
+  Scratch s("sigterm");
+  const std::string domain = std::to_string(tf::testing::test_domain_id(32));
+  // 600 s of scenario: still flying when the signal comes.
+  auto up = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "600"}, s);
+  ASSERT_TRUE(wait_for_text(s.dir / "err", "plant is ready", *up)) << read_file(s.dir / "err");
+  const auto pids = started_pids(read_file(s.dir / "err"));
+  ASSERT_EQ(pids.size(), 3u) << read_file(s.dir / "err");
+  ::kill(up->pid(), SIGTERM);
+  const auto code = up->wait(60s);
+  ASSERT_TRUE(code.has_value()) << "the launcher did not stop";
+  EXPECT_EQ(*code, 128 + SIGTERM);
+  EXPECT_NE(read_file(s.dir / "out").find("stopped (stopped by SIGTERM)"), std::string::npos) << read_file(s.dir / "out");
+  expect_gone(pids);
+}
+
+TEST(Up, KilledPlantIsReportedAndEverythingStops) {
+  Scratch s("plantkill");
+  const std::string domain = std::to_string(tf::testing::test_domain_id(33));
+  auto up = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "600"}, s);
+  ASSERT_TRUE(wait_for_text(s.dir / "err", "plant is ready", *up)) << read_file(s.dir / "err");
+  const auto pids = started_pids(read_file(s.dir / "err"));
+  ASSERT_EQ(pids.count("plant"), 1u);
+  ::kill(pids.at("plant"), SIGKILL);
+  const auto code = up->wait(60s);
+  ASSERT_TRUE(code.has_value()) << "the launcher did not stop";
+  EXPECT_EQ(*code, 1);
+  const std::string out = read_file(s.dir / "out");
+  EXPECT_NE(out.find("failed (service 'plant' (trustfly-plant, pid " + std::to_string(pids.at("plant")) +
+                     ") was killed by signal 9 (SIGKILL))"),
+            std::string::npos)
+      << out;
+  expect_gone(pids);
+}
+
+TEST(Up, BadScenarioFailsBeforeAnythingStarts) {
+  Scratch s("badscenario");
+  fs::create_directories(s.dir / "scenarios");
+  fs::create_directories(s.dir / "vehicles");
+  s.write("scenarios/bad.yaml", read_file(source(kScenario)) + "contol_period_s: 0.01\n");
+  fs::copy_file(source("configs/vehicles/thesis-ch5.yaml"), s.dir / "vehicles/thesis-ch5.yaml");
+  const auto manifest = s.write("m.yaml", "domain: " + std::to_string(tf::testing::test_domain_id(34)) +
+                                              "\nscenario: scenarios/bad.yaml\nservices:\n"
+                                              "  - {executable: trustfly-controller}\n"
+                                              "  - {executable: trustfly-plant, after: [controller]}\n");
+  auto up = run_to_files({trustfly(), "up", manifest.string()}, s);
+  const auto code = up->wait(60s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 1);
+  const std::string err = read_file(s.dir / "err");
+  EXPECT_NE(err.find((s.dir / "scenarios/bad.yaml").string() + ":"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown key 'contol_period_s'"), std::string::npos) << err;
+  EXPECT_TRUE(started_pids(err).empty()) << err;
+}
+
+TEST(Up, ServiceThatCannotStartStopsTheOthers) {
+  Scratch s("badargs");
+  const auto manifest = s.write("m.yaml", "domain: " + std::to_string(tf::testing::test_domain_id(35)) +
+                                              "\nscenario: " + source(kScenario) +
+                                              "\nservices:\n"
+                                              "  disturbance: {executable: trustfly-disturbance}\n"
+                                              "  controller:\n"
+                                              "    executable: trustfly-controller\n"
+                                              "    args: [--no-such-option]\n"
+                                              "    after: [disturbance]\n"
+                                              "  plant: {executable: trustfly-plant, after: [controller]}\n");
+  auto up = run_to_files({trustfly(), "up", manifest.string()}, s);
+  const auto code = up->wait(60s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 1);
+  const std::string err = read_file(s.dir / "err"), out = read_file(s.dir / "out");
+  const auto pids = started_pids(err);
+  EXPECT_EQ(pids.size(), 2u) << err;   // disturbance, controller; never the plant
+  EXPECT_EQ(pids.count("plant"), 0u) << err;
+  EXPECT_NE(err.find("[controller] "), std::string::npos) << err;  // its own complaint, prefixed
+  EXPECT_NE(out.find("service 'controller' (trustfly-controller, pid"), std::string::npos) << out;
+  EXPECT_NE(out.find("before it was ready"), std::string::npos) << out;
+  expect_gone(pids);
+}
+
+TEST(Up, MissingExecutableIsAClearError) {
+  Scratch s("noexe");
+  // A launcher without the service binaries beside it or in its "build tree".
+  fs::create_directories(s.dir / "services/trustfly");
+  fs::copy_file(trustfly(), s.dir / "services/trustfly/trustfly");
+  auto up = run_to_files({(s.dir / "services/trustfly/trustfly").string(), "up", source("deploy/default.yaml"),
+                          "--domain", std::to_string(tf::testing::test_domain_id(36))},
+                         s);
+  const auto code = up->wait(60s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 1);
+  const std::string err = read_file(s.dir / "err");
+  EXPECT_NE(err.find("cannot find the service executable 'trustfly-controller'"), std::string::npos) << err;
+  EXPECT_NE(err.find((s.dir / "services/controller/trustfly-controller").string()), std::string::npos) << err;
+  EXPECT_TRUE(started_pids(err).empty()) << err;
+}
+
+}  // namespace
