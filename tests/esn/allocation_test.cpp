@@ -12,96 +12,15 @@
 #include "tf/esn/compensator.hpp"
 #include "tf/esn/learner.hpp"
 #include "tf/esn/readout_history.hpp"
+// Last: its replacement functions must follow every system declaration of them.
+#include "../support/heap_counter.hpp"
 
-namespace {
-bool g_counting = false;
-long g_new_calls = 0;
-long g_malloc_calls = 0;
-}  // namespace
-
-#if defined(__GLIBC__)
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* ptr, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-void __libc_free(void* ptr);
-
-void* malloc(std::size_t size) {
-  if (g_counting) ++g_malloc_calls;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  if (g_counting) ++g_malloc_calls;
-  return __libc_calloc(count, size);
-}
-void* realloc(void* ptr, std::size_t size) {
-  if (g_counting) ++g_malloc_calls;
-  return __libc_realloc(ptr, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) {
-  if (g_counting) ++g_malloc_calls;
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  if (g_counting) ++g_malloc_calls;
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  if (g_counting) ++g_malloc_calls;
-  void* p = __libc_memalign(alignment, size);
-  if (p == nullptr) return 12;  // ENOMEM
-  *out = p;
-  return 0;
-}
-void free(void* ptr) { __libc_free(ptr); }
-}
-#endif
-
-void* operator new(std::size_t size) {
-  if (g_counting) ++g_new_calls;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void* operator new(std::size_t size, std::align_val_t alignment) {
-  if (g_counting) ++g_new_calls;
-  void* p = nullptr;
-  if (posix_memalign(&p, static_cast<std::size_t>(alignment), size == 0 ? 1 : size) != 0) throw std::bad_alloc();
-  return p;
-}
-void* operator new[](std::size_t size, std::align_val_t alignment) { return ::operator new(size, alignment); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_counting) ++g_new_calls;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return ::operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace tf::esn {
 namespace {
 
-struct Counts {
-  long news = 0;
-  long mallocs = 0;
-};
-
-template <typename F>
-Counts count_allocations(F&& body) {
-  g_new_calls = 0;
-  g_malloc_calls = 0;
-  g_counting = true;
-  body();
-  g_counting = false;
-  return {g_new_calls, g_malloc_calls};
-}
+using tf::testing::heap::count_allocations;
+using tf::testing::heap::Counts;
 
 TEST(Allocation, CounterSeesHeapUse) {
   // The counters work: a vector allocation is seen by both operator new and malloc.

@@ -4,9 +4,8 @@
 // compensation stays inside its envelope; the step does not allocate; runs are
 // deterministic per seed.
 //
-// This file replaces the global allocation functions (counted only while a test sets
-// g_counting; otherwise they forward to glibc), so it must stay the only file of
-// sim_test that does.
+// This file includes tests/support/heap_counter.hpp, which replaces the global
+// allocation functions, so it must stay the only file of sim_test that does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,78 +23,14 @@
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/sim/learning_controller.hpp"
 #include "tf/sim/roles.hpp"
+// Last: its replacement functions must follow every system declaration of them.
+#include "../support/heap_counter.hpp"
 
 namespace {
-bool g_counting = false;
-long g_allocations = 0;
+namespace heap = tf::testing::heap;
+// Every allocation through either path (operator new also goes through malloc).
+long allocations() { return heap::new_calls + heap::malloc_calls; }
 }  // namespace
-
-#if defined(__GLIBC__)
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* ptr, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-void __libc_free(void* ptr);
-
-// Eigen allocates through std::malloc, not operator new: count both.
-void* malloc(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_calloc(count, size);
-}
-void* realloc(void* ptr, std::size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_realloc(ptr, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  if (g_counting) ++g_allocations;
-  void* p = __libc_memalign(alignment, size);
-  if (p == nullptr) return 12;  // ENOMEM
-  *out = p;
-  return 0;
-}
-void free(void* ptr) { __libc_free(ptr); }
-}
-#endif
-
-void* operator new(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void* operator new(std::size_t size, std::align_val_t alignment) {
-  if (g_counting) ++g_allocations;
-  void* p = nullptr;
-  if (posix_memalign(&p, static_cast<std::size_t>(alignment), size == 0 ? 1 : size) != 0) throw std::bad_alloc();
-  return p;
-}
-void* operator new[](std::size_t size, std::align_val_t alignment) { return ::operator new(size, alignment); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_counting) ++g_allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return ::operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace tf::sim {
 namespace {
@@ -134,12 +69,12 @@ class Flight {
     const double t = plant_.time_s();
     const auto& wrench = disturbance_.compute(t, plant_.truth());
     const auto reference = spec_.trajectory->sample(t);
-    g_counting = count;
+    heap::counting = count;
     const double dt_s = first_ ? 0.0 : spec_.control_period_s;
     const dynamics::ThrustTorque command = controller_->update(plant_.measured(), reference, dt_s);
     const control::AllocationResult allocation = allocator_.allocate(command);
     controller_->record_applied(allocation.achieved);
-    g_counting = false;
+    heap::counting = false;
     first_ = false;
     plant_.advance(allocation.rotor_speed_radps, wrench.total);
     return command;
@@ -365,17 +300,17 @@ TEST(LearningController, StepAllocatesNothingAfterStartUp) {
   const auto spec = scenario_a(8.0);
   Flight flight(spec, make_esn(spec, 3), 3);
   for (int k = 0; k < 5; ++k) flight.step();  // start-up
-  g_allocations = 0;
+  heap::new_calls = heap::malloc_calls = 0;
   for (int k = 0; k < 300; ++k) flight.step(/*count=*/true);
-  EXPECT_EQ(g_allocations, 0);
+  EXPECT_EQ(allocations(), 0);
   EXPECT_GT(flight.controller().learning_status().snapshots_applied, 250u);
 
   // The counter works: a vector allocation inside the counted region is seen.
-  g_counting = true;
+  heap::counting = true;
   std::vector<double>* probe = new std::vector<double>(1000);
-  g_counting = false;
+  heap::counting = false;
   delete probe;
-  EXPECT_GE(g_allocations, 1);
+  EXPECT_GE(allocations(), 1);
 }
 
 TEST(LearningController, SameSeedSameRowsOtherSeedOtherReservoir) {
