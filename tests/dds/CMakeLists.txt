@@ -11,3 +11,5 @@ trustfly_test(NAME dds_unit_test SOURCES dds_unit_test.cpp DEPS trustfly::dds tr
 add_test(NAME dds_loopback_only_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/loopback_only_test.sh $<TARGET_FILE:roundtrip_peer>)
 set_tests_properties(dds_loopback_only_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS integration)
+
+trustfly_test(NAME cdr_codec_test SOURCES cdr_codec_test.cpp DEPS trustfly::dds)

@@ -1,0 +1,129 @@
+// The CDR codec against Cyclone itself: for every topic type, encode() gives the very
+// bytes a Cyclone writer puts on the wire, decode() gives back every field exactly, and
+// truncated or corrupted bytes are refused with an error instead of being read.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstring>
+#include <string>
+
+#include "sample_fields.hpp"
+#include "tf/dds/cdr_codec.hpp"
+#include "tf/dds/endpoint.hpp"
+#include "tf/dds/raw.hpp"
+#include "tf/dds/type_dispatch.hpp"
+
+namespace tfd = tf::dds;
+using namespace std::chrono_literals;
+
+namespace {
+
+template <class T>
+struct OwnedSample {
+  T value{};
+  ~OwnedSample() { tfd::free_sample_contents(*tfd::TypeTraits<T>::descriptor(), &value); }
+};
+
+template <class T>
+void fill(OwnedSample<T>& sample, std::uint64_t seed) {
+  tfd::testing::Filler filler(seed);
+  tfd::testing::for_each_field(sample.value, sample.value, filler);
+}
+
+template <class T>
+std::string first_mismatch(const T& a, const T& b) {
+  tfd::testing::Comparer comparer;
+  tfd::testing::for_each_field(const_cast<T&>(a), const_cast<T&>(b), comparer);
+  return comparer.mismatch();
+}
+
+tfd::QosOverrides keep_all_no_deadline() {
+  tfd::QosOverrides o;
+  o.deadline = std::chrono::nanoseconds(0);
+  o.history_depth = 0;
+  return o;
+}
+
+}  // namespace
+
+TEST(CdrCodec, EveryTopicTypeRoundTripsEveryField) {
+  for (const tfd::TopicSpec& spec : tfd::topic_table()) {
+    tfd::dispatch_by_type(spec.type_name, [&](auto tag) {
+      using T = typename decltype(tag)::type;
+      for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        OwnedSample<T> sent;
+        fill(sent, seed);
+        const std::vector<std::byte> cdr = tfd::encode(sent.value);
+        const auto got = tfd::decode<T>(cdr);
+        EXPECT_EQ(first_mismatch(sent.value, got.get()), "") << spec.type_name << " seed " << seed;
+      }
+    });
+  }
+}
+
+TEST(CdrCodec, EncodeGivesTheBytesCycloneWrites) {
+  tfd::Participant participant({179, {}});
+  for (const tfd::TopicSpec& spec : tfd::topic_table()) {
+    tfd::dispatch_by_type(spec.type_name, [&](auto tag) {
+      using T = typename decltype(tag)::type;
+      tfd::RawReader raw_reader(participant, spec, keep_all_no_deadline());
+      tfd::Writer<T> writer(participant, spec, keep_all_no_deadline());
+      ASSERT_TRUE(writer.wait_for_readers(1, 10s)) << spec.name;
+      OwnedSample<T> sent;
+      fill(sent, 7);
+      writer.write(sent.value);
+      ASSERT_TRUE(raw_reader.wait(10s)) << spec.name;
+      std::size_t compared = 0;
+      raw_reader.take_each([&](const tfd::RawSample& raw) {
+        const std::vector<std::byte> encoded = tfd::encode(sent.value);
+        ASSERT_EQ(raw.cdr.size(), encoded.size()) << spec.name;
+        EXPECT_EQ(std::memcmp(raw.cdr.data(), encoded.data(), encoded.size()), 0) << spec.name;
+        EXPECT_EQ(first_mismatch(sent.value, tfd::decode<T>(raw.cdr).get()), "") << spec.name;
+        ++compared;
+      });
+      EXPECT_EQ(compared, 1u) << spec.name;
+    });
+  }
+}
+
+TEST(CdrCodec, TruncatedBytesAreRefused) {
+  OwnedSample<trustfly_EsnWeightSnapshot> sent;
+  fill(sent, 3);
+  sent.value.readout_weights_rowmajor._length = 50;  // the filler bounds it at 199
+  const std::vector<std::byte> cdr = tfd::encode(sent.value);
+  for (std::size_t keep : {std::size_t{0}, std::size_t{3}, std::size_t{4}, std::size_t{40}, cdr.size() - 8}) {
+    std::vector<std::byte> truncated(cdr.begin(), cdr.begin() + static_cast<std::ptrdiff_t>(keep));
+    EXPECT_THROW(tfd::decode<trustfly_EsnWeightSnapshot>(truncated), tfd::CdrError) << "kept " << keep;
+  }
+}
+
+TEST(CdrCodec, UnknownEncapsulationAndOversizedSequenceAreRefused) {
+  OwnedSample<trustfly_DisturbanceWrench> sent;
+  fill(sent, 5);
+  std::vector<std::byte> cdr = tfd::encode(sent.value);
+  std::vector<std::byte> mutable_encapsulation = cdr;
+  mutable_encapsulation[1] = std::byte{0x03};  // PL_CDR_LE: not how a @final type travels
+  EXPECT_THROW(tfd::decode<trustfly_DisturbanceWrench>(mutable_encapsulation), tfd::CdrError);
+
+  // components is sequence<WrenchComponent, 8>: claim 9 elements.
+  sent.value.components._length = 8;
+  cdr = tfd::encode(sent.value);
+  bool patched = false;
+  for (std::size_t offset = 4; offset + 4 <= cdr.size(); offset += 4) {
+    std::uint32_t word = 0;
+    std::memcpy(&word, cdr.data() + offset, 4);
+    if (word == 8U) {
+      const std::uint32_t nine = 9U;
+      std::vector<std::byte> oversized = cdr;
+      std::memcpy(oversized.data() + offset, &nine, 4);
+      // Only the length word of the sequence makes the whole record invalid; other
+      // 8s (if any) may decode fine, so require at least one refusal.
+      try {
+        (void)tfd::decode<trustfly_DisturbanceWrench>(oversized);
+      } catch (const tfd::CdrError&) {
+        patched = true;
+      }
+    }
+  }
+  EXPECT_TRUE(patched);
+}
