@@ -1,10 +1,28 @@
 // trustfly-controller: answers each measured state with the actuator command of the same
 // step (lockstep), and publishes its status. An external reference on
 // trustfly/reference/setpoint, once present, takes over from the scenario trajectory.
+//
+// The learning controllers (`esn`, `adaptive+esn`) take their readout from a
+// trustfly-learner by default (--learner async|sync; `embedded` trains in process):
+//   async  before each step, the newest snapshot that has arrived is checked and, if
+//          valid, adopted (the distributed default);
+//   sync   lockstep only: before command k the controller waits for the learner's report
+//          of state k and the snapshot it announces (trained through k-1), so the run is
+//          the embedded one bit for bit. The learner sees every state and command
+//          from step 0 on however late its readers match (the lockstep streams are
+//          transient-local, see service::lockstep_qos); the controller only checks for
+//          the learner's READY heartbeat before its first command.
+// When the learner is lost (liveliness of its snapshots, silence in real time, a vain
+// synchronous wait) or its weights go stale, the base law flies alone; the status says so
+// (snapshot_version_applied 0) and so do the heartbeat and the log.
 #include <spdlog/spdlog.h>
 
+
+#include "learner_link.hpp"
+#include "snapshot_receiver.hpp"
 #include "tf/bridge/messages.hpp"
 #include "tf/bridge/reference.hpp"
+#include "tf/bridge/snapshot.hpp"
 #include "tf/control/failsafe.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
@@ -14,6 +32,7 @@
 namespace {
 
 using namespace tf;
+using Clock = std::chrono::steady_clock;
 
 trustfly_ControllerStatus status_message(const bridge::Stamp& stamp, const sim::ControllerRole& role,
                                          const bridge::ActuatorCommand& command, bool external) {
@@ -35,13 +54,34 @@ trustfly_ControllerStatus status_message(const bridge::Stamp& stamp, const sim::
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) m.inertia_estimate_kgm2_rowmajor[3 * r + c] = s->inertia_estimate_kgm2(r, c);
   }
+  if (const auto* learning = role.learning()) {
+    const auto& ls = learning->learning_status();
+    // The weights this command was compensated with; 0: the base law flew alone.
+    m.snapshot_version_applied = ls.version_in_use();
+    m.snapshots_applied = static_cast<std::uint32_t>(ls.snapshots_applied);
+    m.snapshots_rejected = static_cast<std::uint32_t>(ls.snapshots_rejected);
+    if (ls.snapshots_rejected > 0) {
+      bridge::copy_bounded(ls.last_reject_reason(), m.last_reject_reason, "ControllerStatus.last_reject_reason");
+    }
+  }
   return m;
 }
 
-int run(const service::CommonOptions& common, const std::string& controller_name) {
+struct LearnerOptions {
+  std::string mode = "async";       ///< async | sync | embedded
+  std::uint64_t silence_steps = 1;  ///< real time: reports may lag this many steps
+};
+
+int run(const service::CommonOptions& common, const std::string& controller_name, const LearnerOptions& lopt) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
+  const std::uint64_t seed = service::run_seed(common, spec);
   const std::string name = controller_name.empty() ? spec.controllers.default_controller : controller_name;
   const bool realtime = common.mode == "realtime";
+  const bool learns = name == "esn" || name == "adaptive+esn";
+  const bool external_learner = learns && lopt.mode != "embedded";
+  const bool sync = external_learner && lopt.mode == "sync";
+  if (sync && realtime) throw std::invalid_argument("--learner sync needs --mode lockstep (real time cannot wait)");
+
   dds::Participant participant({common.domain_id, common.dds_config});
   service::Heartbeat heartbeat(participant, "controller", spec.vehicle_id);
   const auto qos = service::stream_qos(common, spec);
@@ -50,13 +90,55 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   dds::Writer<trustfly_ControllerStatus> status_writer(participant, dds::topic_spec("controller_status"),
                                                        service::lockstep_qos());
   dds::Reader<trustfly_ReferenceSetpoint> reference_reader(participant, dds::topic_spec("reference_setpoint"));
-  sim::ControllerRole control(spec, name);
+  sim::ControllerRole control(spec, name, seed,
+                              external_learner ? sim::LearnerPlacement::kExternal : sim::LearnerPlacement::kInProcess);
+  sim::LearningController* learning = control.learning();
   control::Failsafe failsafe(control::FailsafeParams{});
-  spdlog::info("scenario '{}', controller {}, {} mode, DDS domain {}", spec.name, name, common.mode, common.domain_id);
-  heartbeat.set_state(trustfly_SERVICE_STATE_READY, "waiting for the plant");
+
+  // The learner's streams, with the QoS its writers use (trustfly-learner).
+  std::optional<controller::SnapshotReceiver> snapshots;
+  std::optional<dds::Reader<trustfly_ResidualEstimate>> residuals;
+  controller::LearnerLink link(realtime ? lopt.silence_steps : 0);
+  if (external_learner) {
+    dds::QosOverrides weights_qos, residual_qos = service::lockstep_qos();
+    if (realtime) {
+      residual_qos.deadline.reset();
+      residual_qos.history_depth.reset();
+    } else {
+      weights_qos.deadline = std::chrono::nanoseconds(0);
+    }
+    const auto& lr = learning->compensator().local_readout();
+    snapshots.emplace(participant, weights_qos, std::size_t{lr.feature_count} * lr.output_count);
+    residuals.emplace(participant, dds::topic_spec("residual_estimate"), residual_qos);
+  }
+  spdlog::info("scenario '{}', controller {}{}, {} mode, DDS domain {}", spec.name, name,
+               learns ? " (learner: " + lopt.mode + ")" : std::string(), common.mode, common.domain_id);
 
   const auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(spec.peer_timeout_s + 5.0));
+  // The lockstep streams are transient-local (service::lockstep_qos): whoever matches
+  // late, the plant, the learner or we, still gets the first steps, so no start-up order
+  // needs a settling delay. Synchronous mode checks that the learner is there before the
+  // first command, so that a missing learner is an error and not a silent fallback.
+  if (sync) {
+    heartbeat.set_state(trustfly_SERVICE_STATE_READY, "waiting for the learner");
+    dds::Reader<trustfly_ServiceHeartbeat> heartbeats(participant, dds::topic_spec("heartbeat"));
+    bool ready = false;
+    const auto give_up = Clock::now() + timeout;
+    while (!ready) {
+      if (service::stop_requested()) throw std::runtime_error("stopped by signal");
+      if (Clock::now() > give_up)
+        throw std::runtime_error("no READY heartbeat of the learner (trustfly-learner) within the peer timeout");
+      heartbeats.wait(std::chrono::milliseconds(50));
+      heartbeats.take_each([&](const trustfly_ServiceHeartbeat& h, const dds_sample_info_t&) {
+        ready = ready || (std::string_view(h.service_name) == "learner" && h.vehicle_id == spec.vehicle_id &&
+                          (h.state == trustfly_SERVICE_STATE_READY || h.state == trustfly_SERVICE_STATE_RUNNING));
+      });
+    }
+    spdlog::info("the learner is listening: synchronous mode");
+  }
+  heartbeat.set_state(trustfly_SERVICE_STATE_READY, "waiting for the plant");
+
   // Real time: a state older than this is a missed deadline (the QoS deadline of the
   // state topic reports the same; whichever is seen first triggers the failsafe).
   const auto state_deadline = qos.deadline.value_or(std::chrono::nanoseconds(0));
@@ -65,10 +147,79 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   std::uint64_t next_step = 0;
   std::uint32_t deadline_misses = 0;
   std::optional<trustfly_VehicleState> last_state;
-  auto last_sample = std::chrono::steady_clock::now();
+  auto last_sample = Clock::now();
   const auto run_start = last_sample;
+  bool was_fallback = false;
 
-  auto now_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count(); };
+  // Snapshots and reports that have arrived: reports feed the link, snapshots are checked
+  // and (if valid) adopted for the next update. Allocation-free on our side.
+  // A learner restarted by its supervisor has new writers and counts versions from 1.
+  dds_instance_handle_t report_writer = 0, snapshot_writer = 0;
+  auto take_learner = [&] {
+    residuals->take_each([&](const trustfly_ResidualEstimate& r, const dds_sample_info_t& info) {
+      if (info.publication_handle != report_writer) {
+        if (report_writer != 0) {
+          spdlog::info("step {}: reports from a new learner run", r.step);
+          link.on_new_report_writer();
+        }
+        report_writer = info.publication_handle;
+      }
+      link.on_report(r.step, r.snapshot_version);
+    });
+    snapshots->take_each([&](const esn::SnapshotView& view, const bridge::SnapshotStats&) {
+      if (snapshots->writer_of_last_snapshot() != snapshot_writer) {
+        if (snapshot_writer != 0) {
+          link.on_new_snapshot_writer();
+          learning->begin_new_learner_run();
+        }
+        snapshot_writer = snapshots->writer_of_last_snapshot();
+      }
+      link.on_snapshot(view.version);
+      const esn::SnapshotVerdict verdict = learning->offer_snapshot(view);
+      if (!verdict.accepted()) spdlog::warn("snapshot v{} rejected: {}", view.version, esn::describe(verdict));
+    });
+  };
+  // Synchronous mode: everything the learner published after consuming state k.
+  auto wait_for_learner = [&](std::uint64_t k) {
+    const auto give_up = Clock::now() + timeout;
+    while (true) {
+      take_learner();
+      if (link.caught_up_with(k)) return;
+      if (snapshots->ever_alive() && snapshots->alive_writers() == 0) return;  // lost: fly on
+      if (Clock::now() > give_up) {
+        link.on_wait_timeout();
+        return;
+      }
+      residuals->wait(std::chrono::microseconds(500));
+    }
+  };
+  auto prepare_learning = [&](std::uint64_t step) {
+    learning->set_step(step);
+    if (sync) {
+      wait_for_learner(step);
+    } else {
+      take_learner();
+    }
+    const bool alive = link.alive(step, snapshots->alive_writers(), snapshots->ever_alive());
+    learning->set_learner_alive(alive);
+  };
+  auto report_fallback = [&] {
+    const auto& ls = learning->learning_status();
+    if (ls.fallback == was_fallback) return;
+    was_fallback = ls.fallback;
+    if (ls.fallback) {
+      const char* why = ls.fallback_reason == sim::FallbackReason::kLearnerLost ? link.reason()
+                                                                                 : sim::to_string(ls.fallback_reason);
+      spdlog::warn("step {}: ESN compensation off, flying the base law ({})", ls.step, why);
+      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, std::string("fallback to the base law: ") + why);
+    } else {
+      spdlog::info("step {}: fresh valid snapshots again, ESN compensation back on (v{})", ls.step,
+                   ls.applied_version);
+      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
+    }
+  };
+
+  auto now_s = [&] { return std::chrono::duration<double>(Clock::now() - run_start).count(); };
   auto publish = [&](const trustfly_VehicleState& m, double sim_time_s) {
     const double t_wall = now_s();
     const trajectory::ReferencePoint* ref = external ? &*external : nullptr;
@@ -97,7 +248,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     const bool got = state_reader.wait(wait_for);
     if (realtime && last_state) {
       const auto missed = state_reader.deadline_missed_status();
-      const bool late = std::chrono::steady_clock::now() - last_sample > state_deadline;
+      const bool late = Clock::now() - last_sample > state_deadline;
       if (missed.total_count_change > 0 || (late && !got)) {
         deadline_misses += missed.total_count_change > 0 ? static_cast<std::uint32_t>(missed.total_count_change) : 1u;
         if (!failsafe.active()) {
@@ -115,12 +266,12 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       }
     }
     if (!got) {
-      if (std::chrono::steady_clock::now() - last_sample > timeout)
+      if (Clock::now() - last_sample > timeout)
         throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
                                  std::to_string(spec.peer_timeout_s + 5.0) + " s");
       continue;
     }
-    last_sample = std::chrono::steady_clock::now();
+    last_sample = Clock::now();
     reference_reader.take_each([&](const trustfly_ReferenceSetpoint& r, const dds_sample_info_t&) {
       if (!external) spdlog::info("external reference received: it takes over from the scenario trajectory");
       external = bridge::reference_point(r);
@@ -135,15 +286,25 @@ int run(const service::CommonOptions& common, const std::string& controller_name
           heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, "realtime");
         }
       }
+      if (external_learner) prepare_learning(m.step);
       publish(m, m.sim_time_s);
+      if (learning) report_fallback();
       heartbeat.set_progress(m.step, m.sim_time_s);
       if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
       next_step = m.step + 1;
     });
   }
   dds_wait_for_acks(command_writer.handle(), DDS_SECS(2));
+  dds_wait_for_acks(status_writer.handle(), DDS_SECS(2));
   heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, "scenario ended");
-  spdlog::info("answered {} states; {} deadline misses; scenario ended", next_step, deadline_misses);
+  if (learning) {
+    const auto& ls = learning->learning_status();
+    spdlog::info("answered {} states; {} deadline misses; snapshots: {} applied, {} rejected, {} fallbacks; "
+                 "scenario ended",
+                 next_step, deadline_misses, ls.snapshots_applied, ls.snapshots_rejected, ls.fallbacks);
+  } else {
+    spdlog::info("answered {} states; {} deadline misses; scenario ended", next_step, deadline_misses);
+  }
   return 0;
 }
 
@@ -154,9 +315,18 @@ int main(int argc, char** argv) {
   tf::service::CommonOptions common;
   tf::service::add_common_options(app, common);
   std::string controller;
-  app.add_option("--controller", controller, "none, nominal, adaptive or logmap (default: the scenario's)");
+  LearnerOptions learner;
+  app.add_option("--controller", controller,
+                 "none, nominal, adaptive, logmap, esn or adaptive+esn (default: the scenario's)");
+  app.add_option("--learner", learner.mode,
+                 "esn controllers: async (newest snapshot of trustfly-learner), sync (lockstep: wait for the "
+                 "snapshot trained through k-1; identical to the embedded run) or embedded (train in process)")
+      ->check(CLI::IsMember({"async", "sync", "embedded"}));
+  app.add_option("--learner-silence-steps", learner.silence_steps,
+                 "real time: the learner is lost when its reports lag the control step by more than this")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000}));
   CLI11_PARSE(app, argc, argv);
   tf::core::init_logging("controller", common.log_level);
   tf::service::install_stop_handlers();
-  return tf::service::run_service("controller", [&] { return run(common, controller); });
+  return tf::service::run_service("controller", [&] { return run(common, controller, learner); });
 }

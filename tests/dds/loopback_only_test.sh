@@ -8,23 +8,13 @@
 # measurement can see DDS traffic at all. Needs root (CI runs as root).
 set -euo pipefail
 peer="$1"
-if [[ $(id -u) -ne 0 ]]; then echo "SKIP: needs root for ip netns"; exit 77; fi
+source "$(dirname "$0")/../support/netns.sh"
+tf_require_root
 
 ns="tf-lo-$$"
-cleanup() { ip netns del "$ns" 2>/dev/null || true; }
-trap cleanup EXIT
+trap tf_netns_cleanup EXIT
 in_ns() { ip netns exec "$ns" "$@"; }
-
-ip netns add "$ns"
-in_ns sysctl -qw net.ipv6.conf.all.disable_ipv6=1
-in_ns sysctl -qw net.ipv6.conf.default.disable_ipv6=1
-in_ns ip link set lo up
-in_ns ip link add v0 type veth peer name v1
-in_ns ip addr add 10.77.0.1/24 dev v0
-in_ns ip link set v0 up
-in_ns ip link set v1 up
-in_ns ip route add 224.0.0.0/4 dev v0
-sleep 0.5
+tf_netns_single "$ns" 10.77.0.1
 
 # packets (rx + tx) on an interface, read inside the namespace
 packets() { in_ns awk -v dev="$1:" '$1 == dev { print $3 + $11 }' /proc/net/dev; }
@@ -46,9 +36,7 @@ if (( lo_after - lo_before < 50 )); then echo "FAIL: no DDS traffic seen on lo";
 # address is routed over lo by the kernel, so what shows on v0 is the multicast
 # discovery traffic, which is exactly what would leak with a wrong configuration.)
 config=$(mktemp)
-cat > "$config" <<XML
-<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="v0" multicast="true"/></Interfaces><AllowMulticast>true</AllowMulticast></General></Domain></CycloneDDS>
-XML
+tf_cyclone_config_on v0 > "$config"
 v0_before=$(packets v0)
 CYCLONEDDS_URI="file://$config" bash -c "$(declare -f in_ns exchange); ns=$ns; peer=$peer; exchange 12"
 v0_after=$(packets v0)

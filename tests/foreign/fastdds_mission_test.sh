@@ -18,7 +18,8 @@
 set -euo pipefail
 build="$1"
 src="$2"
-if [[ $(id -u) -ne 0 ]]; then echo "SKIP: needs root for ip netns"; exit 77; fi
+source "$src/tests/support/netns.sh"
+tf_require_root
 
 peer="$build/foreign/fastdds/trustfly-fastdds-peer"
 trustfly="$build/services/trustfly/trustfly"
@@ -33,22 +34,13 @@ pids=()
 cleanup() {
   for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
   for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
-  ip netns del "$ns" 2>/dev/null || true
+  tf_netns_cleanup
   rm -rf "$work"
 }
 trap cleanup EXIT
 in_ns() { ip netns exec "$ns" "$@"; }
 
-ip netns add "$ns"
-in_ns sysctl -qw net.ipv6.conf.all.disable_ipv6=1
-in_ns sysctl -qw net.ipv6.conf.default.disable_ipv6=1
-in_ns ip link set lo up
-in_ns ip link add v0 type veth peer name v1
-in_ns ip addr add 10.77.0.1/24 dev v0
-in_ns ip link set v0 up
-in_ns ip link set v1 up
-in_ns ip route add 224.0.0.0/4 dev v0
-sleep 0.5
+tf_netns_single "$ns" 10.77.0.1
 
 domain=17
 cyclone="file://$src/tests/foreign/cyclone-veth.xml"

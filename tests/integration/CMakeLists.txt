@@ -7,9 +7,18 @@ trustfly_test(NAME realtime_failsafe_test SOURCES realtime_failsafe_test.cpp DEP
               LABELS integration TIMEOUT 120)
 add_dependencies(realtime_failsafe_test trustfly-plant trustfly-disturbance trustfly-controller)
 set_tests_properties(realtime_failsafe_test PROPERTIES RUN_SERIAL TRUE)  # wall-clock paced
+trustfly_test(NAME up_test SOURCES up_test.cpp LABELS integration TIMEOUT 300)
+add_dependencies(up_test trustfly trustfly-plant trustfly-disturbance trustfly-controller trustfly-learner)
+set_tests_properties(up_test PROPERTIES RUN_SERIAL TRUE)  # one flight is wall-clock paced
 
+trustfly_test(NAME learner_test SOURCES learner_test.cpp ../../services/controller/snapshot_receiver.cpp
+              DEPS trustfly::scenario trustfly::dds trustfly::bridge LABELS integration TIMEOUT 400)
+add_dependencies(learner_test trustfly-plant trustfly-disturbance trustfly-controller trustfly-learner)
+set_tests_properties(learner_test PROPERTIES RUN_SERIAL TRUE)  # one flight is wall-clock paced
 trustfly_test(NAME logger_test SOURCES logger_test.cpp DEPS trustfly::mcap trustfly::dds trustfly::idl_text trustfly::scenario LABELS integration TIMEOUT 300)
 add_dependencies(logger_test trustfly-logger trustfly trustfly-plant trustfly-disturbance trustfly-controller)
 
-trustfly_test(NAME up_test SOURCES up_test.cpp LABELS integration TIMEOUT 300)
-add_dependencies(up_test trustfly trustfly-plant trustfly-disturbance trustfly-controller)
+# The learner on another "host" (two network namespaces joined by a veth pair).
+add_test(NAME two_hosts_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_hosts_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(two_hosts_test PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS integration)

@@ -3,14 +3,15 @@
 // operator new/delete and, on glibc, malloc and friends (Eigen allocates through
 // std::malloc, not operator new). The replacements are definitions: include this header
 // in exactly ONE source file of a test binary. They count only while `counting` is set
-// and otherwise forward to glibc.
+// and otherwise forward to glibc. Both are per thread: a test that measures its own
+// control step is not charged for what DDS receive threads allocate meanwhile.
 #include <cstdlib>
 #include <new>
 
 namespace tf::testing::heap {
-inline bool counting = false;
-inline long new_calls = 0;     // operator new (all forms)
-inline long malloc_calls = 0;  // malloc, calloc, realloc, memalign, aligned_alloc, posix_memalign
+inline thread_local bool counting = false;
+inline thread_local long new_calls = 0;     // operator new (all forms)
+inline thread_local long malloc_calls = 0;  // malloc, calloc, realloc, memalign, aligned_alloc, posix_memalign
 
 struct Counts {
   long news = 0;

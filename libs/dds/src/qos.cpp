@@ -25,9 +25,9 @@ Qos make_qos(const TopicSpec& spec, const QosOverrides& overrides) {
   } else {
     dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
   }
-  dds_qset_durability(q, spec.durability == Durability::kTransientLocal
-                             ? DDS_DURABILITY_TRANSIENT_LOCAL
-                             : DDS_DURABILITY_VOLATILE);
+  const std::int32_t late_joiner_depth = overrides.late_joiner_depth.value_or(0);
+  const bool transient_local = spec.durability == Durability::kTransientLocal || late_joiner_depth > 0;
+  dds_qset_durability(q, transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   const std::int32_t depth = overrides.history_depth.value_or(spec.history_depth);
   if (depth == 0) {
     dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
@@ -35,8 +35,11 @@ Qos make_qos(const TopicSpec& spec, const QosOverrides& overrides) {
     dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
   }
   // Transient-local history served to late joiners must match the keep-last depth.
-  if (spec.durability == Durability::kTransientLocal && depth > 0) {
-    dds_qset_durability_service(q, 0, DDS_HISTORY_KEEP_LAST, depth, DDS_LENGTH_UNLIMITED,
+  // (Cyclone keeps that many acknowledged samples per instance; with keep-all and no
+  // durability-service depth it would keep every sample of the run.)
+  const std::int32_t served = late_joiner_depth > 0 ? late_joiner_depth : depth;
+  if (transient_local && served > 0) {
+    dds_qset_durability_service(q, 0, DDS_HISTORY_KEEP_LAST, served, DDS_LENGTH_UNLIMITED,
                                 DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   }
   const auto deadline = overrides.deadline.value_or(spec.deadline);

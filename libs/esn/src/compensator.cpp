@@ -49,7 +49,7 @@ LocalReadout Compensator::local_readout() const {
   local.reservoir_fingerprint = reservoir_.fingerprint();
   local.feature_count = static_cast<std::uint32_t>(reservoir_.feature_count());
   local.output_count = static_cast<std::uint32_t>(kQuadrotorOutputCount);
-  local.last_applied_version = applied_version_;
+  local.last_applied_version = version_floor_;
   return local;
 }
 
@@ -70,6 +70,7 @@ void Compensator::load_weights(std::span<const double> weights_rowmajor, std::ui
   weights_ = Eigen::Map<const ReadoutMatrix>(weights_rowmajor.data(), weights_.rows(), weights_.cols());
   has_weights_ = true;
   applied_version_ = version;
+  version_floor_ = version;
   applied_trained_through_step_ = trained_through_step;
 }
 

@@ -139,6 +139,7 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
   const config::Node where = adaptive_node ? *adaptive_node : node ? *node : config::Node::load_string("{}", "(defaults)");
   validated_at(where, [&] { control::AdaptiveGeometricController check(adaptive); });
   const auto esn = load_esn(esn_node, vehicle, control_period_s);
+  settings.learning = esn;
   settings.make = [nominal, adaptive](const std::string& name) -> std::unique_ptr<control::Controller> {
     if (name == "nominal") return std::make_unique<control::NominalGeometricController>(nominal);
     if (name == "adaptive") return std::make_unique<control::AdaptiveGeometricController>(adaptive);
@@ -150,13 +151,11 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
   };
   // (5.10)-(5.12) around the nominal law (`esn`, the thesis) or the adaptive one; the
   // run seed draws the reservoir, the run's period is the labels' T_s.
-  settings.make_for_run = [make = settings.make, nominal, adaptive, esn](
+  settings.make_for_run = [make = settings.make, nominal, adaptive, esn_settings = settings](
                               const std::string& name,
                               const sim::ControllerContext& context) -> std::unique_ptr<control::Controller> {
     if (name != "esn" && name != "adaptive+esn") return make(name);
-    sim::LearningControllerParams p = esn;
-    p.reservoir.seed = sim::learner_seed(context.run_seed);
-    p.model.sample_time_s = context.control_period_s;
+    const sim::LearningControllerParams p = sim::learning_params_for_run(esn_settings, context);
     std::unique_ptr<control::Controller> base;
     if (name == "esn") {
       base = std::make_unique<control::NominalGeometricController>(nominal);

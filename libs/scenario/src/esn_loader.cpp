@@ -57,11 +57,13 @@ void load_readout(const config::Node& node, esn::ReadoutConfig& r) {
 }
 
 void load_limits(const config::Node& node, sim::LearningControllerParams& p) {
-  node.expect_keys({"max_weight_norm", "max_staleness_steps", "force_envelope_N", "torque_envelope_Nm"});
+  node.expect_keys({"max_weight_norm", "max_staleness_steps", "force_envelope_N", "torque_envelope_Nm",
+                    "readopt_after_snapshots"});
   p.max_weight_norm = node.number_or("max_weight_norm", p.max_weight_norm, 0, std::numeric_limits<double>::max());
   p.max_staleness_steps = node.get_or<std::uint64_t>("max_staleness_steps", p.max_staleness_steps);
   p.force_envelope_N = envelope(node, "force_envelope_N", p.force_envelope_N);
   p.torque_envelope_Nm = envelope(node, "torque_envelope_Nm", p.torque_envelope_Nm);
+  p.readopt_after_snapshots = node.get_or<std::uint64_t>("readopt_after_snapshots", p.readopt_after_snapshots);
 }
 
 }  // namespace

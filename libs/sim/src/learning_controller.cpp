@@ -50,6 +50,18 @@ void LearningControllerParams::validate() const {
   }
   require_envelope("limits.force_envelope_N", force_envelope_N);
   require_envelope("limits.torque_envelope_Nm", torque_envelope_Nm);
+  if (readopt_after_snapshots < 1) {
+    fail("limits.readopt_after_snapshots", ">= 1", static_cast<double>(readopt_after_snapshots));
+  }
+}
+
+const char* to_string(FallbackReason reason) {
+  switch (reason) {
+    case FallbackReason::kNone: return "none";
+    case FallbackReason::kStale: return "weights stale";
+    case FallbackReason::kLearnerLost: return "learner lost";
+  }
+  return "unknown";
 }
 
 LearningControllerParams LearningControllerParams::for_vehicle(const dynamics::VehicleParams& vehicle,
@@ -107,8 +119,10 @@ esn::SnapshotVerdict LearningController::offer_snapshot(const esn::SnapshotView&
   const esn::SnapshotVerdict verdict = compensator_.offer(snapshot, limits_, age);
   if (verdict.accepted()) {
     ++status_.snapshots_applied;
+    if (status_.fallback) ++status_.fresh_snapshots_in_fallback;
   } else {
     ++status_.snapshots_rejected;
+    status_.fresh_snapshots_in_fallback = 0;  // the re-adoption needs them in a row
     status_.last_reject = verdict.decision;
     status_.last_reject_step = next_step_;
   }
@@ -128,14 +142,9 @@ control::DisturbanceCompensation LearningController::clipped(const esn::Compensa
   return c;
 }
 
-dynamics::ThrustTorque LearningController::update(const dynamics::RigidBodyState& state,
-                                                  const control::ReferencePoint& reference, double dt_s) {
-  const std::uint64_t k = next_step_;
-  const esn::StateSample sample = sample_of(state);
-
+void LearningController::learn(const esn::StateSample& sample) {
   // 1. Algorithm 2 on the measured stream: label k-1, window, retrain through k-1.
   const esn::LearnerStepResult& learned = learner_.step(sample, applied_);
-  status_.step = k;
   status_.learner_version = learner_.version();
   status_.label_valid = learned.label.valid;
   status_.label_step = learned.label.step;
@@ -156,12 +165,48 @@ dynamics::ThrustTorque LearningController::update(const dynamics::RigidBodyState
     snapshot.weights_rowmajor = learner_.weights_rowmajor();
     offer_snapshot(snapshot);
   }
+}
+
+void LearningController::update_fallback(bool weights_held) {
+  if (!status_.fallback) {
+    // Nothing to fall back from before the first weights, unless the learner is gone.
+    FallbackReason reason = FallbackReason::kNone;
+    if (!learner_alive_) {
+      reason = FallbackReason::kLearnerLost;
+    } else if (weights_held && status_.weights_expired) {
+      reason = FallbackReason::kStale;
+    }
+    if (reason != FallbackReason::kNone) {
+      status_.fallback = true;
+      status_.fallback_reason = reason;
+      status_.fresh_snapshots_in_fallback = 0;
+      ++status_.fallbacks;
+    }
+    return;
+  }
+  if (!learner_alive_) status_.fallback_reason = FallbackReason::kLearnerLost;
+  const bool fresh = weights_held && !status_.weights_expired;
+  if (learner_alive_ && fresh && status_.fresh_snapshots_in_fallback >= params_.readopt_after_snapshots) {
+    status_.fallback = false;
+    status_.fallback_reason = FallbackReason::kNone;
+    status_.fresh_snapshots_in_fallback = 0;
+  }
+}
+
+dynamics::ThrustTorque LearningController::update(const dynamics::RigidBodyState& state,
+                                                  const control::ReferencePoint& reference, double dt_s) {
+  const std::uint64_t k = next_step_;
+  const esn::StateSample sample = sample_of(state);
+  status_.step = k;
+  // 1.-2. in process, unless a learner service trains and offers its snapshots.
+  if (!params_.external_learner) learn(sample);
 
   // 3. Compensator: same reservoir, driven by the same state, newest accepted weights.
   const esn::CompensatorOutput& estimate = compensator_.step(sample);
   const bool held = compensator_.has_weights();
   status_.weights_expired = held && k - compensator_.applied_trained_through_step() > params_.max_staleness_steps;
-  status_.compensating = estimate.valid && !status_.weights_expired;
+  update_fallback(held);
+  status_.compensating = estimate.valid && !status_.weights_expired && !status_.fallback;
 
   // 4. (5.10)-(5.11) through the base law's feed-forward.
   control::DisturbanceCompensation compensation;
@@ -198,6 +243,7 @@ void LearningController::reset() {
   // A new step sequence: the learner sees a gap-free restart from step 0 because its
   // label maker forgot the previous sample.
   next_step_ = 0;
+  learner_alive_ = true;
   const std::uint64_t applied_version = compensator_.applied_version();
   status_ = LearningStatus{};
   status_.applied_version = applied_version;

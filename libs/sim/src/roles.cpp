@@ -83,7 +83,14 @@ const bridge::DisturbanceWrench& DisturbanceRole::compute(double time_s, const d
 
 // --- controller ----------------------------------------------------------------------
 
-ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& controller_name, std::uint64_t run_seed)
+dynamics::ThrustTorque applied_wrench(const dynamics::Mixer& mixer, const dynamics::RotorSpeeds& commanded_radps) {
+  // From the speeds rather than from the allocator's squared speeds: the speeds are what
+  // the ActuatorCommand carries, so a learner service gets the same bits.
+  return mixer.thrust_torque(commanded_radps);
+}
+
+ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& controller_name, std::uint64_t run_seed,
+                               LearnerPlacement learner)
     : name_(controller_name), trajectory_(spec.trajectory), mixer_(spec.vehicle),
       allocator_(mixer_, spec.vehicle.rotor.min_speed_radps, spec.vehicle.rotor.max_speed_radps),
       open_loop_radps_(spec.controllers.open_loop_rotor_speed_radps) {
@@ -91,7 +98,8 @@ ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& cont
   if (name_ != "none") {
     if (!spec.controllers.make) throw std::invalid_argument("scenario '" + spec.name + "' defines no controllers");
     if (spec.controllers.make_for_run) {
-      controller_ = spec.controllers.make_for_run(name_, ControllerContext{run_seed, spec.control_period_s});
+      const ControllerContext context{run_seed, spec.control_period_s, learner == LearnerPlacement::kExternal};
+      controller_ = spec.controllers.make_for_run(name_, context);
     } else {
       controller_ = spec.controllers.make(name_);
     }
@@ -118,7 +126,7 @@ const bridge::ActuatorCommand& ControllerRole::compute(double time_s, const dyna
   command_.thrust_torque = controller_->update(measured, reference_, dt_s);
   allocation_ = allocator_.allocate(command_.thrust_torque);
   // The learner labels the next interval with what the rotors were told to produce.
-  if (learning_) learning_->record_applied(allocation_.achieved);
+  if (learning_) learning_->record_applied(applied_wrench(mixer_, allocation_.rotor_speed_radps));
   command_.rotor_speed_cmd_radps = allocation_.rotor_speed_radps;
   command_.mode = reference_.mode == trajectory::ReferenceMode::kAttitude ? trustfly_CONTROL_MODE_ATTITUDE
                                                                            : trustfly_CONTROL_MODE_POSITION;

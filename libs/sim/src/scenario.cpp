@@ -13,4 +13,12 @@ std::uint64_t sensor_seed(std::uint64_t run_seed) { return disturbance::splitmix
 std::uint64_t disturbance_seed(std::uint64_t run_seed) { return disturbance::splitmix64(run_seed ^ 0xd15707b0002ULL); }
 std::uint64_t learner_seed(std::uint64_t run_seed) { return disturbance::splitmix64(run_seed ^ 0x1ea43e40003ULL); }
 
+LearningControllerParams learning_params_for_run(const ControllerSettings& settings, const ControllerContext& context) {
+  LearningControllerParams p = settings.learning;
+  p.reservoir.seed = learner_seed(context.run_seed);
+  p.model.sample_time_s = context.control_period_s;
+  p.external_learner = context.external_learner;
+  return p;
+}
+
 }  // namespace tf::sim

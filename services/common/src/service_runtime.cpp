@@ -61,6 +61,11 @@ dds::QosOverrides lockstep_qos() {
   dds::QosOverrides o;
   o.deadline = std::chrono::nanoseconds(0);
   o.history_depth = 0;
+  // A reader that joins after the first states (its match seen by the writer a moment
+  // after the reader saw the writer, or a learner started late) still gets them all:
+  // a lockstep run cannot get further than a step or two ahead of any reader it waits
+  // for, so 64 samples cover every start-up order.
+  o.late_joiner_depth = kLockstepLateJoinerDepth;
   o.max_blocking = std::chrono::seconds(10);
   return o;
 }

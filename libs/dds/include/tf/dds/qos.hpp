@@ -32,6 +32,12 @@ struct QosOverrides {
   std::optional<std::chrono::nanoseconds> deadline;
   /// Replace the keep-last depth (0: keep all), e.g. the logger keeps all.
   std::optional<std::int32_t> history_depth;
+  /// Serve this many newest samples of a volatile table topic to readers that match late
+  /// (transient-local durability for this run; 0 or unset: the table's durability).
+  /// Lockstep streams use it so that a reader whose match the writer sees only after the
+  /// first steps (matching is discovered per side) still receives them from step 0, and
+  /// the writer's memory stays bounded however long the run.
+  std::optional<std::int32_t> late_joiner_depth;
   /// How long a reliable write may block when the history is full.
   std::chrono::nanoseconds max_blocking{std::chrono::milliseconds(100)};
 };

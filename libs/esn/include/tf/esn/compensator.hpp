@@ -52,6 +52,10 @@ class Compensator {
   void clear_weights();
   /// Reservoir state to zero (weights kept).
   void reset_reservoir();
+  /// A new learner run (a learner restarted by its supervisor) numbers its snapshots
+  /// from 1 again: from now on versions are only required to be newer than the new
+  /// run's. The held weights stay (and go stale as usual).
+  void accept_new_version_sequence() { version_floor_ = 0; }
 
   /// Fingerprint, dimensions and applied version, for validate_snapshot().
   LocalReadout local_readout() const;
@@ -70,6 +74,7 @@ class Compensator {
   ReadoutMatrix weights_;
   bool has_weights_ = false;
   std::uint64_t applied_version_ = 0;
+  std::uint64_t version_floor_ = 0;  ///< an offered version must be newer than this
   std::uint64_t applied_trained_through_step_ = 0;
   CompensatorOutput output_;
 };

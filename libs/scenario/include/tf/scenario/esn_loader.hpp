@@ -9,7 +9,7 @@
 //                 input_offset: [10], input_scale: [10]}   # u = [p_z, v(3), eta(3), w(3)]
 //     readout:   {window_samples, min_train_samples, ridge_lambda, forgetting_factor,
 //                 form: auto | primal | dual, primal_refresh_period, condition_iterations}
-//     limits:    {max_weight_norm, max_staleness_steps,
+//     limits:    {max_weight_norm, max_staleness_steps, readopt_after_snapshots,
 //                 force_envelope_N: x | [x, y, z], torque_envelope_Nm: x | [x, y, z]}
 //
 // The reservoir seed is not configurable: each run draws it from its run seed

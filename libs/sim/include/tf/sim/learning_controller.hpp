@@ -14,8 +14,19 @@
 //      with the newest accepted weights; weights older than the staleness limit are
 //      not used (the base controller then flies uncompensated)
 //   4. clip to the envelope, base.set_compensation(), base.update(x[k], ref[k])   (5.10-5.11)
-// so the weights used at step k were trained through step k-1. The DDS version will
-// feed step 2 from a learner service instead (offer_snapshot(), asynchronous mode).
+// so the weights used at step k were trained through step k-1.
+//
+// External learner (params.external_learner, the DDS controller with a trustfly-learner
+// service): steps 1-2 are not run here. The service offers the learner's snapshots
+// through offer_snapshot() before update(); in the synchronous mode it offers, before
+// step k, exactly the snapshot the learner trained through k-1, so the sequence of
+// offers, hence every command, equals the in-process one.
+//
+// Fallback (both modes): the base law flies uncompensated when the weights in use are
+// older than max_staleness_steps or the service reports the learner lost
+// (set_learner_alive(false)). Leaving the fallback needs hysteresis: the learner alive
+// and readopt_after_snapshots consecutive accepted snapshots since it began, so a
+// learner that flickers does not switch the compensation on and off every step.
 //
 // "Applied" wrench: what the rotors were commanded to produce after allocation
 // (ControllerRole reports it through record_applied()); without a report the base
@@ -52,6 +63,11 @@ struct LearningControllerParams {
   Eigen::Vector3d force_envelope_N = Eigen::Vector3d::Constant(10.0);
   /// |tau_a_hat_i| <= torque_envelope_Nm[i] per body axis, N m (limits.torque_envelope_Nm).
   Eigen::Vector3d torque_envelope_Nm = Eigen::Vector3d::Constant(5.0);
+  /// Accepted snapshots in a row needed to leave a fallback (limits.readopt_after_snapshots).
+  std::uint64_t readopt_after_snapshots = 3;
+  /// True: no in-process training; snapshots come only through offer_snapshot() (a
+  /// learner service). Not a scenario key: the controller service sets it.
+  bool external_learner = false;
 
   /// Table 5.1 network, the vehicle's nominal m, J, g and T_s = control_period_s for the
   /// labels, and envelopes scaled to the vehicle: force 0.5 m g per NED axis (half the
@@ -63,6 +79,14 @@ struct LearningControllerParams {
   /// field and the expected range.
   void validate() const;
 };
+
+/// Why the base law flies uncompensated although weights exist.
+enum class FallbackReason : std::uint8_t {
+  kNone,
+  kStale,        ///< the weights in use are older than max_staleness_steps
+  kLearnerLost,  ///< the service lost the learner (liveliness, silence)
+};
+const char* to_string(FallbackReason reason);
 
 /// What the services publish about the learning loop, updated by every update().
 struct LearningStatus {
@@ -84,6 +108,14 @@ struct LearningStatus {
   bool weights_expired = false;  ///< weights held but older than the staleness limit
   bool force_clipped = false;
   bool torque_clipped = false;
+  /// In a fallback (see the file comment); the reason it began; how many began so far;
+  /// accepted snapshots in a row since it began.
+  bool fallback = false;
+  FallbackReason fallback_reason = FallbackReason::kNone;
+  std::uint64_t fallbacks = 0;
+  std::uint64_t fresh_snapshots_in_fallback = 0;
+  /// The version whose weights made this step's compensation; 0 when uncompensated.
+  std::uint64_t version_in_use() const { return compensating ? applied_version : 0; }
 
   // The learner of this step (Algorithm 2).
   std::uint64_t learner_version = 0;  ///< newest readout version trained
@@ -122,6 +154,23 @@ class LearningController final : public control::Controller {
   /// next update on. Counted like the in-process ones. Allocation-free.
   esn::SnapshotVerdict offer_snapshot(const esn::SnapshotView& snapshot);
 
+  /// The external learner was restarted: its snapshots count versions from 1 again
+  /// (Compensator::accept_new_version_sequence); the usual checks and the re-adoption
+  /// hysteresis still apply.
+  void begin_new_learner_run() { compensator_.accept_new_version_sequence(); }
+
+  /// The service's view of the external learner (liveliness, silence); false starts a
+  /// fallback at the next update(). True by default.
+  void set_learner_alive(bool alive) { learner_alive_ = alive; }
+  bool learner_alive() const { return learner_alive_; }
+  /// The index the next update() will have (the number of updates so far, unless set).
+  std::uint64_t next_step() const { return next_step_; }
+  /// Numbers the next update() `step`. A service counts in the plant's steps, in which
+  /// the learner's trained_through_step and hence the snapshot ages are measured; a state
+  /// stream that skipped samples, or a state answered twice (the real-time failsafe
+  /// repeats the last one), would otherwise shift the count.
+  void set_step(std::uint64_t step) { next_step_ = step; }
+
   const LearningStatus& learning_status() const { return status_; }
   const esn::Learner& learner() const { return learner_; }
   const esn::Compensator& compensator() const { return compensator_; }
@@ -131,6 +180,8 @@ class LearningController final : public control::Controller {
  private:
   esn::StateSample sample_of(const dynamics::RigidBodyState& state) const;
   control::DisturbanceCompensation clipped(const esn::CompensatorOutput& estimate);
+  void learn(const esn::StateSample& sample);
+  void update_fallback(bool weights_held);
 
   LearningControllerParams params_;
   esn::SnapshotLimits limits_;
@@ -141,6 +192,7 @@ class LearningController final : public control::Controller {
   /// Wrench held since the last update (reported or, failing that, the base output).
   esn::AppliedWrench applied_;
   std::uint64_t next_step_ = 0;
+  bool learner_alive_ = true;
   LearningStatus status_;
 };
 

@@ -67,12 +67,26 @@ class DisturbanceRole {
   bridge::DisturbanceWrench wrench_;
 };
 
+/// What the learning controller's learner sees as the wrench applied over a control
+/// interval: the thrust and torques of the rotor speeds commanded after allocation,
+/// through the mixer (2.4). The controller (record_applied) and a learner service
+/// (from ActuatorCommand.rotor_speed_cmd_radps) compute it with this one function, so
+/// their labels (5.5) agree bit for bit.
+dynamics::ThrustTorque applied_wrench(const dynamics::Mixer& mixer, const dynamics::RotorSpeeds& commanded_radps);
+
+/// Where the learning controller's readout is trained.
+enum class LearnerPlacement {
+  kInProcess,  ///< the controller's own learner (embedded runner, `trustfly sim`)
+  kExternal,   ///< a learner service; snapshots arrive through offer_snapshot()
+};
+
 class ControllerRole {
  public:
   /// controller_name: "none", or a name the scenario's controller factory knows.
   /// run_seed reaches controllers with their own random stream (the ESN reservoir,
   /// through ControllerContext); the two-argument form flies the scenario's first seed.
-  ControllerRole(const ScenarioSpec& spec, const std::string& controller_name, std::uint64_t run_seed);
+  ControllerRole(const ScenarioSpec& spec, const std::string& controller_name, std::uint64_t run_seed,
+                 LearnerPlacement learner = LearnerPlacement::kInProcess);
   ControllerRole(const ScenarioSpec& spec, const std::string& controller_name)
       : ControllerRole(spec, controller_name, spec.seed) {}
 
@@ -88,6 +102,8 @@ class ControllerRole {
   const control::AllocationResult& allocation() const { return allocation_; }
   /// The learning controller (`esn`, `adaptive+esn`), or nullptr for other laws.
   const LearningController* learning() const { return learning_; }
+  /// The same, for the service that feeds it snapshots and the learner's health.
+  LearningController* learning() { return learning_; }
 
  private:
   std::string name_;

@@ -16,6 +16,7 @@
 #include "tf/dynamics/plant.hpp"
 #include "tf/dynamics/sensors.hpp"
 #include "tf/dynamics/vehicle_params.hpp"
+#include "tf/sim/learning_controller.hpp"
 #include "tf/trajectory/trajectory.hpp"
 
 namespace tf::sim {
@@ -39,6 +40,9 @@ struct ControllerContext {
   std::uint64_t run_seed = 1;
   /// T_s, the control period (the ESN labels (5.5) use it), s.
   double control_period_s = 0.01;
+  /// True when a learner service trains the readout (the learning controller then only
+  /// compensates and checks the snapshots offered to it).
+  bool external_learner = false;
 };
 
 /// The gains of every controller the scenario may be flown with; `trustfly sim
@@ -56,7 +60,16 @@ struct ControllerSettings {
       make_for_run;
   /// Rotor speeds for `controller: none` (open loop), rad/s.
   dynamics::RotorSpeeds open_loop_rotor_speed_radps{};
+  /// controllers.esn as loaded (reservoir seed and T_s not yet set for a run): what
+  /// make_for_run builds `esn` / `adaptive+esn` from, and what a learner service trains.
+  LearningControllerParams learning;
 };
+
+/// The learning parameters of one run: controllers.esn with the reservoir seed
+/// learner_seed(run_seed), T_s = the context's period and the learner placement. The
+/// controller's local reservoir and a learner service both come from here, so their
+/// fingerprints agree.
+LearningControllerParams learning_params_for_run(const ControllerSettings& settings, const ControllerContext& context);
 
 /// A result published for this scenario (e.g. the thesis's Table 5.2), printed beside ours.
 struct PublishedResult {

@@ -42,7 +42,10 @@ std::uint64_t run_seed(const CommonOptions& options, const sim::ScenarioSpec& sp
 bool stop_requested();
 void install_stop_handlers();
 
-/// Lockstep QoS: no deadlines (the plant waits for its peers), keep every sample.
+/// Newest samples of each lockstep stream served to a reader that matches late.
+inline constexpr std::int32_t kLockstepLateJoinerDepth = 64;
+/// Lockstep QoS: no deadlines (the plant waits for its peers), keep every sample, and
+/// transient-local with kLockstepLateJoinerDepth so no reader misses the first steps.
 dds::QosOverrides lockstep_qos();
 /// Real-time QoS for the per-step streams: a deadline of `deadline_periods` control
 /// periods (offered by the writer, requested by the reader), keep-last as in the table.

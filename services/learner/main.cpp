@@ -1,0 +1,203 @@
+// trustfly-learner: Algorithm 2 (thesis Ch. 5) off the control path. Per measured state
+// k it labels step k-1 (5.5) with the wrench the controller applied over [k-1, k] (the
+// mixer's thrust and torques of the commanded rotor speeds, sim::applied_wrench, exactly
+// what the in-process learner is given), slides the window, retrains the readout (5.3)
+// and publishes
+//   trustfly/learner/esn_weights  the snapshot, after every retrain (trained through k-1)
+//   trustfly/learner/residual     its prediction y[k] and the label of k-1, every state;
+//                                 snapshot_version names the newest readout, so a
+//                                 synchronous controller knows what to wait for
+// The reservoir is the controller's (same configuration, seed learner_seed(run seed)),
+// so the fingerprints agree. Ends after the scenario's last state, or on SIGTERM.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "pairing.hpp"
+#include "tf/bridge/messages.hpp"
+#include "tf/bridge/snapshot.hpp"
+#include "tf/core/logging.hpp"
+#include "tf/core/wall_clock.hpp"
+#include "tf/esn/learner.hpp"
+#include "tf/service/service_runtime.hpp"
+#include "tf/sim/roles.hpp"
+
+namespace {
+
+using namespace tf;
+using Clock = std::chrono::steady_clock;
+using std::chrono::nanoseconds;
+
+nanoseconds seconds_ns(double s) { return std::chrono::duration_cast<nanoseconds>(std::chrono::duration<double>(s)); }
+
+esn::StateSample sample_of(const trustfly_VehicleState& m) {
+  const dynamics::RigidBodyState x = bridge::rigid_body_state(m);
+  esn::StateSample s;
+  s.step = m.step;
+  s.position_ned_m = x.position_ned_m;
+  s.velocity_ned_mps = x.velocity_ned_mps;
+  s.R_ned_from_body = x.R_ned_from_body;
+  s.angular_velocity_body_radps = x.angular_velocity_body_radps;
+  return s;
+}
+
+struct LearnerEndpoints {
+  LearnerEndpoints(const dds::Participant& p, const dds::QosOverrides& stream, const dds::QosOverrides& weights_qos,
+                   const dds::QosOverrides& residual_qos)
+      : states(p, dds::topic_spec("state_measured"), stream),
+        commands(p, dds::topic_spec("actuator_command"), stream),
+        weights(p, dds::topic_spec("esn_weights"), weights_qos),
+        residuals(p, dds::topic_spec("residual_estimate"), residual_qos) {}
+
+  // READY once we hear the plant. Nothing is lost if its writer learns of our reader a
+  // moment later: the lockstep streams serve their first steps to late joiners
+  // (service::lockstep_qos), and a real-time learner starts with whatever comes.
+  void wait_for_peers(nanoseconds timeout) {
+    if (!states.wait_for_writers(1, timeout))
+      throw std::runtime_error("no writer of 'trustfly/state/measured' (the plant) appeared within the peer timeout");
+    if (!weights.wait_for_readers(1, timeout) || !residuals.wait_for_readers(1, timeout))
+      spdlog::warn("nobody reads the snapshots yet; training anyway");
+  }
+
+  dds::Reader<trustfly_VehicleState> states;
+  dds::Reader<trustfly_ActuatorCommand> commands;
+  dds::Writer<trustfly_EsnWeightSnapshot> weights;
+  dds::Writer<trustfly_ResidualEstimate> residuals;
+};
+
+int run(const service::CommonOptions& common) {
+  const sim::ScenarioSpec spec = service::load_scenario_for(common);
+  const std::uint64_t seed = service::run_seed(common, spec);
+  const bool realtime = common.mode == "realtime";
+  const sim::LearningControllerParams params = sim::learning_params_for_run(
+      spec.controllers, sim::ControllerContext{seed, spec.control_period_s, true});
+  esn::Learner learner(esn::LearnerConfig{params.reservoir, params.readout, params.model});
+  const dynamics::Mixer mixer(spec.vehicle);
+
+  dds::Participant participant({common.domain_id, common.dds_config});
+  service::Heartbeat heartbeat(participant, "learner", spec.vehicle_id);
+  // Lockstep: keep every sample, no deadlines. Real time: the table (newest snapshot, 1 s
+  // deadline; a residual stream without deadline), never blocking on a slow reader.
+  const dds::QosOverrides stream = service::stream_qos(common, spec);
+  dds::QosOverrides weights_qos, residual_qos = service::lockstep_qos();
+  if (realtime) {
+    weights_qos.max_blocking = residual_qos.max_blocking = std::chrono::milliseconds(1);
+    residual_qos.deadline.reset();
+    residual_qos.history_depth.reset();
+  } else {
+    weights_qos.deadline = nanoseconds(0);
+  }
+  LearnerEndpoints io(participant, stream, weights_qos, residual_qos);
+  spdlog::info("scenario '{}', seed {}, reservoir {} x {} ({} features, fingerprint {:016x}), window {}, {} mode, "
+               "DDS domain {}",
+               spec.name, seed, params.reservoir.layer_count, params.reservoir.units_per_layer,
+               learner.feature_count(), learner.fingerprint(), params.readout.window_samples, common.mode,
+               common.domain_id);
+  const auto peer_timeout = seconds_ns(spec.peer_timeout_s);
+  io.wait_for_peers(peer_timeout);
+  heartbeat.set_state(trustfly_SERVICE_STATE_READY, "listening to the plant and the controller");
+
+  const std::uint64_t last_step = spec.step_count();
+  // Real time: a state whose command is not in after one period is trained with the
+  // newest older command (the plant held it too). Lockstep: wait for it.
+  const auto command_patience = realtime ? seconds_ns(spec.control_period_s) : peer_timeout;
+  const auto silence_limit = seconds_ns(spec.peer_timeout_s + 5.0);
+  learner::StatePairing pairing;
+  std::uint64_t processed = 0, trained = 0, inexact = 0;
+  bool running = false;
+  auto last_input = Clock::now();
+  auto front_since = Clock::now();
+  std::uint64_t front_step = ~std::uint64_t{0};
+
+  auto drain = [&] {
+    io.commands.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
+      const dynamics::ThrustTorque w = sim::applied_wrench(mixer, bridge::actuator_command(m).rotor_speed_cmd_radps);
+      pairing.add_command(m.step, esn::AppliedWrench{w.thrust_N, w.torque_body_Nm});
+    });
+    return io.states.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
+      pairing.add_state(sample_of(m), m.sim_time_s);
+    });
+  };
+
+  while (true) {
+    if (service::stop_requested()) {
+      spdlog::info("stopped by signal after {} states", processed);
+      break;
+    }
+    if (drain() > 0) last_input = Clock::now();
+    if (!pairing.has_state()) {
+      if (Clock::now() - last_input > silence_limit)
+        throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
+                                 std::to_string(spec.peer_timeout_s + 5.0) + " s, after " +
+                                 std::to_string(processed) + " states");
+      io.states.wait(std::chrono::milliseconds(20));
+      continue;
+    }
+    if (pairing.front_step() != front_step) {
+      front_step = pairing.front_step();
+      front_since = Clock::now();
+    }
+    const bool give_up = Clock::now() - front_since > command_patience;
+    if (give_up && !realtime)
+      throw std::runtime_error("no command of step " + std::to_string(front_step - 1) +
+                               " on topic 'trustfly/actuator/command' (the controller) within the peer timeout");
+    const auto pair = pairing.next(give_up);
+    if (!pair) {
+      io.commands.wait(std::chrono::microseconds(200));
+      continue;
+    }
+    if (!pair->exact && pair->state.step > 0) ++inexact;
+
+    const auto t0 = Clock::now();
+    const esn::LearnerStepResult& r = learner.step(pair->state, pair->applied);
+    const double step_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const bridge::Stamp stamp{spec.vehicle_id, pair->state.step, pair->sim_time_s, core::wall_time_ns()};
+    if (r.trained) {
+      ++trained;
+      esn::SnapshotView snapshot;
+      snapshot.version = learner.version();
+      snapshot.trained_through_step = learner.trained_through_step();
+      snapshot.reservoir_fingerprint = learner.fingerprint();
+      snapshot.feature_count = static_cast<std::uint32_t>(learner.feature_count());
+      snapshot.output_count = static_cast<std::uint32_t>(learner.output_count());
+      snapshot.weights_rowmajor = learner.weights_rowmajor();
+      const auto& report = learner.last_train_report();
+      const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
+                                        report.condition_number, step_time_s};
+      // The snapshot before the residual report that announces it (see the file comment).
+      io.weights.write(bridge::to_message(stamp, snapshot, stats));
+    }
+    bridge::ResidualReport report;
+    report.prediction = r.prediction;
+    report.label_valid = r.label.valid;
+    report.label = r.label.label;
+    report.snapshot_version = learner.version();
+    io.residuals.write(bridge::to_message(stamp, report));
+    ++processed;
+    heartbeat.set_progress(pair->state.step, pair->sim_time_s);
+    if (!running) {
+      spdlog::info("first state: step {}", pair->state.step);
+      running = true;
+      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
+    }
+    if (pair->state.step >= last_step) break;
+  }
+  dds_wait_for_acks(io.weights.handle(), DDS_SECS(2));
+  dds_wait_for_acks(io.residuals.handle(), DDS_SECS(2));
+  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, service::stop_requested() ? "stopped" : "scenario ended");
+  spdlog::info("learned from {} states ({} without their own command), {} retrains, last version {}", processed,
+               inexact, trained, learner.version());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"trustfly-learner: online ESN residual learner (thesis Ch. 5)", "trustfly-learner"};
+  tf::service::CommonOptions common;
+  tf::service::add_common_options(app, common);
+  CLI11_PARSE(app, argc, argv);
+  tf::core::init_logging("learner", common.log_level);
+  tf::service::install_stop_handlers();
+  return tf::service::run_service("learner", [&] { return run(common); });
+}

@@ -1,0 +1,311 @@
+// The distributed learner (trustfly-learner) feeding the controller's ESN compensation:
+//  - synchronous lockstep: plant + disturbance + controller(esn, sync) + learner, four
+//    processes over DDS, fly thesis-5.6.3 bit for bit like the embedded runner;
+//  - asynchronous, real time (50 Hz): the learner's newest snapshots make the error far
+//    smaller than the nominal law's;
+//  - real time, the learner SIGKILLed mid-flight: the controller stops compensating
+//    within two control periods of the learner's last report, never re-adopts stale
+//    weights, and the flight completes within the nominal law's error;
+//  - the controller's control step with snapshot reception allocates nothing.
+// Processes are pinned: plant and disturbance on core 0, controller and learner on core 1.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../../services/controller/snapshot_receiver.hpp"
+#include "../support/child_process.hpp"
+#include "../support/heap_counter.hpp"
+#include "tf/bridge/messages.hpp"
+#include "tf/dds/endpoint.hpp"
+#include "tf/esn/learner.hpp"
+#include "tf/scenario/scenario_loader.hpp"
+#include "tf/sim/embedded_run.hpp"
+#include "tf/sim/roles.hpp"
+
+using namespace std::chrono_literals;
+using tf::testing::ChildProcess;
+
+namespace {
+
+const char* kScenario = "configs/scenarios/thesis-5.6.3.yaml";
+
+std::string source(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_SOURCE_DIR")) + "/" + rel; }
+std::string binary(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_BINARY_DIR")) + "/" + rel; }
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> service(const std::string& name, const std::string& core, std::uint32_t domain,
+                                 const std::string& duration, const std::string& mode,
+                                 std::vector<std::string> extra = {}) {
+  std::vector<std::string> args = {"/usr/bin/taskset", "-c", core, binary("services/" + name + "/trustfly-" + name),
+                                   "--scenario", source(kScenario), "--domain", std::to_string(domain),
+                                   "--duration", duration, "--mode", mode, "--log-level", "warn"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+tf::sim::ScenarioSpec scenario(double duration_s) {
+  auto spec = tf::scenario::load_scenario(source(kScenario));
+  spec.duration_s = duration_s;
+  return spec;
+}
+
+// Every controller status of one run, in order (a keep-all reader created before the run).
+struct StatusLog {
+  explicit StatusLog(const tf::dds::Participant& participant)
+      : reader(participant, tf::dds::topic_spec("controller_status"), keep_all()),
+        reports(participant, tf::dds::topic_spec("residual_estimate"), keep_all()) {}
+  static tf::dds::QosOverrides keep_all() {
+    tf::dds::QosOverrides q;
+    q.deadline = std::chrono::nanoseconds(0);
+    q.history_depth = 0;
+    return q;
+  }
+  void drain() {
+    reader.take_each([&](const trustfly_ControllerStatus& s, const dds_sample_info_t&) { rows.push_back(s); });
+    reports.take_each([&](const trustfly_ResidualEstimate& r, const dds_sample_info_t&) {
+      newest_report_step = std::max(newest_report_step, r.step);
+      ++report_count;
+    });
+  }
+  void pump_for(std::chrono::milliseconds d) {
+    const auto until = std::chrono::steady_clock::now() + d;
+    while (std::chrono::steady_clock::now() < until) {
+      reader.wait(20ms);
+      drain();
+    }
+  }
+  // Mean |position error| per NED axis (the scenario has no sensor model: measured =
+  // true, so this is the tracking MAE of the flight).
+  std::array<double, 3> mae_m() const {
+    std::array<double, 3> sum{};
+    for (const auto& s : rows)
+      for (int i = 0; i < 3; ++i) sum[static_cast<std::size_t>(i)] += std::abs(s.position_error_ned_m[i]);
+    for (auto& v : sum) v /= static_cast<double>(rows.size());
+    return sum;
+  }
+  tf::dds::Reader<trustfly_ControllerStatus> reader;
+  tf::dds::Reader<trustfly_ResidualEstimate> reports;
+  std::vector<trustfly_ControllerStatus> rows;
+  std::uint64_t newest_report_step = 0;
+  std::size_t report_count = 0;
+};
+
+}  // namespace
+
+TEST(Learner, SynchronousLockstepRunEqualsTheEmbeddedOneBitForBit) {
+  const double duration_s = 4.0;
+  const auto domain = tf::testing::test_domain_id(31);
+  const std::string duration = std::to_string(duration_s);
+  const std::string trace = (std::filesystem::temp_directory_path() /
+                             ("tf-learner-sync-" + std::to_string(::getpid()) + ".trace"))
+                                .string();
+  tf::dds::Participant participant({domain, {}});
+  StatusLog log(participant);
+  ChildProcess learner(service("learner", "1", domain, duration, "lockstep"));
+  ChildProcess controller(
+      service("controller", "1", domain, duration, "lockstep", {"--controller", "esn", "--learner", "sync"}));
+  ChildProcess disturbance(service("disturbance", "0", domain, duration, "lockstep"));
+  ChildProcess plant(service("plant", "0", domain, duration, "lockstep", {"--trace", trace}));
+  ASSERT_EQ(plant.wait(180s), 0);
+  ASSERT_EQ(controller.wait(30s), 0);
+  ASSERT_EQ(learner.wait(30s), 0);
+  ASSERT_EQ(disturbance.wait(30s), 0);
+  log.pump_for(300ms);
+
+  const auto spec = scenario(duration_s);
+  const auto embedded = tf::sim::run_embedded(spec, "esn", spec.seed);
+  std::ostringstream expected;
+  tf::sim::write_exact_trace(expected, embedded.rows);
+  const std::string distributed = read_file(trace);
+  std::filesystem::remove(trace);
+  ASSERT_EQ(std::count(distributed.begin(), distributed.end(), '\n'), static_cast<long>(spec.step_count() + 2));
+  std::istringstream a(expected.str()), b(distributed);
+  std::string la, lb;
+  for (int line = 0; std::getline(a, la) && std::getline(b, lb); ++line) {
+    ASSERT_EQ(la, lb) << "first difference at trace line " << line;
+  }
+  // Every snapshot the learner trained was adopted, none refused, and the version in use
+  // at each step is the embedded one.
+  ASSERT_EQ(log.rows.size(), spec.step_count() + 1);
+  EXPECT_EQ(log.rows.back().snapshots_rejected, 0u);
+  EXPECT_GT(log.rows.back().snapshots_applied, spec.step_count() - 10);
+  for (std::size_t k = 0; k < log.rows.size(); ++k) {
+    ASSERT_EQ(log.rows[k].snapshot_version_applied, embedded.rows[k].esn_version) << "step " << k;
+  }
+}
+
+TEST(Learner, AsynchronousRealTimeRunCompensatesFarBetterThanNominal) {
+  // Real time is where the asynchronous mode belongs: lockstep does not wait for an
+  // asynchronous learner, so there its lag (and staleness) depends on the machine's load.
+  const double duration_s = 8.0;
+  const auto domain = tf::testing::test_domain_id(32);
+  const std::string duration = std::to_string(duration_s);
+  tf::dds::Participant participant({domain, {}});
+  StatusLog log(participant);
+  ChildProcess learner(service("learner", "1", domain, duration, "realtime"));
+  ChildProcess controller(service("controller", "1", domain, duration, "realtime", {"--controller", "esn"}));
+  ChildProcess disturbance(service("disturbance", "0", domain, duration, "realtime"));
+  ChildProcess plant(service("plant", "0", domain, duration, "realtime"));
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (!plant.wait(0ms) && std::chrono::steady_clock::now() < until) log.pump_for(50ms);
+  ASSERT_EQ(plant.wait(60s), 0);
+  ASSERT_EQ(controller.wait(30s), 0);
+  ASSERT_EQ(learner.wait(30s), 0);
+  ASSERT_EQ(disturbance.wait(30s), 0);
+  log.pump_for(300ms);
+
+  const auto spec = scenario(duration_s);
+  ASSERT_GT(log.rows.size(), spec.step_count() * 9 / 10);
+  const auto nominal = tf::sim::run_embedded(spec, "nominal", spec.seed).metrics.mae_m;
+  const auto mae = log.mae_m();
+  std::printf("async real time, %.0f s: ESN MAE [%.4f, %.4f, %.4f] m, embedded nominal [%.4f, %.4f, %.4f] m\n",
+              duration_s, mae[0], mae[1], mae[2], nominal[0], nominal[1], nominal[2]);
+  for (int i = 0; i < 2; ++i) {
+    const auto axis = static_cast<std::size_t>(i);
+    EXPECT_LT(mae[axis], 0.3 * nominal[axis]) << "axis " << i << ": async ESN " << mae[axis] << " m, nominal "
+                                              << nominal[axis] << " m";
+  }
+  std::size_t compensated = 0;
+  for (const auto& s : log.rows) compensated += s.snapshot_version_applied > 0 ? 1u : 0u;
+  EXPECT_GT(compensated, log.rows.size() * 9 / 10);
+  // Refusals, if any, only for age (a learner a few periods late under load).
+  if (log.rows.back().snapshots_rejected > 0) {
+    EXPECT_STREQ(log.rows.back().last_reject_reason, tf::esn::to_string(tf::esn::SnapshotDecision::kStale));
+  }
+}
+
+TEST(Learner, KilledLearnerMeansBaseLawWithinTwoControlPeriodsAndTheFlightCompletes) {
+  const double duration_s = 6.0;
+  const auto domain = tf::testing::test_domain_id(33);
+  const std::string duration = std::to_string(duration_s);
+  tf::dds::Participant participant({domain, {}});
+  StatusLog log(participant);
+  ChildProcess learner(service("learner", "1", domain, duration, "realtime"));
+  ChildProcess controller(service("controller", "1", domain, duration, "realtime", {"--controller", "esn"}));
+  ChildProcess disturbance(service("disturbance", "0", domain, duration, "realtime"));
+  ChildProcess plant(service("plant", "0", domain, duration, "realtime"));
+
+  // Fly half the scenario with the learner, then kill it.
+  const auto spec = scenario(duration_s);
+  const std::uint64_t kill_at = spec.step_count() / 2;
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  while ((log.rows.empty() || log.rows.back().step < kill_at) && std::chrono::steady_clock::now() < give_up) {
+    log.pump_for(20ms);
+  }
+  ASSERT_FALSE(log.rows.empty());
+  ASSERT_GE(log.rows.back().step, kill_at) << "the flight did not get half way";
+  ::kill(learner.pid(), SIGKILL);
+  EXPECT_EQ(learner.wait(10s), 128 + SIGKILL);
+  EXPECT_EQ(plant.wait(60s), 0);
+  EXPECT_EQ(controller.wait(30s), 0);
+  EXPECT_EQ(disturbance.wait(30s), 0);
+  log.pump_for(300ms);
+
+  ASSERT_GT(log.rows.size(), spec.step_count() * 9 / 10);
+  // Compensating before the kill...
+  std::size_t compensated_before = 0;
+  for (const auto& s : log.rows)
+    if (s.step < kill_at) compensated_before += s.snapshot_version_applied > 0 ? 1u : 0u;
+  EXPECT_GT(compensated_before, kill_at / 2);
+  // ...and on the base law from at most two control periods after the learner's last
+  // report on, for the rest of the flight.
+  const std::uint64_t last_report = log.newest_report_step;
+  ASSERT_GE(last_report, kill_at - 5);
+  std::optional<std::uint64_t> first_base_law;
+  for (const auto& s : log.rows) {
+    if (s.step <= last_report) continue;
+    if (s.snapshot_version_applied == 0 && !first_base_law) first_base_law = s.step;
+    if (first_base_law) {
+      EXPECT_EQ(s.snapshot_version_applied, 0u) << "weights re-adopted at step " << s.step;
+    }
+  }
+  ASSERT_TRUE(first_base_law.has_value()) << "the controller kept compensating after the learner died";
+  EXPECT_LE(*first_base_law, last_report + 2) << "last learner report at step " << last_report;
+  // The flight completes within the nominal law's error.
+  const auto nominal = tf::sim::run_embedded(spec, "nominal", spec.seed).metrics.mae_m;
+  const auto mae = log.mae_m();
+  std::printf("real time, learner killed at step %llu (last report %llu, base law from %llu): MAE [%.4f, %.4f, "
+              "%.4f] m, embedded nominal [%.4f, %.4f, %.4f] m\n",
+              static_cast<unsigned long long>(kill_at), static_cast<unsigned long long>(last_report),
+              static_cast<unsigned long long>(*first_base_law), mae[0], mae[1], mae[2], nominal[0], nominal[1],
+              nominal[2]);
+  // x and y carry the scenario's [5, 3, 0] N: there the half-compensated flight must beat
+  // the nominal one. z has no disturbance; the asynchronous real-time compensation leaves
+  // a few cm there (a learner that joined a few states late drives a slightly different
+  // reservoir; seen 0.05-0.13 m against the nominal 0.09 m), so z gets twice the bound.
+  EXPECT_LE(mae[0], nominal[0]);
+  EXPECT_LE(mae[1], nominal[1]);
+  EXPECT_LE(mae[2], 2.0 * nominal[2]);
+}
+
+TEST(Learner, ControlStepWithSnapshotReceptionAllocatesNothing) {
+  const auto spec = scenario(2.0);
+  const auto domain = tf::testing::test_domain_id(34);
+  tf::dds::Participant participant({domain, {}});
+  tf::dds::QosOverrides weights_qos;
+  weights_qos.deadline = std::chrono::nanoseconds(0);
+  tf::dds::Writer<trustfly_EsnWeightSnapshot> writer(participant, tf::dds::topic_spec("esn_weights"), weights_qos);
+
+  // The learner's side in process (Algorithm 2 on the embedded plant), the controller's
+  // side as the service runs it: external learner, snapshots taken into preallocated
+  // storage and offered before each control step.
+  tf::sim::PlantRole plant(spec, spec.seed);
+  tf::sim::DisturbanceRole disturbance(spec, spec.seed);
+  tf::sim::ControllerRole control(spec, "esn", spec.seed, tf::sim::LearnerPlacement::kExternal);
+  auto* learning = control.learning();
+  ASSERT_NE(learning, nullptr);
+  const auto params = tf::sim::learning_params_for_run(spec.controllers, {spec.seed, spec.control_period_s, true});
+  tf::esn::Learner learner(tf::esn::LearnerConfig{params.reservoir, params.readout, params.model});
+  const auto local = learning->compensator().local_readout();
+  tf::controller::SnapshotReceiver receiver(participant, weights_qos, std::size_t{local.feature_count} * 6);
+  const double* storage = receiver.storage();
+  ASSERT_TRUE(writer.wait_for_readers(1, 10s));
+  ASSERT_EQ(learner.fingerprint(), local.reservoir_fingerprint);
+
+  const tf::dynamics::Mixer mixer(spec.vehicle);
+  tf::esn::AppliedWrench applied;
+  std::size_t counted_steps = 0, offered = 0;
+  for (std::uint64_t k = 0; k < spec.step_count(); ++k) {
+    const auto& x = plant.measured();
+    tf::esn::StateSample sample{k, x.position_ned_m, x.velocity_ned_mps, x.R_ned_from_body,
+                                x.angular_velocity_body_radps};
+    const auto& r = learner.step(sample, applied);
+    if (r.trained) {
+      tf::esn::SnapshotView view{learner.version(), learner.trained_through_step(), learner.fingerprint(),
+                                 static_cast<std::uint32_t>(learner.feature_count()), 6, learner.weights_rowmajor()};
+      writer.write(tf::bridge::to_message({spec.vehicle_id, k, plant.time_s(), 0}, view, {}));
+      ASSERT_TRUE(receiver.reader().wait(5s));
+    }
+    // The control step: take (into our storage), check, adopt, compensate, command.
+    const tf::bridge::ActuatorCommand* command = nullptr;
+    const auto counts = tf::testing::heap::count_allocations([&] {
+      receiver.take_each([&](const tf::esn::SnapshotView& v, const tf::bridge::SnapshotStats&) {
+        learning->offer_snapshot(v);
+        ++offered;
+      });
+      command = &control.compute(plant.time_s(), x);
+    });
+    ASSERT_EQ(counts.news + counts.mallocs, 0) << "heap allocations in control step " << k;
+    ++counted_steps;
+    const auto w = tf::sim::applied_wrench(mixer, command->rotor_speed_cmd_radps);
+    applied = tf::esn::AppliedWrench{w.thrust_N, w.torque_body_Nm};
+    const auto& wrench = disturbance.compute(plant.time_s(), plant.truth());
+    plant.advance(command->rotor_speed_cmd_radps, wrench.total);
+  }
+  EXPECT_EQ(receiver.storage(), storage);
+  EXPECT_GT(offered, spec.step_count() - 10);
+  EXPECT_EQ(learning->learning_status().snapshots_rejected, 0u);
+  EXPECT_GT(learning->learning_status().snapshots_applied, spec.step_count() - 10);
+}
