@@ -1,9 +1,11 @@
 # The main job: Table 5.2 scenario A of the thesis (5.6.3: figure-8 under a constant
-# force and sinusoidal torques) flown by the plant, disturbance and controller services
-# over DDS on loopback, in lockstep (bit-identical to `trustfly sim`).
+# force and sinusoidal torques) flown with the online-learning ESN controller (Ch. 5):
+# plant, disturbance and controller on core 0, the ESN learner (trustfly-learner) on
+# core 1, over DDS on loopback, in lockstep with the synchronous learner mode, so the run
+# is bit-identical to `trustfly sim configs/scenarios/thesis-5.6.3.yaml --controller esn`.
 #   trustfly up deploy/default.yaml
 # Manifest keys: deploy/README.md.
-description: Table 5.2 scenario A, nominal controller, lockstep over DDS
+description: Table 5.2 scenario A, ESN controller with its learner on core 1, lockstep over DDS
 domain: 41
 mode: lockstep
 scenario: ../configs/scenarios/thesis-5.6.3.yaml
@@ -12,6 +14,9 @@ scenario: ../configs/scenarios/thesis-5.6.3.yaml
 services:
   controller:
     executable: trustfly-controller
+    # sync: before command k, wait for the learner's snapshot trained through k-1 (the
+    # embedded run's order). async (the real-time default) applies the newest one.
+    args: [--controller, esn, --learner, sync]
     cpu: [0]
   disturbance:
     executable: trustfly-disturbance
@@ -24,10 +29,9 @@ services:
     # controller becomes READY only once it hears the plant (the plant waits for the
     # controller's command writer itself, up to the scenario's peer timeout).
     after: [disturbance]
-  # The ESN learner (thesis Ch. 5) on core 1; it lands with the learner service
-  # (trustfly-learner). Uncomment then (and fly the `esn` controller: args of the
-  # controller entry).
-  # learner:
-  #   executable: trustfly-learner
-  #   cpu: [1]
-  #   restart: {policy: on-failure, backoff_s: 0.5, max_restarts: 3}
+  learner:
+    executable: trustfly-learner
+    cpu: [1]
+    # A learner that dies is restarted; meanwhile the controller flies its base law
+    # (nominal) and re-adopts the new run's snapshots once they are valid again.
+    restart: {policy: on-failure, backoff_s: 0.5, max_restarts: 3}

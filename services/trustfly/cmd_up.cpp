@@ -58,6 +58,25 @@ struct Tracked {
   unsigned restarts = 0;
   std::optional<ExitStatus> last_exit;
   std::vector<pid_t> pids;
+  double peak_rss_mb = 0.0;  // over all its runs
+  RssTrend rss;              // of its last run
+
+  void ended(const Supervisor::Exit& e) {
+    last_exit = e.status;
+    peak_rss_mb = std::max(peak_rss_mb, e.status.peak_rss_mb);
+    rss = e.rss;
+  }
+  std::string memory_text() const {
+    if (!last_exit) return {};
+    char text[96];
+    if (rss.sampled) {
+      std::snprintf(text, sizeof text, ", peak RSS %.1f MB (%.1f MB after %lld s, %.1f MB at the end)", peak_rss_mb,
+                    rss.settled_mb, static_cast<long long>(Supervisor::kRssSettle.count()), rss.newest_mb);
+    } else {
+      std::snprintf(text, sizeof text, ", peak RSS %.1f MB", peak_rss_mb);
+    }
+    return text;
+  }
 };
 
 std::string seconds(double s) {
@@ -241,7 +260,7 @@ class Launcher {
   // Handles a process end during the run; returns true when the run is over.
   bool on_exit(const Supervisor::Exit& e, Tracked& t) {
     const bool before_ready = t.life == Life::kStarting;
-    t.last_exit = e.status;
+    t.ended(e);
     const bool is_plant = plant_ && &t == &services_[*plant_];
     if (e.status.success()) {
       t.life = Life::kFinished;
@@ -335,7 +354,7 @@ class Launcher {
     auto record = [&](const std::vector<Supervisor::Exit>& exits, bool stopped_by_us) {
       for (const auto& e : exits) {
         Tracked& t = *std::find_if(services_.begin(), services_.end(), [&](const Tracked& x) { return x.id == e.id; });
-        t.last_exit = e.status;
+        t.ended(e);
         t.life = e.status.success() ? Life::kFinished : Life::kEnded;
         if (!e.status.success() && !stopped_by_us)
           fail("service '" + t.spec->name + "' (pid " + std::to_string(e.pid) + ") " + e.status.describe() +
@@ -421,7 +440,9 @@ class Launcher {
             << ", \"executable\": " << json_string(t.spec->executable) << ", \"pids\": [";
         for (std::size_t k = 0; k < t.pids.size(); ++k) out << (k ? ", " : "") << t.pids[k];
         out << "], \"restarts\": " << t.restarts
-            << ", \"exit\": " << json_string(t.last_exit ? t.last_exit->describe() : "not started") << "}";
+            << ", \"exit\": " << json_string(t.last_exit ? t.last_exit->describe() : "not started")
+            << ", \"peak_rss_mb\": " << t.peak_rss_mb << ", \"rss_settled_mb\": " << t.rss.settled_mb
+            << ", \"rss_end_mb\": " << t.rss.newest_mb << "}";
       }
       std::string summary = sim::format_json(summaries);
       while (!summary.empty() && summary.back() == '\n') summary.pop_back();
@@ -434,14 +455,14 @@ class Launcher {
                   failure_.empty() ? "" : (" (" + failure_ + ")").c_str());
       if (!summaries.empty()) std::fputs(sim::format_table(spec_, summaries).c_str(), stdout);
       for (const auto& n : notes) std::printf("note: %s\n", n.c_str());
-      std::string line = "services:";
+      std::string line = "services:\n";
       for (std::size_t n = 0; n < order_.size(); ++n) {
         const auto& t = services_[order_[n]];
-        line += std::string(n ? ";" : "") + " " + t.spec->name + " " +
+        line += std::string("  ") + t.spec->name + ": " +
                 (t.last_exit ? t.last_exit->describe() : std::string("not started")) +
-                (t.restarts ? " (" + std::to_string(t.restarts) + " restart(s))" : "");
+                (t.restarts ? " (" + std::to_string(t.restarts) + " restart(s))" : "") + t.memory_text() + "\n";
       }
-      std::printf("%s\n", line.c_str());
+      std::fputs(line.c_str(), stdout);
     }
     std::fflush(stdout);
     return exit_code;

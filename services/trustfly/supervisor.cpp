@@ -225,6 +225,9 @@ pid_t Supervisor::start(std::size_t id) {
   c.pid = pid;
   c.output_fd = output[0];
   ++c.starts;
+  c.started_at = std::chrono::steady_clock::now();
+  c.next_rss_sample = c.started_at + kRssSettle;
+  c.rss = {};
   started_pids_.push_back(pid);
   return pid;
 }
@@ -267,15 +270,34 @@ void Supervisor::drain(Child& c, bool to_eof) {
   if (c.log.is_open()) c.log.flush();
 }
 
+void Supervisor::sample_rss(Child& c) {
+  const auto now = std::chrono::steady_clock::now();
+  if (now < c.next_rss_sample) return;
+  c.next_rss_sample = now + std::chrono::seconds(1);
+  // /proc/<pid>/statm: size resident shared ... in pages.
+  std::ifstream statm("/proc/" + std::to_string(c.pid) + "/statm");
+  long size_pages = 0, resident_pages = 0;
+  if (!(statm >> size_pages >> resident_pages)) return;
+  const double mb = static_cast<double>(resident_pages) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+  if (!c.rss.sampled) c.rss.settled_mb = mb;
+  c.rss.newest_mb = mb;
+  c.rss.sampled = true;
+}
+
 std::vector<Supervisor::Exit> Supervisor::reap() {
   std::vector<Exit> exits;
   for (std::size_t id = 0; id < children_.size(); ++id) {
     Child& c = children_[id];
     if (c.pid <= 0) continue;
     int status = 0;
-    const pid_t r = ::waitpid(c.pid, &status, WNOHANG);
-    if (r != c.pid) continue;
+    rusage usage{};
+    const pid_t r = ::wait4(c.pid, &status, WNOHANG, &usage);
+    if (r != c.pid) {
+      sample_rss(c);
+      continue;
+    }
     ExitStatus s;
+    s.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: KiB
     if (WIFEXITED(status)) s.code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) s.signal = WTERMSIG(status);
     // The leader is gone; anything left in its group goes with it.
@@ -285,7 +307,7 @@ std::vector<Supervisor::Exit> Supervisor::reap() {
       emit(c, c.partial_line);
       c.partial_line.clear();
     }
-    exits.push_back({id, c.pid, s});
+    exits.push_back({id, c.pid, s, c.rss});
     c.pid = -1;
   }
   return exits;

@@ -32,9 +32,19 @@ struct ChildSpec {
 struct ExitStatus {
   int code = 0;    ///< exit code when it exited
   int signal = 0;  ///< terminating signal, 0 when it exited
+  double peak_rss_mb = 0.0;  ///< the process's peak resident set (getrusage ru_maxrss), MiB
   bool success() const { return signal == 0 && code == 0; }
   /// "exited with code 1" or "was killed by signal 9 (SIGKILL)".
   std::string describe() const;
+};
+
+/// Resident set of a running child, sampled about once a second: the first sample taken
+/// once it has run Supervisor::kRssSettle, and the newest. A service whose memory is
+/// bounded shows (almost) no growth between the two over a long run.
+struct RssTrend {
+  double settled_mb = 0.0;
+  double newest_mb = 0.0;
+  bool sampled = false;
 };
 
 class Supervisor {
@@ -43,6 +53,7 @@ class Supervisor {
     std::size_t id;
     pid_t pid;
     ExitStatus status;
+    RssTrend rss;  ///< of the run that ended
   };
 
   /// `log_dir`: when set, each service's lines also go to <log_dir>/<name>.log (created,
@@ -63,6 +74,9 @@ class Supervisor {
 
   bool running(std::size_t id) const { return children_.at(id).pid > 0; }
   pid_t pid(std::size_t id) const { return children_.at(id).pid; }
+  static constexpr std::chrono::seconds kRssSettle{5};
+  const RssTrend& rss_trend(std::size_t id) const { return children_.at(id).rss; }
+
   /// Every pid this supervisor started, in start order (for the run report and tests).
   const std::vector<pid_t>& started_pids() const { return started_pids_; }
 
@@ -85,7 +99,11 @@ class Supervisor {
     std::string partial_line;
     std::ofstream log;
     unsigned starts = 0;
+    std::chrono::steady_clock::time_point started_at;
+    std::chrono::steady_clock::time_point next_rss_sample;
+    RssTrend rss;
   };
+  void sample_rss(Child& child);
   void drain(Child& child, bool to_eof);
   void emit(Child& child, const std::string& line);
   std::vector<Exit> reap();

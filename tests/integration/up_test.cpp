@@ -96,11 +96,11 @@ std::string json_field(const std::string& text, const std::string& key) {
   return std::regex_search(text, m, field) ? m[1].str() : "<no " + key + ">";
 }
 
-// The metric columns of the "nominal" table row (everything but the "x real" column).
-std::string table_row(const std::string& text) {
-  const std::regex row(R"(\nnominal +1 +((?:-?[0-9.]+ +){10}-?[0-9.]+) +[0-9]+\n)");
+// The metric columns of the controller's table row (everything but the "x real" column).
+std::string table_row(const std::string& text, const std::string& controller) {
+  const std::regex row("\n" + controller + R"( +1 +((?:-?[0-9.]+ +){10}-?[0-9.]+) +[0-9]+\n)");
   std::smatch m;
-  return std::regex_search(text, m, row) ? m[1].str() : "<no nominal row in:\n" + text + ">";
+  return std::regex_search(text, m, row) ? m[1].str() : "<no " + controller + " row in:\n" + text + ">";
 }
 
 const std::string kScenario = "configs/scenarios/thesis-5.6.3.yaml";
@@ -118,16 +118,21 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
   EXPECT_NE(up_table.find("trustfly up"), std::string::npos);
   EXPECT_NE(up_table.find(": finished"), std::string::npos) << up_table;
   // Each service's lines, prefixed with its name, and in its log file.
-  for (const std::string name : {"plant", "controller", "disturbance"}) {
+  for (const std::string name : {"plant", "controller", "disturbance", "learner"}) {
     EXPECT_NE(up_log.find("\n[" + name + "] "), std::string::npos) << name;
     EXPECT_NE(read_file(fs::path(logs) / (name + ".log")).find("[" + name + "]"), std::string::npos) << name;
+    // Each service's memory in the summary.
+    EXPECT_TRUE(std::regex_search(up_table, std::regex("  " + name + ": exited with code 0, peak RSS [0-9.]+ MB")))
+        << name << "\n" << up_table;
   }
   EXPECT_NE(read_file(fs::path(logs) / "plant.log").find("scenario finished: 500 steps"), std::string::npos);
 
   Scratch sim("sim");
-  auto embedded = run_to_files({trustfly(), "sim", source(kScenario), "--seeds", "1", "--duration", "10"}, sim);
+  // The manifest flies the ESN controller with a synchronous learner on core 1.
+  auto embedded = run_to_files(
+      {trustfly(), "sim", source(kScenario), "--controller", "esn", "--seeds", "1", "--duration", "10"}, sim);
   ASSERT_EQ(embedded->wait(60s), 0);
-  EXPECT_EQ(table_row(up_table), table_row(read_file(sim.dir / "out"))) << up_table << up_log;
+  EXPECT_EQ(table_row(up_table, "esn"), table_row(read_file(sim.dir / "out"), "esn")) << up_table << up_log;
 
   // The JSON forms agree to all nine printed digits.
   Scratch json("json");
@@ -135,7 +140,8 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
                                "--json"},
                               json);
   ASSERT_EQ(up_json->wait(120s), 0) << read_file(json.dir / "err");
-  auto sim_json = run_to_files({trustfly(), "sim", source(kScenario), "--seeds", "1", "--duration", "10", "--json"}, sim);
+  auto sim_json = run_to_files(
+      {trustfly(), "sim", source(kScenario), "--controller", "esn", "--seeds", "1", "--duration", "10", "--json"}, sim);
   ASSERT_EQ(sim_json->wait(60s), 0);
   const std::string a = read_file(json.dir / "out"), b = read_file(sim.dir / "out");
   EXPECT_NE(a.find("\"result\": \"finished\""), std::string::npos) << a;
@@ -144,6 +150,17 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
   for (const std::string key : {"mae_m", "rmse_m", "max_error_m", "steps"}) {
     EXPECT_EQ(json_field(a, key), json_field(b, key)) << key << "\n" << a;
   }
+  // Issue #6's memory goal for the per-step services: at most 32 MB peak each.
+  const std::regex service_memory(R"re(\{"name": "([a-z]+)"[^}]*"peak_rss_mb": ([0-9.]+))re");
+  int services_seen = 0;
+  for (auto it = std::sregex_iterator(a.begin(), a.end(), service_memory); it != std::sregex_iterator(); ++it) {
+    const std::string name = (*it)[1];
+    const double peak_mb = std::stod((*it)[2]);
+    ++services_seen;
+    EXPECT_GT(peak_mb, 1.0) << name;
+    if (name != "learner") EXPECT_LE(peak_mb, 32.0) << name;
+  }
+  EXPECT_EQ(services_seen, 4) << a;
 }
 
 TEST(Up, SigtermMidRunStopsEveryService) {
@@ -153,7 +170,7 @@ TEST(Up, SigtermMidRunStopsEveryService) {
   auto up = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "600"}, s);
   ASSERT_TRUE(wait_for_text(s.dir / "err", "plant is ready", *up)) << read_file(s.dir / "err");
   const auto pids = started_pids(read_file(s.dir / "err"));
-  ASSERT_EQ(pids.size(), 3u) << read_file(s.dir / "err");
+  ASSERT_EQ(pids.size(), 4u) << read_file(s.dir / "err");
   ::kill(up->pid(), SIGTERM);
   const auto code = up->wait(60s);
   ASSERT_TRUE(code.has_value()) << "the launcher did not stop";
@@ -241,6 +258,64 @@ TEST(Up, MissingExecutableIsAClearError) {
   EXPECT_NE(err.find("cannot find the service executable 'trustfly-controller'"), std::string::npos) << err;
   EXPECT_NE(err.find((s.dir / "services/controller/trustfly-controller").string()), std::string::npos) << err;
   EXPECT_TRUE(started_pids(err).empty()) << err;
+}
+
+TEST(Up, KilledLearnerIsRestartedAndItsSnapshotsReadopted) {
+  // Real time (the flight goes on while the learner is down): the ESN controller with an
+  // asynchronous learner that the launcher restarts on failure. Killed mid-flight, the
+  // controller flies its base law, the supervisor starts a new learner run, and the
+  // controller adopts that run's snapshots (its versions start at 1 again).
+  Scratch s("learnerkill");
+  const double duration_s = 14.0;
+  const auto manifest = s.write(
+      "m.yaml", "domain: " + std::to_string(tf::testing::test_domain_id(37)) + "\nmode: realtime\nscenario: " +
+                    source(kScenario) +
+                    "\nservices:\n"
+                    "  disturbance: {executable: trustfly-disturbance, cpu: [0]}\n"
+                    "  controller: {executable: trustfly-controller, args: [--controller, esn], cpu: [0]}\n"
+                    "  learner:\n"
+                    "    executable: trustfly-learner\n"
+                    "    cpu: [1]\n"
+                    "    restart: {policy: on-failure, backoff_s: 0.5, max_restarts: 2}\n"
+                    "  plant: {executable: trustfly-plant, cpu: [0], after: [disturbance]}\n");
+  auto up = run_to_files({trustfly(), "up", manifest.string(), "--duration", std::to_string(duration_s), "--json"}, s);
+  ASSERT_TRUE(wait_for_text(s.dir / "err", "plant is ready", *up)) << read_file(s.dir / "err");
+  std::this_thread::sleep_for(4s);  // a third of the flight with the learner
+  const auto pids = started_pids(read_file(s.dir / "err"));
+  ASSERT_EQ(pids.count("learner"), 1u) << read_file(s.dir / "err");
+  ::kill(pids.at("learner"), SIGKILL);
+  const auto code = up->wait(120s);
+  ASSERT_TRUE(code.has_value()) << "the launcher did not stop";
+  const std::string out = read_file(s.dir / "out"), err = read_file(s.dir / "err");
+  EXPECT_EQ(*code, 0) << out << err;
+  EXPECT_NE(out.find("\"name\": \"learner\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"restarts\": 1"), std::string::npos) << out;
+  // Off when the learner went silent, back on with the new run's snapshots.
+  const auto off = err.find("[controller]", err.find("ESN compensation off, flying the base law (learner"));
+  ASSERT_NE(off, std::string::npos) << err;
+  EXPECT_NE(err.find("reports from a new learner run", off), std::string::npos) << err;
+  EXPECT_NE(err.find("ESN compensation back on", off), std::string::npos) << err;
+  expect_gone(started_pids(err));
+
+  // The flight stays within the nominal law's error.
+  Scratch sim("learnerkill-sim");
+  auto nominal = run_to_files({trustfly(), "sim", source(kScenario), "--controller", "nominal", "--seeds", "1",
+                               "--duration", std::to_string(duration_s), "--json"},
+                              sim);
+  ASSERT_EQ(nominal->wait(60s), 0);
+  const std::string nominal_json = read_file(sim.dir / "out");
+  auto axes = [](const std::string& field) {
+    std::vector<double> v;
+    const std::regex number("-?[0-9.]+(e-?[0-9]+)?");
+    for (auto it = std::sregex_iterator(field.begin(), field.end(), number); it != std::sregex_iterator(); ++it)
+      v.push_back(std::stod(it->str()));
+    return v;
+  };
+  const auto flown = axes(json_field(out, "mae_m")), bound = axes(json_field(nominal_json, "mae_m"));
+  ASSERT_EQ(flown.size(), 3u) << out;
+  ASSERT_EQ(bound.size(), 3u) << nominal_json;
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_LT(flown[i], bound[i]) << "axis " << i << "\n" << out;
+  EXPECT_LT(flown[2], 2.0 * bound[2]) << out;  // z carries no disturbance (see learner_test)
 }
 
 }  // namespace
