@@ -27,7 +27,7 @@ trajectory:
 controllers:
   default: nominal
   nominal:
-    preset: thesis_ch5         # K_p 10 N/m, K_v 10.9 N s/m, K_r 50 N m/rad, K_w 9 N m s/rad
+    preset: thesis_ch5         # K_p 10.7 N/m, K_v 9.5 N s/m, K_r 50 N m/rad, K_w 9 N m s/rad
   # `esn` = this nominal law + online residual learning (5.10-5.12, Algorithm 2); keys in
   # libs/scenario/include/tf/scenario/esn_loader.hpp. Table 5.1 network (5 x 20 tanh
   # units, rho 0.9, U[-1,1] weights), N_b = 20, lambda = 0.1; each seed draws its own

@@ -29,7 +29,7 @@ TEST(NominalGeometric, HoverEquilibriumOutputs) {
 
 TEST(NominalGeometric, LawsMatchEquations56To511) {
   const NominalGeometricParams params = NominalGeometricParams::thesis_ch5();
-  EXPECT_NEAR(params.Kp_N_per_m(0, 0), 10.0, 1e-12);
+  EXPECT_NEAR(params.Kp_N_per_m(0, 0), 10.7, 1e-12);
   NominalGeometricController controller(params);
   dynamics::RigidBodyState x = testing::hover_state(Vec3(0.2, -0.1, -5.1), math::so3_exp(Vec3(0.05, -0.02, 0.1)));
   x.velocity_ned_mps = Vec3(0.3, 0.0, -0.1);
@@ -92,8 +92,9 @@ TEST(NominalGeometric, ConstantForceLeavesOffsetForceOverKpAndCompensationRemove
     NominalGeometricController controller(NominalGeometricParams::thesis_ch5());
     dynamics::Plant plant(vehicle, testing::hover_state(target));
     testing::run_closed_loop(controller, plant, hover, 0.02, 1500, {}, wind);
-    // Static balance of (5.6): K_p p~ = f_a  =>  p~ = [0.5, 0.3, 0] m.
-    EXPECT_LT((plant.state().position_ned_m - target - Vec3(0.5, 0.3, 0.0)).norm(), 2e-3);
+    // Static balance of (5.6): K_p p~ = f_a  =>  p~ = f_a / K_p = [5, 3, 0] N / 10.7 N/m.
+    const Vec3 offset_m = wind.force_ned_N / NominalGeometricParams::thesis_ch5().Kp_N_per_m(0, 0);
+    EXPECT_LT((plant.state().position_ned_m - target - offset_m).norm(), 2e-3);
   }
   {
     NominalGeometricController controller(NominalGeometricParams::thesis_ch5());

@@ -18,7 +18,7 @@ TEST(ThesisCh5, NominalScenarioAMatchesTable52) {
   ASSERT_NE(thesis, nullptr);
   const auto run = tf::sim::run_embedded(spec, "nominal", spec.seed);
   ASSERT_TRUE(run.metrics.finite);
-  // We see 0.526 / 0.338 / 0.033 m against the thesis's 0.495 / 0.297 / 0.034 m.
+  // We see 0.503 / 0.310 / 0.027 m against the thesis's 0.495 / 0.297 / 0.034 m.
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_NEAR(run.metrics.mae_m[i], thesis->mae_m[i], 0.25 * thesis->mae_m[i]) << "axis " << i;
   }

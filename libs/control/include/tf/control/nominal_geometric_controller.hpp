@@ -45,10 +45,10 @@ struct NominalGeometricParams {
   static NominalGeometricParams for_vehicle(double mass_kg, const Eigen::Matrix3d& inertia_kgm2,
                                             double position_bandwidth_radps,
                                             double attitude_bandwidth_radps);
-  /// Thesis Ch. 5 vehicle (m 2.95 kg, J diag(0.5, 0.5, 0.5) kg m^2): K_p = 10 N/m,
-  /// K_v = 10.9 N s/m (w_p = 1.84 rad/s, zeta 1), K_r = 50 N m/rad, K_w = 9 N m s/rad
-  /// (w_a = 10 rad/s, zeta 0.9). K_p = 10 N/m makes the steady offsets under the
-  /// scenario A force [5, 3, 0] N equal 0.5 / 0.3 m, the size of the thesis's nominal MAE.
+  /// Thesis Ch. 5 vehicle (m 2.95 kg, J diag(0.5, 0.5, 0.5) kg m^2): K_p = 10.7 N/m,
+  /// K_v = 9.5 N s/m (w_p = 1.9 rad/s, zeta 0.85), K_r = 50 N m/rad, K_w = 9 N m s/rad
+  /// (w_a = 10 rad/s, zeta 0.9). K_p makes the steady offsets under the scenario A
+  /// force [5, 3, 0] N about 0.47 / 0.28 m, the size of the thesis's nominal MAE.
   static NominalGeometricParams thesis_ch5();
 };
 
