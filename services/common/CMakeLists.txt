@@ -4,3 +4,11 @@ target_include_directories(trustfly_service PUBLIC include)
 target_link_libraries(trustfly_service PUBLIC trustfly::dds trustfly::bridge trustfly::scenario trustfly::core CLI11::CLI11)
 trustfly_warnings(trustfly_service)
 add_library(trustfly::service ALIAS trustfly_service)
+
+# Shared by every writer of trustfly MCAP logs (the logger, `trustfly sim --out`) and by
+# the controller service: channel/schema registration, controller-side messages, run logs.
+add_library(trustfly_recording STATIC src/mcap_channels.cpp src/step_messages.cpp src/run_log.cpp src/run_log_reader.cpp)
+target_include_directories(trustfly_recording PUBLIC include)
+target_link_libraries(trustfly_recording PUBLIC trustfly::dds trustfly::bridge trustfly::sim trustfly::scenario trustfly::mcap trustfly::idl_text)
+trustfly_warnings(trustfly_recording)
+add_library(trustfly::recording ALIAS trustfly_recording)

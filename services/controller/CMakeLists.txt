@@ -1,4 +1,4 @@
 add_executable(trustfly-controller main.cpp)
-target_link_libraries(trustfly-controller PRIVATE trustfly::service)
+target_link_libraries(trustfly-controller PRIVATE trustfly::service trustfly::recording)
 trustfly_warnings(trustfly-controller)
 install(TARGETS trustfly-controller RUNTIME DESTINATION bin)

@@ -9,12 +9,10 @@
 
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/qos.hpp"
-#include "tf/idl/idl_text.hpp"
+#include "tf/service/mcap_channels.hpp"
 
 namespace tf::logger {
 namespace {
-
-std::string ns_text(std::chrono::nanoseconds d) { return std::to_string(d.count()); }
 
 /// Keep every sample, request no deadline (a slow topic is not an error for a
 /// recorder); reliability, durability and liveliness stay as the table says, so the
@@ -45,22 +43,6 @@ bool is_per_step_topic(const dds::TopicSpec& spec) {
   return kPerStep.count(spec.id) > 0;
 }
 
-mcap::Metadata channel_metadata(const dds::TopicSpec& spec) {
-  mcap::Metadata m;
-  m["topic_id"] = std::string(spec.id);
-  m["type"] = std::string(spec.type_name);
-  m["reliability"] = spec.reliability == dds::Reliability::kReliable ? "reliable" : "best_effort";
-  m["durability"] = spec.durability == dds::Durability::kTransientLocal ? "transient_local" : "volatile";
-  m["history"] = spec.history_depth == 0 ? "keep_all" : "keep_last";
-  m["history_depth"] = std::to_string(spec.history_depth);
-  m["deadline_ns"] = ns_text(spec.deadline);
-  m["liveliness_lease_ns"] = ns_text(spec.liveliness_lease);
-  m["publisher"] = std::string(spec.publisher);
-  m["rate"] = std::string(spec.rate);
-  m["recorded_with"] = "keep_all, no deadline";
-  return m;
-}
-
 struct Recorder::Topic {
   Topic(const dds::Participant& p, const dds::TopicSpec& s) : spec(&s), reader(p, s, recording_qos()) {}
   const dds::TopicSpec* spec;
@@ -82,15 +64,12 @@ Recorder::Recorder(const dds::Participant& participant, RecorderOptions options)
         w.library = "trustfly-logger";
         return w;
       }()) {
-  const std::string_view idl = idl::trustfly_idl_text();
-  const std::span<const std::byte> idl_bytes(reinterpret_cast<const std::byte*>(idl.data()), idl.size());
-  std::map<std::string_view, std::uint16_t> schema_ids;
+  // Schemas and channels exactly as every trustfly log writer registers them.
+  service::TopicChannels channels(writer_);
   waitset_ = dds::Entity(dds::check(dds_create_waitset(participant.handle()), "creating the logger's waitset"));
   for (const dds::TopicSpec* spec : options_.topics) {
     auto topic = std::make_unique<Topic>(participant, *spec);
-    auto [it, inserted] = schema_ids.try_emplace(spec->type_name, 0);
-    if (inserted) it->second = writer_.add_schema(std::string(spec->type_name), "omgidl", idl_bytes);
-    topic->channel_id = writer_.add_channel(it->second, std::string(spec->name), "cdr", channel_metadata(*spec));
+    topic->channel_id = channels.channel(*spec);
     topic->per_step = is_per_step_topic(*spec);
     topic->heartbeat = spec->id == "heartbeat";
     topic->condition = dds::Entity(dds::check(dds_create_readcondition(topic->reader.handle(), DDS_ANY_STATE),

@@ -43,9 +43,6 @@ struct TopicCounters {
   std::uint32_t writers_seen = 0;
 };
 
-/// The channel metadata for a table topic (its QoS and type, and what the logger asked for).
-mcap::Metadata channel_metadata(const dds::TopicSpec& spec);
-
 /// Whether a topic carries exactly one sample per plant step, so that a jump in `step`
 /// from one writer is a lost sample.
 bool is_per_step_topic(const dds::TopicSpec& spec);

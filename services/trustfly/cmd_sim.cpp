@@ -1,10 +1,13 @@
 // `trustfly sim SCENARIO`: the embedded batch runner (one process, no DDS). Flies the
 // scenario with each named controller over the scenario's seeds and prints the
 // tracking metrics (mean and std over seeds), beside published results if the scenario
-// lists any.
+// lists any. With --out, each run also goes to an MCAP log in the logger's format
+// (services/common run_log.hpp): DIR/run.mcap for one run, DIR/<controller>_seed<S>.mcap
+// beside each CSV for several.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -14,6 +17,7 @@
 
 #include "commands.hpp"
 #include "tf/scenario/scenario_loader.hpp"
+#include "tf/service/run_log.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/summary.hpp"
 
@@ -37,8 +41,12 @@ struct SimOptions {
   unsigned jobs = 0;
 };
 
+/// Where the MCAP log of one run goes (empty: none).
+using LogPathOf = std::function<std::filesystem::path(std::uint64_t seed)>;
+
 std::vector<sim::RunResult> run_seeds(const sim::ScenarioSpec& spec, const std::string& controller,
-                                      std::uint64_t first_seed, std::uint32_t count, unsigned jobs) {
+                                      std::uint64_t first_seed, std::uint32_t count, unsigned jobs,
+                                      const std::string& scenario_file, const LogPathOf& log_path_of) {
   std::vector<sim::RunResult> results(count);
   std::vector<std::string> errors(count);
   // Seeds are independent runs: spread them over the cores, each deterministic on its own.
@@ -48,7 +56,15 @@ std::vector<sim::RunResult> run_seeds(const sim::ScenarioSpec& spec, const std::
     pool.emplace_back([&, w] {
       for (std::uint32_t i = w; i < count; i += workers) {
         try {
-          results[i] = sim::run_embedded(spec, controller, first_seed + i);
+          const std::uint64_t seed = first_seed + i;
+          const std::filesystem::path log_path = log_path_of ? log_path_of(seed) : std::filesystem::path();
+          if (log_path.empty()) {
+            results[i] = sim::run_embedded(spec, controller, seed);
+          } else {
+            service::RunLogWriter log(log_path, service::describe_run(scenario_file, spec, controller, seed));
+            results[i] = sim::run_embedded(spec, controller, seed, &log);
+            log.finish();
+          }
         } catch (const std::exception& e) {
           errors[i] = e.what();
         }
@@ -77,7 +93,15 @@ int run(const SimOptions& o) {
   for (const auto& controller : controllers) {
     spdlog::info("scenario '{}' ({}): controller {}, seeds {}..{}, {} steps of {} s", spec.name, o.scenario,
                  controller, first_seed, first_seed + seeds - 1, spec.step_count(), spec.control_period_s);
-    const auto results = run_seeds(spec, controller, first_seed, seeds, jobs);
+    LogPathOf log_path_of;
+    if (!o.out_dir.empty()) {
+      const bool single = controllers.size() == 1 && seeds == 1;
+      log_path_of = [&o, single, &controller](std::uint64_t seed) {
+        return std::filesystem::path(o.out_dir) /
+               (single ? std::string("run.mcap") : controller + "_seed" + std::to_string(seed) + ".mcap");
+      };
+    }
+    const auto results = run_seeds(spec, controller, first_seed, seeds, jobs, o.scenario, log_path_of);
     if (!o.trace_path.empty()) {
       std::ofstream out(o.trace_path);
       sim::write_exact_trace(out, results.front().rows);
@@ -94,7 +118,7 @@ int run(const SimOptions& o) {
         sim::write_csv(out, r.rows);
         if (!out) throw std::runtime_error("cannot write " + file.string());
       }
-      spdlog::info("wrote {} CSV file(s) to {}", results.size(), o.out_dir);
+      spdlog::info("wrote {} CSV file(s) and MCAP log(s) to {}", results.size(), o.out_dir);
     }
   }
   const std::string text = o.json ? format_json(summaries) : format_table(spec, summaries);
@@ -120,7 +144,7 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
   cmd->add_option("--seeds", options->seeds, "number of seeds (default: the scenario's 'seeds')");
   cmd->add_option("--seed", options->seed, "first seed (default: the scenario's 'seed')");
   cmd->add_flag("--json", options->json, "print a JSON list, one object per controller");
-  cmd->add_option("--out", options->out_dir, "write per-run CSV time series and the summary to this directory");
+  cmd->add_option("--out", options->out_dir, "write per-run CSV time series, MCAP logs (run.mcap for one run) and the summary to this directory");
   cmd->add_option("--trace", options->trace_path,
                   "write the exact (hex-float) trace of the run, as trustfly-plant --trace does (one controller, one seed)");
   cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")

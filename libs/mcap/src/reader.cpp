@@ -123,6 +123,7 @@ void Reader::read_summary() {
       case Opcode::kChunkIndex: summary_.chunk_indexes.push_back(detail::parse_chunk_index(r)); break;
       case Opcode::kStatistics: summary_.statistics = detail::parse_statistics(r); break;
       case Opcode::kSummaryOffset: summary_.summary_offsets.push_back(detail::parse_summary_offset(r)); break;
+      case Opcode::kMetadataIndex: summary_.metadata_indexes.push_back(detail::parse_metadata_index(r)); break;
       default: break;
     }
   }
@@ -139,6 +140,14 @@ void Reader::read_summary() {
                         "ChunkIndex points to a chunk of " + std::to_string(ci.chunk_length) +
                             " bytes outside the data section");
   }
+  for (const auto& mi : summary_.metadata_indexes) {
+    if (mi.offset < kMagic.size() || mi.length < kRecordPrefixBytes || mi.offset + mi.length > footer.summary_start)
+      throw FormatError(f.name(), mi.offset,
+                        "MetadataIndex '" + mi.name + "' points to " + std::to_string(mi.length) +
+                            " bytes outside the data section");
+  }
+  std::sort(summary_.metadata_indexes.begin(), summary_.metadata_indexes.end(),
+            [](const MetadataIndex& a, const MetadataIndex& b) { return a.offset < b.offset; });
   std::sort(summary_.chunk_indexes.begin(), summary_.chunk_indexes.end(),
             [](const ChunkIndex& a, const ChunkIndex& b) { return a.chunk_start_offset < b.chunk_start_offset; });
 }
@@ -179,6 +188,29 @@ void Reader::for_each_message(const MessageCallback& callback) const {
   }
 }
 
+std::vector<MetadataRecord> Reader::metadata() const {
+  const FileSource& f = *file_;
+  std::vector<MetadataRecord> out;
+  std::vector<std::byte> bytes;
+  for (const auto& mi : summary_.metadata_indexes) {
+    f.read(mi.offset, mi.length, bytes, "Metadata record");
+    if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(Opcode::kMetadata) ||
+        le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != mi.length)
+      throw FormatError(f.name(), mi.offset,
+                        "MetadataIndex '" + mi.name + "' points to a " +
+                            opcode_name(static_cast<std::uint8_t>(bytes[0])) + " record, not a Metadata record of " +
+                            std::to_string(mi.length) + " bytes");
+    ByteCursor c(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes), mi.offset + kRecordPrefixBytes,
+                 f.name(), "Metadata");
+    MetadataRecord record = detail::parse_metadata(c);
+    if (record.name != mi.name)
+      throw FormatError(f.name(), mi.offset,
+                        "Metadata record is named '" + record.name + "' but its index says '" + mi.name + "'");
+    out.push_back(std::move(record));
+  }
+  return out;
+}
+
 ValidationReport validate(const std::filesystem::path& path) {
   // The data section first: a truncated file is then reported at the record it cuts.
   FileSource file(path);
@@ -186,6 +218,7 @@ ValidationReport validate(const std::filesystem::path& path) {
   const Reader reader(path);  // footer, summary CRC, summary offsets
   const Summary& s = reader.summary();
   const std::string& name = file.name();
+  (void)reader.metadata();  // every MetadataIndex points at its Metadata record
   if (!scan.data_end_offset) throw FormatError(name, scan.end_of_good_records, "no DataEnd record");
   const std::uint64_t data_end_length = kRecordPrefixBytes + 4;
   if (*scan.data_end_offset + data_end_length != s.footer.summary_start)

@@ -127,6 +127,26 @@ void encode(ByteWriter& w, const SummaryOffset& r) {
   w.end_record(at);
 }
 
+void encode(ByteWriter& w, const MetadataRecord& r) {
+  const auto at = w.begin_record(op(Opcode::kMetadata));
+  w.string(r.name);
+  const auto map_at = w.begin_length32();
+  for (const auto& [key, value] : r.metadata) {
+    w.string(key);
+    w.string(value);
+  }
+  w.end_length32(map_at);
+  w.end_record(at);
+}
+
+void encode(ByteWriter& w, const MetadataIndex& r) {
+  const auto at = w.begin_record(op(Opcode::kMetadataIndex));
+  w.u64(r.offset);
+  w.u64(r.length);
+  w.string(r.name);
+  w.end_record(at);
+}
+
 void encode_data_end(ByteWriter& w, std::uint32_t data_section_crc) {
   const auto at = w.begin_record(op(Opcode::kDataEnd));
   w.u32(data_section_crc);
@@ -249,6 +269,25 @@ SummaryOffset parse_summary_offset(ByteCursor& c) {
   r.group_opcode = c.u8("group_opcode");
   r.group_start = c.u64("group_start");
   r.group_length = c.u64("group_length");
+  return r;
+}
+
+MetadataRecord parse_metadata(ByteCursor& c) {
+  MetadataRecord r;
+  r.name = c.string("name");
+  ByteCursor map = c.nested(c.bytes32("metadata"), "Metadata metadata");
+  while (!map.at_end()) {
+    std::string key = map.string("key");
+    r.metadata[std::move(key)] = map.string("value");
+  }
+  return r;
+}
+
+MetadataIndex parse_metadata_index(ByteCursor& c) {
+  MetadataIndex r;
+  r.offset = c.u64("offset");
+  r.length = c.u64("length");
+  r.name = c.string("name");
   return r;
 }
 

@@ -14,6 +14,8 @@ void encode(ByteWriter& w, const MessageView& r);
 void encode(ByteWriter& w, const ChunkIndex& r);
 void encode(ByteWriter& w, const Statistics& r);
 void encode(ByteWriter& w, const SummaryOffset& r);
+void encode(ByteWriter& w, const MetadataRecord& r);
+void encode(ByteWriter& w, const MetadataIndex& r);
 void encode_data_end(ByteWriter& w, std::uint32_t data_section_crc);
 /// A MessageIndex record: (log time, offset in the chunk's records) per message.
 void encode_message_index(ByteWriter& w, std::uint16_t channel_id,
@@ -39,6 +41,8 @@ ChunkHeader parse_chunk(ByteCursor& c);
 ChunkIndex parse_chunk_index(ByteCursor& c);
 Statistics parse_statistics(ByteCursor& c);
 SummaryOffset parse_summary_offset(ByteCursor& c);
+MetadataRecord parse_metadata(ByteCursor& c);
+MetadataIndex parse_metadata_index(ByteCursor& c);
 std::uint32_t parse_data_end(ByteCursor& c);
 struct MessageIndexRecord {
   std::uint16_t channel_id = 0;

@@ -124,6 +124,16 @@ void Writer::write_message(const MessageView& message) {
   if (chunk_records_.size() >= options_.chunk_size_bytes) write_chunk();
 }
 
+void Writer::write_metadata(const std::string& name, const Metadata& metadata) {
+  require_open("write_metadata");
+  scratch_.clear();
+  ByteWriter w(scratch_);
+  detail::encode(w, MetadataRecord{name, metadata});
+  metadata_indexes_.push_back(MetadataIndex{offset_, scratch_.size(), name});
+  write_bytes(scratch_, true);
+  statistics_.metadata_count = static_cast<std::uint32_t>(metadata_indexes_.size());
+}
+
 void Writer::write_chunk() {
   if (chunk_records_.empty()) return;
   ChunkIndex index;
@@ -207,6 +217,9 @@ void Writer::close() {
   group(Opcode::kStatistics, [&] { detail::encode(w, statistics_); });
   group(Opcode::kChunkIndex, [&] {
     for (const auto& c : chunk_indexes_) detail::encode(w, c);
+  });
+  group(Opcode::kMetadataIndex, [&] {
+    for (const auto& m : metadata_indexes_) detail::encode(w, m);
   });
   const std::uint64_t summary_offset_start = summary_start + summary.size();
   for (const auto& g : groups) detail::encode(w, g);

@@ -19,7 +19,8 @@ StepRecord make_step_record(std::uint64_t step, double time_s, const dynamics::R
   return r;
 }
 
-RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, std::uint64_t run_seed) {
+RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, std::uint64_t run_seed,
+                       StepObserver* observer) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
   result.controller = controller;
@@ -35,6 +36,7 @@ RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, 
     const double t = plant.time_s();
     const auto& wrench = disturbance.compute(t, plant.truth());
     const auto& command = control.compute(t, plant.measured());
+    if (observer != nullptr) observer->on_step(StepView{k, t, k == steps, plant, wrench, control, command});
     StepRecord row = make_step_record(k, t, plant.truth(), plant.measured(), control.reference());
     row.rotor_speed_radps = plant.plant().rotor_speed_radps();
     row.true_mass_kg = plant.plant().mass_kg();

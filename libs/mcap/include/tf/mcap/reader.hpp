@@ -28,6 +28,7 @@ struct Summary {
   std::vector<ChunkIndex> chunk_indexes;  ///< in file order
   std::optional<Statistics> statistics;
   std::vector<SummaryOffset> summary_offsets;
+  std::vector<MetadataIndex> metadata_indexes;  ///< in file order
   std::uint64_t file_size = 0;
 };
 
@@ -47,6 +48,9 @@ class Reader {
   /// Every message, chunk by chunk in file order (through the chunk indexes), each chunk's
   /// CRC checked. The data span is valid during the call only.
   void for_each_message(const MessageCallback& callback) const;
+
+  /// Every Metadata record the summary indexes, in file order.
+  std::vector<MetadataRecord> metadata() const;
 
  private:
   void read_summary();

@@ -102,6 +102,19 @@ struct Statistics {
   std::map<std::uint16_t, std::uint64_t> channel_message_counts;
 };
 
+/// A named key/value record in the data section (e.g. the scenario a run was flown with).
+struct MetadataRecord {
+  std::string name;
+  Metadata metadata;
+};
+
+/// Where a Metadata record is (summary section).
+struct MetadataIndex {
+  std::uint64_t offset = 0;  ///< file offset of the Metadata record's opcode
+  std::uint64_t length = 0;  ///< whole record, prefix included
+  std::string name;
+};
+
 struct SummaryOffset {
   std::uint8_t group_opcode = 0;
   std::uint64_t group_start = 0;

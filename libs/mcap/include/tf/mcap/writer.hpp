@@ -51,6 +51,9 @@ class Writer {
   /// Appends a message as given (sequence included), e.g. when recovering a file.
   void write_message(const MessageView& message);
 
+  /// Appends a top-level Metadata record (outside the chunks), indexed in the summary.
+  void write_metadata(const std::string& name, const Metadata& metadata);
+
   /// Closes the open chunk (if any) and hands the bytes to the operating system.
   void flush();
   /// Writes the open chunk, DataEnd, the summary and the Footer, and closes the file.
@@ -77,6 +80,7 @@ class Writer {
   std::vector<Channel> channels_;
   std::vector<std::uint32_t> next_sequence_;  ///< per channel id
   std::vector<ChunkIndex> chunk_indexes_;
+  std::vector<MetadataIndex> metadata_indexes_;
   Statistics statistics_;
 
   // The open chunk.

@@ -6,6 +6,7 @@
 
 #include "tf/sim/run_record.hpp"
 #include "tf/sim/scenario.hpp"
+#include "tf/sim/step_observer.hpp"
 
 namespace tf::sim {
 
@@ -17,8 +18,10 @@ struct RunResult {
   double wall_time_s = 0.0;
 };
 
-/// Flies the scenario once with the named controller and run seed.
-RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, std::uint64_t run_seed);
+/// Flies the scenario once with the named controller and run seed. `observer`, when
+/// given, sees every step (see step_observer.hpp); it does not change the run.
+RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, std::uint64_t run_seed,
+                       StepObserver* observer = nullptr);
 
 /// Fills the per-step observables shared by the embedded runner and the services.
 StepRecord make_step_record(std::uint64_t step, double time_s, const dynamics::RigidBodyState& truth,

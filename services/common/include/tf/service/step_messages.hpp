@@ -1,0 +1,40 @@
+#pragma once
+// The IDL samples the controller side publishes, built from the lockstep roles, in one
+// place so that the controller service and `trustfly sim --out` write the same fields.
+// (State, command, wrench and reference go through libs/bridge's to_message.)
+#include <cstdint>
+#include <vector>
+
+#include "tf/bridge/messages.hpp"
+#include "tf/sim/roles.hpp"
+#include "trustfly.h"
+
+namespace tf::service {
+
+/// trustfly/controller/status for the command just computed by `role`: the law's
+/// errors and estimates, the allocation's saturation, and with a learning controller
+/// the snapshot counters (5.10-5.12). Latency and deadline fields stay zero (the
+/// caller fills them if it measures them).
+trustfly_ControllerStatus controller_status_message(const bridge::Stamp& stamp, const sim::ControllerRole& role,
+                                                    const bridge::ActuatorCommand& command, bool external_reference);
+
+/// trustfly/learner/esn_weights for the learner's current readout (W_out of (5.3),
+/// 6 x feature_count row-major). `weights` receives the values the message points into
+/// and must outlive it. train_time_s is left 0: a wall time would make logs of the same
+/// run differ.
+trustfly_EsnWeightSnapshot esn_snapshot_message(const bridge::Stamp& stamp, const esn::Learner& learner,
+                                                std::vector<double>& weights);
+
+/// trustfly/learner/residual for one step: the learner's prediction y[k] (5.12) and,
+/// when known, the label of the same step (5.5; it is made one step later).
+struct ResidualOfStep {
+  std::uint64_t step = 0;
+  double time_s = 0.0;
+  esn::Wrench6 prediction = esn::Wrench6::Zero();
+  bool label_valid = false;
+  esn::Wrench6 label = esn::Wrench6::Zero();
+  std::uint64_t snapshot_version = 0;  ///< weights in use at this step (0: none)
+};
+trustfly_ResidualEstimate residual_message(const bridge::Stamp& stamp, const ResidualOfStep& residual);
+
+}  // namespace tf::service

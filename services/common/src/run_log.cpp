@@ -1,0 +1,202 @@
+#include "tf/service/run_log.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "tf/bridge/reference.hpp"
+#include "tf/dds/cdr_codec.hpp"
+#include "tf/scenario/scenario_loader.hpp"
+
+namespace tf::service {
+namespace {
+
+std::string exact(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot read: " + std::strerror(errno));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+}  // namespace
+
+std::uint64_t sim_time_ns(double time_s) {
+  if (!(time_s > 0.0)) return 0;
+  return static_cast<std::uint64_t>(std::llround(time_s * 1e9));
+}
+
+mcap::Metadata to_metadata(const RunDescription& r) {
+  return {{"scenario_name", r.scenario_name},
+          {"scenario_file", r.scenario_file},
+          {"scenario_yaml", r.scenario_yaml},
+          {"vehicle_ref", r.vehicle_ref},
+          {"vehicle_yaml", r.vehicle_yaml},
+          {"controller", r.controller},
+          {"seed", std::to_string(r.seed)},
+          {"duration_s", exact(r.duration_s)},
+          {"control_period_s", exact(r.control_period_s)},
+          {"vehicle_id", std::to_string(r.vehicle_id)}};
+}
+
+RunDescription run_description(const mcap::Metadata& m, const std::string& file) {
+  auto get = [&](const char* key) -> const std::string& {
+    const auto it = m.find(key);
+    if (it == m.end())
+      throw std::runtime_error(file + ": metadata '" + kRunMetadataName + "' has no key '" + key + "'");
+    return it->second;
+  };
+  auto number = [&](const char* key) {
+    const std::string& text = get(key);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+      throw std::runtime_error(file + ": metadata '" + kRunMetadataName + "' key '" + key +
+                               "': expected a number, got '" + text + "'");
+    return v;
+  };
+  auto integer = [&](const char* key) {
+    const std::string& text = get(key);
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno != 0)
+      throw std::runtime_error(file + ": metadata '" + kRunMetadataName + "' key '" + key +
+                               "': expected an unsigned integer, got '" + text + "'");
+    return static_cast<std::uint64_t>(v);
+  };
+  RunDescription r;
+  r.scenario_name = get("scenario_name");
+  r.scenario_file = get("scenario_file");
+  r.scenario_yaml = get("scenario_yaml");
+  r.vehicle_ref = get("vehicle_ref");
+  r.vehicle_yaml = get("vehicle_yaml");
+  r.controller = get("controller");
+  r.seed = integer("seed");
+  r.duration_s = number("duration_s");
+  r.control_period_s = number("control_period_s");
+  r.vehicle_id = static_cast<std::uint32_t>(integer("vehicle_id"));
+  return r;
+}
+
+RunDescription describe_run(const std::string& scenario_file, const sim::ScenarioSpec& spec,
+                            const std::string& controller, std::uint64_t seed) {
+  RunDescription r;
+  r.scenario_name = spec.name;
+  r.scenario_file = scenario_file;
+  r.scenario_yaml = read_text(scenario_file);
+  r.vehicle_ref = spec.vehicle_name;
+  r.vehicle_yaml = read_text(scenario::resolve_vehicle_path(scenario_file, spec.vehicle_name));
+  r.controller = controller;
+  r.seed = seed;
+  r.duration_s = spec.duration_s;
+  r.control_period_s = spec.control_period_s;
+  r.vehicle_id = spec.vehicle_id;
+  return r;
+}
+
+sim::ScenarioSpec rebuild_scenario(const RunDescription& run, const std::filesystem::path& scratch_dir,
+                                   const std::string& log_file) {
+  // scenarios/ and vehicles/ side by side, as in configs/, a few levels deep so that a
+  // relative `vehicle:` path stays inside the scratch directory.
+  const auto root = std::filesystem::absolute(scratch_dir).lexically_normal();
+  const auto scenario_path = root / "a" / "b" / "scenarios" / "scenario.yaml";
+  const auto vehicle_path = std::filesystem::path(scenario::resolve_vehicle_path(scenario_path, run.vehicle_ref));
+  const auto relative = vehicle_path.lexically_relative(root);
+  if (relative.empty() || *relative.begin() == "..")
+    throw std::runtime_error(log_file + ": the recorded vehicle '" + run.vehicle_ref +
+                             "' points outside the scenario's tree; cannot rebuild the scenario");
+  write_text(scenario_path, run.scenario_yaml);
+  write_text(vehicle_path, run.vehicle_yaml);
+  try {
+    sim::ScenarioSpec spec = scenario::load_scenario(scenario_path.string());
+    spec.duration_s = run.duration_s;
+    spec.source_file = run.scenario_file;
+    return spec;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(log_file + ": the recorded scenario does not load: " + e.what());
+  }
+}
+
+RunLogWriter::RunLogWriter(const std::filesystem::path& path, const RunDescription& run)
+    : writer_(path,
+              [] {
+                mcap::WriterOptions o;
+                o.library = "trustfly-sim";
+                return o;
+              }()),
+      channels_(writer_),
+      vehicle_id_(run.vehicle_id) {
+  writer_.write_metadata(kRunMetadataName, to_metadata(run));
+  for (const char* id : {"state_true", "state_measured", "disturbance_wrench", "actuator_command",
+                         "controller_status", "reference_setpoint"})
+    channels_.channel(dds::topic_spec(id));
+}
+
+template <class Message>
+void RunLogWriter::write(const dds::TopicSpec& topic, const Message& message, std::uint64_t time_ns) {
+  const std::vector<std::byte> cdr = dds::encode(message);
+  writer_.write_message(channels_.channel(topic), time_ns, time_ns, cdr);
+}
+
+void RunLogWriter::write_residual(const ResidualOfStep& residual, std::uint64_t time_ns) {
+  const bridge::Stamp stamp{vehicle_id_, residual.step, residual.time_s, static_cast<std::int64_t>(time_ns)};
+  write(dds::topic_spec("residual_estimate"), residual_message(stamp, residual), time_ns);
+}
+
+void RunLogWriter::on_step(const sim::StepView& v) {
+  const std::uint64_t t_ns = sim_time_ns(v.time_s);
+  last_time_ns_ = t_ns;
+  const bridge::Stamp stamp{vehicle_id_, v.step, v.time_s, static_cast<std::int64_t>(t_ns)};
+  write(dds::topic_spec("state_true"), bridge::to_message(stamp, v.plant.truth(), v.plant.truth_extras()), t_ns);
+  write(dds::topic_spec("state_measured"), bridge::to_message(stamp, v.plant.measured(), v.plant.measured_extras()),
+        t_ns);
+  write(dds::topic_spec("disturbance_wrench"), bridge::to_message(stamp, v.wrench, component_storage_), t_ns);
+  write(dds::topic_spec("actuator_command"), bridge::to_message(stamp, v.command), t_ns);
+  write(dds::topic_spec("controller_status"), controller_status_message(stamp, v.control, v.command, false), t_ns);
+  write(dds::topic_spec("reference_setpoint"), bridge::to_message(stamp, v.control.reference()), t_ns);
+
+  const sim::LearningController* learning = v.control.learning();
+  if (learning == nullptr) return;
+  const sim::LearningStatus& ls = learning->learning_status();
+  if (pending_residual_) {
+    // The label of step k-1 (5.5) is made with the state of step k.
+    if (ls.label_valid && ls.label_step == pending_residual_->step) {
+      pending_residual_->label_valid = true;
+      pending_residual_->label = ls.label;
+    }
+    write_residual(*pending_residual_, t_ns);
+  }
+  pending_residual_ = ResidualOfStep{v.step, v.time_s, ls.prediction, false, esn::Wrench6::Zero(),
+                                     ls.prediction_valid ? ls.learner_version : 0};
+  const esn::Learner& learner = learning->learner();
+  if (learner.version() != last_snapshot_version_) {
+    write(dds::topic_spec("esn_weights"), esn_snapshot_message(stamp, learner, weight_storage_), t_ns);
+    last_snapshot_version_ = learner.version();
+  }
+}
+
+void RunLogWriter::finish() {
+  if (pending_residual_) write_residual(*pending_residual_, last_time_ns_);
+  pending_residual_.reset();
+  writer_.close();
+}
+
+}  // namespace tf::service
