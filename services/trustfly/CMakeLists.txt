@@ -5,3 +5,5 @@ install(TARGETS trustfly RUNTIME DESTINATION bin)
 target_sources(trustfly PRIVATE cmd_log.cpp)  # trustfly log info|recover
 target_link_libraries(trustfly PRIVATE trustfly::mcap)
 target_link_libraries(trustfly PRIVATE trustfly::recording)  # sim --out MCAP logs, report
+target_sources(trustfly PRIVATE cmd_report.cpp report_esp.cpp report_figures.cpp report_html.cpp)  # trustfly report
+target_link_libraries(trustfly PRIVATE trustfly::plot)

@@ -2,3 +2,11 @@
 trustfly_test(NAME sim_out_test SOURCES sim_out_test.cpp DEPS trustfly::recording trustfly::mcap trustfly::dds
               LABELS integration TIMEOUT 300)
 add_dependencies(sim_out_test trustfly)
+
+trustfly_test(NAME report_test SOURCES report_test.cpp LABELS integration TIMEOUT 300)
+add_dependencies(report_test trustfly)
+
+# Headless Chromium loads the report's index.html; skipped (77) only without chromium.
+add_test(NAME report_browser_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(report_browser_test PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77)

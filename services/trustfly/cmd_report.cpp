@@ -1,0 +1,112 @@
+// `trustfly report FILE --out DIR [--json]`: a run's MCAP log (trustfly-logger or
+// `trustfly sim --out`) as the metrics table `trustfly sim` prints (computed by the same
+// libs/sim code from the decoded rows), CSV tables, PNG plots (gnuplot, through
+// libs/plot) and DIR/index.html showing them together. Topics missing from the log skip
+// their plots with a note; a damaged file fails naming the file and offset.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "report_esp.hpp"
+#include "report_figures.hpp"
+#include "report_html.hpp"
+#include "tf/plot/gnuplot.hpp"
+#include "tf/service/run_log_reader.hpp"
+#include "tf/sim/summary.hpp"
+
+namespace tf::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReportOptions {
+  std::string file;
+  std::string out_dir;
+  bool json = false;
+};
+
+/// Without recorded metadata (a logger file): the values the table prints, from the log.
+sim::ScenarioSpec spec_from_rows(const service::LoggedRun& run) {
+  sim::ScenarioSpec spec;
+  spec.name = fs::path(run.file).stem().string();
+  spec.source_file = run.file + ", no scenario metadata";
+  spec.vehicle_id = run.vehicle_id;
+  const double span_s = run.rows.back().time_s - run.rows.front().time_s;
+  spec.duration_s = span_s;
+  spec.control_period_s = run.rows.size() > 1 && span_s > 0 ? span_s / static_cast<double>(run.rows.size() - 1) : 1.0;
+  return spec;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+int run(const ReportOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path out_dir(o.out_dir);
+  fs::create_directories(out_dir);
+  const service::LoggedRun logged = service::read_run_log(o.file);
+  const sim::ScenarioSpec spec =
+      logged.run ? service::rebuild_scenario(*logged.run, out_dir / "scenario", o.file) : spec_from_rows(logged);
+  const std::string controller = logged.controller.empty() ? "unknown" : logged.controller;
+
+  sim::RunResult result;
+  result.controller = controller;
+  result.seed = logged.run ? logged.run->seed : 0;
+  result.rows = logged.rows;
+  result.metrics = sim::tracking_metrics(result.rows);
+  // wall_time_s stays 0: a log does not say how fast the run was flown ("x real" 0).
+  const std::vector<sim::ControllerSummary> summaries{sim::summarize(spec, controller, {result})};
+  const std::string table = sim::format_table(spec, summaries);
+  const std::string json = sim::format_json(summaries);
+  write_text(out_dir / "summary.txt", table);
+  write_text(out_dir / "summary.json", json);
+
+  std::string esp_why_not;
+  const auto esp = esp_index_of_run(spec, logged, esp_why_not);
+  const ReportPlan plan = plan_report(logged, esp, esp_why_not, out_dir);
+  const std::string terminal = plot::png_terminal();
+  for (const auto& f : plan.figures) plot::render(f.figure, out_dir / f.png, terminal);
+
+  ReportPage page;
+  page.title = "trustfly report: " + spec.name + " (" + controller + ")";
+  page.source_file = o.file;
+  page.metrics_table = table;
+  if (logged.run)
+    page.notes.push_back("scenario " + logged.run->scenario_file + " (copy in scenario/), seed " +
+                         std::to_string(logged.run->seed) + ", controller " + logged.run->controller);
+  else
+    page.notes.push_back("no trustfly_run metadata: scenario values (duration, period) taken from the log");
+  page.notes.push_back(std::to_string(logged.rows.size()) + " steps of vehicle " + std::to_string(logged.vehicle_id));
+  if (logged.reference == service::ReferenceSource::kControllerStatus)
+    page.notes.push_back("no trustfly/reference/setpoint: reference = measured position - controller position error");
+  if (logged.other_vehicle_samples > 0)
+    page.notes.push_back(std::to_string(logged.other_vehicle_samples) + " samples of other vehicles not shown");
+  write_text(out_dir / "index.html", index_html(page, plan));
+
+  std::fputs((o.json ? json : table).c_str(), stdout);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  spdlog::info("report of {} ({} steps): {} figure(s), {} skipped, in {:.2f} s: {}", o.file, logged.rows.size(),
+               plan.figures.size(), plan.skipped.size(), wall_s, (out_dir / "index.html").string());
+  return summaries.front().all_finite ? 0 : 3;
+}
+
+}  // namespace
+
+void register_report(CLI::App& app, Action& action) {
+  auto options = std::make_shared<ReportOptions>();
+  auto* cmd = app.add_subcommand("report", "metrics, CSV tables, PNG plots and index.html from a run's MCAP log");
+  cmd->add_option("file", options->file, "MCAP log (trustfly-logger or trustfly sim --out)")->required();
+  cmd->add_option("--out", options->out_dir, "output directory (created)")->required();
+  cmd->add_flag("--json", options->json, "print the metrics as JSON (as trustfly sim --json)");
+  cmd->callback([&action, options] { action = [options] { return run(*options); }; });
+}
+
+}  // namespace tf::cli

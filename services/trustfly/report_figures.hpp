@@ -1,0 +1,38 @@
+#pragma once
+// The figures of `trustfly report`: writes the CSV tables of a logged run into the
+// output directory and describes each PNG as a plot::Figure over them. Figures whose
+// topics are missing from the log are listed as skipped, with the reason.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tf/esn/esp_index.hpp"
+#include "tf/plot/gnuplot.hpp"
+#include "tf/service/run_log_reader.hpp"
+
+namespace tf::cli {
+
+struct ReportFigure {
+  std::string png;  ///< file name in the output directory
+  std::string caption;
+  plot::Figure figure;
+};
+
+struct SkippedFigure {
+  std::string name;
+  std::string reason;
+};
+
+struct ReportPlan {
+  std::vector<ReportFigure> figures;
+  std::vector<SkippedFigure> skipped;
+  std::vector<std::string> tables;  ///< CSV file names written
+};
+
+/// Writes the tables and returns the figures to render. `esp` is the ESP index report
+/// when there is one; `esp_why_not` says why not otherwise.
+ReportPlan plan_report(const service::LoggedRun& run, const std::optional<esn::EspReport>& esp,
+                       const std::string& esp_why_not, const std::filesystem::path& out_dir);
+
+}  // namespace tf::cli

@@ -1,0 +1,25 @@
+#pragma once
+// index.html of `trustfly report`: the metrics table, every figure with its caption, the
+// figures that were skipped and why, and links to the CSV tables. A small inline script
+// checks that every image loaded (non-zero natural size) and writes the result into
+// <p id="image-check">, which the headless-browser test reads.
+#include <string>
+#include <vector>
+
+#include "report_figures.hpp"
+
+namespace tf::cli {
+
+struct ReportPage {
+  std::string title;
+  std::string source_file;
+  std::string metrics_table;      ///< as `trustfly sim` prints it
+  std::vector<std::string> notes;  ///< facts about the log (reference source, vehicles skipped, ...)
+};
+
+std::string index_html(const ReportPage& page, const ReportPlan& plan);
+
+/// Text with &, <, >, " escaped.
+std::string html_escape(const std::string& text);
+
+}  // namespace tf::cli

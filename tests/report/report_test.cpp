@@ -1,0 +1,131 @@
+// `trustfly report`: on a `trustfly sim --out` log it prints the metrics `trustfly sim`
+// printed for the same run (same libs/sim code on the decoded rows), writes every plot as
+// a PNG and an index.html that shows them; a run without an ESN skips the ESN plots
+// with a note; a damaged log fails naming the file and the offset.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+#include "cli_support.hpp"
+
+namespace {
+
+using namespace tf::testing;
+
+constexpr const char* kScenario = "configs/scenarios/thesis-5.6.3.yaml";
+
+/// The metric fields of a format_json line (everything but wall_s, which is wall time).
+std::string metric_fields(const std::string& json) {
+  const auto from = json.find("\"mae_m\"");
+  const auto to = json.find("\"wall_s\"");
+  if (from == std::string::npos || to == std::string::npos) return "<no metrics in: " + json + ">";
+  return json.substr(from, to - from);
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+struct SimAndReport {
+  std::filesystem::path run_dir, report_dir;
+  CommandResult sim, report;
+};
+
+SimAndReport sim_and_report(const std::string& name, const std::string& controller, const std::string& duration) {
+  SimAndReport r;
+  r.run_dir = test_dir(name + "-run");
+  r.report_dir = test_dir(name + "-report");
+  r.sim = run_command(trustfly() + " sim " + source_path(kScenario) + " --controller " + controller +
+                      " --seeds 1 --duration " + duration + " --json --out " + r.run_dir.string());
+  r.report = run_command(trustfly() + " report " + (r.run_dir / "run.mcap").string() + " --json --out " +
+                         r.report_dir.string());
+  return r;
+}
+
+TEST(Report, EsnRunGivesTheSimMetricsAndEveryPlot) {
+  const auto r = sim_and_report("esn", "esn", "3");
+  ASSERT_EQ(r.sim.exit_code, 0) << r.sim.output;
+  ASSERT_EQ(r.report.exit_code, 0) << r.report.output;
+  EXPECT_EQ(metric_fields(r.report.output), metric_fields(r.sim.output));
+  EXPECT_NE(r.report.output.find("\"controller\": \"esn\""), std::string::npos) << r.report.output;
+
+  const std::string html = read_file(r.report_dir / "index.html");
+  for (const char* png : {"trajectory_2d.png", "trajectory_3d.png", "position_error.png", "control.png",
+                          "esn_prediction.png", "estimates.png", "disturbance.png", "esp_index.png"}) {
+    const auto file = r.report_dir / png;
+    ASSERT_TRUE(std::filesystem::exists(file)) << png;
+    EXPECT_GT(std::filesystem::file_size(file), 2000u) << png;
+    EXPECT_NE(html.find(std::string("<img src=\"") + png + "\""), std::string::npos) << png;
+  }
+  EXPECT_EQ(count_of(html, "<figcaption>"), 8u);
+  EXPECT_EQ(html.find("Not plotted"), std::string::npos) << "an ESN run should have every plot";
+  // The table inside the page is the one `trustfly sim` prints (the "x real" column aside).
+  const std::string table = read_file(r.report_dir / "summary.txt");
+  EXPECT_NE(table.find("scenario thesis-5.6.3 ("), std::string::npos) << table;
+  const auto sim_table = read_file(r.run_dir / "summary.txt");
+  const std::regex last_column(" +[0-9]+\n");
+  EXPECT_EQ(std::regex_replace(table, last_column, "\n"), std::regex_replace(sim_table, last_column, "\n"));
+
+  // ESP index (5.13) per layer of the rebuilt reservoir: finite, one row per layer.
+  const Csv esp = read_csv(r.report_dir / "esp_index.csv");
+  ASSERT_GE(esp.rows.size(), 1u);
+  for (std::size_t l = 0; l < esp.rows.size(); ++l) {
+    EXPECT_EQ(esp.at(l, "layer"), static_cast<double>(l + 1));
+    EXPECT_GE(esp.at(l, "esp_index"), 0.0);
+    EXPECT_TRUE(std::isfinite(esp.at(l, "esp_index")));
+  }
+  // The error table is p - p_ref of the sim's own CSV, row by row.
+  const Csv sim_csv = read_csv(r.run_dir / "esn_seed1.csv");
+  const Csv traj = read_csv(r.report_dir / "trajectory.csv");
+  ASSERT_EQ(traj.rows.size(), sim_csv.rows.size());
+  for (std::size_t k = 0; k < traj.rows.size(); k += 17) {
+    EXPECT_EQ(traj.at(k, "err_n_m"), sim_csv.at(k, "err_n_m"));
+    EXPECT_EQ(traj.at(k, "err_d_m"), sim_csv.at(k, "err_d_m"));
+  }
+  std::filesystem::remove_all(r.run_dir);
+  std::filesystem::remove_all(r.report_dir);
+}
+
+TEST(Report, ANominalRunSkipsTheEsnPlotsWithANote) {
+  const auto r = sim_and_report("nominal", "nominal", "1");
+  ASSERT_EQ(r.sim.exit_code, 0) << r.sim.output;
+  ASSERT_EQ(r.report.exit_code, 0) << r.report.output;
+  EXPECT_EQ(metric_fields(r.report.output), metric_fields(r.sim.output));
+  const std::string html = read_file(r.report_dir / "index.html");
+  EXPECT_NE(html.find("Not plotted"), std::string::npos);
+  EXPECT_NE(html.find("ESN prediction against label (Fig. 5.4)</b>: no trustfly/learner/residual"), std::string::npos)
+      << html;
+  EXPECT_NE(html.find("ESP index per layer (5.13)</b>: controller 'nominal' has no ESN"), std::string::npos) << html;
+  EXPECT_FALSE(std::filesystem::exists(r.report_dir / "esn_prediction.png"));
+  EXPECT_TRUE(std::filesystem::exists(r.report_dir / "position_error.png"));
+  std::filesystem::remove_all(r.run_dir);
+  std::filesystem::remove_all(r.report_dir);
+}
+
+TEST(Report, ADamagedLogFailsNamingTheFileAndOffset) {
+  const auto dir = test_dir("bad");
+  ASSERT_EQ(run_command(trustfly() + " sim " + source_path(kScenario) + " --seeds 1 --duration 0.5 --out " +
+                        dir.string()).exit_code,
+            0);
+  const std::string bytes = read_file(dir / "run.mcap");
+  const auto cut = dir / "cut.mcap";
+  {
+    std::ofstream out(cut, std::ios::binary);
+    out << bytes.substr(0, bytes.size() / 2);
+  }
+  const auto r = run_command(trustfly() + " report " + cut.string() + " --out " + (dir / "r").string());
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(cut.string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("offset"), std::string::npos) << r.output;
+
+  const auto missing = run_command(trustfly() + " report " + (dir / "nope.mcap").string() + " --out " +
+                                   (dir / "r2").string());
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.output.find("nope.mcap"), std::string::npos) << missing.output;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
