@@ -11,10 +11,13 @@
 #include <sstream>
 
 #include "../integration/logger_harness.hpp"
+#include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/endpoint.hpp"
+#include "tf/mcap/reader.hpp"
 
 using namespace std::chrono_literals;
 using tf::testing::ChildProcess;
+using tf::testing::binary_path;
 using tf::testing::source_path;
 
 namespace {
@@ -206,4 +209,57 @@ TEST(NodeIndependentReader, DecodesEveryMessageWithTheStoredSchema) {
     }
   }
   std::filesystem::remove(file);
+}
+
+// The same reader on an embedded run's log (`trustfly sim --out`): every message of
+// every topic, ESN weight sequences included, decodes from the stored IDL, and the
+// values equal what our own codec reads from the same file.
+TEST(NodeIndependentReader, ReadsASimOutLog) {
+  const std::string node_dir = source_path("tests/node");
+  ASSERT_TRUE(std::filesystem::exists(node_dir + "/node_modules/@mcap/core/package.json"))
+      << "tests/node/node_modules is missing: run scripts/install-node-deps (npm ci from package-lock.json)";
+  const auto dir = tf::testing::temp_path("simout");
+  const std::string sim = binary_path("services/trustfly/trustfly") + " --log-level warn sim " +
+                          source_path("configs/scenarios/thesis-5.6.3.yaml") +
+                          " --controller esn --seeds 1 --duration 0.4 --out " + dir.string() + " > /dev/null";
+  ASSERT_EQ(std::system(sim.c_str()), 0) << sim;
+  const auto file = dir / "run.mcap";
+
+  std::map<std::string, std::vector<std::vector<std::byte>>> ours;
+  tf::mcap::Reader reader(file);
+  reader.for_each_message([&](const tf::mcap::Channel& c, const tf::mcap::MessageView& m) {
+    ours[c.topic].emplace_back(m.data.begin(), m.data.end());
+  });
+  std::size_t total = 0;
+  for (const auto& [topic, messages] : ours) total += messages.size();
+
+  const std::string command = "cd " + node_dir + " && node read_mcap.mjs " + file.string() + " 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char buffer[8192];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  ASSERT_EQ(::pclose(pipe), 0) << output.substr(0, 2000);
+  std::string summary;
+  const auto decoded = parse(output, summary);
+  EXPECT_EQ(summary, "SUMMARY messages=" + std::to_string(total) + " channels=" + std::to_string(ours.size()));
+
+  std::map<std::string, std::vector<const Decoded*>> by_topic;
+  for (const auto& d : decoded) by_topic[d.topic].push_back(&d);
+  ASSERT_EQ(by_topic["trustfly/state/true"].size(), ours["trustfly/state/true"].size());
+  for (std::size_t k = 0; k < ours["trustfly/state/true"].size(); ++k) {
+    const auto s = tf::dds::decode<trustfly_VehicleState>(ours["trustfly/state/true"][k]);
+    const Decoded& d = *by_topic["trustfly/state/true"][k];
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(number(d, idx("position_ned_m", i)), s->position_ned_m[i]);
+    EXPECT_EQ(number(d, "mass_kg"), s->mass_kg);
+  }
+  const auto& weights = ours["trustfly/learner/esn_weights"];
+  ASSERT_FALSE(weights.empty());
+  ASSERT_EQ(by_topic["trustfly/learner/esn_weights"].size(), weights.size());
+  const auto w = tf::dds::decode<trustfly_EsnWeightSnapshot>(weights.back());
+  const Decoded& dw = *by_topic["trustfly/learner/esn_weights"].back();
+  EXPECT_EQ(text(dw, "version"), std::to_string(w->version));
+  for (std::uint32_t i = 0; i < w->readout_weights_rowmajor._length; i += 37)
+    EXPECT_EQ(number(dw, idx("readout_weights_rowmajor", i)), w->readout_weights_rowmajor._buffer[i]);
+  std::filesystem::remove_all(dir);
 }
