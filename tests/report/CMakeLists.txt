@@ -10,3 +10,6 @@ add_dependencies(report_test trustfly)
 add_test(NAME report_browser_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_browser_test PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+trustfly_test(NAME report_logger_test SOURCES report_logger_test.cpp DEPS trustfly::dds LABELS integration TIMEOUT 300)
+add_dependencies(report_logger_test trustfly trustfly-logger trustfly-plant trustfly-disturbance trustfly-controller)
