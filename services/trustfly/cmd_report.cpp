@@ -3,9 +3,12 @@
 // libs/sim code from the decoded rows), CSV tables, PNG plots (gnuplot, through
 // libs/plot) and DIR/index.html showing them together. Topics missing from the log skip
 // their plots with a note; a damaged file fails naming the file and offset.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
+#include <thread>
 #include <fstream>
 #include <memory>
 
@@ -73,7 +76,20 @@ int run(const ReportOptions& o) {
   const auto esp = esp_index_of_run(spec, logged, esp_why_not);
   const ReportPlan plan = plan_report(logged, esp, esp_why_not, out_dir);
   const std::string terminal = plot::png_terminal();
-  for (const auto& f : plan.figures) plot::render(f.figure, out_dir / f.png, terminal);
+  // One gnuplot process per figure, as many at once as there are cores (gnuplot is
+  // most of the report's time); the first failure is reported.
+  {
+    std::vector<std::future<void>> renders;
+    const std::size_t parallel = std::max(1u, std::thread::hardware_concurrency());
+    for (std::size_t i = 0; i < plan.figures.size(); ++i) {
+      if (renders.size() >= parallel) renders[i - parallel].wait();
+      const auto& f = plan.figures[i];
+      renders.push_back(std::async(std::launch::async, [&f, &out_dir, &terminal] {
+        plot::render(f.figure, out_dir / f.png, terminal);
+      }));
+    }
+    for (auto& r : renders) r.get();
+  }
 
   ReportPage page;
   page.title = "trustfly report: " + spec.name + " (" + controller + ")";
