@@ -63,6 +63,9 @@ int info(const LogOptions& o) {
           << ", \"rate_hz\": " << rate_of(count_of(id)) << "}";
       first = false;
     }
+    out << "], \"metadata\": [";
+    for (std::size_t i = 0; i < s.metadata_indexes.size(); ++i)
+      out << (i ? ", " : "") << json_string(s.metadata_indexes[i].name);
     out << "]}\n";
   } else {
     char line[512];
@@ -77,6 +80,8 @@ int info(const LogOptions& o) {
                   static_cast<unsigned long long>(st.message_count), s.chunk_indexes.size(), s.channels.size(),
                   s.schemas.size());
     out << line;
+    // Metadata records by name (e.g. trustfly_run: the scenario and seed of a sim --out log).
+    for (const auto& m : s.metadata_indexes) out << "metadata:  " << m.name << "\n";
     std::snprintf(line, sizeof line, "%-46s %-32s %10s %10s\n", "TOPIC", "TYPE", "MESSAGES", "RATE_HZ");
     out << line;
     for (const auto& [id, c] : s.channels) {

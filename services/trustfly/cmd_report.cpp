@@ -74,7 +74,7 @@ int run(const ReportOptions& o) {
 
   std::string esp_why_not;
   const auto esp = esp_index_of_run(spec, logged, esp_why_not);
-  const ReportPlan plan = plan_report(logged, esp, esp_why_not, out_dir);
+  const ReportPlan plan = plan_report(logged, esp, esp_why_not, logged.run ? &spec : nullptr, out_dir);
   const std::string terminal = plot::png_terminal();
   // One gnuplot process per figure, as many at once as there are cores (gnuplot is
   // most of the report's time); the first failure is reported.
@@ -101,6 +101,10 @@ int run(const ReportOptions& o) {
   else
     page.notes.push_back("no trustfly_run metadata: scenario values (duration, period) taken from the log");
   page.notes.push_back(std::to_string(logged.rows.size()) + " steps of vehicle " + std::to_string(logged.vehicle_id));
+  if (logged.rows.front().step > 0 || logged.missing_steps > 0)
+    page.notes.push_back("incomplete log: first step " + std::to_string(logged.rows.front().step) + ", " +
+                         std::to_string(logged.missing_steps) +
+                         " step(s) missing in between; the metrics cover the logged steps only");
   if (logged.reference == service::ReferenceSource::kControllerStatus)
     page.notes.push_back("no trustfly/reference/setpoint: reference = measured position - controller position error");
   if (logged.other_vehicle_samples > 0)

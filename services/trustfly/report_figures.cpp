@@ -4,6 +4,8 @@
 #include <cctype>
 #include <map>
 
+#include <Eigen/SVD>
+
 #include "tf/plot/table.hpp"
 
 namespace tf::cli {
@@ -51,13 +53,13 @@ void trajectory_and_errors(const service::LoggedRun& run, const fs::path& out_di
                                     "measured states, so there is no reference"});
     return;
   }
-  Table t({"time_s", "p_n_m", "p_e_m", "p_d_m", "up_m", "ref_n_m", "ref_e_m", "ref_d_m", "ref_up_m", "err_n_m",
+  Table t({"step", "time_s", "p_n_m", "p_e_m", "p_d_m", "up_m", "ref_n_m", "ref_e_m", "ref_d_m", "ref_up_m", "err_n_m",
            "err_e_m", "err_d_m"});
   for (const auto& r : run.rows) {
     const Eigen::Vector3d& p = r.truth.position_ned_m;
     const Eigen::Vector3d& ref = r.reference_position_ned_m;
     const Eigen::Vector3d e = p - ref;
-    t.add_row({r.time_s, p[0], p[1], p[2], -p[2], ref[0], ref[1], ref[2], -ref[2], e[0], e[1], e[2]});
+    t.add_row({static_cast<double>(r.step), r.time_s, p[0], p[1], p[2], -p[2], ref[0], ref[1], ref[2], -ref[2], e[0], e[1], e[2]});
   }
   const fs::path file = write_table(t, out_dir, "trajectory.csv", plan);
   const std::string ref_note = run.reference == service::ReferenceSource::kSetpointTopic
@@ -184,31 +186,46 @@ void esn_prediction(const service::LoggedRun& run, const fs::path& out_dir, Repo
                           f});
 }
 
-void estimates(const service::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
+void estimates(const service::LoggedRun& run, const sim::ScenarioSpec* scenario, const fs::path& out_dir,
+               ReportPlan& plan) {
   if (!run.has_status) {
     plan.skipped.push_back({"mass and inertia estimates (Fig. 4.4c)", "no trustfly/controller/status in the log"});
     return;
   }
-  Table t({"time_s", "mass_est_kg", "true_mass_kg", "J_xx_est_kgm2", "J_yy_est_kgm2", "J_zz_est_kgm2"});
-  for (const auto& r : run.rows) {
+  Table t({"time_s", "mass_est_kg", "true_mass_kg", "J_xx_est_kgm2", "J_yy_est_kgm2", "J_zz_est_kgm2",
+           "J_error_norm_kgm2"});
+  for (std::size_t k = 0; k < run.rows.size(); ++k) {
+    const auto& r = run.rows[k];
     const auto& J = r.inertia_estimate_diag_kgm2;
-    t.add_row({r.time_s, r.mass_estimate_kg, r.true_mass_kg, J[0], J[1], J[2]});
+    // |J_hat - J|_2, the spectral norm of Fig. 4.4(c) (a symmetric matrix: its largest |eigenvalue|).
+    double error_norm = 0.0;
+    if (scenario != nullptr) {
+      const Eigen::Matrix3d error = run.inertia_estimate_kgm2[k] - true_inertia_kgm2(*scenario, r.time_s);
+      error_norm = Eigen::JacobiSVD<Eigen::Matrix3d>(error).singularValues()[0];
+    }
+    t.add_row({r.time_s, r.mass_estimate_kg, r.true_mass_kg, J[0], J[1], J[2], error_norm});
   }
   const fs::path file = write_table(t, out_dir, "estimates.csv", plan);
   Figure f;
   f.title = "mass and inertia estimates of the controller";
-  f.height_px = 800;
+  f.height_px = scenario != nullptr ? 1100 : 800;
   f.panels.push_back(panel("mass", "time [s]", "mass [kg]",
-                           {Series::of(t, file, "time_s", "mass_est_kg", "estimate"),
+                           {Series::of(t, file, "time_s", "mass_est_kg", "estimate m_hat"),
                             dashed(Series::of(t, file, "time_s", "true_mass_kg", "true (plant)"))}));
   f.panels.push_back(panel("inertia (diagonal of the estimate)", "time [s]", "J [kg m^2]",
-                           {Series::of(t, file, "time_s", "J_xx_est_kgm2", "J_xx"),
-                            Series::of(t, file, "time_s", "J_yy_est_kgm2", "J_yy"),
-                            Series::of(t, file, "time_s", "J_zz_est_kgm2", "J_zz")}));
-  plan.figures.push_back({"estimates.png",
-                          "Mass and inertia estimates (thesis Fig. 4.4c); a non-adaptive law reports its fixed "
-                          "nominal values.",
-                          f});
+                           {Series::of(t, file, "time_s", "J_xx_est_kgm2", "J_hat_xx"),
+                            Series::of(t, file, "time_s", "J_yy_est_kgm2", "J_hat_yy"),
+                            Series::of(t, file, "time_s", "J_zz_est_kgm2", "J_hat_zz")}));
+  if (scenario != nullptr)
+    f.panels.push_back(panel("inertia estimation error", "time [s]", "|J_hat - J|_2 [kg m^2]",
+                             {Series::of(t, file, "time_s", "J_error_norm_kgm2", "|J_hat - J|_2")}));
+  plan.figures.push_back(
+      {"estimates.png",
+       std::string("Mass estimate against the plant's mass and inertia estimates (thesis Fig. 4.4c)") +
+           (scenario != nullptr ? ", with the inertia estimation error against the scenario's true inertia schedule"
+                                : "; no scenario metadata, so no true inertia and no estimation error") +
+           ". A non-adaptive law reports its fixed nominal values.",
+       f});
 }
 
 void disturbance(const service::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
@@ -311,13 +328,20 @@ void esp(const std::optional<esn::EspReport>& report, const std::string& why_not
 
 }  // namespace
 
+Eigen::Matrix3d true_inertia_kgm2(const sim::ScenarioSpec& scenario, double time_s) {
+  Eigen::Matrix3d J = scenario.vehicle.inertia_kgm2;
+  for (const auto& change : scenario.plant.mass_schedule)
+    if (change.time_s <= time_s + 1e-9 && change.inertia_kgm2) J = *change.inertia_kgm2;
+  return J;
+}
+
 ReportPlan plan_report(const service::LoggedRun& run, const std::optional<esn::EspReport>& esp_report,
-                       const std::string& esp_why_not, const fs::path& out_dir) {
+                       const std::string& esp_why_not, const sim::ScenarioSpec* scenario, const fs::path& out_dir) {
   ReportPlan plan;
   trajectory_and_errors(run, out_dir, plan);
   control_inputs(run, out_dir, plan);
   esn_prediction(run, out_dir, plan);
-  estimates(run, out_dir, plan);
+  estimates(run, scenario, out_dir, plan);
   disturbance(run, out_dir, plan);
   esp(esp_report, esp_why_not, out_dir, plan);
   return plan;

@@ -10,6 +10,7 @@
 #include "tf/esn/esp_index.hpp"
 #include "tf/plot/gnuplot.hpp"
 #include "tf/service/run_log_reader.hpp"
+#include "tf/sim/scenario.hpp"
 
 namespace tf::cli {
 
@@ -31,8 +32,15 @@ struct ReportPlan {
 };
 
 /// Writes the tables and returns the figures to render. `esp` is the ESP index report
-/// when there is one; `esp_why_not` says why not otherwise.
+/// when there is one; `esp_why_not` says why not otherwise. `scenario` (rebuilt from the
+/// log's metadata, or nullptr) gives the plant's true inertia over time, for the
+/// inertia estimation error of Fig. 4.4(c).
 ReportPlan plan_report(const service::LoggedRun& run, const std::optional<esn::EspReport>& esp,
-                       const std::string& esp_why_not, const std::filesystem::path& out_dir);
+                       const std::string& esp_why_not, const sim::ScenarioSpec* scenario,
+                       const std::filesystem::path& out_dir);
+
+/// The plant's inertia at time t: the vehicle's, with every scheduled change at or
+/// before t applied (as dynamics::Plant applies them, within 1 ns).
+Eigen::Matrix3d true_inertia_kgm2(const sim::ScenarioSpec& scenario, double time_s);
 
 }  // namespace tf::cli

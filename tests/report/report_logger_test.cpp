@@ -6,15 +6,20 @@
 // skipped with a note.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "../integration/logger_harness.hpp"
+#include "csv.hpp"
 
 using namespace std::chrono_literals;
 using tf::testing::binary_path;
 using tf::testing::ChildProcess;
+using tf::testing::Csv;
+using tf::testing::read_csv;
 using tf::testing::source_path;
 
 namespace {
@@ -33,6 +38,22 @@ std::pair<int, std::string> run_command(const std::string& command) {
   while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
   const int status = ::pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+/// The first three numbers after `key` in a JSON text.
+std::vector<double> numbers_after(const std::string& json, const std::string& key) {
+  std::vector<double> out;
+  const auto at = json.find(key);
+  if (at == std::string::npos) return out;
+  const char* p = json.c_str() + at + key.size();
+  for (int i = 0; i < 3; ++i) {
+    char* end = nullptr;
+    out.push_back(std::strtod(p, &end));
+    if (end == p) return {};
+    p = end;
+    while (*p == ',' || *p == ' ') ++p;
+  }
+  return out;
 }
 
 std::string metric_fields(const std::string& json) {
@@ -63,16 +84,47 @@ TEST(ReportOfLoggerFile, DistributedRunGivesTheEmbeddedMetrics) {
   ASSERT_EQ(logger.wait(30s), 0);
 
   const std::string tf_cli = binary_path("services/trustfly/trustfly") + " --log-level warn ";
-  const auto sim = run_command(tf_cli + "sim " + scenario + " --seeds 1 --duration " + duration + " --json");
+  const auto embedded_dir = tf::testing::temp_path("report-embedded");
+  const auto sim = run_command(tf_cli + "sim " + scenario + " --seeds 1 --duration " + duration + " --json --out " +
+                               embedded_dir.string());
   ASSERT_EQ(sim.first, 0) << sim.second;
   const auto report = run_command(tf_cli + "report " + file.string() + " --json --out " + out.string());
   ASSERT_EQ(report.first, 0) << report.second;
-  EXPECT_EQ(metric_fields(report.second), metric_fields(sim.second));
+
+  // The logger may join after the plant's first states (volatile topics; the plant waits
+  // for its peers, not for recorders), so compare step by step on what was logged.
+  const Csv embedded = read_csv(embedded_dir / "nominal_seed1.csv");
+  const Csv logged = read_csv(out / "trajectory.csv");
+  ASSERT_EQ(embedded.rows.size(), 101u);
+  ASSERT_GE(logged.rows.size(), 95u) << "the logger missed more than a few states";
+  std::array<double, 3> abs_sum{};
+  for (std::size_t i = 0; i < logged.rows.size(); ++i) {
+    const auto k = static_cast<std::size_t>(logged.at(i, "step"));
+    ASSERT_LT(k, embedded.rows.size());
+    EXPECT_EQ(logged.at(i, "time_s"), embedded.at(k, "time_s"));
+    EXPECT_EQ(logged.at(i, "p_n_m"), embedded.at(k, "p_n_m"));  // bit-identical lockstep
+    // Reference rebuilt as p_measured - e_p: equal to rounding.
+    const char* axes[] = {"err_n_m", "err_e_m", "err_d_m"};
+    for (std::size_t a = 0; a < 3; ++a) {
+      EXPECT_NEAR(logged.at(i, axes[a]), embedded.at(k, axes[a]), 1e-12) << "step " << k;
+      abs_sum[a] += std::abs(embedded.at(k, axes[a]));
+    }
+  }
+  const auto mae = numbers_after(report.second, "\"mae_m\": [");
+  ASSERT_EQ(mae.size(), 3u) << report.second;
+  for (std::size_t a = 0; a < 3; ++a)
+    EXPECT_NEAR(mae[a], abs_sum[a] / static_cast<double>(logged.rows.size()), 1e-8 * mae[a]) << "axis " << a;
+  if (logged.rows.size() == embedded.rows.size()) {
+    EXPECT_EQ(metric_fields(report.second), metric_fields(sim.second));
+  }
+  std::filesystem::remove_all(embedded_dir);
 
   std::ifstream in(out / "index.html");
   std::stringstream html;
   html << in.rdbuf();
   EXPECT_NE(html.str().find("reference = measured position - controller position error"), std::string::npos);
+  const bool complete = html.str().find("incomplete log: first step") == std::string::npos;
+  EXPECT_EQ(complete, logged.rows.size() == embedded.rows.size()) << "the page must say when steps are missing";
   EXPECT_NE(html.str().find("ESN prediction against label (Fig. 5.4)</b>: no trustfly/learner/residual"),
             std::string::npos);
   for (const char* png : {"trajectory_2d.png", "position_error.png", "control.png", "estimates.png", "disturbance.png"})

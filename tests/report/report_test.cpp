@@ -105,6 +105,30 @@ TEST(Report, ANominalRunSkipsTheEsnPlotsWithANote) {
   std::filesystem::remove_all(r.report_dir);
 }
 
+TEST(Report, InertiaErrorFollowsTheScenarioSchedule) {
+  // Helix (4.6.3): J jumps to diag(0.0030, 0.0037, 0.0051) at 10 s; the nominal law keeps
+  // J_hat = 1e-4 diag(0.5829, 0.7169, 1), so |J_hat - J|_2 is 0 before and, both being
+  // diagonal, max_i |J_hat_ii - J_ii| = 0.0051 - 0.0001 after.
+  const auto run_dir = test_dir("helix-run");
+  const auto report_dir = test_dir("helix-report");
+  ASSERT_EQ(run_command(trustfly() + " sim " + source_path("configs/scenarios/thesis-4.6.3-helix.yaml") +
+                        " --controller nominal --seeds 1 --duration 10.5 --out " + run_dir.string())
+                .exit_code,
+            0);
+  const auto r = run_command(trustfly() + " report " + (run_dir / "run.mcap").string() + " --out " +
+                             report_dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Csv csv = read_csv(report_dir / "estimates.csv");
+  ASSERT_EQ(csv.rows.size(), 5251u);
+  for (std::size_t k = 0; k < csv.rows.size(); k += 50) {
+    const double t = csv.at(k, "time_s");
+    if (std::abs(t - 10.0) < 1e-6) continue;
+    EXPECT_NEAR(csv.at(k, "J_error_norm_kgm2"), t < 10.0 ? 0.0 : 0.0051 - 0.0001, 1e-15) << "t = " << t;
+  }
+  std::filesystem::remove_all(run_dir);
+  std::filesystem::remove_all(report_dir);
+}
+
 TEST(Report, ADamagedLogFailsNamingTheFileAndOffset) {
   const auto dir = test_dir("bad");
   ASSERT_EQ(run_command(trustfly() + " sim " + source_path(kScenario) + " --seeds 1 --duration 0.5 --out " +

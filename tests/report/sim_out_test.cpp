@@ -146,6 +146,10 @@ TEST(SimOut, TheLogHoldsTheRunAsTheCsvRecordsIt) {
   const auto info = run_command(trustfly() + " log info " + file.string());
   EXPECT_EQ(info.exit_code, 0) << info.output;
   EXPECT_NE(info.output.find("trustfly/learner/residual"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("metadata:  trustfly_run"), std::string::npos) << info.output;
+  const auto info_json = run_command(trustfly() + " log info --json " + file.string());
+  EXPECT_EQ(info_json.exit_code, 0) << info_json.output;
+  EXPECT_NE(info_json.output.find("\"metadata\": [\"trustfly_run\"]"), std::string::npos) << info_json.output;
   std::filesystem::remove_all(dir);
 }
 

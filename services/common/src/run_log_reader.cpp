@@ -113,6 +113,7 @@ LoggedRun read_run_log(const std::string& file) {
       row.command = *s.command;
       out.has_command = true;
     }
+    Eigen::Matrix3d inertia_estimate = Eigen::Matrix3d::Zero();
     std::vector<bridge::WrenchComponent> components;
     if (s.wrench) {
       if (step != last_step) row.disturbance = s.wrench->total;
@@ -123,6 +124,8 @@ LoggedRun read_run_log(const std::string& file) {
       row.mass_estimate_kg = s.status->mass_estimate_kg;
       const auto& J = s.status->inertia_estimate_kgm2_rowmajor;
       row.inertia_estimate_diag_kgm2 = {J[0], J[4], J[8]};
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) inertia_estimate(r, c) = J[3 * r + c];
       row.attitude_error_angle_rad = vec3(s.status->attitude_error_rad).norm();
       out.has_status = true;
     }
@@ -138,8 +141,10 @@ LoggedRun read_run_log(const std::string& file) {
     }
     out.rows.push_back(std::move(row));
     out.components.push_back(std::move(components));
+    out.inertia_estimate_kgm2.push_back(inertia_estimate);
   }
   if (out.rows.empty()) throw std::runtime_error(file + ": no samples on trustfly/state/true: not a run log");
+  out.missing_steps = out.rows.back().step - out.rows.front().step + 1 - out.rows.size();
   return out;
 }
 

@@ -33,6 +33,8 @@ struct LoggedRun {
   std::string controller;             ///< from the metadata, else the commands' controller_id
   std::uint32_t vehicle_id = 0;
   std::vector<sim::StepRecord> rows;
+  /// Per row: the controller's full inertia estimate (zero without controller/status).
+  std::vector<Eigen::Matrix3d> inertia_estimate_kgm2;
   /// Per row: the disturbance sources' shares (empty without disturbance/wrench).
   std::vector<std::vector<bridge::WrenchComponent>> components;
   /// Which topics filled the rows (per row flags collapsed: present on any step).
@@ -41,6 +43,9 @@ struct LoggedRun {
   ReferenceSource reference = ReferenceSource::kNone;
   std::uint64_t esn_snapshots = 0;
   std::uint64_t other_vehicle_samples = 0;
+  /// Steps between the first and the last row with no trustfly/state/true sample (a
+  /// logger that joined late or lost samples); the first row's step tells a late start.
+  std::uint64_t missing_steps = 0;
   /// Message count per topic name, as found in the file.
   std::map<std::string, std::uint64_t> topic_counts;
 };
