@@ -25,13 +25,21 @@ services:
     executable: trustfly-plant
     cpu: [0]
     # The plant owns simulation time and its end is the end of the run. It starts once
-    # the disturbance service listens; not after the controller's readiness, because the
-    # controller becomes READY only once it hears the plant (the plant waits for the
-    # controller's command writer itself, up to the scenario's peer timeout).
-    after: [disturbance]
+    # the disturbance service listens and the logger records; not after the
+    # controller's readiness, because the controller becomes READY only once it hears
+    # the plant (the plant waits for the controller's command writer itself, up to the
+    # scenario's peer timeout).
+    after: [disturbance, logger]
   learner:
     executable: trustfly-learner
     cpu: [1]
     # A learner that dies is restarted; meanwhile the controller flies its base law
     # (nominal) and re-adopts the new run's snapshots once they are valid again.
     restart: {policy: on-failure, backoff_s: 0.5, max_restarts: 3}
+  # Every run is recorded: <run dir>/run.mcap (runs/<UTC time>/ unless `trustfly up
+  # --run-dir`), every topic as raw CDR with the scenario as metadata, for `trustfly log`,
+  # `trustfly report`, `trustfly replay` and Foxglove. It stops after the plant finishes.
+  logger:
+    executable: trustfly-logger
+    cpu: [1]
+    args: [--controller, esn]   # recorded in the metadata with the scenario

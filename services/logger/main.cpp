@@ -5,6 +5,9 @@
 // chunks that `trustfly log recover` turns into a valid file.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -13,6 +16,8 @@
 
 #include "recorder.hpp"
 #include "tf/core/logging.hpp"
+#include "tf/scenario/scenario_loader.hpp"
+#include "tf/service/run_log.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "topic_filter.hpp"
 
@@ -35,7 +40,27 @@ struct LoggerOptions {
   double max_duration_s = 0.0;
   std::string stats_path;
   std::uint32_t vehicle_id = 0;
+  // Set by `trustfly up` like for every service (deploy/README.md): the run's scenario
+  // goes into the file as the "trustfly_run" metadata record (what `trustfly report`
+  // and `trustfly analyze` rebuild the run from), and lockstep selects the late-joiner
+  // readers; seed and duration only describe the run, the peer timeout is not used.
+  std::string scenario;
+  std::string mode;  // lockstep | realtime | "" (not told: volatile readers)
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration_s;
+  double peer_timeout_s = 0.0;
+  std::string controller;  // recorded in the metadata (default: the scenario's)
 };
+
+/// --out, or <$TRUSTFLY_RUN_DIR>/run.mcap under `trustfly up` (which sets the variable
+/// to its run directory).
+std::string output_path(const LoggerOptions& o) {
+  if (!o.out.empty()) return o.out;
+  const char* run_dir = std::getenv("TRUSTFLY_RUN_DIR");
+  if (run_dir == nullptr || *run_dir == '\0')
+    throw std::invalid_argument("--out: expected the MCAP file to write (or TRUSTFLY_RUN_DIR, set by trustfly up)");
+  return (std::filesystem::path(run_dir) / "run.mcap").string();
+}
 
 std::string json_escape(std::string_view s) {
   std::string out;
@@ -64,9 +89,19 @@ std::string stats_json(const logger::Recorder& recorder, const std::string& stop
   return o.str();
 }
 
-int run(const LoggerOptions& o) {
+int run(LoggerOptions o) {
+  o.out = output_path(o);
+  if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
   logger::RecorderOptions ro;
   ro.out = o.out;
+  ro.lockstep = o.mode == "lockstep";
+  if (!o.scenario.empty()) {
+    sim::ScenarioSpec spec = scenario::load_scenario(o.scenario);
+    if (o.duration_s) spec.duration_s = *o.duration_s;
+    const std::string controller = o.controller.empty() ? spec.controllers.default_controller : o.controller;
+    const service::RunDescription run = service::describe_run(o.scenario, spec, controller, o.seed.value_or(spec.seed));
+    ro.metadata.emplace_back(service::kRunMetadataName, service::to_metadata(run));
+  }
   ro.chunk_size_bytes = o.chunk_size_bytes;
   ro.flush_interval_s = o.flush_interval_s;
   ro.topics = logger::select_topics(o.include, o.exclude);
@@ -142,7 +177,8 @@ int run(const LoggerOptions& o) {
 int main(int argc, char** argv) {
   CLI::App app{"trustfly-logger: record trustfly topics as raw CDR into an indexed MCAP file", "trustfly-logger"};
   LoggerOptions o;
-  app.add_option("--out", o.out, "MCAP file to write (replaced if it exists)")->required();
+  app.add_option("--out", o.out,
+                 "MCAP file to write (replaced if it exists); default under trustfly up: $TRUSTFLY_RUN_DIR/run.mcap");
   app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
   app.add_option("--dds-config", o.dds_config,
                  "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
@@ -160,6 +196,13 @@ int main(int argc, char** argv) {
   app.add_option("--max-duration", o.max_duration_s, "stop after this many seconds (0: no limit)");
   app.add_option("--stats", o.stats_path, "write per-topic counts, gaps, losses and peak RSS as JSON to this file");
   app.add_option("--vehicle-id", o.vehicle_id, "vehicle id of the logger's own heartbeat")->capture_default_str();
+  app.add_option("--scenario", o.scenario, "the run's scenario file: recorded as the metadata record trustfly_run");
+  app.add_option("--mode", o.mode, "lockstep: also record the first steps of streams matched late")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--seed", o.seed, "the run's seed (metadata; default: the scenario's)");
+  app.add_option("--duration", o.duration_s, "the run's duration override, s (metadata)");
+  app.add_option("--peer-timeout", o.peer_timeout_s, "accepted from trustfly up; the logger waits for nobody");
+  app.add_option("--controller", o.controller, "the controller flown, for the metadata (default: the scenario's)");
   CLI11_PARSE(app, argc, argv);
   tf::core::init_logging("logger", o.log_level);
   tf::service::install_stop_handlers();

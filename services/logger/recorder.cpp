@@ -10,6 +10,7 @@
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/qos.hpp"
 #include "tf/service/mcap_channels.hpp"
+#include "tf/service/service_runtime.hpp"
 
 namespace tf::logger {
 namespace {
@@ -44,7 +45,8 @@ bool is_per_step_topic(const dds::TopicSpec& spec) {
 }
 
 struct Recorder::Topic {
-  Topic(const dds::Participant& p, const dds::TopicSpec& s) : spec(&s), reader(p, s, recording_qos()) {}
+  Topic(const dds::Participant& p, const dds::TopicSpec& s, const dds::QosOverrides& qos)
+      : spec(&s), reader(p, s, qos) {}
   const dds::TopicSpec* spec;
   dds::RawReader reader;
   dds::Entity condition;
@@ -66,9 +68,12 @@ Recorder::Recorder(const dds::Participant& participant, RecorderOptions options)
       }()) {
   // Schemas and channels exactly as every trustfly log writer registers them.
   service::TopicChannels channels(writer_);
+  for (const auto& [name, metadata] : options_.metadata) writer_.write_metadata(name, metadata);
   waitset_ = dds::Entity(dds::check(dds_create_waitset(participant.handle()), "creating the logger's waitset"));
   for (const dds::TopicSpec* spec : options_.topics) {
-    auto topic = std::make_unique<Topic>(participant, *spec);
+    dds::QosOverrides qos = recording_qos();
+    if (options_.lockstep && is_per_step_topic(*spec)) qos.late_joiner_depth = service::kLockstepLateJoinerDepth;
+    auto topic = std::make_unique<Topic>(participant, *spec, qos);
     topic->channel_id = channels.channel(*spec);
     topic->per_step = is_per_step_topic(*spec);
     topic->heartbeat = spec->id == "heartbeat";

@@ -31,6 +31,12 @@ struct RecorderOptions {
   std::vector<const dds::TopicSpec*> topics;
   /// Called for every heartbeat sample recorded (e.g. to stop when the plant finishes).
   std::function<void(const HeartbeatPeek&)> on_heartbeat;
+  /// Lockstep run: its per-step streams are transient-local (service::lockstep_qos), so
+  /// the logger requests their first steps too and the file starts at step 0 however
+  /// late it matches. Off (real time, or unknown): volatile readers, which match any writer.
+  bool lockstep = false;
+  /// MCAP Metadata records written at the start (e.g. "trustfly_run": the scenario).
+  std::vector<std::pair<std::string, mcap::Metadata>> metadata;
   void validate() const;
 };
 

@@ -7,7 +7,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -36,6 +38,7 @@ struct UpOptions {
   std::string manifest;
   bool json = false;
   std::string log_dir;
+  std::string run_dir;  // where recording services write (TRUSTFLY_RUN_DIR); default runs/<UTC time>
   std::optional<std::uint32_t> domain;
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
@@ -179,6 +182,30 @@ class Launcher {
       services_.push_back(t);
     }
     plant_ = manifest_.plant_index();
+    // Recording services (the logger) write into the run directory, handed to every
+    // service as TRUSTFLY_RUN_DIR; made only when the set records and not for --dry-run.
+    const bool records = std::any_of(manifest_.services.begin(), manifest_.services.end(),
+                                     [](const deploy::ServiceSpec& s) { return s.executable == "trustfly-logger"; });
+    if (records && !options_.dry_run) {
+      run_dir_ = options_.run_dir.empty() ? new_run_directory("runs") : fs::path(options_.run_dir);
+      fs::create_directories(run_dir_);
+      for (auto& c : children_) c.env.push_back({"TRUSTFLY_RUN_DIR", run_dir_.string()});
+      spdlog::info("recording into {}", (run_dir_ / "run.mcap").string());
+    }
+  }
+
+  // runs/<UTC time>, or runs/<UTC time>-2, -3 ... when two launchers start in one second.
+  static fs::path new_run_directory(const fs::path& parent) {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    ::gmtime_r(&now, &utc);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
+    fs::create_directories(parent);
+    for (int n = 1;; ++n) {
+      const fs::path dir = parent / (n == 1 ? std::string(stamp) : std::string(stamp) + "-" + std::to_string(n));
+      if (fs::create_directory(dir)) return dir;
+    }
   }
 
   std::string dds_config() const {
@@ -474,6 +501,7 @@ class Launcher {
   std::uint64_t seed_ = 0;
   std::vector<std::size_t> order_;
   std::vector<ChildSpec> children_;
+  fs::path run_dir_;
   std::vector<Tracked> services_;
   std::optional<std::size_t> plant_;
   Outcome outcome_ = Outcome::kFailed;
@@ -490,6 +518,9 @@ void register_up(CLI::App& app, const GlobalOptions&, Action& action) {
   cmd->add_option("manifest", options->manifest, "deploy manifest, e.g. deploy/default.yaml")->required();
   cmd->add_flag("--json", options->json, "print the result as one JSON object (the summary as `trustfly sim --json`)");
   cmd->add_option("--log-dir", options->log_dir, "also write each service's output to DIR/<service>.log");
+  cmd->add_option("--run-dir", options->run_dir,
+                  "directory of the run's recording (TRUSTFLY_RUN_DIR; the logger writes run.mcap there); "
+                  "default: runs/<UTC time> when the manifest has a logger");
   cmd->add_option("--domain", options->domain, "override the manifest's DDS domain");
   cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", options->seed, "override the run seed");

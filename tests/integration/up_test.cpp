@@ -109,8 +109,9 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
   Scratch s("default");
   const std::string domain = std::to_string(tf::testing::test_domain_id(31));
   const std::string logs = (s.dir / "logs").string();
+  const std::string run_dir = (s.dir / "run").string();
   auto up = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "10",
-                          "--log-dir", logs},
+                          "--log-dir", logs, "--run-dir", run_dir},
                          s);
   ASSERT_EQ(up->wait(120s), 0) << read_file(s.dir / "err");
   const std::string up_table = read_file(s.dir / "out");
@@ -118,7 +119,7 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
   EXPECT_NE(up_table.find("trustfly up"), std::string::npos);
   EXPECT_NE(up_table.find(": finished"), std::string::npos) << up_table;
   // Each service's lines, prefixed with its name, and in its log file.
-  for (const std::string name : {"plant", "controller", "disturbance", "learner"}) {
+  for (const std::string name : {"plant", "controller", "disturbance", "learner", "logger"}) {
     EXPECT_NE(up_log.find("\n[" + name + "] "), std::string::npos) << name;
     EXPECT_NE(read_file(fs::path(logs) / (name + ".log")).find("[" + name + "]"), std::string::npos) << name;
     // Each service's memory in the summary.
@@ -126,6 +127,15 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
         << name << "\n" << up_table;
   }
   EXPECT_NE(read_file(fs::path(logs) / "plant.log").find("scenario finished: 500 steps"), std::string::npos);
+  // The logger recorded the run from step 0 (lockstep: it gets the first steps however
+  // late it matched) with the scenario as metadata.
+  Scratch info("loginfo");
+  auto log_info = run_to_files({trustfly(), "log", "info", run_dir + "/run.mcap", "--json"}, info);
+  ASSERT_EQ(log_info->wait(60s), 0) << read_file(info.dir / "err");
+  const std::string info_json = read_file(info.dir / "out");
+  EXPECT_TRUE(std::regex_search(info_json, std::regex(R"re("trustfly/state/true"[^}]*"messages": 501)re")))
+      << info_json;
+  EXPECT_NE(info_json.find("trustfly_run"), std::string::npos) << info_json;
 
   Scratch sim("sim");
   // The manifest flies the ESN controller with a synchronous learner on core 1.
@@ -137,7 +147,7 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
   // The JSON forms agree to all nine printed digits.
   Scratch json("json");
   auto up_json = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "10",
-                               "--json"},
+                               "--json", "--run-dir", (json.dir / "run").string()},
                               json);
   ASSERT_EQ(up_json->wait(120s), 0) << read_file(json.dir / "err");
   auto sim_json = run_to_files(
@@ -158,19 +168,23 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
     const double peak_mb = std::stod((*it)[2]);
     ++services_seen;
     EXPECT_GT(peak_mb, 1.0) << name;
-    if (name != "learner") EXPECT_LE(peak_mb, 32.0) << name;
+    if (name == "plant" || name == "disturbance" || name == "controller") {
+      EXPECT_LE(peak_mb, 32.0) << name;
+    }
   }
-  EXPECT_EQ(services_seen, 4) << a;
+  EXPECT_EQ(services_seen, 5) << a;
 }
 
 TEST(Up, SigtermMidRunStopsEveryService) {
   Scratch s("sigterm");
   const std::string domain = std::to_string(tf::testing::test_domain_id(32));
   // 600 s of scenario: still flying when the signal comes.
-  auto up = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "600"}, s);
+  auto up = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "600",
+                          "--run-dir", (s.dir / "run").string()},
+                         s);
   ASSERT_TRUE(wait_for_text(s.dir / "err", "plant is ready", *up)) << read_file(s.dir / "err");
   const auto pids = started_pids(read_file(s.dir / "err"));
-  ASSERT_EQ(pids.size(), 4u) << read_file(s.dir / "err");
+  ASSERT_EQ(pids.size(), 5u) << read_file(s.dir / "err");
   ::kill(up->pid(), SIGTERM);
   const auto code = up->wait(60s);
   ASSERT_TRUE(code.has_value()) << "the launcher did not stop";
@@ -182,7 +196,9 @@ TEST(Up, SigtermMidRunStopsEveryService) {
 TEST(Up, KilledPlantIsReportedAndEverythingStops) {
   Scratch s("plantkill");
   const std::string domain = std::to_string(tf::testing::test_domain_id(33));
-  auto up = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "600"}, s);
+  auto up = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "600",
+                          "--run-dir", (s.dir / "run").string()},
+                         s);
   ASSERT_TRUE(wait_for_text(s.dir / "err", "plant is ready", *up)) << read_file(s.dir / "err");
   const auto pids = started_pids(read_file(s.dir / "err"));
   ASSERT_EQ(pids.count("plant"), 1u);
