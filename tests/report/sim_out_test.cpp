@@ -183,3 +183,40 @@ TEST(SimOut, SeveralRunsGetOneLogEach) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SimOut, BadRunMetadataIsRefusedNamingTheFileAndKey) {
+  tf::service::RunDescription run;
+  run.scenario_name = "x";
+  run.scenario_yaml = "name: x\n";
+  run.vehicle_ref = "../../../../../outside.yaml";
+  run.vehicle_yaml = "mass_kg: 1\n";
+  run.controller = "nominal";
+  auto metadata = tf::service::to_metadata(run);
+  const auto back = tf::service::run_description(metadata, "f.mcap");
+  EXPECT_EQ(back.vehicle_ref, run.vehicle_ref);
+  const auto dir = tf::testing::test_dir("meta");
+  try {
+    tf::service::rebuild_scenario(run, dir, "f.mcap");
+    FAIL() << "a vehicle path outside the scratch tree was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("f.mcap: the recorded vehicle"), std::string::npos) << e.what();
+  }
+  metadata.erase("seed");
+  try {
+    tf::service::run_description(metadata, "f.mcap");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("f.mcap: metadata 'trustfly_run' has no key 'seed'"), std::string::npos)
+        << e.what();
+  }
+  metadata["seed"] = "-3";
+  EXPECT_THROW(tf::service::run_description(metadata, "f.mcap"), std::runtime_error);
+  metadata["seed"] = "3";
+  metadata["duration_s"] = "2 s";
+  EXPECT_THROW(tf::service::run_description(metadata, "f.mcap"), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace

@@ -114,10 +114,10 @@ RunDescription describe_run(const std::string& scenario_file, const sim::Scenari
 
 sim::ScenarioSpec rebuild_scenario(const RunDescription& run, const std::filesystem::path& scratch_dir,
                                    const std::string& log_file) {
-  // scenarios/ and vehicles/ side by side, as in configs/, a few levels deep so that a
-  // relative `vehicle:` path stays inside the scratch directory.
+  // configs/scenarios/ and configs/vehicles/ side by side, as in the repository, so a
+  // vehicle named by name or by a relative path inside the tree resolves as it did.
   const auto root = std::filesystem::absolute(scratch_dir).lexically_normal();
-  const auto scenario_path = root / "a" / "b" / "scenarios" / "scenario.yaml";
+  const auto scenario_path = root / "configs" / "scenarios" / "scenario.yaml";
   const auto vehicle_path = std::filesystem::path(scenario::resolve_vehicle_path(scenario_path, run.vehicle_ref));
   const auto relative = vehicle_path.lexically_relative(root);
   if (relative.empty() || *relative.begin() == "..")
