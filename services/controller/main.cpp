@@ -9,12 +9,34 @@
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/service/service_runtime.hpp"
-#include "tf/service/step_messages.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace {
 
 using namespace tf;
+
+trustfly_ControllerStatus status_message(const bridge::Stamp& stamp, const sim::ControllerRole& role,
+                                         const bridge::ActuatorCommand& command, bool external) {
+  trustfly_ControllerStatus m{};
+  bridge::write_stamp(stamp, m);
+  bridge::copy_bounded(role.name(), m.controller_id, "ControllerStatus.controller_id");
+  m.mode = command.mode;
+  m.external_reference_active = external;
+  m.thrust_saturated = role.allocation().thrust_clamped;
+  m.torque_saturated = role.allocation().roll_pitch_scale < 1.0 || role.allocation().yaw_scale < 1.0;
+  if (const auto* s = role.status()) {
+    for (int i = 0; i < 3; ++i) {
+      m.position_error_ned_m[i] = s->position_error_ned_m[i];
+      m.velocity_error_ned_mps[i] = s->velocity_error_ned_mps[i];
+      m.attitude_error_rad[i] = s->attitude_error_rad[i];
+      m.angular_velocity_error_body_radps[i] = s->angular_velocity_error_body_radps[i];
+    }
+    m.mass_estimate_kg = s->mass_estimate_kg;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m.inertia_estimate_kgm2_rowmajor[3 * r + c] = s->inertia_estimate_kgm2(r, c);
+  }
+  return m;
+}
 
 int run(const service::CommonOptions& common, const std::string& controller_name) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
@@ -62,7 +84,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     }
     const bridge::Stamp stamp{m.vehicle_id, m.step, sim_time_s, core::wall_time_ns()};
     command_writer.write(bridge::to_message(stamp, command));
-    auto status = service::controller_status_message(stamp, control, command, external.has_value());
+    auto status = status_message(stamp, control, command, external.has_value());
     status.deadline_misses = deadline_misses;
     status_writer.write(status);
   };

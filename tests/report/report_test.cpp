@@ -85,6 +85,19 @@ TEST(Report, EsnRunGivesTheSimMetricsAndEveryPlot) {
     EXPECT_EQ(traj.at(k, "err_n_m"), sim_csv.at(k, "err_n_m"));
     EXPECT_EQ(traj.at(k, "err_d_m"), sim_csv.at(k, "err_d_m"));
   }
+  // Fig. 5.4 pairs the prediction y[k] with the label of the same step k (which the log
+  // carries in the report of k+1): as the run record does.
+  const Csv esn = read_csv(r.report_dir / "esn_residual.csv");
+  std::size_t labelled = 0;
+  for (std::size_t k = 0; k < sim_csv.rows.size(); ++k) labelled += sim_csv.at(k, "esn_label_valid") != 0.0;
+  ASSERT_EQ(esn.rows.size(), labelled);
+  for (std::size_t i = 0, k = 0; i < esn.rows.size(); ++i, ++k) {
+    while (sim_csv.at(k, "esn_label_valid") == 0.0) ++k;
+    EXPECT_EQ(esn.at(i, "time_s"), sim_csv.at(k, "time_s"));
+    EXPECT_EQ(esn.at(i, "pred_f_n_N"), sim_csv.at(k, "esn_pred_f_n_N"));
+    EXPECT_EQ(esn.at(i, "label_f_n_N"), sim_csv.at(k, "esn_label_f_n_N"));
+    EXPECT_EQ(esn.at(i, "label_tau_y_Nm"), sim_csv.at(k, "esn_label_tau_y_Nm"));
+  }
   std::filesystem::remove_all(r.run_dir);
   std::filesystem::remove_all(r.report_dir);
 }

@@ -98,15 +98,20 @@ TEST(SimOut, TheLogHoldsTheRunAsTheCsvRecordsIt) {
       EXPECT_EQ(w->force_ned_N[0], csv.at(k, "dist_f_n_N"));
       EXPECT_EQ(w->torque_body_Nm[2], csv.at(k, "dist_tau_z_Nm"));
     }
+    // As trustfly-learner reports step k: the prediction y[k] and the label of k-1.
     const auto e = tf::dds::decode<trustfly_ResidualEstimate>(residuals[k]);
     EXPECT_EQ(e->step, k);
     EXPECT_EQ(e->force_estimate_ned_N[0], csv.at(k, "esn_pred_f_n_N"));
     EXPECT_EQ(e->torque_estimate_body_Nm[2], csv.at(k, "esn_pred_tau_z_Nm"));
-    EXPECT_EQ(e->label_valid ? 1.0 : 0.0, csv.at(k, "esn_label_valid"));
-    if (e->label_valid) {
-      ++labels;
-      EXPECT_EQ(e->force_label_ned_N[1], csv.at(k, "esn_label_f_e_N"));
-      EXPECT_EQ(e->torque_label_body_Nm[0], csv.at(k, "esn_label_tau_x_Nm"));
+    if (k == 0) {
+      EXPECT_FALSE(e->label_valid);
+    } else {
+      EXPECT_EQ(e->label_valid ? 1.0 : 0.0, csv.at(k - 1, "esn_label_valid")) << k;
+      if (e->label_valid) {
+        ++labels;
+        EXPECT_EQ(e->force_label_ned_N[1], csv.at(k - 1, "esn_label_f_e_N"));
+        EXPECT_EQ(e->torque_label_body_Nm[0], csv.at(k - 1, "esn_label_tau_x_Nm"));
+      }
     }
   }
   EXPECT_GT(labels, kSteps / 2);

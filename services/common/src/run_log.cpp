@@ -156,14 +156,8 @@ void RunLogWriter::write(const dds::TopicSpec& topic, const Message& message, st
   writer_.write_message(channels_.channel(topic), time_ns, time_ns, cdr);
 }
 
-void RunLogWriter::write_residual(const ResidualOfStep& residual, std::uint64_t time_ns) {
-  const bridge::Stamp stamp{vehicle_id_, residual.step, residual.time_s, static_cast<std::int64_t>(time_ns)};
-  write(dds::topic_spec("residual_estimate"), residual_message(stamp, residual), time_ns);
-}
-
 void RunLogWriter::on_step(const sim::StepView& v) {
   const std::uint64_t t_ns = sim_time_ns(v.time_s);
-  last_time_ns_ = t_ns;
   const bridge::Stamp stamp{vehicle_id_, v.step, v.time_s, static_cast<std::int64_t>(t_ns)};
   write(dds::topic_spec("state_true"), bridge::to_message(stamp, v.plant.truth(), v.plant.truth_extras()), t_ns);
   write(dds::topic_spec("state_measured"), bridge::to_message(stamp, v.plant.measured(), v.plant.measured_extras()),
@@ -175,28 +169,22 @@ void RunLogWriter::on_step(const sim::StepView& v) {
 
   const sim::LearningController* learning = v.control.learning();
   if (learning == nullptr) return;
-  const sim::LearningStatus& ls = learning->learning_status();
-  if (pending_residual_) {
-    // The label of step k-1 (5.5) is made with the state of step k.
-    if (ls.label_valid && ls.label_step == pending_residual_->step) {
-      pending_residual_->label_valid = true;
-      pending_residual_->label = ls.label;
-    }
-    write_residual(*pending_residual_, t_ns);
-  }
-  pending_residual_ = ResidualOfStep{v.step, v.time_s, ls.prediction, false, esn::Wrench6::Zero(),
-                                     ls.prediction_valid ? ls.learner_version : 0};
+  // The learner's two topics, in the learner service's order: the snapshot of a retrain
+  // first, then the residual report that announces its version.
   const esn::Learner& learner = learning->learner();
   if (learner.version() != last_snapshot_version_) {
     write(dds::topic_spec("esn_weights"), esn_snapshot_message(stamp, learner, weight_storage_), t_ns);
     last_snapshot_version_ = learner.version();
   }
+  const sim::LearningStatus& ls = learning->learning_status();
+  ResidualOfStep residual;
+  residual.prediction = ls.prediction;
+  residual.label_valid = ls.label_valid && ls.label_step + 1 == v.step;
+  if (residual.label_valid) residual.label = ls.label;
+  residual.snapshot_version = learner.version();
+  write(dds::topic_spec("residual_estimate"), residual_message(stamp, residual), t_ns);
 }
 
-void RunLogWriter::finish() {
-  if (pending_residual_) write_residual(*pending_residual_, last_time_ns_);
-  pending_residual_.reset();
-  writer_.close();
-}
+void RunLogWriter::finish() { writer_.close(); }
 
 }  // namespace tf::service

@@ -130,15 +130,18 @@ LoggedRun read_run_log(const std::string& file) {
       out.has_status = true;
     }
     if (s.residual) {
-      const auto& r = *s.residual;
-      row.esn_prediction_force_ned_N = vec3(r.force_estimate_ned_N);
-      row.esn_prediction_torque_body_Nm = vec3(r.torque_estimate_body_Nm);
+      row.esn_prediction_force_ned_N = vec3(s.residual->force_estimate_ned_N);
+      row.esn_prediction_torque_body_Nm = vec3(s.residual->torque_estimate_body_Nm);
+      out.has_residual = true;
+    }
+    // The label of this step (5.5) arrives with the next step's residual report.
+    if (const auto next = steps.find(step + 1); next != steps.end() && next->second.residual) {
+      const auto& r = *next->second.residual;
       row.esn_label_valid = r.label_valid;
       row.esn_label_force_ned_N = vec3(r.force_label_ned_N);
       row.esn_label_torque_body_Nm = vec3(r.torque_label_body_Nm);
-      row.esn_version = r.snapshot_version;
-      out.has_residual = true;
     }
+    if (s.status) row.esn_version = s.status->snapshot_version_applied;
     out.rows.push_back(std::move(row));
     out.components.push_back(std::move(components));
     out.inertia_estimate_kgm2.push_back(inertia_estimate);

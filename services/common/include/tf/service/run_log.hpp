@@ -10,9 +10,9 @@
 //
 // Per step k, in this order: state/true, state/measured, disturbance/wrench,
 // actuator/command, controller/status, reference/setpoint (the scenario trajectory the
-// controller tracked); with a learning controller also learner/residual of step k-1
-// (its label (5.5) is made at step k; the last step's residual has no label) and
-// learner/esn_weights whenever the learner retrained (5.3).
+// controller tracked); with a learning controller also, as trustfly-learner publishes
+// them, learner/esn_weights whenever the learner retrained (5.3; trained through k-1)
+// and learner/residual: the prediction y[k] (5.12) and the label (5.5) of step k-1.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -62,23 +62,20 @@ class RunLogWriter final : public sim::StepObserver {
  public:
   RunLogWriter(const std::filesystem::path& path, const RunDescription& run);
   void on_step(const sim::StepView& view) override;
-  /// Writes what is pending (the last residual) and finalises the file.
+  /// Finalises the file.
   void finish();
   std::uint64_t messages() const { return writer_.statistics().message_count; }
 
  private:
   template <class Message>
   void write(const dds::TopicSpec& topic, const Message& message, std::uint64_t time_ns);
-  void write_residual(const ResidualOfStep& residual, std::uint64_t time_ns);
 
   mcap::Writer writer_;
   TopicChannels channels_;
   std::uint32_t vehicle_id_;
   std::vector<trustfly_WrenchComponent> component_storage_;
   std::vector<double> weight_storage_;
-  std::optional<ResidualOfStep> pending_residual_;
   std::uint64_t last_snapshot_version_ = 0;
-  std::uint64_t last_time_ns_ = 0;
 };
 
 }  // namespace tf::service

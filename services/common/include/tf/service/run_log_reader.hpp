@@ -12,7 +12,9 @@
 //   actuator/command    command (not on the last step, as in the run record)
 //   disturbance/wrench  total wrench, thrust ratio, wind; the per-source components
 //   controller/status   mass and inertia estimates, |e_R| as the attitude error angle
-//   learner/residual    ESN prediction and label (5.5, 5.12)
+//   learner/residual    ESN prediction y[k] (5.12); the label (5.5) of step k, which the
+//                       learner reports with step k+1
+//   controller/status   also the readout version in use (snapshot_version_applied)
 #include <cstdint>
 #include <map>
 #include <optional>

@@ -11,7 +11,8 @@
 
 namespace tf::service {
 
-/// trustfly/controller/status for the command just computed by `role`: the law's
+/// trustfly/controller/status for the command just computed by `role` (the same fields
+/// as the controller service's status): the law's
 /// errors and estimates, the allocation's saturation, and with a learning controller
 /// the snapshot counters (5.10-5.12). Latency and deadline fields stay zero (the
 /// caller fills them if it measures them).
@@ -25,15 +26,14 @@ trustfly_ControllerStatus controller_status_message(const bridge::Stamp& stamp, 
 trustfly_EsnWeightSnapshot esn_snapshot_message(const bridge::Stamp& stamp, const esn::Learner& learner,
                                                 std::vector<double>& weights);
 
-/// trustfly/learner/residual for one step: the learner's prediction y[k] (5.12) and,
-/// when known, the label of the same step (5.5; it is made one step later).
+/// trustfly/learner/residual after the learner consumed the sample of `step` (as the
+/// learner service publishes it): the prediction y[step] (5.12) and the label (5.5) of
+/// step - 1, which the sample of `step` completes; snapshot_version = the newest readout.
 struct ResidualOfStep {
-  std::uint64_t step = 0;
-  double time_s = 0.0;
   esn::Wrench6 prediction = esn::Wrench6::Zero();
   bool label_valid = false;
-  esn::Wrench6 label = esn::Wrench6::Zero();
-  std::uint64_t snapshot_version = 0;  ///< weights in use at this step (0: none)
+  esn::Wrench6 label = esn::Wrench6::Zero();  ///< of step - 1
+  std::uint64_t snapshot_version = 0;         ///< newest readout version (0: none yet)
 };
 trustfly_ResidualEstimate residual_message(const bridge::Stamp& stamp, const ResidualOfStep& residual);
 
