@@ -98,15 +98,20 @@ TEST(SimOut, TheLogHoldsTheRunAsTheCsvRecordsIt) {
       EXPECT_EQ(w->force_ned_N[0], csv.at(k, "dist_f_n_N"));
       EXPECT_EQ(w->torque_body_Nm[2], csv.at(k, "dist_tau_z_Nm"));
     }
+    // As trustfly-learner reports step k: the prediction y[k] and the label of k-1.
     const auto e = tf::dds::decode<trustfly_ResidualEstimate>(residuals[k]);
     EXPECT_EQ(e->step, k);
     EXPECT_EQ(e->force_estimate_ned_N[0], csv.at(k, "esn_pred_f_n_N"));
     EXPECT_EQ(e->torque_estimate_body_Nm[2], csv.at(k, "esn_pred_tau_z_Nm"));
-    EXPECT_EQ(e->label_valid ? 1.0 : 0.0, csv.at(k, "esn_label_valid"));
-    if (e->label_valid) {
-      ++labels;
-      EXPECT_EQ(e->force_label_ned_N[1], csv.at(k, "esn_label_f_e_N"));
-      EXPECT_EQ(e->torque_label_body_Nm[0], csv.at(k, "esn_label_tau_x_Nm"));
+    if (k == 0) {
+      EXPECT_FALSE(e->label_valid);
+    } else {
+      EXPECT_EQ(e->label_valid ? 1.0 : 0.0, csv.at(k - 1, "esn_label_valid")) << k;
+      if (e->label_valid) {
+        ++labels;
+        EXPECT_EQ(e->force_label_ned_N[1], csv.at(k - 1, "esn_label_f_e_N"));
+        EXPECT_EQ(e->torque_label_body_Nm[0], csv.at(k - 1, "esn_label_tau_x_Nm"));
+      }
     }
   }
   EXPECT_GT(labels, kSteps / 2);
@@ -179,6 +184,43 @@ TEST(SimOut, SeveralRunsGetOneLogEach) {
     const auto run = tf::service::run_description(reader.metadata().at(0).metadata, name);
     EXPECT_EQ(std::string("nominal_seed") + std::to_string(run.seed) + ".mcap", name);
   }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SimOut, BadRunMetadataIsRefusedNamingTheFileAndKey) {
+  tf::service::RunDescription run;
+  run.scenario_name = "x";
+  run.scenario_yaml = "name: x\n";
+  run.vehicle_ref = "../../../../../outside.yaml";
+  run.vehicle_yaml = "mass_kg: 1\n";
+  run.controller = "nominal";
+  auto metadata = tf::service::to_metadata(run);
+  const auto back = tf::service::run_description(metadata, "f.mcap");
+  EXPECT_EQ(back.vehicle_ref, run.vehicle_ref);
+  const auto dir = tf::testing::test_dir("meta");
+  try {
+    tf::service::rebuild_scenario(run, dir, "f.mcap");
+    FAIL() << "a vehicle path outside the scratch tree was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("f.mcap: the recorded vehicle"), std::string::npos) << e.what();
+  }
+  metadata.erase("seed");
+  try {
+    tf::service::run_description(metadata, "f.mcap");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("f.mcap: metadata 'trustfly_run' has no key 'seed'"), std::string::npos)
+        << e.what();
+  }
+  metadata["seed"] = "-3";
+  EXPECT_THROW(tf::service::run_description(metadata, "f.mcap"), std::runtime_error);
+  metadata["seed"] = "3";
+  metadata["duration_s"] = "2 s";
+  EXPECT_THROW(tf::service::run_description(metadata, "f.mcap"), std::runtime_error);
   std::filesystem::remove_all(dir);
 }
 
