@@ -16,4 +16,5 @@ trustfly_library(NAME esn
     src/snapshot_validation.cpp
     src/esp_index.cpp
     src/readout_history.cpp
+    src/esp_trajectories.cpp
   DEPS trustfly::math trustfly::params Eigen3::Eigen)

@@ -12,6 +12,7 @@ trustfly_test(NAME esn_test
     snapshot_validation_test.cpp
     esp_index_test.cpp
     readout_history_test.cpp
+    esp_trajectories_test.cpp
   DEPS trustfly::esn trustfly::math)
 # Separate binary: it replaces the global allocation functions to count heap use.
 trustfly_test(NAME esn_alloc_test
