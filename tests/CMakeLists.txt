@@ -1,4 +1,4 @@
 # Unit tests per library, then multi-process integration tests (real DDS, real processes).
-foreach(area core math config deploy dynamics disturbance control trajectory esn dds bridge sim scenario integration mcap node foreign tsne)
+foreach(area core math config deploy dynamics disturbance control trajectory esn dds bridge sim scenario integration mcap node foreign tsne analysis)
   add_subdirectory(${area})
 endforeach()

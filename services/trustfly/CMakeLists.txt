@@ -4,3 +4,5 @@ trustfly_warnings(trustfly)
 install(TARGETS trustfly RUNTIME DESTINATION bin)
 target_sources(trustfly PRIVATE cmd_log.cpp)  # trustfly log info|recover
 target_link_libraries(trustfly PRIVATE trustfly::mcap)
+target_sources(trustfly PRIVATE cmd_analyze.cpp analyze_log.cpp analyze_outputs.cpp analyze_plot.cpp)  # trustfly analyze
+target_link_libraries(trustfly PRIVATE trustfly::analysis trustfly::tsne)

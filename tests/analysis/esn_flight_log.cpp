@@ -1,0 +1,116 @@
+#include "esn_flight_log.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "tf/bridge/messages.hpp"
+#include "tf/dds/cdr_codec.hpp"
+#include "tf/dds/topic_table.hpp"
+#include "tf/esn/quadrotor_io.hpp"
+#include "tf/idl/idl_text.hpp"
+#include "tf/mcap/writer.hpp"
+#include "tf/sim/roles.hpp"
+
+namespace tf::testing {
+namespace {
+
+class LogWriter {
+ public:
+  explicit LogWriter(const std::filesystem::path& file) : writer_(file) {}
+
+  std::uint16_t channel(std::string_view topic_id) {
+    const dds::TopicSpec& spec = dds::topic_spec(topic_id);
+    const std::string_view idl = idl::trustfly_idl_text();
+    const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(idl.data()), idl.size());
+    auto [it, inserted] = schemas_.try_emplace(std::string(spec.type_name), 0);
+    if (inserted) it->second = writer_.add_schema(it->first, "omgidl", bytes);
+    const std::uint16_t schema = it->second;
+    return writer_.add_channel(schema, std::string(spec.name), "cdr",
+                               {{"topic_id", std::string(spec.id)}, {"type", std::string(spec.type_name)}});
+  }
+  template <class Message>
+  void write(std::uint16_t channel, double time_s, const Message& m) {
+    const auto cdr = dds::encode(m);
+    const auto ns = static_cast<std::uint64_t>(std::llround(time_s * 1e9));
+    writer_.write_message(channel, ns, ns, cdr);
+  }
+  void close() { writer_.close(); }
+
+ private:
+  mcap::Writer writer_;
+  std::map<std::string, std::uint16_t> schemas_;  // one schema per type
+};
+
+}  // namespace
+
+EsnFlightLog write_esn_flight_log(const sim::ScenarioSpec& spec, std::uint64_t run_seed,
+                                  const std::filesystem::path& mcap_file, const std::string& controller) {
+  sim::PlantRole plant(spec, run_seed);
+  sim::DisturbanceRole disturbance(spec, run_seed);
+  sim::ControllerRole control(spec, controller, run_seed);
+  if (!control.learning()) throw std::invalid_argument("write_esn_flight_log: '" + controller + "' does not learn");
+
+  LogWriter log(mcap_file);
+  const std::uint16_t measured_ch = log.channel("state_measured");
+  const std::uint16_t true_ch = log.channel("state_true");
+  const std::uint16_t wrench_ch = log.channel("disturbance_wrench");
+  const std::uint16_t command_ch = log.channel("actuator_command");
+  const std::uint16_t weights_ch = log.channel("esn_weights");
+
+  EsnFlightLog out;
+  const std::uint64_t steps = spec.step_count();
+  out.inputs.resize(esn::kQuadrotorInputCount, static_cast<Eigen::Index>(steps + 1));
+  std::uint64_t published_version = 0;
+  std::vector<trustfly_WrenchComponent> component_storage;
+  for (std::uint64_t k = 0; k <= steps; ++k) {
+    const double t = plant.time_s();
+    const bridge::Stamp stamp{spec.vehicle_id, k, t, 0};
+    log.write(true_ch, t, bridge::to_message(stamp, plant.truth(), plant.truth_extras()));
+    log.write(measured_ch, t, bridge::to_message(stamp, plant.measured(), plant.measured_extras()));
+    const bridge::DisturbanceWrench& wrench = disturbance.compute(t, plant.truth());
+    log.write(wrench_ch, t, bridge::to_message(stamp, wrench, component_storage));
+    const bridge::ActuatorCommand& command = control.compute(t, plant.measured());
+
+    const sim::LearningController& learning = *control.learning();
+    out.features.push_back(learning.compensator().reservoir().features());
+    esn::StateSample sample;
+    sample.step = k;
+    sample.position_ned_m = plant.measured().position_ned_m;
+    sample.velocity_ned_mps = plant.measured().velocity_ned_mps;
+    sample.R_ned_from_body = plant.measured().R_ned_from_body;
+    sample.angular_velocity_body_radps = plant.measured().angular_velocity_body_radps;
+    esn::encode_input(sample, out.inputs.col(static_cast<Eigen::Index>(k)));
+
+    const esn::Learner& learner = learning.learner();
+    if (learner.version() != published_version && learner.has_readout()) {
+      published_version = learner.version();
+      trustfly_EsnWeightSnapshot m{};
+      bridge::write_stamp(stamp, m);
+      m.version = learner.version();
+      m.trained_through_step = learner.trained_through_step();
+      m.reservoir_fingerprint = learner.fingerprint();
+      m.feature_count = static_cast<std::uint32_t>(learner.feature_count());
+      m.output_count = static_cast<std::uint32_t>(learner.output_count());
+      const auto weights = learner.weights_rowmajor();
+      m.readout_weights_rowmajor._buffer = const_cast<double*>(weights.data());
+      m.readout_weights_rowmajor._length = static_cast<std::uint32_t>(weights.size());
+      m.readout_weights_rowmajor._maximum = static_cast<std::uint32_t>(weights.size());
+      m.readout_weights_rowmajor._release = false;
+      m.window_samples = static_cast<std::uint32_t>(learner.last_train_report().samples);
+      m.train_residual_rms = learner.last_train_report().residual_rms;
+      m.condition_number = learner.last_train_report().condition_number;
+      log.write(weights_ch, t, m);
+      ++out.snapshots;
+    }
+    ++out.steps;
+    if (k == steps) break;
+    log.write(command_ch, t, bridge::to_message(stamp, command));
+    plant.advance(command.rotor_speed_cmd_radps, wrench.total);
+  }
+  log.close();
+  out.reservoir_fingerprint = control.learning()->learner().fingerprint();
+  return out;
+}
+
+}  // namespace tf::testing
