@@ -7,4 +7,5 @@ trustfly_library(NAME analysis
     src/flight_log.cpp
     src/wind.cpp
     src/replay.cpp
-  DEPS trustfly::esn trustfly::params Eigen3::Eigen)
+    src/wind_neighbours.cpp
+  DEPS trustfly::esn trustfly::tsne trustfly::params Eigen3::Eigen)

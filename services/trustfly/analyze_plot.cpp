@@ -50,10 +50,12 @@ std::string scatter_script(const std::string& png, const std::vector<ScatterPane
   return gp.str();
 }
 
-std::string esp_script(const std::string& png, const std::vector<EspPanel>& layers, int unit) {
+std::string esp_script(const std::string& png, const std::vector<EspPanel>& layers, int unit, double t_begin_s,
+                       double t_end_s) {
   std::ostringstream gp;
   preamble(gp, png, 1000, 260 * static_cast<int>(layers.size()));
   gp << "unset key\nset xlabel 'time (s)'\n"
+     << "set xrange [" << t_begin_s << ":" << t_end_s << "]\n"
      << "set multiplot layout " << layers.size() << ",2\n";
   for (const EspPanel& l : layers) {
     gp << "set title " << quoted(l.title + ": unit " + std::to_string(unit) + " from each initial state") << "\n"

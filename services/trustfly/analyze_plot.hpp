@@ -29,7 +29,9 @@ struct EspPanel {
   std::string title;
   int runs = 0;  ///< N_ic + 1
 };
-std::string esp_script(const std::string& png, const std::vector<EspPanel>& layers, int unit);
+/// Both columns are drawn over [t_begin_s, t_end_s].
+std::string esp_script(const std::string& png, const std::vector<EspPanel>& layers, int unit, double t_begin_s,
+                       double t_end_s);
 
 /// Writes `script` to dir/script_name and runs `gnuplot script_name` in dir. Throws
 /// std::runtime_error if gnuplot cannot be started or fails (with its exit status).

@@ -24,6 +24,7 @@
 #include "commands.hpp"
 #include "tf/analysis/replay.hpp"
 #include "tf/analysis/wind.hpp"
+#include "tf/analysis/wind_neighbours.hpp"
 #include "tf/esn/esp_trajectories.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/sim/learning_controller.hpp"
@@ -46,6 +47,7 @@ struct AnalyzeOptions {
   int initial_conditions = 10;
   int esp_unit = 0;
   std::string wind = "auto";
+  double neighbour_exclusion_s = 1.0;
   bool no_plots = false;
 };
 
@@ -138,6 +140,26 @@ int run(const AnalyzeOptions& o) {
   const esn::EspTrajectories esp = esn::esp_trajectories(reservoir, inputs, esp_options, o.esp_unit);
   const double esp_seconds = seconds_since(t0);
   write_esp_index_csv(out / "esp_index.csv", esp.report);
+  // Fig. 5.3 zoom: the trajectories up to twice the time after which every distance of
+  // every layer stays below 1e-6 of the largest initial one (at least 1 s), or the run.
+  double settled_s = log.measured_time_s.back();
+  {
+    double largest = 0.0;
+    for (const Eigen::MatrixXd& d : esp.distance) largest = std::max(largest, d.row(0).maxCoeff());
+    Eigen::Index last_above = -1;
+    for (const Eigen::MatrixXd& d : esp.distance) {
+      for (Eigen::Index k = d.rows() - 1; k > last_above; --k) {
+        if (d.row(k).maxCoeff() > 1e-6 * largest) {
+          last_above = k;
+          break;
+        }
+      }
+    }
+    if (last_above + 1 < static_cast<Eigen::Index>(log.measured_time_s.size())) {
+      const double t_settle = log.measured_time_s[static_cast<std::size_t>(last_above + 1)] - log.measured_time_s.front();
+      settled_s = std::min(settled_s, log.measured_time_s.front() + std::max(1.0, 2.0 * t_settle));
+    }
+  }
   std::vector<plot::EspPanel> esp_panels;
   for (int l = 0; l < reservoir.layer_count(); ++l) {
     const std::string csv = "esp_layer" + std::to_string(l + 1) + ".csv";
@@ -210,14 +232,20 @@ int run(const AnalyzeOptions& o) {
                   esp.report.spectral_radius_per_layer[l]);
     summary << line;
   }
-  summary << "\nt-SNE (Fig. 5.7):\n  embedding  points  dims  method      KL        seconds\n";
+  summary << "\nt-SNE (Fig. 5.7); wind_nn_ratio = mean |wind - wind of the nearest embedded point more than "
+          << o.neighbour_exclusion_s << " s away| / mean |wind difference| of all pairs (0: grouped by wind, ~1: not):\n"
+          << "  embedding  points  dims  method      KL        wind_nn_ratio  seconds\n";
   for (const EmbeddingTable& t : tables) {
-    std::snprintf(line, sizeof line, "  %-9s  %6zu  %4d  %-10s  %-8.4f  %.3f\n", t.name.c_str(), t.step.size(),
-                  t.result.input_dims, tsne::to_string(t.result.method), t.result.final_kl, t.seconds);
+    const analysis::WindNeighbourScore score =
+        analysis::wind_neighbour_score(t.result.embedding, t.wind, t.sim_time_s, o.neighbour_exclusion_s);
+    std::snprintf(line, sizeof line, "  %-9s  %6zu  %4d  %-10s  %-8.4f  %-13.3f  %.3f\n", t.name.c_str(),
+                  t.step.size(), t.result.input_dims, tsne::to_string(t.result.method), t.result.final_kl, score.ratio,
+                  t.seconds);
     summary << line;
   }
   if (!o.no_plots) {
-    plot::run_gnuplot(out, "esp_trajectories.gp", plot::esp_script("esp_trajectories.png", esp_panels, o.esp_unit));
+    plot::run_gnuplot(out, "esp_trajectories.gp", plot::esp_script("esp_trajectories.png", esp_panels, o.esp_unit,
+                                                                        log.measured_time_s.front(), settled_s));
     plot::run_gnuplot(out, "tsne.gp", plot::scatter_script("tsne.png", panels, wind.label));
     for (const plot::ScatterPanel& p : panels) {
       const std::string stem = p.csv.substr(0, p.csv.size() - 4);
@@ -260,6 +288,10 @@ void register_analyze(CLI::App& app, Action& action) {
                   "colour by: auto (wind velocity if the log has one, else the force of 'wind' components, else the "
                   "lumped force), velocity, wind-force, force")
       ->capture_default_str();
+  cmd->add_option("--neighbour-exclusion", o->neighbour_exclusion_s,
+                  "s; wind_nn_ratio ignores embedded neighbours closer than this in time")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-plots", o->no_plots, "CSV and summary only (no gnuplot)");
   cmd->callback([&action, o] { action = [o] { return run(*o); }; });
 }
