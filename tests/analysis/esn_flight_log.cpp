@@ -63,6 +63,7 @@ EsnFlightLog write_esn_flight_log(const sim::ScenarioSpec& spec, std::uint64_t r
   out.inputs.resize(esn::kQuadrotorInputCount, static_cast<Eigen::Index>(steps + 1));
   std::uint64_t published_version = 0;
   std::vector<trustfly_WrenchComponent> component_storage;
+  std::vector<std::vector<double>> readouts;
   for (std::uint64_t k = 0; k <= steps; ++k) {
     const double t = plant.time_s();
     const bridge::Stamp stamp{spec.vehicle_id, k, t, 0};
@@ -101,6 +102,7 @@ EsnFlightLog write_esn_flight_log(const sim::ScenarioSpec& spec, std::uint64_t r
       m.train_residual_rms = learner.last_train_report().residual_rms;
       m.condition_number = learner.last_train_report().condition_number;
       log.write(weights_ch, t, m);
+      readouts.emplace_back(weights.begin(), weights.end());
       ++out.snapshots;
     }
     ++out.steps;
@@ -109,6 +111,13 @@ EsnFlightLog write_esn_flight_log(const sim::ScenarioSpec& spec, std::uint64_t r
     plant.advance(command.rotor_speed_cmd_radps, wrench.total);
   }
   log.close();
+  if (!readouts.empty()) {
+    out.readout_rows.resize(static_cast<Eigen::Index>(readouts.size()), static_cast<Eigen::Index>(readouts[0].size()));
+    for (std::size_t i = 0; i < readouts.size(); ++i) {
+      out.readout_rows.row(static_cast<Eigen::Index>(i)) =
+          Eigen::Map<const Eigen::RowVectorXd>(readouts[i].data(), static_cast<Eigen::Index>(readouts[i].size()));
+    }
+  }
   out.reservoir_fingerprint = control.learning()->learner().fingerprint();
   return out;
 }

@@ -24,6 +24,8 @@ struct EsnFlightLog {
   std::vector<Eigen::VectorXd> features;
   /// Raw reservoir inputs u[k] (5.12b), 10 x steps, for independent ESP checks.
   Eigen::MatrixXd inputs;
+  /// The published readouts, one row-major W_out per row (snapshots x 6 feature_count).
+  Eigen::MatrixXd readout_rows;
 };
 
 EsnFlightLog write_esn_flight_log(const sim::ScenarioSpec& spec, std::uint64_t run_seed,

@@ -70,12 +70,13 @@ RowCalibration calibrate_row(std::span<const double> squared_distances, double p
 Eigen::MatrixXd squared_distances(const Eigen::MatrixXd& rows) {
   const Eigen::Index n = rows.rows();
   Eigen::MatrixXd d2(n, n);
+  const Eigen::MatrixXd points = rows.transpose();  // one contiguous column per point
   // Direct differences (not |a|^2 + |b|^2 - 2ab): no cancellation, exact zeros for
   // duplicates, and symmetric bit for bit.
   for (Eigen::Index i = 0; i < n; ++i) {
     d2(i, i) = 0.0;
     for (Eigen::Index j = i + 1; j < n; ++j) {
-      const double value = (rows.row(i) - rows.row(j)).squaredNorm();
+      const double value = (points.col(i) - points.col(j)).squaredNorm();
       d2(i, j) = value;
       d2(j, i) = value;
     }
@@ -148,10 +149,11 @@ SparseAffinities sparse_affinities(const Eigen::MatrixXd& rows, const TsneParams
   std::vector<double> distances(static_cast<std::size_t>(k));
   std::vector<double> p(static_cast<std::size_t>(k));
   const double scale = 1.0 / (2.0 * n);
+  const Eigen::MatrixXd points = rows.transpose();  // one contiguous column per point
   for (int i = 0; i < n; ++i) {
     std::size_t c = 0;
     for (int j = 0; j < n; ++j) {
-      if (j != i) candidates[c++] = {(rows.row(i) - rows.row(j)).squaredNorm(), j};
+      if (j != i) candidates[c++] = {(points.col(i) - points.col(j)).squaredNorm(), j};
     }
     // Exact k nearest, ties by index: deterministic whatever the sort algorithm.
     std::partial_sort(candidates.begin(), candidates.begin() + k, candidates.end());

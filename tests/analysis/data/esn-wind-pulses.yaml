@@ -5,7 +5,7 @@ name: esn-wind-pulses
 vehicle: ../../../configs/vehicles/thesis-ch5.yaml
 seed: 3
 seeds: 4
-duration_s: 20
+duration_s: 50                 # like scenario B (5.6.4); tests shorten it
 control_period_s: 0.02
 physics_step_s: 0.001
 initial_state:
@@ -16,10 +16,12 @@ disturbances:
     type: gaussian_force
     pulses_ned:
       x:
-        - {amplitude_N: 12, mean_s: 6, sigma_s: 1.5}
-        - {amplitude_N: 6, mean_s: 14, sigma_s: 1.5}
+        - {amplitude_N: 10, mean_s: 6, sigma_s: 2}
+        - {amplitude_N: 13, mean_s: 18, sigma_s: 3}
+        - {amplitude_N: 5, mean_s: 30, sigma_s: 2}
+        - {amplitude_N: 12, mean_s: 42, sigma_s: 3}
       y:
-        - {amplitude_N: -5, mean_s: 10, sigma_s: 2}
+        - {amplitude_N: -5, mean_s: 24, sigma_s: 4}
   - name: torque
     type: sinusoidal_wrench
     torque_body_Nm:
