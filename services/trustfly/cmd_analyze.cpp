@@ -91,6 +91,16 @@ esn::DeepReservoir matching_reservoir(const sim::ScenarioSpec& spec, const analy
   }
 }
 
+/// run_tsne with the embedding named in its errors (e.g. too few snapshots for the perplexity).
+tsne::TsneResult embed(const std::string& name, const Eigen::MatrixXd& rows, const tsne::TsneParams& params) {
+  try {
+    return tsne::run_tsne(rows, params);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("t-SNE of " + name + " (" + std::to_string(rows.rows()) + " points): " + e.what() +
+                             " (see --perplexity)");
+  }
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -182,7 +192,7 @@ int run(const AnalyzeOptions& o) {
     t.version = readout.version;
     for (const std::uint64_t s : readout.step) t.wind.push_back(wind.at(s));
     t0 = std::chrono::steady_clock::now();
-    t.result = tsne::run_tsne(readout.rows, tsne_params);
+    t.result = embed("the readout weights", readout.rows, tsne_params);
     t.seconds = seconds_since(t0);
     tables.push_back(std::move(t));
   }
@@ -199,7 +209,7 @@ int run(const AnalyzeOptions& o) {
       t.wind.push_back(wind.at(t.step.back()));
     }
     t0 = std::chrono::steady_clock::now();
-    t.result = tsne::run_tsne(x.bottomRows(x.rows() - washout), tsne_params);
+    t.result = embed("the states of " + t.name, x.bottomRows(x.rows() - washout), tsne_params);
     t.seconds = seconds_since(t0);
     tables.push_back(std::move(t));
   }
