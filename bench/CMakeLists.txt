@@ -1,4 +1,5 @@
 # Benchmarks print medians and percentiles; none of them is a test.
-foreach(area dynamics control esn dds logger tsne)
+foreach(area dynamics control esn dds logger)
   add_subdirectory(${area})
 endforeach()
+add_subdirectory(tsne)  # t-SNE time for a 50 s readout history (trustfly analyze)

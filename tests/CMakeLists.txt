@@ -1,4 +1,7 @@
 # Unit tests per library, then multi-process integration tests (real DDS, real processes).
-foreach(area core math config deploy dynamics disturbance control trajectory esn dds bridge sim scenario integration mcap node foreign tsne analysis)
+foreach(area core math config deploy dynamics disturbance control trajectory esn dds bridge sim scenario integration mcap node foreign)
   add_subdirectory(${area})
 endforeach()
+# Post-hoc analysis: t-SNE (libs/tsne) and `trustfly analyze` (libs/analysis).
+add_subdirectory(tsne)
+add_subdirectory(analysis)
