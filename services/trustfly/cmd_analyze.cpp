@@ -91,13 +91,23 @@ esn::DeepReservoir matching_reservoir(const sim::ScenarioSpec& spec, const analy
   }
 }
 
-/// run_tsne with the embedding named in its errors (e.g. too few snapshots for the perplexity).
+/// t-SNE errors with the embedding named (e.g. too few snapshots for the perplexity).
+[[noreturn]] void embed_failed(const std::string& name, Eigen::Index points, const std::exception& e) {
+  throw std::runtime_error("t-SNE of " + name + " (" + std::to_string(points) + " points): " + e.what() +
+                           " (see --perplexity)");
+}
+void embed_check(const std::string& name, int points, const tsne::TsneParams& params) {
+  try {
+    params.validate_for(points);
+  } catch (const std::invalid_argument& e) {
+    embed_failed(name, points, e);
+  }
+}
 tsne::TsneResult embed(const std::string& name, const Eigen::MatrixXd& rows, const tsne::TsneParams& params) {
   try {
     return tsne::run_tsne(rows, params);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error("t-SNE of " + name + " (" + std::to_string(rows.rows()) + " points): " + e.what() +
-                             " (see --perplexity)");
+    embed_failed(name, rows.rows(), e);
   }
 }
 
@@ -140,6 +150,10 @@ int run(const AnalyzeOptions& o) {
   const Eigen::MatrixXd inputs = analysis::reservoir_inputs(log);
   const std::vector<Eigen::MatrixXd> states = analysis::layer_states(reservoir, inputs);
   const analysis::WindSeries wind = analysis::wind_series(log, wind_measure);
+  // Fail before the long part if an embedding has too few points for the perplexity.
+  const auto washout = static_cast<Eigen::Index>(reservoir.config().washout_steps);
+  embed_check("the readout weights", static_cast<int>(log.snapshots.size()), tsne_params);
+  embed_check("the layer states", static_cast<int>(inputs.cols() - washout), tsne_params);
 
   const std::filesystem::path out(o.out_dir);
   std::filesystem::create_directories(out);
@@ -198,7 +212,6 @@ int run(const AnalyzeOptions& o) {
   }
   // Fig. 5.7 (b)-(f): each layer's states, one point per step after the washout (the
   // states before it still remember the zero initial state).
-  const auto washout = static_cast<Eigen::Index>(reservoir.config().washout_steps);
   for (int l = 0; l < reservoir.layer_count(); ++l) {
     EmbeddingTable t;
     t.name = "layer" + std::to_string(l + 1);

@@ -162,6 +162,10 @@ TEST_F(AnalyzeCli, DamagedLogAndMissingScenarioAreClearErrors) {
   const Output no_scenario = run((*dir_ / "flight.mcap").string() + " --out " + (*dir_ / "e").string());
   EXPECT_NE(no_scenario.exit_code, 0);
   EXPECT_NE(no_scenario.text.find("--scenario is required"), std::string::npos) << no_scenario.text;
+  const Output few_points = run(args("f", "--no-plots --perplexity 600"));  // ~500 snapshots
+  EXPECT_NE(few_points.exit_code, 0);
+  EXPECT_NE(few_points.text.find("t-SNE of the readout weights"), std::string::npos) << few_points.text;
+  EXPECT_NE(few_points.text.find("tsne.perplexity"), std::string::npos) << few_points.text;
 }
 
 }  // namespace
