@@ -8,4 +8,5 @@ trustfly_library(NAME analysis
     src/wind.cpp
     src/replay.cpp
     src/wind_neighbours.cpp
+    src/esp_settling.cpp
   DEPS trustfly::esn trustfly::tsne trustfly::params Eigen3::Eigen)

@@ -22,6 +22,7 @@
 #include "analyze_outputs.hpp"
 #include "analyze_plot.hpp"
 #include "commands.hpp"
+#include "tf/analysis/esp_settling.hpp"
 #include "tf/analysis/replay.hpp"
 #include "tf/analysis/wind.hpp"
 #include "tf/analysis/wind_neighbours.hpp"
@@ -164,25 +165,12 @@ int run(const AnalyzeOptions& o) {
   const esn::EspTrajectories esp = esn::esp_trajectories(reservoir, inputs, esp_options, o.esp_unit);
   const double esp_seconds = seconds_since(t0);
   write_esp_index_csv(out / "esp_index.csv", esp.report);
-  // Fig. 5.3 zoom: the trajectories up to twice the time after which every distance of
-  // every layer stays below 1e-6 of the largest initial one (at least 1 s), or the run.
+  // Fig. 5.3 zoom: up to twice the time the distances need to fall below 1e-6 of their
+  // start (at least 1 s), or the whole run if they never do.
+  const double t0_s = log.measured_time_s.front();
   double settled_s = log.measured_time_s.back();
-  {
-    double largest = 0.0;
-    for (const Eigen::MatrixXd& d : esp.distance) largest = std::max(largest, d.row(0).maxCoeff());
-    Eigen::Index last_above = -1;
-    for (const Eigen::MatrixXd& d : esp.distance) {
-      for (Eigen::Index k = d.rows() - 1; k > last_above; --k) {
-        if (d.row(k).maxCoeff() > 1e-6 * largest) {
-          last_above = k;
-          break;
-        }
-      }
-    }
-    if (last_above + 1 < static_cast<Eigen::Index>(log.measured_time_s.size())) {
-      const double t_settle = log.measured_time_s[static_cast<std::size_t>(last_above + 1)] - log.measured_time_s.front();
-      settled_s = std::min(settled_s, log.measured_time_s.front() + std::max(1.0, 2.0 * t_settle));
-    }
+  if (const auto t = analysis::esp_settling_time_s(esp, log.measured_time_s, 1e-6)) {
+    settled_s = std::min(settled_s, t0_s + std::max(1.0, 2.0 * (*t - t0_s)));
   }
   std::vector<plot::EspPanel> esp_panels;
   for (int l = 0; l < reservoir.layer_count(); ++l) {
@@ -268,7 +256,7 @@ int run(const AnalyzeOptions& o) {
   }
   if (!o.no_plots) {
     plot::run_gnuplot(out, "esp_trajectories.gp", plot::esp_script("esp_trajectories.png", esp_panels, o.esp_unit,
-                                                                        log.measured_time_s.front(), settled_s));
+                                                                        t0_s, settled_s));
     plot::run_gnuplot(out, "tsne.gp", plot::scatter_script("tsne.png", panels, wind.label));
     for (const plot::ScatterPanel& p : panels) {
       const std::string stem = p.csv.substr(0, p.csv.size() - 4);

@@ -14,7 +14,7 @@ target_link_libraries(write_esn_flight_log PRIVATE trustfly_test_esn_flight_log 
 trustfly_warnings(write_esn_flight_log)
 
 trustfly_test(NAME analysis_test
-  SOURCES replay_test.cpp wind_test.cpp wind_neighbours_test.cpp ${PROJECT_SOURCE_DIR}/services/trustfly/analyze_log.cpp
+  SOURCES replay_test.cpp wind_test.cpp wind_neighbours_test.cpp esp_settling_test.cpp ${PROJECT_SOURCE_DIR}/services/trustfly/analyze_log.cpp
   DEPS trustfly_test_esn_flight_log trustfly::analysis trustfly::scenario
   TIMEOUT 300)
 target_include_directories(analysis_test PRIVATE ${PROJECT_SOURCE_DIR}/services/trustfly)
