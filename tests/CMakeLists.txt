@@ -2,3 +2,6 @@
 foreach(area core math config deploy dynamics disturbance control trajectory esn dds bridge sim scenario integration mcap node foreign report plot)
   add_subdirectory(${area})
 endforeach()
+# Post-hoc analysis: t-SNE (libs/tsne) and `trustfly analyze` (libs/analysis).
+add_subdirectory(tsne)
+add_subdirectory(analysis)

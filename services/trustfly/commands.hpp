@@ -23,5 +23,7 @@ void register_up(CLI::App& app, const GlobalOptions& global, Action& action);
 void register_status(CLI::App& app, const GlobalOptions& global, Action& action);
 /// `trustfly report FILE --out DIR` (cmd_report.cpp).
 void register_report(CLI::App& app, Action& action);
+/// `trustfly analyze FILE --out DIR` (cmd_analyze.cpp).
+void register_analyze(CLI::App& app, Action& action);
 
 }  // namespace tf::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   tf::cli::register_up(app, global, action);
   tf::cli::register_status(app, global, action);
   tf::cli::register_report(app, action);
+  tf::cli::register_analyze(app, action);
 
   try {
     app.parse(argc, argv);
