@@ -28,6 +28,8 @@
 #include "tf/analysis/wind_neighbours.hpp"
 #include "tf/esn/esp_trajectories.hpp"
 #include "tf/scenario/scenario_loader.hpp"
+#include "tf/service/run_log.hpp"
+#include "tf/service/run_log_reader.hpp"
 #include "tf/sim/learning_controller.hpp"
 #include "tf/tsne/tsne.hpp"
 
@@ -117,11 +119,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 int run(const AnalyzeOptions& o) {
-  if (o.scenario.empty()) {
-    throw std::runtime_error(
-        "--scenario is required: the ESN configuration comes from the scenario file (reading it from the log's "
-        "MCAP metadata is not implemented yet)");
-  }
   tsne::TsneParams tsne_params;
   tsne_params.perplexity = o.perplexity;
   tsne_params.iterations = o.iterations;
@@ -139,14 +136,24 @@ int run(const AnalyzeOptions& o) {
   esp_options.validate();
   const analysis::WindMeasure wind_measure = analysis::parse_wind_measure(o.wind);
 
-  const sim::ScenarioSpec spec = scenario::load_scenario(o.scenario);
+  // The scenario (its ESN configuration) and the run seed: as given, else from the log's
+  // "trustfly_run" metadata, which trustfly sim --out and the logger under trustfly up record.
+  std::optional<service::RunDescription> recorded;
+  if (o.scenario.empty()) {
+    recorded = service::read_run_description(o.file);
+    if (!recorded)
+      throw std::runtime_error(o.file + ": no trustfly_run metadata (scenario) in the log; pass --scenario FILE");
+  }
+  const sim::ScenarioSpec spec =
+      recorded ? service::rebuild_scenario(*recorded, std::filesystem::path(o.out_dir) / "scenario", o.file)
+               : scenario::load_scenario(o.scenario);
   const DecodedLog decoded = read_flight_log(o.file, spec.vehicle_id);
   const analysis::FlightLog& log = decoded.flight;
   if (log.measured.empty()) {
     throw std::runtime_error(o.file + ": trustfly/state/measured: no samples for vehicle " +
                              std::to_string(spec.vehicle_id));
   }
-  const std::uint64_t run_seed = o.run_seed.value_or(spec.seed);
+  const std::uint64_t run_seed = o.run_seed.value_or(recorded ? recorded->seed : spec.seed);
   const esn::DeepReservoir reservoir = matching_reservoir(spec, log, run_seed);
   const Eigen::MatrixXd inputs = analysis::reservoir_inputs(log);
   const std::vector<Eigen::MatrixXd> states = analysis::layer_states(reservoir, inputs);
@@ -228,7 +235,7 @@ int run(const AnalyzeOptions& o) {
   std::ostringstream summary;
   summary << "log:        " << o.file << " (" << log.measured.size() << " measured states, " << log.snapshots.size()
           << " weight snapshots, " << log.disturbances.size() << " wrenches)\n"
-          << "scenario:   " << o.scenario << ", run seed " << run_seed << ", reservoir fingerprint "
+          << "scenario:   " << (recorded ? spec.name + " (from the log's metadata)" : o.scenario) << ", run seed " << run_seed << ", reservoir fingerprint "
           << analysis::hex_fingerprint(reservoir.fingerprint()) << " (matches the snapshots)\n"
           << "wind:       " << wind.label << " [" << wind.column << "]"
           << (wind.components.empty() ? "" : " from components " + wind.components) << "\n"
@@ -282,7 +289,8 @@ void register_analyze(CLI::App& app, Action& action) {
                  "layer states by wind (Fig. 5.7)");
   cmd->add_option("file", o->file, "MCAP log of an esn flight")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out_dir, "output directory (CSV, PNG, summary.txt)")->required();
-  cmd->add_option("--scenario", o->scenario, "the scenario the log was flown with (its esn settings)");
+  cmd->add_option("--scenario", o->scenario,
+                  "the scenario the log was flown with (its esn settings); default: the log's trustfly_run metadata");
   cmd->add_option("--run-seed", o->run_seed, "run seed of the flight (default: the scenario's 'seed')");
   cmd->add_option("--seed", o->seed, "seed of the analysis (t-SNE initialisation, ESP initial states)")
       ->capture_default_str();

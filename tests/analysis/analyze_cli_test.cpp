@@ -3,6 +3,8 @@
 // fingerprint error and a damaged file.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -149,6 +151,20 @@ TEST_F(AnalyzeCli, WrongRunSeedNamesTheFingerprintsAndTheMatchingSeed) {
   EXPECT_NE(o.text.find("pass --run-seed 3"), std::string::npos) << o.text;
 }
 
+TEST_F(AnalyzeCli, ScenarioAndRunSeedComeFromTheMetadataOfASimLog) {
+  // trustfly sim --out records the scenario and seed; analyze needs nothing else, and the
+  // reservoir it rebuilds from them matches the logged snapshots' fingerprint.
+  const fs::path sim_dir = *dir_ / "sim";
+  const std::string sim = binary("services/trustfly/trustfly") + " --log-level warn sim " +
+                          source("configs/scenarios/thesis-5.6.3.yaml") +
+                          " --controller esn --seeds 1 --seed 2 --duration 4 --out " + sim_dir.string() + " > /dev/null";
+  ASSERT_EQ(std::system(sim.c_str()), 0) << sim;
+  const Output out = run((sim_dir / "run.mcap").string() + " --out " + (*dir_ / "m").string() + " --no-plots");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  const std::string summary = slurp(*dir_ / "m" / "summary.txt");
+  EXPECT_NE(summary.find("run seed 2"), std::string::npos) << summary;
+}
+
 TEST_F(AnalyzeCli, DamagedLogAndMissingScenarioAreClearErrors) {
   const std::string bytes = slurp(*dir_ / "flight.mcap");
   {
@@ -161,7 +177,9 @@ TEST_F(AnalyzeCli, DamagedLogAndMissingScenarioAreClearErrors) {
   EXPECT_NE(damaged.text.find("cut.mcap"), std::string::npos) << damaged.text;
   const Output no_scenario = run((*dir_ / "flight.mcap").string() + " --out " + (*dir_ / "e").string());
   EXPECT_NE(no_scenario.exit_code, 0);
-  EXPECT_NE(no_scenario.text.find("--scenario is required"), std::string::npos) << no_scenario.text;
+  // This log carries no scenario metadata (the test writer records topics only).
+  EXPECT_NE(no_scenario.text.find("no trustfly_run metadata"), std::string::npos) << no_scenario.text;
+  EXPECT_NE(no_scenario.text.find("pass --scenario"), std::string::npos) << no_scenario.text;
   const Output few_points = run(args("f", "--no-plots --perplexity 600"));  // ~500 snapshots
   EXPECT_NE(few_points.exit_code, 0);
   EXPECT_NE(few_points.text.find("t-SNE of the readout weights"), std::string::npos) << few_points.text;

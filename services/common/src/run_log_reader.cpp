@@ -24,12 +24,21 @@ struct StepSamples {
 
 }  // namespace
 
+std::optional<RunDescription> run_description_of(const mcap::Reader& reader, const std::string& file) {
+  for (const auto& record : reader.metadata())
+    if (record.name == kRunMetadataName) return run_description(record.metadata, file);
+  return std::nullopt;
+}
+
+std::optional<RunDescription> read_run_description(const std::string& file) {
+  return run_description_of(mcap::Reader(file), file);
+}
+
 LoggedRun read_run_log(const std::string& file) {
   LoggedRun out;
   out.file = file;
   mcap::Reader reader(file);
-  for (const auto& record : reader.metadata())
-    if (record.name == kRunMetadataName) out.run = run_description(record.metadata, file);
+  out.run = run_description_of(reader, file);
 
   std::map<std::uint64_t, StepSamples> steps;
   std::optional<std::uint32_t> vehicle;

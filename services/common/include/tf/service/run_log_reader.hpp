@@ -56,4 +56,7 @@ struct LoggedRun {
 /// trustfly/state/true) throw naming the file and, for record damage, the offset.
 LoggedRun read_run_log(const std::string& file);
 
+/// Only the "trustfly_run" metadata of a log (none when it was not recorded).
+std::optional<RunDescription> read_run_description(const std::string& file);
+
 }  // namespace tf::service
