@@ -31,14 +31,7 @@ using std::chrono::nanoseconds;
 nanoseconds seconds_ns(double s) { return std::chrono::duration_cast<nanoseconds>(std::chrono::duration<double>(s)); }
 
 esn::StateSample sample_of(const trustfly_VehicleState& m) {
-  const dynamics::RigidBodyState x = bridge::rigid_body_state(m);
-  esn::StateSample s;
-  s.step = m.step;
-  s.position_ned_m = x.position_ned_m;
-  s.velocity_ned_mps = x.velocity_ned_mps;
-  s.R_ned_from_body = x.R_ned_from_body;
-  s.angular_velocity_body_radps = x.angular_velocity_body_radps;
-  return s;
+  return sim::esn_state_sample(m.step, bridge::rigid_body_state(m));
 }
 
 struct LearnerEndpoints {

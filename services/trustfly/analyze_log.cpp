@@ -3,9 +3,11 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "tf/bridge/messages.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/topic_table.hpp"
 #include "tf/mcap/reader.hpp"
+#include "tf/sim/learning_controller.hpp"
 
 namespace tf::cli {
 namespace {
@@ -13,15 +15,7 @@ namespace {
 Eigen::Vector3d vec3(const double (&v)[3]) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 esn::StateSample state_sample(const trustfly_VehicleState& m) {
-  esn::StateSample s;
-  s.step = m.step;
-  s.position_ned_m = vec3(m.position_ned_m);
-  s.velocity_ned_mps = vec3(m.velocity_ned_mps);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) s.R_ned_from_body(r, c) = m.R_ned_from_body_rowmajor[3 * r + c];
-  }
-  s.angular_velocity_body_radps = vec3(m.angular_velocity_body_radps);
-  return s;
+  return sim::esn_state_sample(m.step, bridge::rigid_body_state(m));
 }
 
 analysis::LoggedSnapshot snapshot(const trustfly_EsnWeightSnapshot& m) {

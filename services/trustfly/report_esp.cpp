@@ -1,6 +1,7 @@
 #include "report_esp.hpp"
 
 #include "tf/esn/quadrotor_io.hpp"
+#include "tf/sim/learning_controller.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace tf::cli {
@@ -29,13 +30,7 @@ std::optional<esn::EspReport> esp_index_of_run(const sim::ScenarioSpec& spec, co
   for (std::size_t k = 0; k < run.rows.size(); ++k) {
     const auto& row = run.rows[k];
     const dynamics::RigidBodyState& x = run.has_measured ? row.measured : row.truth;
-    esn::StateSample sample;
-    sample.step = row.step;
-    sample.position_ned_m = x.position_ned_m;
-    sample.velocity_ned_mps = x.velocity_ned_mps;
-    sample.R_ned_from_body = x.R_ned_from_body;
-    sample.angular_velocity_body_radps = x.angular_velocity_body_radps;
-    esn::encode_input(sample, inputs.col(static_cast<Eigen::Index>(k)));
+    esn::encode_input(sim::esn_state_sample(row.step, x), inputs.col(static_cast<Eigen::Index>(k)));
   }
   return esn::esp_index(reservoir, inputs, esn::EspOptions{});
 }

@@ -98,14 +98,18 @@ LearningController::LearningController(std::unique_ptr<control::Controller> base
   limits_.validate();
 }
 
-esn::StateSample LearningController::sample_of(const dynamics::RigidBodyState& state) const {
+esn::StateSample esn_state_sample(std::uint64_t step, const dynamics::RigidBodyState& state) {
   esn::StateSample s;
-  s.step = next_step_;
+  s.step = step;
   s.position_ned_m = state.position_ned_m;
   s.velocity_ned_mps = state.velocity_ned_mps;
   s.R_ned_from_body = state.R_ned_from_body;
   s.angular_velocity_body_radps = state.angular_velocity_body_radps;
   return s;
+}
+
+esn::StateSample LearningController::sample_of(const dynamics::RigidBodyState& state) const {
+  return esn_state_sample(next_step_, state);
 }
 
 esn::SnapshotVerdict LearningController::offer_snapshot(const esn::SnapshotView& snapshot) {

@@ -46,6 +46,11 @@
 
 namespace tf::sim {
 
+/// The ESN's view of a vehicle state at `step` (its input u = [p_z, v, eta, w] is built
+/// from this by esn::encode_input). One conversion for the controller, the learner
+/// service and the log tools, so they drive the reservoir with the same numbers.
+esn::StateSample esn_state_sample(std::uint64_t step, const dynamics::RigidBodyState& state);
+
 /// Everything of the learning controller except the base law. The reservoir seed is
 /// the run's (learner_seed(run_seed)), set by the controller factory.
 struct LearningControllerParams {
