@@ -10,3 +10,4 @@ trustfly_library(NAME dds
           src/endpoint.cpp src/raw.cpp src/cdr_codec.cpp src/matched.cpp src/discovery.cpp src/compatibility.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp
   DEPS trustfly::idl CycloneDDS::ddsc
   PRIVATE_DEPS spdlog::spdlog)
+target_sources(trustfly_dds PRIVATE src/qos_metadata.cpp)  # QoS <-> MCAP channel metadata (logger, replay)

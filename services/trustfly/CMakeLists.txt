@@ -4,3 +4,4 @@ trustfly_warnings(trustfly)
 install(TARGETS trustfly RUNTIME DESTINATION bin)
 target_sources(trustfly PRIVATE cmd_log.cpp)  # trustfly log info|recover
 target_link_libraries(trustfly PRIVATE trustfly::mcap)
+target_sources(trustfly PRIVATE cmd_replay.cpp replay_plan.cpp replay_player.cpp)  # trustfly replay

@@ -13,3 +13,6 @@ add_dependencies(logger_test trustfly-logger trustfly trustfly-plant trustfly-di
 
 trustfly_test(NAME up_test SOURCES up_test.cpp LABELS integration TIMEOUT 300)
 add_dependencies(up_test trustfly trustfly-plant trustfly-disturbance trustfly-controller)
+
+trustfly_test(NAME replay_test SOURCES replay_test.cpp DEPS trustfly::mcap trustfly::dds LABELS integration TIMEOUT 300)
+add_dependencies(replay_test trustfly-logger trustfly trustfly-plant trustfly-disturbance trustfly-controller)

@@ -144,38 +144,40 @@ void Reader::read_summary() {
 }
 
 void Reader::for_each_message(const MessageCallback& callback) const {
+  for (const auto& ci : summary_.chunk_indexes) for_each_message_in_chunk(ci, callback);
+}
+
+void Reader::for_each_message_in_chunk(const ChunkIndex& ci, const MessageCallback& callback) const {
   const FileSource& f = *file_;
   std::vector<std::byte> bytes;
-  for (const auto& ci : summary_.chunk_indexes) {
-    f.read(ci.chunk_start_offset, ci.chunk_length, bytes, "Chunk record");
-    if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(Opcode::kChunk) ||
-        le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != ci.chunk_length)
-      throw FormatError(f.name(), ci.chunk_start_offset,
-                        "ChunkIndex points to a " + opcode_name(static_cast<std::uint8_t>(bytes[0])) +
-                            " record, not a Chunk of " + std::to_string(ci.chunk_length) + " bytes");
-    ByteCursor c(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes),
-                 ci.chunk_start_offset + kRecordPrefixBytes, f.name(), "Chunk");
-    const detail::ChunkHeader h = detail::parse_chunk(c);
-    if (!h.compression.empty())
-      throw FormatError(f.name(), ci.chunk_start_offset, "Chunk compression '" + h.compression + "' is not supported");
-    if (h.uncompressed_crc != 0 && crc32(h.records) != h.uncompressed_crc)
-      throw FormatError(f.name(), ci.chunk_start_offset,
-                        "corrupted: Chunk CRC " + hex32(crc32(h.records)) + " differs from the stored " +
-                            hex32(h.uncompressed_crc));
-    ByteCursor records = c.nested(h.records, "Chunk records");
-    while (!records.at_end()) {
-      const std::uint64_t at = records.offset();
-      const std::uint8_t opcode = records.u8("opcode");
-      const std::uint64_t length = records.u64("length");
-      ByteCursor r = records.nested(records.take(length, opcode_name(opcode) + " record in chunk"), opcode_name(opcode));
-      if (static_cast<Opcode>(opcode) != Opcode::kMessage) continue;
-      const MessageView m = detail::parse_message(r);
-      const auto channel = summary_.channels.find(m.channel_id);
-      if (channel == summary_.channels.end())
-        throw FormatError(f.name(), at,
-                          "Message on channel " + std::to_string(m.channel_id) + ", which the summary does not hold");
-      callback(channel->second, m);
-    }
+  f.read(ci.chunk_start_offset, ci.chunk_length, bytes, "Chunk record");
+  if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(Opcode::kChunk) ||
+      le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != ci.chunk_length)
+    throw FormatError(f.name(), ci.chunk_start_offset,
+                      "ChunkIndex points to a " + opcode_name(static_cast<std::uint8_t>(bytes[0])) +
+                          " record, not a Chunk of " + std::to_string(ci.chunk_length) + " bytes");
+  ByteCursor c(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes), ci.chunk_start_offset + kRecordPrefixBytes,
+               f.name(), "Chunk");
+  const detail::ChunkHeader h = detail::parse_chunk(c);
+  if (!h.compression.empty())
+    throw FormatError(f.name(), ci.chunk_start_offset, "Chunk compression '" + h.compression + "' is not supported");
+  if (h.uncompressed_crc != 0 && crc32(h.records) != h.uncompressed_crc)
+    throw FormatError(f.name(), ci.chunk_start_offset,
+                      "corrupted: Chunk CRC " + hex32(crc32(h.records)) + " differs from the stored " +
+                          hex32(h.uncompressed_crc));
+  ByteCursor records = c.nested(h.records, "Chunk records");
+  while (!records.at_end()) {
+    const std::uint64_t at = records.offset();
+    const std::uint8_t opcode = records.u8("opcode");
+    const std::uint64_t length = records.u64("length");
+    ByteCursor r = records.nested(records.take(length, opcode_name(opcode) + " record in chunk"), opcode_name(opcode));
+    if (static_cast<Opcode>(opcode) != Opcode::kMessage) continue;
+    const MessageView m = detail::parse_message(r);
+    const auto channel = summary_.channels.find(m.channel_id);
+    if (channel == summary_.channels.end())
+      throw FormatError(f.name(), at,
+                        "Message on channel " + std::to_string(m.channel_id) + ", which the summary does not hold");
+    callback(channel->second, m);
   }
 }
 

@@ -47,6 +47,9 @@ class Reader {
   /// Every message, chunk by chunk in file order (through the chunk indexes), each chunk's
   /// CRC checked. The data span is valid during the call only.
   void for_each_message(const MessageCallback& callback) const;
+  /// The messages of one chunk of summary().chunk_indexes, in the order they are stored,
+  /// after checking the chunk's CRC (for readers that merge chunks by log time).
+  void for_each_message_in_chunk(const ChunkIndex& chunk, const MessageCallback& callback) const;
 
  private:
   void read_summary();

@@ -1,0 +1,153 @@
+// `trustfly replay FILE [--topics REGEX] [--rate X | --fast] [--loop] [--start-offset S]`:
+// republishes a log written by trustfly-logger on the live topics, each with the QoS its
+// channel metadata records, in log-time order and with the recorded source timestamps
+// (so readers ordering by source timestamp see the original order). docs/replay.md.
+#include <signal.h>
+
+#include <atomic>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "replay_plan.hpp"
+#include "replay_player.hpp"
+#include "tf/dds/participant.hpp"
+#include "tf/mcap/reader.hpp"
+
+namespace tf::cli {
+namespace {
+
+struct ReplayOptions {
+  std::string file;
+  std::string topics;
+  PlayerOptions player;
+  std::uint32_t domain_id = 0;
+  std::string dds_config;
+  bool json = false;
+};
+
+std::atomic<int> g_stop_signal{0};
+
+void on_stop_signal(int signal) { g_stop_signal.store(signal); }
+
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+std::string json_string(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string mode_text(const PlayerOptions& o) {
+  if (o.fast) return "fast";
+  char text[32];
+  std::snprintf(text, sizeof text, "%gx", o.rate);
+  return text;
+}
+
+void print_summary(const ReplayOptions& o, const ReplayResult& r, const std::vector<std::string>& without_readers) {
+  const double per_s = r.wall_s > 0 ? static_cast<double>(r.messages) / r.wall_s : 0.0;
+  const double mb_per_s = r.wall_s > 0 ? static_cast<double>(r.bytes) / r.wall_s / 1e6 : 0.0;
+  const double speed = r.wall_s > 0 ? r.log_span_s / r.wall_s : 0.0;
+  std::ostringstream out;
+  if (o.json) {
+    out << "{\"file\": " << json_string(o.file) << ", \"mode\": " << json_string(mode_text(o.player))
+        << ", \"messages\": " << r.messages << ", \"bytes\": " << r.bytes << ", \"wall_s\": " << r.wall_s
+        << ", \"log_span_s\": " << r.log_span_s << ", \"loops\": " << r.loops << ", \"messages_per_s\": " << per_s
+        << ", \"mb_per_s\": " << mb_per_s << ", \"speed\": " << speed
+        << ", \"stopped_by_signal\": " << (r.stopped ? "true" : "false") << ", \"topics\": [";
+    for (std::size_t i = 0; i < r.topics.size(); ++i) {
+      const auto& t = r.topics[i];
+      out << (i ? ", " : "") << "{\"topic\": " << json_string(t.topic) << ", \"messages\": " << t.messages
+          << ", \"bytes\": " << t.bytes << ", \"readers\": " << t.readers << "}";
+    }
+    out << "], \"without_readers\": [";
+    for (std::size_t i = 0; i < without_readers.size(); ++i) out << (i ? ", " : "") << json_string(without_readers[i]);
+    out << "]}\n";
+  } else {
+    char line[512];
+    std::snprintf(line, sizeof line, "%-46s %10s %12s %8s\n", "TOPIC", "MESSAGES", "BYTES", "READERS");
+    out << line;
+    for (const auto& t : r.topics) {
+      std::snprintf(line, sizeof line, "%-46s %10llu %12llu %8u\n", t.topic.c_str(),
+                    static_cast<unsigned long long>(t.messages), static_cast<unsigned long long>(t.bytes), t.readers);
+      out << line;
+    }
+    std::snprintf(line, sizeof line,
+                  "replayed %llu messages (%.2f MB) in %.3f s (%s): %.0f messages/s, %.2f MB/s, %.2fx recorded time "
+                  "(%.3f s of log time, %u pass(es))%s\n",
+                  static_cast<unsigned long long>(r.messages), static_cast<double>(r.bytes) / 1e6, r.wall_s,
+                  mode_text(o.player).c_str(), per_s, mb_per_s, speed, r.log_span_s, r.loops,
+                  r.stopped ? "; stopped by signal" : "");
+    out << line;
+  }
+  std::fputs(out.str().c_str(), stdout);
+  std::fflush(stdout);
+}
+
+int replay(const ReplayOptions& o) {
+  install_stop_handlers();
+  const auto stop_requested = [] { return g_stop_signal.load() != 0; };
+  const mcap::Reader reader(o.file);
+  const ReplayPlan plan = plan_replay(reader.summary(), o.file, o.topics);
+  for (const auto& topic : plan.filtered_out) spdlog::warn("skipping '{}': not selected by --topics", topic);
+  const double span_s = static_cast<double>(plan.log_end_ns - plan.log_start_ns) * 1e-9;
+  if (reader.summary().statistics && o.player.start_offset_s > span_s)
+    throw std::invalid_argument("--start-offset " + std::to_string(o.player.start_offset_s) + " s is past the end of " +
+                                o.file + " (" + std::to_string(span_s) + " s of log time)");
+
+  dds::Participant participant({o.domain_id, o.dds_config});
+  Player player(participant, plan, o.player);
+  const auto without_readers = player.wait_for_readers(stop_requested);
+  for (const auto& topic : without_readers)
+    spdlog::warn("'{}' has fewer than {} matched reader(s) after {} s; its samples may reach no one", topic,
+                 o.player.wait_for_readers, o.player.wait_timeout_s);
+  spdlog::info("replaying {} channel(s) of {} ({}, DDS domain {})", plan.channels.size(), o.file,
+               mode_text(o.player), o.domain_id);
+  const ReplayResult result = player.run(reader, stop_requested);
+  print_summary(o, result, without_readers);
+  return 0;
+}
+
+}  // namespace
+
+void register_replay(CLI::App& app, Action& action) {
+  auto o = std::make_shared<ReplayOptions>();
+  auto* cmd = app.add_subcommand("replay", "republish a recorded MCAP log on the live topics with its recorded QoS");
+  cmd->add_option("file", o->file, "MCAP file written by trustfly-logger")->required();
+  cmd->add_option("--topics", o->topics, "replay only topics whose whole name matches this regex (ECMAScript)");
+  cmd->add_option("--rate", o->player.rate, "playback speed, x recorded time")->capture_default_str();
+  cmd->add_flag("--fast", o->player.fast,
+                "as fast as reliable delivery allows: wait for the readers' acknowledgements every --batch messages");
+  cmd->add_flag("--loop", o->player.loop, "start over at the end until SIGINT/SIGTERM (source times move on)");
+  cmd->add_option("--start-offset", o->player.start_offset_s, "skip the first S seconds of log time")
+      ->capture_default_str();
+  cmd->add_option("--wait-for-readers", o->player.wait_for_readers,
+                  "readers each replayed topic should have before starting (0: do not wait)")
+      ->capture_default_str();
+  cmd->add_option("--wait-timeout", o->player.wait_timeout_s, "how long to wait for those readers, s")
+      ->capture_default_str();
+  cmd->add_option("--batch", o->player.batch, "--fast: messages between acknowledgement waits")->capture_default_str();
+  cmd->add_option("--ack-timeout", o->player.ack_timeout_s,
+                  "longest wait for the readers' acknowledgements (or a blocked write), s")
+      ->capture_default_str();
+  cmd->add_option("--domain", o->domain_id, "DDS domain id")->capture_default_str();
+  cmd->add_option("--dds-config", o->dds_config,
+                  "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
+  cmd->add_flag("--json", o->json, "print the summary as one JSON object");
+  cmd->callback([&action, o] { action = [o] { return replay(*o); }; });
+}
+
+}  // namespace tf::cli

@@ -1,0 +1,211 @@
+#include "replay_player.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "tf/dds/raw.hpp"
+#include "tf/mcap/log_time_order.hpp"
+
+namespace tf::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kStopCheck = std::chrono::milliseconds(50);  // how often blocking waits look at the stop request
+
+std::chrono::nanoseconds seconds_ns(double s) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
+}
+
+void require_range(bool ok, const std::string& field, const std::string& expected, double got) {
+  if (!ok) throw std::invalid_argument("replay option " + field + ": expected " + expected + ", got " + std::to_string(got));
+}
+
+/// The first two bytes of the encapsulation header: 0x0000 CDR_BE or 0x0001 CDR_LE, the
+/// XCDR1 (PLAIN_CDR) that Cyclone writes for trustfly's @final types.
+bool is_plain_cdr(std::span<const std::byte> cdr) {
+  return cdr.size() >= 4 && cdr[0] == std::byte{0} && (cdr[1] == std::byte{0} || cdr[1] == std::byte{1});
+}
+
+}  // namespace
+
+void PlayerOptions::validate() const {
+  require_range(rate > 0.0 && rate <= 1e6, "--rate", "a speed factor in (0, 1e6]", rate);
+  require_range(start_offset_s >= 0.0 && start_offset_s <= 1e9, "--start-offset", "0 .. 1e9 s", start_offset_s);
+  require_range(wait_for_readers <= 1000, "--wait-for-readers", "0 .. 1000 readers", wait_for_readers);
+  require_range(wait_timeout_s >= 0.0 && wait_timeout_s <= 3600.0, "--wait-timeout", "0 .. 3600 s", wait_timeout_s);
+  require_range(batch >= 1 && batch <= 1'000'000, "--batch", "1 .. 1000000 messages", batch);
+  require_range(ack_timeout_s > 0.0 && ack_timeout_s <= 3600.0, "--ack-timeout", "(0, 3600] s", ack_timeout_s);
+}
+
+struct Player::Slot {
+  Slot(const dds::Participant& participant, const ReplayChannel& c, const dds::QosOverrides& overrides)
+      : spec(c.spec), writer(participant, spec, overrides), result{c.topic, 0, 0, 0}, has_messages(c.messages_in_file > 0) {}
+  dds::TopicSpec spec;  // the writer keeps a pointer to it: declared first, destroyed last
+  dds::RawWriter writer;
+  TopicResult result;
+  bool has_messages;
+  bool written_since_ack = false;
+
+  std::uint32_t matched_readers() const {
+    dds_publication_matched_status_t s{};
+    dds::check(dds_get_publication_matched_status(writer.handle(), &s), "reading the matched status of " + result.topic);
+    return s.current_count;
+  }
+};
+
+Player::Player(const dds::Participant& participant, const ReplayPlan& plan, const PlayerOptions& options)
+    : plan_(plan), options_(options), by_channel_(std::numeric_limits<std::uint16_t>::max() + 1u, nullptr) {
+  options_.validate();
+  dds::QosOverrides overrides;
+  overrides.history_depth = 0;  // keep all (see the header); the recorded depth stays in the metadata
+  overrides.max_blocking = seconds_ns(options_.ack_timeout_s);
+  for (const auto& c : plan.channels) {
+    slots_.push_back(std::make_unique<Slot>(participant, c, overrides));
+    by_channel_[c.channel_id] = slots_.back().get();
+  }
+}
+
+Player::~Player() = default;
+
+std::vector<std::string> Player::wait_for_readers(const std::function<bool()>& stop_requested) {
+  const auto give_up = Clock::now() + seconds_ns(options_.wait_timeout_s);
+  std::vector<std::string> short_of_readers;
+  for (auto& s : slots_) {
+    if (!s->has_messages || options_.wait_for_readers == 0) continue;
+    while (s->matched_readers() < options_.wait_for_readers && Clock::now() < give_up && !stop_requested()) {
+      const auto left = std::min<Clock::duration>(give_up - Clock::now(), kStopCheck);
+      s->writer.wait_for_readers(options_.wait_for_readers, std::max<Clock::duration>(left, Clock::duration::zero()));
+    }
+  }
+  for (auto& s : slots_) {
+    s->result.readers = s->matched_readers();
+    if (s->has_messages && s->result.readers < options_.wait_for_readers) short_of_readers.push_back(s->result.topic);
+  }
+  return short_of_readers;
+}
+
+bool Player::wait_for_acks(const std::vector<Slot*>& slots, double timeout_s, bool throw_on_timeout,
+                           const std::function<bool()>& stop_requested) {
+  const auto give_up = Clock::now() + seconds_ns(timeout_s);
+  for (Slot* s : slots) {
+    while (true) {
+      const auto slice = std::min<Clock::duration>(give_up - Clock::now(), kStopCheck);
+      const dds_return_t rc = dds_wait_for_acks(s->writer.handle(), std::max<std::int64_t>(slice.count(), 0));
+      if (rc == DDS_RETCODE_OK) break;
+      if (rc != DDS_RETCODE_TIMEOUT) dds::check(rc, "waiting for acknowledgements on '" + s->result.topic + "'");
+      if (stop_requested()) return false;
+      if (Clock::now() < give_up) continue;
+      if (!throw_on_timeout) return false;
+      throw std::runtime_error("topic '" + s->result.topic + "': the matched readers did not acknowledge within " +
+                                 std::to_string(timeout_s) + " s (--ack-timeout); a reader is not keeping up or hung");
+    }
+    s->written_since_ack = false;
+  }
+  return true;
+}
+
+ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>& stop_requested) {
+  ReplayResult out;
+  const auto offset_ns = static_cast<std::uint64_t>(options_.start_offset_s * 1e9);
+  std::uint64_t first_log_ns = plan_.log_start_ns;
+  if (!reader.summary().statistics) {  // no Statistics record: the first chunk's start
+    first_log_ns = std::numeric_limits<std::uint64_t>::max();
+    for (const auto& ci : reader.summary().chunk_indexes) first_log_ns = std::min(first_log_ns, ci.message_start_time_ns);
+  }
+  mcap::LogTimeOrder order(reader, first_log_ns + offset_ns);
+  std::vector<Slot*> pending;  // written since the last acknowledgement wait
+
+  // Loop n republishes with the source timestamps shifted by n x (the first pass's span
+  // + 1 ns), so readers ordering by source timestamp take every pass as newer.
+  std::uint64_t publish_min = std::numeric_limits<std::uint64_t>::max(), publish_max = 0, shift_ns = 0;
+  std::uint32_t batch_count = 0;
+  std::uint64_t sent_this_pass = 0;
+  std::optional<std::uint64_t> pass_first_log_ns;
+  std::uint64_t pass_last_log_ns = 0;
+  Clock::time_point pass_wall_start;
+  std::optional<Clock::time_point> first_write;
+
+  while (true) {
+    if (stop_requested()) {
+      out.stopped = true;
+      break;
+    }
+    const std::optional<mcap::MessageView> m = order.next();
+    if (!m) {
+      if (pass_first_log_ns) out.log_span_s += static_cast<double>(pass_last_log_ns - *pass_first_log_ns) * 1e-9;
+      if (sent_this_pass > 0) ++out.loops;
+      if (!options_.loop || sent_this_pass == 0) break;
+      order.rewind();
+      shift_ns += publish_max - publish_min + 1;
+      sent_this_pass = 0;
+      pass_first_log_ns.reset();
+      continue;
+    }
+    Slot* slot = slot_of(m->channel_id);
+    if (slot == nullptr) continue;  // filtered out by --topics
+    if (!pass_first_log_ns) {
+      pass_first_log_ns = m->log_time_ns;
+      pass_wall_start = Clock::now();
+    }
+    pass_last_log_ns = m->log_time_ns;
+    if (!options_.fast) {
+      // Due at the recorded distance from the pass's first message, scaled by --rate.
+      const auto due = pass_wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                             static_cast<double>(m->log_time_ns - *pass_first_log_ns) * 1e-9 / options_.rate));
+      while (Clock::now() < due && !stop_requested()) std::this_thread::sleep_until(std::min(due, Clock::now() + kStopCheck));
+      if (stop_requested()) {
+        out.stopped = true;
+        break;
+      }
+    }
+    if (!is_plain_cdr(m->data))
+      throw std::runtime_error("topic '" + slot->result.topic + "': message " + std::to_string(m->sequence) +
+                               " (log time " + std::to_string(m->log_time_ns) + " ns) is not XCDR1 data (" +
+                               std::to_string(m->data.size()) + " bytes, header must be 00 00 or 00 01)");
+    if (out.loops == 0) {
+      publish_min = std::min(publish_min, m->publish_time_ns);
+      publish_max = std::max(publish_max, m->publish_time_ns);
+    }
+    const std::uint64_t publish_ns = m->publish_time_ns + shift_ns;
+    if (publish_ns > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+      throw std::runtime_error("topic '" + slot->result.topic + "': publish time " + std::to_string(publish_ns) +
+                               " ns does not fit a DDS timestamp");
+    if (!first_write) first_write = Clock::now();
+    slot->writer.write(m->data, static_cast<std::int64_t>(publish_ns));
+    ++slot->result.messages;
+    slot->result.bytes += m->data.size();
+    ++sent_this_pass;
+    if (!slot->written_since_ack) {
+      slot->written_since_ack = true;
+      pending.push_back(slot);
+    }
+    if (options_.fast && ++batch_count >= options_.batch) {
+      wait_for_acks(pending, options_.ack_timeout_s, true, stop_requested);
+      pending.clear();
+      batch_count = 0;
+    }
+  }
+  // Deliver what was written before the writers go away (at most 2 s when stopping).
+  std::vector<Slot*> all;
+  for (auto& s : slots_) all.push_back(s.get());
+  if (out.stopped) {
+    wait_for_acks(all, std::min(2.0, options_.ack_timeout_s), false, [] { return false; });
+  } else {
+    wait_for_acks(all, options_.ack_timeout_s, true, stop_requested);
+  }
+  const auto end = Clock::now();
+  out.wall_s = first_write ? std::chrono::duration<double>(end - *first_write).count() : 0.0;
+  for (const auto& s : slots_) {
+    out.topics.push_back(s->result);
+    out.messages += s->result.messages;
+    out.bytes += s->result.bytes;
+  }
+  return out;
+}
+
+}  // namespace tf::cli

@@ -1,0 +1,271 @@
+// `trustfly replay` against real processes: a three-service lockstep run recorded by one
+// logger, replayed with --fast into a second logger, arrives complete (the same CDR
+// bytes, source timestamps and per-topic order); --topics and --start-offset select what
+// they say; --rate never runs faster than asked; bad files and topics fail clearly.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include "logger_harness.hpp"
+#include "tf/dds/cdr_codec.hpp"
+#include "tf/dds/qos_metadata.hpp"
+#include "tf/mcap/reader.hpp"
+#include "tf/mcap/writer.hpp"
+
+using namespace std::chrono_literals;
+using tf::testing::binary_path;
+using tf::testing::ChildProcess;
+using tf::testing::logger_command;
+using tf::testing::source_path;
+using tf::testing::temp_path;
+
+namespace {
+
+struct Recorded {
+  std::uint64_t log_time_ns;
+  std::uint64_t publish_time_ns;
+  std::vector<std::byte> cdr;
+};
+using ByTopic = std::map<std::string, std::vector<Recorded>>;
+
+ByTopic read_by_topic(const std::filesystem::path& file) {
+  ByTopic out;
+  tf::mcap::Reader reader(file);
+  reader.for_each_message([&](const tf::mcap::Channel& c, const tf::mcap::MessageView& m) {
+    out[c.topic].push_back({m.log_time_ns, m.publish_time_ns, {m.data.begin(), m.data.end()}});
+  });
+  return out;
+}
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout, then stderr when asked
+};
+
+CommandResult run(const std::string& command) {
+  CommandResult r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string trustfly() { return binary_path("services/trustfly/trustfly"); }
+
+std::uint64_t json_number(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no " << key << " in " << json;
+    return 0;
+  }
+  return std::stoull(json.substr(at + key.size() + 4));
+}
+
+// The streams of a lockstep run; heartbeats are left out (the second logger publishes its own).
+const char* kStreams = "trustfly/(state|actuator|disturbance|controller)/.*";
+
+std::vector<std::string> service(const std::string& name, const std::string& core, std::uint32_t domain) {
+  return {"/usr/bin/taskset", "-c", core, binary_path("services/" + name + "/trustfly-" + name), "--scenario",
+          source_path("configs/scenarios/hover.yaml"), "--domain", std::to_string(domain), "--duration", "1.0",
+          "--log-level", "warn"};
+}
+
+/// One lockstep run (hover, 1 s at 500 Hz), recorded once for every test of this file.
+const std::filesystem::path& recording() {
+  static const std::filesystem::path file = [] {
+    const auto path = temp_path("replay-source.mcap");
+    const auto domain = tf::testing::test_domain_id(31);
+    tf::dds::Participant watcher({domain, {}});
+    ChildProcess logger(logger_command(path, domain));
+    ChildProcess controller(service("controller", "1", domain));
+    ChildProcess disturbance(service("disturbance", "0", domain));
+    EXPECT_TRUE(tf::testing::wait_for_services(watcher, {"controller", "disturbance"}, trustfly_SERVICE_STATE_READY, 60s));
+    EXPECT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
+    ChildProcess plant(service("plant", "0", domain));
+    EXPECT_EQ(plant.wait(120s), 0);
+    EXPECT_EQ(controller.wait(30s), 0);
+    EXPECT_EQ(disturbance.wait(30s), 0);
+    EXPECT_EQ(logger.wait(30s), 0);
+    return path;
+  }();
+  return file;
+}
+
+/// Replays `recording()` with `args` into a fresh logger on its own domain; returns what
+/// that logger recorded and the replay's JSON summary.
+struct Replayed {
+  ByTopic messages;
+  std::string summary;
+};
+Replayed replay_into_logger(const std::string& args, std::uint32_t domain_offset) {
+  const auto domain = tf::testing::test_domain_id(domain_offset);
+  const auto out = temp_path("replayed-" + std::to_string(domain_offset) + ".mcap");
+  tf::dds::Participant watcher({domain, {}});
+  ChildProcess logger(logger_command(out, domain, {"--stop-on", "", "--exclude", "trustfly/service/heartbeat"}));
+  EXPECT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
+  const auto r = run(trustfly() + " --log-level warn replay " + recording().string() + " --domain " +
+                     std::to_string(domain) + " --wait-for-readers 1 --wait-timeout 60 --json " + args);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  ::kill(logger.pid(), SIGTERM);
+  EXPECT_EQ(logger.wait(30s), 0);
+  Replayed result{read_by_topic(out), r.output};
+  std::filesystem::remove(out);
+  return result;
+}
+
+void expect_same_messages(const std::vector<Recorded>& want, const std::vector<Recorded>& got, const std::string& topic) {
+  ASSERT_EQ(got.size(), want.size()) << topic;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(got[i].publish_time_ns, want[i].publish_time_ns) << topic << " message " << i;
+    EXPECT_EQ(got[i].cdr, want[i].cdr) << topic << " message " << i;
+  }
+}
+
+/// A small file with the given channels (topic, schema name), one message each.
+std::filesystem::path write_file(const std::string& name, const std::vector<std::pair<std::string, std::string>>& channels) {
+  const auto path = temp_path(name);
+  tf::mcap::Writer w(path);
+  trustfly_ActuatorCommand command{};
+  command.vehicle_id = 1;
+  command.step = 7;
+  const auto cdr = tf::dds::encode(command);
+  std::uint64_t t = 1'000'000'000;
+  for (const auto& [topic, schema] : channels) {
+    const auto schema_id = w.add_schema(schema, "omgidl", {});
+    const auto* row = tf::dds::find_topic_by_name(topic);
+    const auto channel = w.add_channel(schema_id, topic, "cdr", row ? tf::dds::qos_metadata(*row) : tf::mcap::Metadata{});
+    w.write_message(channel, t, t - 1000, cdr);
+    t += 1'000'000;
+  }
+  w.close();
+  return path;
+}
+
+}  // namespace
+
+TEST(Replay, FastReplayIntoASecondLoggerArrivesComplete) {
+  const ByTopic original = read_by_topic(recording());
+  const auto replayed = replay_into_logger(std::string("--fast --topics '") + kStreams + "'", 32);
+  std::uint64_t total = 0;
+  for (const char* topic : {"trustfly/state/true", "trustfly/state/measured", "trustfly/actuator/command",
+                            "trustfly/disturbance/wrench", "trustfly/controller/status"}) {
+    ASSERT_TRUE(original.count(topic)) << topic;
+    EXPECT_GE(original.at(topic).size(), 500u) << topic;  // 1 s at 500 Hz
+    ASSERT_TRUE(replayed.messages.count(topic)) << topic << " missing from the second log";
+    expect_same_messages(original.at(topic), replayed.messages.at(topic), topic);
+    total += original.at(topic).size();
+  }
+  EXPECT_EQ(json_number(replayed.summary, "messages"), total) << replayed.summary;
+  EXPECT_EQ(replayed.summary.find("\"without_readers\": [\"") , std::string::npos) << replayed.summary;
+}
+
+TEST(Replay, TopicsSelectsAndRateNeverRunsAhead) {
+  const ByTopic original = read_by_topic(recording());
+  const auto replayed = replay_into_logger("--topics trustfly/actuator/command --rate 10", 33);
+  expect_same_messages(original.at("trustfly/actuator/command"), replayed.messages.at("trustfly/actuator/command"),
+                       "trustfly/actuator/command");
+  for (const auto& [topic, messages] : replayed.messages)
+    if (topic != "trustfly/actuator/command") EXPECT_TRUE(messages.empty()) << topic << " was not selected";
+  // Each message goes out no earlier than its recorded distance from the first / 10, so the
+  // replay cannot cover log time faster than 10x (an upper bound: no wall-clock threshold).
+  const auto at = replayed.summary.find("\"speed\": ");
+  ASSERT_NE(at, std::string::npos) << replayed.summary;
+  EXPECT_LE(std::stod(replayed.summary.substr(at + 9)), 10.0 * (1 + 1e-9)) << replayed.summary;
+}
+
+TEST(Replay, StartOffsetSkipsTheFirstSeconds) {
+  const ByTopic original = read_by_topic(recording());
+  std::uint64_t first = UINT64_MAX, last = 0;
+  for (const auto& [topic, messages] : original)
+    for (const auto& m : messages) {
+      first = std::min(first, m.log_time_ns);
+      last = std::max(last, m.log_time_ns);
+    }
+  const double offset_s = 0.4 * static_cast<double>(last - first) * 1e-9;
+  char offset_text[64];
+  std::snprintf(offset_text, sizeof offset_text, "%.17g", offset_s);
+  const std::uint64_t boundary = first + static_cast<std::uint64_t>(std::stod(offset_text) * 1e9);
+  const auto replayed = replay_into_logger(std::string("--fast --start-offset ") + offset_text + " --topics '" +
+                                               kStreams + "'",
+                                           34);
+  std::uint64_t kept = 0, skipped = 0;
+  for (const auto& [topic, messages] : original) {
+    if (topic == "trustfly/service/heartbeat") continue;
+    std::vector<Recorded> want;
+    for (const auto& m : messages) {
+      if (m.log_time_ns < boundary) {
+        ++skipped;
+        continue;
+      }
+      want.push_back(m);
+      ++kept;
+    }
+    if (want.empty()) continue;
+    ASSERT_TRUE(replayed.messages.count(topic)) << topic;
+    expect_same_messages(want, replayed.messages.at(topic), topic);
+  }
+  EXPECT_GT(kept, 0u);
+  EXPECT_GT(skipped, 0u);
+}
+
+TEST(Replay, AMissingFileIsNamed) {
+  const auto r = run(trustfly() + " replay /nonexistent/run.mcap --wait-for-readers 0 2>&1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("/nonexistent/run.mcap: cannot open"), std::string::npos) << r.output;
+}
+
+TEST(Replay, ATruncatedFileNamesTheOffset) {
+  const auto cut = temp_path("truncated.mcap");
+  const auto size = std::filesystem::file_size(recording());
+  std::filesystem::copy_file(recording(), cut, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::resize_file(cut, size / 2);
+  const auto r = run(trustfly() + " replay " + cut.string() + " --wait-for-readers 0 2>&1");
+  EXPECT_NE(r.exit_code, 0);
+  // The indexed reader looks for the closing magic in the file's last 8 bytes.
+  EXPECT_NE(r.output.find(cut.string() + ": offset " + std::to_string(size / 2 - 8) + ": "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("trustfly log recover"), std::string::npos) << r.output;
+  std::filesystem::remove(cut);
+}
+
+TEST(Replay, AnEmptyFileSaysSo) {
+  const auto empty = temp_path("empty.mcap");
+  { std::ofstream touch(empty); }
+  const auto r = run(trustfly() + " replay " + empty.string() + " --wait-for-readers 0 2>&1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find(empty.string() + ": offset 0: the file is empty"), std::string::npos) << r.output;
+  std::filesystem::remove(empty);
+}
+
+TEST(Replay, AnUnknownTopicIsRefusedUnlessFilteredOut) {
+  const auto file = write_file("unknown.mcap", {{"demo/unknown", "demo::Thing"},
+                                                {"trustfly/actuator/command", "trustfly::ActuatorCommand"}});
+  const auto refused = run(trustfly() + " replay " + file.string() + " --wait-for-readers 0 2>&1");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.output.find("channel 0 'demo/unknown' is not a trustfly topic"), std::string::npos)
+      << refused.output;
+
+  const auto skipped = run(trustfly() + " replay " + file.string() +
+                           " --topics 'trustfly/.*' --fast --wait-for-readers 0 --json --domain " +
+                           std::to_string(tf::testing::test_domain_id(35)) + " 2>&1");
+  EXPECT_EQ(skipped.exit_code, 0) << skipped.output;
+  EXPECT_NE(skipped.output.find("skipping 'demo/unknown'"), std::string::npos) << skipped.output;
+  EXPECT_EQ(json_number(skipped.output, "messages"), 1u) << skipped.output;
+  std::filesystem::remove(file);
+}
+
+TEST(Replay, AWrongTypeIsRefused) {
+  const auto file = write_file("wrong-type.mcap", {{"trustfly/actuator/command", "trustfly::VehicleState"}});
+  const auto r = run(trustfly() + " replay " + file.string() + " --wait-for-readers 0 2>&1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("has schema 'trustfly::VehicleState', but the topic's type is 'trustfly::ActuatorCommand'"),
+            std::string::npos)
+      << r.output;
+  std::filesystem::remove(file);
+}
