@@ -170,8 +170,11 @@ TEST(Replay, TopicsSelectsAndRateNeverRunsAhead) {
   const auto replayed = replay_into_logger("--topics trustfly/actuator/command --rate 10", 33);
   expect_same_messages(original.at("trustfly/actuator/command"), replayed.messages.at("trustfly/actuator/command"),
                        "trustfly/actuator/command");
-  for (const auto& [topic, messages] : replayed.messages)
-    if (topic != "trustfly/actuator/command") EXPECT_TRUE(messages.empty()) << topic << " was not selected";
+  for (const auto& [topic, messages] : replayed.messages) {
+    if (topic != "trustfly/actuator/command") {
+      EXPECT_TRUE(messages.empty()) << topic << " was not selected";
+    }
+  }
   // Each message goes out no earlier than its recorded distance from the first / 10, so the
   // replay cannot cover log time faster than 10x (an upper bound: no wall-clock threshold).
   const auto at = replayed.summary.find("\"speed\": ");

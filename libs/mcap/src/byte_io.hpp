@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace tf::mcap::detail {
@@ -46,11 +47,13 @@ class ByteWriter {
 
 /// Reads MCAP primitives from a byte range that starts at `base_offset` in `file`;
 /// every overrun throws FormatError naming the absolute offset and what was being read.
+/// The context is owned: callers pass temporaries such as opcode_name(...) (a view of one
+/// outlived its string; found by the fuzz target, tests/mcap/fuzz-regressions).
 class ByteCursor {
  public:
   ByteCursor(std::span<const std::byte> bytes, std::uint64_t base_offset, const std::string& file,
-             std::string_view context)
-      : bytes_(bytes), base_(base_offset), file_(&file), context_(context) {}
+             std::string context)
+      : bytes_(bytes), base_(base_offset), file_(&file), context_(std::move(context)) {}
 
   std::uint8_t u8(std::string_view field) { return static_cast<std::uint8_t>(le(1, field)); }
   std::uint16_t u16(std::string_view field) { return static_cast<std::uint16_t>(le(2, field)); }
@@ -66,9 +69,9 @@ class ByteCursor {
     return r;
   }
   /// A cursor over a length-prefixed field just read (maps, arrays, chunk records).
-  ByteCursor nested(std::span<const std::byte> field, std::string_view context) const {
+  ByteCursor nested(std::span<const std::byte> field, std::string context) const {
     const auto base = base_ + static_cast<std::uint64_t>(field.data() - bytes_.data());
-    return ByteCursor(field, base, *file_, context);
+    return ByteCursor(field, base, *file_, std::move(context));
   }
   std::uint64_t remaining() const { return bytes_.size() - pos_; }
   bool at_end() const { return pos_ == bytes_.size(); }
@@ -81,7 +84,7 @@ class ByteCursor {
   std::span<const std::byte> bytes_;
   std::uint64_t base_;
   const std::string* file_;
-  std::string_view context_;
+  std::string context_;
   std::size_t pos_ = 0;
 };
 

@@ -1,0 +1,95 @@
+// libFuzzer target for libs/mcap's readers on arbitrary bytes: the indexed Reader (summary,
+// every message, the log-time merge replay uses), the full validate() pass, and crash
+// recovery. Expected outcome for bad input: FormatError. Anything else (another
+// exception, a sanitizer report, a recovered file that does not validate) is a bug.
+// Built by tests/fuzz/run-fuzz.sh with clang -fsanitize=fuzzer,address,undefined.
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "tf/mcap/log_time_order.hpp"
+#include "tf/mcap/reader.hpp"
+#include "tf/mcap/recover.hpp"
+
+namespace {
+
+/// An in-memory file with a path the library can open (the API takes paths).
+class MemoryFile {
+ public:
+  explicit MemoryFile(const char* name) : fd_(::memfd_create(name, 0)) {
+    if (fd_ < 0) {
+      std::perror("memfd_create");
+      std::abort();
+    }
+    path_ = "/proc/self/fd/" + std::to_string(fd_);
+  }
+  void assign(const std::uint8_t* data, std::size_t size) {
+    if (::ftruncate(fd_, 0) != 0 || (size > 0 && ::pwrite(fd_, data, size, 0) != static_cast<ssize_t>(size))) {
+      std::perror("memfd write");
+      std::abort();
+    }
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  int fd_;
+  std::string path_;
+};
+
+[[noreturn]] void bug(const char* what, std::uint64_t a, std::uint64_t b) {
+  std::fprintf(stderr, "invariant broken: %s (%llu vs %llu)\n", what, static_cast<unsigned long long>(a),
+               static_cast<unsigned long long>(b));
+  std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static MemoryFile input("mcap-fuzz-input");
+  static MemoryFile output("mcap-fuzz-recovered");
+  input.assign(data, size);
+
+  std::uint64_t indexed_messages = 0;
+  bool indexed_ok = false;
+  try {
+    const tf::mcap::Reader reader(input.path());
+    std::uint64_t bytes = 0;
+    reader.for_each_message([&](const tf::mcap::Channel&, const tf::mcap::MessageView& m) {
+      bytes += m.data.size();
+      ++indexed_messages;
+    });
+    tf::mcap::LogTimeOrder order(reader);
+    std::uint64_t merged = 0, last_time = 0;
+    while (const auto m = order.next()) {
+      if (m->log_time_ns < last_time) bug("log-time order goes backwards", m->log_time_ns, last_time);
+      last_time = m->log_time_ns;
+      ++merged;
+    }
+    if (merged != indexed_messages) bug("log-time merge count differs from the indexed read", merged, indexed_messages);
+    indexed_ok = true;
+  } catch (const tf::mcap::FormatError&) {
+  }
+
+  try {
+    const tf::mcap::ValidationReport v = tf::mcap::validate(input.path());
+    // A file that validates must read through the index, with the same messages.
+    if (!indexed_ok) bug("validate() accepts a file the indexed reader refuses", 1, 0);
+    if (v.message_count != indexed_messages) bug("validate() and the indexed reader count differently", v.message_count, indexed_messages);
+  } catch (const tf::mcap::FormatError&) {
+  }
+
+  tf::mcap::RecoveryReport report;
+  try {
+    report = tf::mcap::recover(input.path(), output.path());
+  } catch (const tf::mcap::FormatError&) {
+    return 0;  // not an MCAP file at all
+  }
+  // Whatever recover() writes must be a valid file holding what it says it kept.
+  const tf::mcap::ValidationReport recovered = tf::mcap::validate(output.path());
+  if (recovered.message_count != report.messages) bug("recovered message count", recovered.message_count, report.messages);
+  return 0;
+}
