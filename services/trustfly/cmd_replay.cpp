@@ -130,7 +130,7 @@ void register_replay(CLI::App& app, Action& action) {
   cmd->add_option("--topics", o->topics, "replay only topics whose whole name matches this regex (ECMAScript)");
   cmd->add_option("--rate", o->player.rate, "playback speed, x recorded time")->capture_default_str();
   cmd->add_flag("--fast", o->player.fast,
-                "as fast as reliable delivery allows: wait for the readers' acknowledgements every --batch messages");
+                "as fast as reliable delivery allows (keep-all writers block while the readers' acknowledgements lag)");
   cmd->add_flag("--loop", o->player.loop, "start over at the end until SIGINT/SIGTERM (source times move on)");
   cmd->add_option("--start-offset", o->player.start_offset_s, "skip the first S seconds of log time")
       ->capture_default_str();
@@ -139,7 +139,9 @@ void register_replay(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--wait-timeout", o->player.wait_timeout_s, "how long to wait for those readers, s")
       ->capture_default_str();
-  cmd->add_option("--batch", o->player.batch, "--fast: messages between acknowledgement waits")->capture_default_str();
+  cmd->add_option("--batch", o->player.batch,
+                  "--fast: also wait for every acknowledgement after each N messages (0: only the writers' flow control)")
+      ->capture_default_str();
   cmd->add_option("--ack-timeout", o->player.ack_timeout_s,
                   "longest wait for the readers' acknowledgements (or a blocked write), s")
       ->capture_default_str();

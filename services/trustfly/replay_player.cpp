@@ -38,7 +38,7 @@ void PlayerOptions::validate() const {
   require_range(start_offset_s >= 0.0 && start_offset_s <= 1e9, "--start-offset", "0 .. 1e9 s", start_offset_s);
   require_range(wait_for_readers <= 1000, "--wait-for-readers", "0 .. 1000 readers", wait_for_readers);
   require_range(wait_timeout_s >= 0.0 && wait_timeout_s <= 3600.0, "--wait-timeout", "0 .. 3600 s", wait_timeout_s);
-  require_range(batch >= 1 && batch <= 1'000'000, "--batch", "1 .. 1000000 messages", batch);
+  require_range(batch <= 1'000'000, "--batch", "0 .. 1000000 messages", batch);
   require_range(ack_timeout_s > 0.0 && ack_timeout_s <= 3600.0, "--ack-timeout", "(0, 3600] s", ack_timeout_s);
 }
 
@@ -184,7 +184,7 @@ ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>
       slot->written_since_ack = true;
       pending.push_back(slot);
     }
-    if (options_.fast && ++batch_count >= options_.batch) {
+    if (options_.fast && options_.batch > 0 && ++batch_count >= options_.batch) {
       wait_for_acks(pending, options_.ack_timeout_s, true, stop_requested);
       pending.clear();
       batch_count = 0;

@@ -3,10 +3,14 @@
 // the recording names, fed in log-time order with the recorded source timestamps.
 //
 // Delivery: the writers keep all samples (history does not take part in QoS matching,
-// and keep-last would let a slow reliable reader miss samples under --fast); a write
-// blocks while the readers' acknowledgements lag, up to ack_timeout_s. With --fast the
-// player also waits for every reliable reader's acknowledgement after each batch, so
-// the file goes out as fast as the slowest reader takes it and nothing is dropped.
+// and keep-last would let a slow reliable reader miss samples under --fast). A keep-all
+// writer holds every sample until each reliable reader has acknowledged it, and a write
+// blocks (up to ack_timeout_s) once the unacknowledged data reaches Cyclone's writer
+// high-water mark: that bounded window is the flow control of --fast, so the file goes
+// out as fast as the slowest reliable reader takes it and nothing is dropped. --batch N
+// adds an explicit wait for every acknowledgement after each N messages (a smaller
+// window, at ~100 ms per wait: Cyclone's readers acknowledge on the writer's heartbeat).
+// At the end (and on a stop, briefly) the player waits for the last acknowledgements.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -26,7 +30,7 @@ struct PlayerOptions {
   double start_offset_s = 0.0;  ///< skip this much log time from the file's first message
   std::uint32_t wait_for_readers = 1;  ///< readers each topic should have before starting
   double wait_timeout_s = 10.0;        ///< how long to wait for them
-  std::uint32_t batch = 256;           ///< fast: messages between acknowledgement waits
+  std::uint32_t batch = 0;             ///< fast: messages between explicit acknowledgement waits (0: none)
   double ack_timeout_s = 30.0;         ///< longest wait for acknowledgements (or a blocked write)
   /// Throws std::invalid_argument naming the option and the accepted range.
   void validate() const;
