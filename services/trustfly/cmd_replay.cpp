@@ -15,6 +15,7 @@
 #include "replay_plan.hpp"
 #include "replay_player.hpp"
 #include "tf/dds/participant.hpp"
+#include "tf/dds/topic_table.hpp"
 #include "tf/mcap/reader.hpp"
 
 namespace tf::cli {
@@ -102,7 +103,13 @@ int replay(const ReplayOptions& o) {
   const auto stop_requested = [] { return g_stop_signal.load() != 0; };
   const mcap::Reader reader(o.file);
   const ReplayPlan plan = plan_replay(reader.summary(), o.file, o.topics);
-  for (const auto& topic : plan.filtered_out) spdlog::warn("skipping '{}': not selected by --topics", topic);
+  for (const auto& topic : plan.filtered_out) {
+    if (dds::find_topic_by_name(topic) == nullptr) {
+      spdlog::warn("skipping '{}': not a trustfly topic, left out by --topics", topic);
+    } else {
+      spdlog::info("skipping '{}': not selected by --topics", topic);
+    }
+  }
   const double span_s = static_cast<double>(plan.log_end_ns - plan.log_start_ns) * 1e-9;
   if (reader.summary().statistics && o.player.start_offset_s > span_s)
     throw std::invalid_argument("--start-offset " + std::to_string(o.player.start_offset_s) + " s is past the end of " +

@@ -1,10 +1,14 @@
 // `trustfly replay` against real processes: a three-service lockstep run recorded by one
 // logger, replayed with --fast into a second logger, arrives complete (the same CDR
 // bytes, source timestamps and per-topic order); --topics and --start-offset select what
-// they say; --rate never runs faster than asked; bad files and topics fail clearly.
+// they say; --rate never runs faster than asked; --loop repeats with later source times
+// and stops cleanly on SIGINT; the recorded measured states replayed into a fresh
+// controller reproduce the recorded commands bit for bit (the pattern of the learner's
+// weight-snapshot test); bad files and topics fail clearly.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -12,6 +16,7 @@
 #include "logger_harness.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/qos_metadata.hpp"
+#include "tf/dds/raw.hpp"
 #include "tf/mcap/reader.hpp"
 #include "tf/mcap/writer.hpp"
 
@@ -96,6 +101,13 @@ const std::filesystem::path& recording() {
   }();
   return file;
 }
+
+/// Removes the shared recording when the tests are done.
+class RemoveRecording : public ::testing::Environment {
+ public:
+  void TearDown() override { std::filesystem::remove(temp_path("replay-source.mcap")); }
+};
+const auto* const kRemoveRecording = ::testing::AddGlobalTestEnvironment(new RemoveRecording);
 
 /// Replays `recording()` with `args` into a fresh logger on its own domain; returns what
 /// that logger recorded and the replay's JSON summary.
@@ -271,4 +283,92 @@ TEST(Replay, AWrongTypeIsRefused) {
             std::string::npos)
       << r.output;
   std::filesystem::remove(file);
+}
+
+TEST(Replay, RecordedStatesIntoAFreshControllerReproduceItsCommands) {
+  const ByTopic original = read_by_topic(recording());
+  const auto domain = tf::testing::test_domain_id(36);
+  const auto out = temp_path("controller-replay.mcap");
+  tf::dds::Participant watcher({domain, {}});
+  ChildProcess logger(logger_command(out, domain, {"--stop-on", "", "--include", "trustfly/actuator/command"}));
+  ChildProcess controller(service("controller", "1", domain));
+  ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
+  ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"controller"}, trustfly_SERVICE_STATE_READY, 60s));
+  const auto r = run(trustfly() + " --log-level warn replay " + recording().string() +
+                     " --topics trustfly/state/measured --fast --wait-for-readers 1 --wait-timeout 60 --domain " +
+                     std::to_string(domain));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(controller.wait(60s), 0) << "the controller did not answer every replayed state";
+  ::kill(logger.pid(), SIGTERM);
+  ASSERT_EQ(logger.wait(30s), 0);
+
+  const auto& want = original.at("trustfly/actuator/command");
+  const auto got = read_by_topic(out)["trustfly/actuator/command"];
+  ASSERT_EQ(got.size(), want.size());
+  // Equal bytes except source_wall_time_ns (payload bytes 24..31, after the 4-byte
+  // encapsulation header): the wall clock of the controller's write.
+  constexpr std::size_t kWallBegin = 4 + 24, kWallEnd = 4 + 32;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    ASSERT_EQ(got[i].cdr.size(), want[i].cdr.size()) << i;
+    EXPECT_TRUE(std::equal(want[i].cdr.begin(), want[i].cdr.begin() + kWallBegin, got[i].cdr.begin())) << "command " << i;
+    EXPECT_TRUE(std::equal(want[i].cdr.begin() + kWallEnd, want[i].cdr.end(), got[i].cdr.begin() + kWallEnd))
+        << "command " << i;
+  }
+  std::filesystem::remove(out);
+}
+
+TEST(Replay, LoopRepeatsWithLaterSourceTimesAndStopsOnSigint) {
+  const ByTopic original = read_by_topic(recording());
+  const auto& want = original.at("trustfly/actuator/command");
+  const std::uint64_t n = want.size();
+  const auto domain = tf::testing::test_domain_id(37);
+  const auto out = temp_path("loop.mcap");
+  const auto summary = temp_path("loop.json");
+  tf::dds::Participant participant({domain, {}});
+  ChildProcess logger(logger_command(out, domain, {"--stop-on", "", "--include", "trustfly/actuator/command"}));
+  ASSERT_TRUE(tf::testing::wait_for_services(participant, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
+  tf::dds::QosOverrides keep_all;
+  keep_all.history_depth = 0;
+  keep_all.deadline = std::chrono::nanoseconds(0);
+  tf::dds::RawReader counter(participant, tf::dds::topic_spec("actuator_command"), keep_all);
+  ChildProcess replay({"/bin/sh", "-c",
+                       "exec " + trustfly() + " --log-level warn replay " + recording().string() +
+                           " --topics trustfly/actuator/command --fast --loop --json --wait-for-readers 2 "
+                           "--wait-timeout 60 --domain " + std::to_string(domain) + " > " + summary.string()});
+  // Stop once two and a half passes have arrived (bounded).
+  std::uint64_t seen = 0;
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  while (seen < 5 * n / 2 && std::chrono::steady_clock::now() < give_up) {
+    counter.wait(100ms);
+    seen += counter.take_each([](const tf::dds::RawSample&) {}, 1u << 20);
+  }
+  ASSERT_GE(seen, 5 * n / 2);
+  ::kill(replay.pid(), SIGINT);
+  ASSERT_EQ(replay.wait(30s), 0) << "replay did not stop cleanly on SIGINT";
+  ::kill(logger.pid(), SIGTERM);
+  ASSERT_EQ(logger.wait(30s), 0);
+
+  std::ifstream in(summary);
+  const std::string json{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_NE(json.find("\"stopped_by_signal\": true"), std::string::npos) << json;
+  EXPECT_GE(json_number(json, "loops"), 2u) << json;
+  const auto got = read_by_topic(out)["trustfly/actuator/command"];
+  ASSERT_GE(got.size(), 2 * n);
+  EXPECT_LE(got.size(), json_number(json, "messages")) << json;
+  // Pass p republishes message i with its source time moved on by p x (span + 1 ns).
+  std::uint64_t lo = UINT64_MAX, hi = 0;
+  for (const auto& m : want) {
+    lo = std::min(lo, m.publish_time_ns);
+    hi = std::max(hi, m.publish_time_ns);
+  }
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    const std::size_t pass = k / n, i = k % n;
+    EXPECT_EQ(got[k].cdr, want[i].cdr) << "pass " << pass << " message " << i;
+    EXPECT_EQ(got[k].publish_time_ns, want[i].publish_time_ns + pass * (hi - lo + 1)) << "pass " << pass << " message " << i;
+    if (k > 0) {
+      EXPECT_GE(got[k].publish_time_ns, got[k - 1].publish_time_ns) << k;
+    }
+  }
+  std::filesystem::remove(out);
+  std::filesystem::remove(summary);
 }
