@@ -152,6 +152,10 @@ void register_replay(CLI::App& app, Action& action) {
   cmd->add_option("--ack-timeout", o->player.ack_timeout_s,
                   "longest wait for the readers' acknowledgements (or a blocked write), s")
       ->capture_default_str();
+  cmd->add_option("--pace-topic", o->player.pace_topic,
+                  "pace by the subscriber's progress: send step s only after this topic delivered step s - --pace-lag");
+  cmd->add_option("--pace-lag", o->player.pace_lag, "steps the replay may run ahead of --pace-topic")
+      ->capture_default_str();
   cmd->add_option("--domain", o->domain_id, "DDS domain id")->capture_default_str();
   cmd->add_option("--dds-config", o->dds_config,
                   "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");

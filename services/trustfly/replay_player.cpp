@@ -31,6 +31,18 @@ bool is_plain_cdr(std::span<const std::byte> cdr) {
   return cdr.size() >= 4 && cdr[0] == std::byte{0} && (cdr[1] == std::byte{0} || cdr[1] == std::byte{1});
 }
 
+/// The `step` of the stamp every trustfly type starts with (idl/trustfly.idl: uint32
+/// vehicle_id, then uint64 step at payload offset 8), in the sample's byte order.
+std::optional<std::uint64_t> stamp_step(std::span<const std::byte> cdr) {
+  constexpr std::size_t kAt = 4 + 8;
+  if (cdr.size() < kAt + 8) return std::nullopt;
+  const bool little_endian = cdr[1] == std::byte{1};
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < 8; ++i)
+    v |= static_cast<std::uint64_t>(cdr[kAt + i]) << (8 * (little_endian ? i : 7 - i));
+  return v;
+}
+
 }  // namespace
 
 void PlayerOptions::validate() const {
@@ -40,6 +52,7 @@ void PlayerOptions::validate() const {
   require_range(wait_timeout_s >= 0.0 && wait_timeout_s <= 3600.0, "--wait-timeout", "0 .. 3600 s", wait_timeout_s);
   require_range(batch <= 1'000'000, "--batch", "0 .. 1000000 messages", batch);
   require_range(ack_timeout_s > 0.0 && ack_timeout_s <= 3600.0, "--ack-timeout", "(0, 3600] s", ack_timeout_s);
+  require_range(pace_lag <= 1'000'000, "--pace-lag", "0 .. 1000000 steps", pace_lag);
 }
 
 struct Player::Slot {
@@ -68,6 +81,19 @@ Player::Player(const dds::Participant& participant, const ReplayPlan& plan, cons
     slots_.push_back(std::make_unique<Slot>(participant, c, overrides));
     by_channel_[c.channel_id] = slots_.back().get();
   }
+  if (!options_.pace_topic.empty()) {
+    const dds::TopicSpec* row = dds::find_topic_by_name(options_.pace_topic);
+    if (row == nullptr)
+      throw std::invalid_argument("--pace-topic '" + options_.pace_topic + "' is not a trustfly topic (`trustfly topics`)");
+    for (const auto& c : plan.channels)
+      if (c.topic == options_.pace_topic)
+        throw std::invalid_argument("--pace-topic '" + options_.pace_topic +
+                                    "' is also in the replay (it must be the subscriber's output); leave it out with --topics");
+    dds::QosOverrides keep_all;
+    keep_all.history_depth = 0;
+    keep_all.deadline = std::chrono::nanoseconds(0);
+    pace_reader_ = std::make_unique<dds::RawReader>(participant, *row, keep_all);
+  }
 }
 
 Player::~Player() = default;
@@ -81,6 +107,11 @@ std::vector<std::string> Player::wait_for_readers(const std::function<bool()>& s
       const auto left = std::min<Clock::duration>(give_up - Clock::now(), kStopCheck);
       s->writer.wait_for_readers(options_.wait_for_readers, std::max<Clock::duration>(left, Clock::duration::zero()));
     }
+  }
+  if (pace_reader_) {
+    while (pace_reader_->matched_status().current_count == 0 && Clock::now() < give_up && !stop_requested())
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (pace_reader_->matched_status().current_count == 0) short_of_readers.push_back(options_.pace_topic + " (no writer to pace by)");
   }
   for (auto& s : slots_) {
     s->result.readers = s->matched_readers();
@@ -107,6 +138,23 @@ bool Player::wait_for_acks(const std::vector<Slot*>& slots, double timeout_s, bo
     s->written_since_ack = false;
   }
   return true;
+}
+
+bool Player::wait_for_pace(std::uint64_t step, const std::function<bool()>& stop_requested) {
+  const auto give_up = Clock::now() + seconds_ns(options_.ack_timeout_s);
+  while (true) {
+    pace_reader_->take_each([&](const dds::RawSample& s) {
+      if (const auto k = stamp_step(s.cdr); k && (!paced_step_ || *k > *paced_step_)) paced_step_ = k;
+    });
+    if (paced_step_ && *paced_step_ >= step) return true;
+    if (stop_requested()) return false;
+    if (Clock::now() >= give_up)
+      throw std::runtime_error("--pace-topic '" + options_.pace_topic + "': no sample of step " + std::to_string(step) +
+                               " within " + std::to_string(options_.ack_timeout_s) + " s (newest: " +
+                               (paced_step_ ? std::to_string(*paced_step_) : std::string("none")) +
+                               "); is the subscriber running?");
+    pace_reader_->wait(kStopCheck);
+  }
 }
 
 ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>& stop_requested) {
@@ -151,6 +199,7 @@ ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>
     if (!pass_first_log_ns) {
       pass_first_log_ns = m->log_time_ns;
       pass_wall_start = Clock::now();
+      paced_step_.reset();  // each pass starts again at step 0
     }
     pass_last_log_ns = m->log_time_ns;
     if (!options_.fast) {
@@ -159,6 +208,13 @@ ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>
                                              static_cast<double>(m->log_time_ns - *pass_first_log_ns) * 1e-9 / options_.rate));
       while (Clock::now() < due && !stop_requested()) std::this_thread::sleep_until(std::min(due, Clock::now() + kStopCheck));
       if (stop_requested()) {
+        out.stopped = true;
+        break;
+      }
+    }
+    if (pace_reader_ && slot->spec.id != "heartbeat") {  // heartbeats carry progress, not a step
+      const auto step = stamp_step(m->data);
+      if (step && *step >= options_.pace_lag && !wait_for_pace(*step - options_.pace_lag, stop_requested)) {
         out.stopped = true;
         break;
       }

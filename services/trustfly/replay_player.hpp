@@ -11,14 +11,23 @@
 // adds an explicit wait for every acknowledgement after each N messages (a smaller
 // window, at ~100 ms per wait: Cyclone's readers acknowledge on the writer's heartbeat).
 // At the end (and on a stop, briefly) the player waits for the last acknowledgements.
+//
+// Acknowledged means in the reader's history, not processed: a keep-last subscriber
+// that takes slower than the file goes out still loses samples. --pace-topic T paces by
+// the subscriber's own progress instead: a message stamped with step s goes out only
+// once T (the subscriber's per-step output, e.g. the learner's residual or the
+// controller's command) has delivered step s - pace_lag. With lag 1 one step is in
+// flight at a time, so even a keep-last-1 reader sees every step.
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "replay_plan.hpp"
 #include "tf/dds/participant.hpp"
+#include "tf/dds/raw.hpp"
 #include "tf/mcap/reader.hpp"
 
 namespace tf::cli {
@@ -31,7 +40,9 @@ struct PlayerOptions {
   std::uint32_t wait_for_readers = 1;  ///< readers each topic should have before starting
   double wait_timeout_s = 10.0;        ///< how long to wait for them
   std::uint32_t batch = 0;             ///< fast: messages between explicit acknowledgement waits (0: none)
-  double ack_timeout_s = 30.0;         ///< longest wait for acknowledgements (or a blocked write)
+  double ack_timeout_s = 30.0;         ///< longest wait for acknowledgements (or a blocked write, or pacing)
+  std::string pace_topic;              ///< pace by this topic's step stamps ("" : no pacing)
+  std::uint32_t pace_lag = 1;          ///< steps the replay may run ahead of the pace topic
   /// Throws std::invalid_argument naming the option and the accepted range.
   void validate() const;
 };
@@ -77,10 +88,16 @@ class Player {
   bool wait_for_acks(const std::vector<Slot*>& slots, double timeout_s, bool throw_on_timeout,
                      const std::function<bool()>& stop_requested);
 
+  /// Blocks until the pace topic has delivered `step` (or a later one) in this pass.
+  /// False on a stop request; throws after ack_timeout_s.
+  bool wait_for_pace(std::uint64_t step, const std::function<bool()>& stop_requested);
+
   const ReplayPlan& plan_;
   PlayerOptions options_;
   std::vector<std::unique_ptr<Slot>> slots_;
   std::vector<Slot*> by_channel_;  ///< channel id -> slot (nullptr: not replayed)
+  std::unique_ptr<dds::RawReader> pace_reader_;
+  std::optional<std::uint64_t> paced_step_;  ///< newest step seen on the pace topic this pass
 };
 
 }  // namespace tf::cli

@@ -372,3 +372,40 @@ TEST(Replay, LoopRepeatsWithLaterSourceTimesAndStopsOnSigint) {
   std::filesystem::remove(out);
   std::filesystem::remove(summary);
 }
+
+// Acknowledgements only say a sample reached the reader's history; a keep-last-1 reader
+// that takes slower than --fast sends loses most of them. --pace-topic makes the replay
+// wait for the subscriber's own per-step output, so it sees every step, in order.
+TEST(Replay, PaceTopicLetsAKeepLastOneSubscriberSeeEveryStep) {
+  const ByTopic original = read_by_topic(recording());
+  const auto& states = original.at("trustfly/state/measured");
+  const auto domain = tf::testing::test_domain_id(38);
+  tf::dds::Participant participant({domain, {}});
+  tf::dds::QosOverrides last_one;
+  last_one.history_depth = 1;
+  last_one.deadline = std::chrono::nanoseconds(0);
+  tf::dds::Reader<trustfly_VehicleState> reader(participant, tf::dds::topic_spec("state_measured"), last_one);
+  tf::dds::QosOverrides keep_all;
+  keep_all.history_depth = 0;
+  keep_all.deadline = std::chrono::nanoseconds(0);
+  tf::dds::Writer<trustfly_ActuatorCommand> answers(participant, tf::dds::topic_spec("actuator_command"), keep_all);
+  ChildProcess replay({"/bin/sh", "-c",
+                       "exec " + trustfly() + " --log-level warn replay " + recording().string() +
+                           " --topics trustfly/state/measured --fast --pace-topic trustfly/actuator/command "
+                           "--pace-lag 1 --wait-timeout 60 --domain " + std::to_string(domain)});
+  std::vector<std::uint64_t> seen;
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  while (seen.size() < states.size() && std::chrono::steady_clock::now() < give_up) {
+    reader.wait(100ms);
+    reader.take_each([&](const trustfly_VehicleState& s, const dds_sample_info_t&) {
+      seen.push_back(s.step);
+      trustfly_ActuatorCommand answer{};
+      answer.vehicle_id = s.vehicle_id;
+      answer.step = s.step;
+      answers.write(answer);  // "processed step k": the replay may now send step k + 1
+    });
+  }
+  ASSERT_EQ(replay.wait(30s), 0);
+  ASSERT_EQ(seen.size(), states.size());
+  for (std::size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k], k);
+}
