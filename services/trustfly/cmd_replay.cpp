@@ -99,6 +99,7 @@ void print_summary(const ReplayOptions& o, const ReplayResult& r, const std::vec
 }
 
 int replay(const ReplayOptions& o) {
+  o.player.validate();  // option errors before any file error
   install_stop_handlers();
   const auto stop_requested = [] { return g_stop_signal.load() != 0; };
   const mcap::Reader reader(o.file);
