@@ -78,3 +78,14 @@ TEST(McapFuzzRegressions, ChannelMetadataErrorNamesItsRecord) {
             std::string::npos)
       << e;
 }
+
+// A ChunkIndex with chunk_length 0 (and summary_crc 0, so the summary is not checked)
+// made for_each_message index an empty buffer. Written by hand after reviewing the
+// fuzzer's reach: it would have to find four zero bytes of CRC first.
+TEST(McapFuzzRegressions, ChunkIndexShorterThanAChunkIsRefused) {
+  const auto path = regression("chunk-index-length-zero.mcap");
+  const std::string e = format_error_of([&] { Reader r(path); });
+  EXPECT_NE(e.find("ChunkIndex gives a chunk length of 0 bytes, less than the 49 of an empty Chunk record"),
+            std::string::npos)
+      << e;
+}

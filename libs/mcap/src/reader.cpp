@@ -133,11 +133,20 @@ void Reader::read_summary() {
                         "SummaryOffset for " + opcode_name(g.group_opcode) + " records points to " +
                             (it == opcode_at.end() ? std::string("no record start") : opcode_name(it->second)));
   }
+  // The smallest Chunk record: prefix, three times and the record length (uint64), the
+  // CRC and the compression string's length (uint32).
+  constexpr std::uint64_t kMinChunkRecordBytes = kRecordPrefixBytes + 8 + 8 + 8 + 4 + 4 + 8;
   for (const auto& ci : summary_.chunk_indexes) {
-    if (ci.chunk_start_offset < kMagic.size() || ci.chunk_start_offset + ci.chunk_length > footer.summary_start)
+    // Written so that no sum can wrap: a huge chunk_length must not pass as small.
+    if (ci.chunk_start_offset < kMagic.size() || ci.chunk_length > footer.summary_start ||
+        ci.chunk_start_offset > footer.summary_start - ci.chunk_length)
       throw FormatError(f.name(), ci.chunk_start_offset,
                         "ChunkIndex points to a chunk of " + std::to_string(ci.chunk_length) +
                             " bytes outside the data section");
+    if (ci.chunk_length < kMinChunkRecordBytes)
+      throw FormatError(f.name(), ci.chunk_start_offset,
+                        "ChunkIndex gives a chunk length of " + std::to_string(ci.chunk_length) +
+                            " bytes, less than the " + std::to_string(kMinChunkRecordBytes) + " of an empty Chunk record");
   }
   std::sort(summary_.chunk_indexes.begin(), summary_.chunk_indexes.end(),
             [](const ChunkIndex& a, const ChunkIndex& b) { return a.chunk_start_offset < b.chunk_start_offset; });
