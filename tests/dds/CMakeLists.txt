@@ -13,3 +13,4 @@ add_test(NAME dds_loopback_only_test
 set_tests_properties(dds_loopback_only_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS integration)
 
 trustfly_test(NAME cdr_codec_test SOURCES cdr_codec_test.cpp DEPS trustfly::dds)
+trustfly_test(NAME qos_metadata_test SOURCES qos_metadata_test.cpp DEPS trustfly::dds)  # logger <-> replay QoS keys

@@ -13,7 +13,7 @@ struct LogTimeOrder::LoadedChunk {
   std::vector<std::byte> arena;
   std::vector<Entry> entries;  ///< sorted by log time, stable
   std::size_t next = 0;
-  std::uint64_t load_order = 0;  ///< breaks ties between chunks: earlier loaded first
+  std::uint64_t file_offset = 0;  ///< breaks ties between chunks: earlier in the file first
   std::uint64_t head_time() const { return entries[next].view.log_time_ns; }
 };
 
@@ -38,7 +38,7 @@ void LogTimeOrder::rewind() {
 
 void LogTimeOrder::load(const ChunkIndex& chunk) {
   auto c = std::make_unique<LoadedChunk>();
-  c->load_order = load_counter_++;
+  c->file_offset = chunk.chunk_start_offset;
   reader_.for_each_message_in_chunk(chunk, [&](const Channel&, const MessageView& m) {
     if (m.log_time_ns < start_ns_) return;
     LoadedChunk::Entry e{m, c->arena.size()};
@@ -76,7 +76,7 @@ std::optional<MessageView> LogTimeOrder::next() {
   auto best = loaded_.begin();
   for (auto it = loaded_.begin(); it != loaded_.end(); ++it) {
     const auto t = (*it)->head_time(), bt = (*best)->head_time();
-    if (t < bt || (t == bt && (*it)->load_order < (*best)->load_order)) best = it;
+    if (t < bt || (t == bt && (*it)->file_offset < (*best)->file_offset)) best = it;
   }
   LoadedChunk& c = **best;
   const MessageView m = c.entries[c.next++].view;

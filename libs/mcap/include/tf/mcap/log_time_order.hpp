@@ -36,7 +36,6 @@ class LogTimeOrder {
   std::size_t next_chunk_ = 0;                    ///< first of by_start_time_ not loaded yet
   std::vector<std::unique_ptr<LoadedChunk>> loaded_;  ///< chunks with messages left
   std::unique_ptr<LoadedChunk> retired_;          ///< holds the data of the last message handed out
-  std::uint64_t load_counter_ = 0;
 };
 
 }  // namespace tf::mcap
