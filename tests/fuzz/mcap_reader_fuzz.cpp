@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "tf/mcap/log_time_order.hpp"
 #include "tf/mcap/reader.hpp"
@@ -48,9 +49,31 @@ class MemoryFile {
 
 }  // namespace
 
+/// The indexed reader on a copy whose footer summary_crc is zeroed ("not computed"): the
+/// summary CRC would otherwise reject nearly every mutation of the summary before its
+/// records are parsed.
+void read_without_summary_crc(MemoryFile& file, const std::uint8_t* data, std::size_t size) {
+  constexpr std::size_t kCrcFromEnd = 8 + 4;  // closing magic, then the CRC before it
+  if (size < 8 + 29 + 8) return;
+  std::vector<std::uint8_t> copy(data, data + size);
+  for (std::size_t i = 0; i < 4; ++i) copy[size - kCrcFromEnd + i] = 0;
+  file.assign(copy.data(), copy.size());
+  try {
+    const tf::mcap::Reader reader(file.path());
+    std::uint64_t n = 0;
+    reader.for_each_message([&](const tf::mcap::Channel&, const tf::mcap::MessageView&) { ++n; });
+    tf::mcap::LogTimeOrder order(reader);
+    std::uint64_t merged = 0;
+    while (order.next()) ++merged;
+    if (merged != n) bug("log-time merge count differs from the indexed read (summary CRC zeroed)", merged, n);
+  } catch (const tf::mcap::FormatError&) {
+  }
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static MemoryFile input("mcap-fuzz-input");
   static MemoryFile output("mcap-fuzz-recovered");
+  read_without_summary_crc(input, data, size);
   input.assign(data, size);
 
   std::uint64_t indexed_messages = 0;
