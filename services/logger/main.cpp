@@ -13,6 +13,7 @@
 
 #include "recorder.hpp"
 #include "tf/core/logging.hpp"
+#include "tf/core/wall_clock.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "topic_filter.hpp"
 
@@ -72,14 +73,17 @@ int run(const LoggerOptions& o) {
   ro.topics = logger::select_topics(o.include, o.exclude);
 
   // The run ends when the watched service reports FINISHED after having been seen in
-  // another state (a FINISHED left over from an earlier run does not count).
+  // another state, or with a beat sent after the logger started (a FINISHED left over
+  // from an earlier run, served by the transient-local history, does not count; a run
+  // so short that it finished before the logger discovered it still does).
   std::map<std::int32_t, bool> seen_working;  // pid -> seen a state other than FINISHED
   std::optional<Clock::time_point> finished_at;
+  const std::int64_t started_wall_ns = core::wall_time_ns();
   ro.on_heartbeat = [&](const logger::HeartbeatPeek& beat) {
     if (o.stop_on.empty() || beat.service_name != o.stop_on) return;
     if (beat.state != trustfly_SERVICE_STATE_FINISHED) {
       seen_working[beat.pid] = true;
-    } else if (seen_working[beat.pid] && !finished_at) {
+    } else if ((seen_working[beat.pid] || beat.source_wall_time_ns >= started_wall_ns) && !finished_at) {
       finished_at = Clock::now();
       spdlog::info("{} (pid {}) finished; recording {} s more", beat.service_name, beat.pid, o.linger_s);
     }

@@ -196,16 +196,21 @@ TEST(Replay, TopicsSelectsAndRateNeverRunsAhead) {
 
 TEST(Replay, StartOffsetSkipsTheFirstSeconds) {
   const ByTopic original = read_by_topic(recording());
-  std::uint64_t first = UINT64_MAX, last = 0;
-  for (const auto& [topic, messages] : original)
+  // --start-offset counts from the file's first message (a heartbeat, before the run);
+  // put the boundary in the middle of the streams' own time span.
+  std::uint64_t file_first = UINT64_MAX, first = UINT64_MAX, last = 0;
+  for (const auto& [topic, messages] : original) {
     for (const auto& m : messages) {
+      file_first = std::min(file_first, m.log_time_ns);
+      if (topic == "trustfly/service/heartbeat") continue;
       first = std::min(first, m.log_time_ns);
       last = std::max(last, m.log_time_ns);
     }
-  const double offset_s = 0.4 * static_cast<double>(last - first) * 1e-9;
+  }
+  const double offset_s = static_cast<double>(first - file_first + (last - first) / 2) * 1e-9;
   char offset_text[64];
   std::snprintf(offset_text, sizeof offset_text, "%.17g", offset_s);
-  const std::uint64_t boundary = first + static_cast<std::uint64_t>(std::stod(offset_text) * 1e9);
+  const std::uint64_t boundary = file_first + static_cast<std::uint64_t>(std::stod(offset_text) * 1e9);
   const auto replayed = replay_into_logger(std::string("--fast --start-offset ") + offset_text + " --topics '" +
                                                kStreams + "'",
                                            34);
