@@ -1,4 +1,5 @@
 # Unit tests per library, then multi-process integration tests (real DDS, real processes).
-foreach(area core math config deploy dynamics disturbance control trajectory esn dds bridge sim scenario integration mcap node foreign fuzz)
+foreach(area core math config deploy dynamics disturbance control trajectory esn dds bridge sim scenario integration mcap node foreign)
   add_subdirectory(${area})
 endforeach()
+add_subdirectory(fuzz)  # the MCAP reader fuzz test (clang + libFuzzer, label fuzz)

@@ -11,9 +11,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include "tf/core/wall_clock.hpp"
 #include "recorder.hpp"
 #include "tf/core/logging.hpp"
-#include "tf/core/wall_clock.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "topic_filter.hpp"
 

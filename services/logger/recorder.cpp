@@ -9,11 +9,12 @@
 
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/qos.hpp"
-#include "tf/dds/qos_metadata.hpp"
 #include "tf/idl/idl_text.hpp"
 
 namespace tf::logger {
 namespace {
+
+std::string ns_text(std::chrono::nanoseconds d) { return std::to_string(d.count()); }
 
 /// Keep every sample, request no deadline (a slow topic is not an error for a
 /// recorder); reliability, durability and liveliness stay as the table says, so the
@@ -45,7 +46,15 @@ bool is_per_step_topic(const dds::TopicSpec& spec) {
 }
 
 mcap::Metadata channel_metadata(const dds::TopicSpec& spec) {
-  mcap::Metadata m = dds::qos_metadata(spec);  // what replay republishes with
+  mcap::Metadata m;
+  m["topic_id"] = std::string(spec.id);
+  m["type"] = std::string(spec.type_name);
+  m["reliability"] = spec.reliability == dds::Reliability::kReliable ? "reliable" : "best_effort";
+  m["durability"] = spec.durability == dds::Durability::kTransientLocal ? "transient_local" : "volatile";
+  m["history"] = spec.history_depth == 0 ? "keep_all" : "keep_last";
+  m["history_depth"] = std::to_string(spec.history_depth);
+  m["deadline_ns"] = ns_text(spec.deadline);
+  m["liveliness_lease_ns"] = ns_text(spec.liveliness_lease);
   m["publisher"] = std::string(spec.publisher);
   m["rate"] = std::string(spec.rate);
   m["recorded_with"] = "keep_all, no deadline";

@@ -19,9 +19,9 @@ void register_topics(CLI::App& app, Action& action);
 void register_sim(CLI::App& app, const GlobalOptions& global, Action& action);
 /// `trustfly log info|recover` (cmd_log.cpp).
 void register_log(CLI::App& app, Action& action);
-void register_up(CLI::App& app, const GlobalOptions& global, Action& action);
-void register_status(CLI::App& app, const GlobalOptions& global, Action& action);
 /// `trustfly replay FILE` (cmd_replay.cpp).
 void register_replay(CLI::App& app, Action& action);
+void register_up(CLI::App& app, const GlobalOptions& global, Action& action);
+void register_status(CLI::App& app, const GlobalOptions& global, Action& action);
 
 }  // namespace tf::cli

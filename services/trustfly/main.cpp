@@ -19,9 +19,9 @@ int main(int argc, char** argv) {
   tf::cli::register_topics(app, action);
   tf::cli::register_sim(app, global, action);
   tf::cli::register_log(app, action);
+  tf::cli::register_replay(app, action);
   tf::cli::register_up(app, global, action);
   tf::cli::register_status(app, global, action);
-  tf::cli::register_replay(app, action);
 
   try {
     app.parse(argc, argv);

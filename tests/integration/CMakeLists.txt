@@ -3,6 +3,9 @@ trustfly_test(NAME lockstep_equivalence_test SOURCES lockstep_equivalence_test.c
               LABELS integration TIMEOUT 300)
 add_dependencies(lockstep_equivalence_test trustfly-plant trustfly-disturbance trustfly-controller)
 
+trustfly_test(NAME replay_test SOURCES replay_test.cpp DEPS trustfly::mcap trustfly::dds LABELS integration TIMEOUT 300)
+add_dependencies(replay_test trustfly-logger trustfly trustfly-plant trustfly-disturbance trustfly-controller)
+
 trustfly_test(NAME realtime_failsafe_test SOURCES realtime_failsafe_test.cpp DEPS trustfly::dds
               LABELS integration TIMEOUT 120)
 add_dependencies(realtime_failsafe_test trustfly-plant trustfly-disturbance trustfly-controller)
@@ -13,6 +16,3 @@ add_dependencies(logger_test trustfly-logger trustfly trustfly-plant trustfly-di
 
 trustfly_test(NAME up_test SOURCES up_test.cpp LABELS integration TIMEOUT 300)
 add_dependencies(up_test trustfly trustfly-plant trustfly-disturbance trustfly-controller)
-
-trustfly_test(NAME replay_test SOURCES replay_test.cpp DEPS trustfly::mcap trustfly::dds LABELS integration TIMEOUT 300)
-add_dependencies(replay_test trustfly-logger trustfly trustfly-plant trustfly-disturbance trustfly-controller)
