@@ -57,7 +57,17 @@ void PlayerOptions::validate() const {
 
 struct Player::Slot {
   Slot(const dds::Participant& participant, const ReplayChannel& c, const dds::QosOverrides& overrides)
-      : spec(c.spec), writer(participant, spec, overrides), result{c.topic, 0, 0, 0}, has_messages(c.messages_in_file > 0) {}
+      : spec(offered(c.spec)), writer(participant, spec, overrides), result{c.topic, 0, 0, 0},
+        has_messages(c.messages_in_file > 0) {}
+  /// The recorded QoS, offered as transient-local: that offer matches readers asking for
+  /// volatile and for transient-local alike (lockstep services may ask for the latter on
+  /// the volatile table topics, to catch up when they match late), and a volatile reader
+  /// gets no history from it. The recording cannot say which durability its writers
+  /// actually offered, only the table's.
+  static dds::TopicSpec offered(dds::TopicSpec s) {
+    s.durability = dds::Durability::kTransientLocal;
+    return s;
+  }
   dds::TopicSpec spec;  // the writer keeps a pointer to it: declared first, destroyed last
   dds::RawWriter writer;
   TopicResult result;
