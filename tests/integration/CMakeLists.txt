@@ -5,6 +5,12 @@ add_dependencies(lockstep_equivalence_test trustfly-plant trustfly-disturbance t
 
 trustfly_test(NAME replay_test SOURCES replay_test.cpp DEPS trustfly::mcap trustfly::dds LABELS integration TIMEOUT 300)
 add_dependencies(replay_test trustfly-logger trustfly trustfly-plant trustfly-disturbance trustfly-controller)
+if(TARGET trustfly-learner)  # the learner service (#5): replayed states and commands reproduce its snapshots
+  trustfly_test(NAME replay_learner_test SOURCES replay_learner_test.cpp DEPS trustfly::mcap trustfly::dds
+                LABELS integration TIMEOUT 300)
+  add_dependencies(replay_learner_test trustfly trustfly-logger trustfly-learner trustfly-plant trustfly-disturbance
+                   trustfly-controller)
+endif()
 
 trustfly_test(NAME realtime_failsafe_test SOURCES realtime_failsafe_test.cpp DEPS trustfly::dds
               LABELS integration TIMEOUT 120)
