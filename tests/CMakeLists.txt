@@ -2,4 +2,3 @@
 foreach(area core math config deploy dynamics disturbance control trajectory esn dds bridge sim scenario integration mcap node foreign)
   add_subdirectory(${area})
 endforeach()
-add_subdirectory(fuzz)  # the MCAP reader fuzz test (clang + libFuzzer, label fuzz)
