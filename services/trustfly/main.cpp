@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   tf::cli::register_topics(app, action);
   tf::cli::register_sim(app, global, action);
   tf::cli::register_log(app, action);
+  tf::cli::register_replay(app, action);
   tf::cli::register_up(app, global, action);
   tf::cli::register_status(app, global, action);
   tf::cli::register_report(app, action);

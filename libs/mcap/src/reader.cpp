@@ -134,11 +134,20 @@ void Reader::read_summary() {
                         "SummaryOffset for " + opcode_name(g.group_opcode) + " records points to " +
                             (it == opcode_at.end() ? std::string("no record start") : opcode_name(it->second)));
   }
+  // The smallest Chunk record: prefix, three times and the record length (uint64), the
+  // CRC and the compression string's length (uint32).
+  constexpr std::uint64_t kMinChunkRecordBytes = kRecordPrefixBytes + 8 + 8 + 8 + 4 + 4 + 8;
   for (const auto& ci : summary_.chunk_indexes) {
-    if (ci.chunk_start_offset < kMagic.size() || ci.chunk_start_offset + ci.chunk_length > footer.summary_start)
+    // Written so that no sum can wrap: a huge chunk_length must not pass as small.
+    if (ci.chunk_start_offset < kMagic.size() || ci.chunk_length > footer.summary_start ||
+        ci.chunk_start_offset > footer.summary_start - ci.chunk_length)
       throw FormatError(f.name(), ci.chunk_start_offset,
                         "ChunkIndex points to a chunk of " + std::to_string(ci.chunk_length) +
                             " bytes outside the data section");
+    if (ci.chunk_length < kMinChunkRecordBytes)
+      throw FormatError(f.name(), ci.chunk_start_offset,
+                        "ChunkIndex gives a chunk length of " + std::to_string(ci.chunk_length) +
+                            " bytes, less than the " + std::to_string(kMinChunkRecordBytes) + " of an empty Chunk record");
   }
   for (const auto& mi : summary_.metadata_indexes) {
     if (mi.offset < kMagic.size() || mi.length < kRecordPrefixBytes || mi.offset + mi.length > footer.summary_start)
@@ -153,38 +162,40 @@ void Reader::read_summary() {
 }
 
 void Reader::for_each_message(const MessageCallback& callback) const {
+  for (const auto& ci : summary_.chunk_indexes) for_each_message_in_chunk(ci, callback);
+}
+
+void Reader::for_each_message_in_chunk(const ChunkIndex& ci, const MessageCallback& callback) const {
   const FileSource& f = *file_;
   std::vector<std::byte> bytes;
-  for (const auto& ci : summary_.chunk_indexes) {
-    f.read(ci.chunk_start_offset, ci.chunk_length, bytes, "Chunk record");
-    if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(Opcode::kChunk) ||
-        le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != ci.chunk_length)
-      throw FormatError(f.name(), ci.chunk_start_offset,
-                        "ChunkIndex points to a " + opcode_name(static_cast<std::uint8_t>(bytes[0])) +
-                            " record, not a Chunk of " + std::to_string(ci.chunk_length) + " bytes");
-    ByteCursor c(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes),
-                 ci.chunk_start_offset + kRecordPrefixBytes, f.name(), "Chunk");
-    const detail::ChunkHeader h = detail::parse_chunk(c);
-    if (!h.compression.empty())
-      throw FormatError(f.name(), ci.chunk_start_offset, "Chunk compression '" + h.compression + "' is not supported");
-    if (h.uncompressed_crc != 0 && crc32(h.records) != h.uncompressed_crc)
-      throw FormatError(f.name(), ci.chunk_start_offset,
-                        "corrupted: Chunk CRC " + hex32(crc32(h.records)) + " differs from the stored " +
-                            hex32(h.uncompressed_crc));
-    ByteCursor records = c.nested(h.records, "Chunk records");
-    while (!records.at_end()) {
-      const std::uint64_t at = records.offset();
-      const std::uint8_t opcode = records.u8("opcode");
-      const std::uint64_t length = records.u64("length");
-      ByteCursor r = records.nested(records.take(length, opcode_name(opcode) + " record in chunk"), opcode_name(opcode));
-      if (static_cast<Opcode>(opcode) != Opcode::kMessage) continue;
-      const MessageView m = detail::parse_message(r);
-      const auto channel = summary_.channels.find(m.channel_id);
-      if (channel == summary_.channels.end())
-        throw FormatError(f.name(), at,
-                          "Message on channel " + std::to_string(m.channel_id) + ", which the summary does not hold");
-      callback(channel->second, m);
-    }
+  f.read(ci.chunk_start_offset, ci.chunk_length, bytes, "Chunk record");
+  if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(Opcode::kChunk) ||
+      le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != ci.chunk_length)
+    throw FormatError(f.name(), ci.chunk_start_offset,
+                      "ChunkIndex points to a " + opcode_name(static_cast<std::uint8_t>(bytes[0])) +
+                          " record, not a Chunk of " + std::to_string(ci.chunk_length) + " bytes");
+  ByteCursor c(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes), ci.chunk_start_offset + kRecordPrefixBytes,
+               f.name(), "Chunk");
+  const detail::ChunkHeader h = detail::parse_chunk(c);
+  if (!h.compression.empty())
+    throw FormatError(f.name(), ci.chunk_start_offset, "Chunk compression '" + h.compression + "' is not supported");
+  if (h.uncompressed_crc != 0 && crc32(h.records) != h.uncompressed_crc)
+    throw FormatError(f.name(), ci.chunk_start_offset,
+                      "corrupted: Chunk CRC " + hex32(crc32(h.records)) + " differs from the stored " +
+                          hex32(h.uncompressed_crc));
+  ByteCursor records = c.nested(h.records, "Chunk records");
+  while (!records.at_end()) {
+    const std::uint64_t at = records.offset();
+    const std::uint8_t opcode = records.u8("opcode");
+    const std::uint64_t length = records.u64("length");
+    ByteCursor r = records.nested(records.take(length, opcode_name(opcode) + " record in chunk"), opcode_name(opcode));
+    if (static_cast<Opcode>(opcode) != Opcode::kMessage) continue;
+    const MessageView m = detail::parse_message(r);
+    const auto channel = summary_.channels.find(m.channel_id);
+    if (channel == summary_.channels.end())
+      throw FormatError(f.name(), at,
+                        "Message on channel " + std::to_string(m.channel_id) + ", which the summary does not hold");
+    callback(channel->second, m);
   }
 }
 
