@@ -1,4 +1,4 @@
 # Benchmarks print medians and percentiles; none of them is a test.
-foreach(area dynamics control esn dds logger)
+foreach(area dynamics control esn fnn dds logger)
   add_subdirectory(${area})
 endforeach()

@@ -1,4 +1,4 @@
 # Unit tests per library, then multi-process integration tests (real DDS, real processes).
-foreach(area core math config deploy dynamics disturbance control trajectory esn dds bridge sim scenario integration mcap node foreign)
+foreach(area core math config deploy dynamics disturbance control trajectory esn fnn dds bridge sim scenario integration mcap node foreign)
   add_subdirectory(${area})
 endforeach()
