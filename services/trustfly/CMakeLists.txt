@@ -4,3 +4,5 @@ trustfly_warnings(trustfly)
 install(TARGETS trustfly RUNTIME DESTINATION bin)
 target_sources(trustfly PRIVATE cmd_log.cpp)  # trustfly log info|recover
 target_link_libraries(trustfly PRIVATE trustfly::mcap)
+target_sources(trustfly PRIVATE cmd_model.cpp model_train_fnn.cpp flight_log.cpp residual_dataset.cpp)  # trustfly model train
+target_link_libraries(trustfly PRIVATE trustfly::fnn)

@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/sim/embedded_run.hpp"
+#include "tf/sim/span_metrics.hpp"
 #include "tf/sim/summary.hpp"
 
 namespace tf::cli {
@@ -35,6 +36,7 @@ struct SimOptions {
   std::string trace_path;
   std::optional<double> duration_s;
   unsigned jobs = 0;
+  std::string model_path;  ///< --model: the `fnn` controller's model file
 };
 
 std::vector<sim::RunResult> run_seeds(const sim::ScenarioSpec& spec, const std::string& controller,
@@ -64,6 +66,7 @@ std::vector<sim::RunResult> run_seeds(const sim::ScenarioSpec& spec, const std::
 int run(const SimOptions& o) {
   sim::ScenarioSpec spec = scenario::load_scenario(o.scenario);
   if (o.duration_s) spec.duration_s = *o.duration_s;
+  if (!o.model_path.empty()) spec.controllers.residual_model_path = o.model_path;
   const std::uint32_t seeds = o.seeds.value_or(spec.seed_count);
   const std::uint64_t first_seed = o.seed.value_or(spec.seed);
   std::vector<std::string> controllers = o.controllers;
@@ -74,6 +77,7 @@ int run(const SimOptions& o) {
 
   if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
   std::vector<ControllerSummary> summaries;
+  std::vector<sim::SpanMae> spans;  // the scenario's report_spans, per controller
   for (const auto& controller : controllers) {
     spdlog::info("scenario '{}' ({}): controller {}, seeds {}..{}, {} steps of {} s", spec.name, o.scenario,
                  controller, first_seed, first_seed + seeds - 1, spec.step_count(), spec.control_period_s);
@@ -84,6 +88,7 @@ int run(const SimOptions& o) {
       if (!out) throw std::runtime_error("cannot write " + o.trace_path);
     }
     summaries.push_back(summarize(spec, controller, results));
+    if (!spec.report_spans.empty()) spans.push_back(sim::span_mae(spec.report_spans, controller, results));
     const auto& s = summaries.back();
     spdlog::info("controller {}: MAE [{:.4f}, {:.4f}, {:.4f}] m, {:.1f} simulated s per wall s", controller,
                  s.mae_m[0], s.mae_m[1], s.mae_m[2], s.realtime_factor);
@@ -97,11 +102,13 @@ int run(const SimOptions& o) {
       spdlog::info("wrote {} CSV file(s) to {}", results.size(), o.out_dir);
     }
   }
-  const std::string text = o.json ? format_json(summaries) : format_table(spec, summaries);
+  std::string text = o.json ? format_json(summaries) : format_table(spec, summaries);
+  const std::string span_text = spans.empty() ? "" : sim::format_span_table(spec.report_spans, spans);
+  if (!o.json) text += span_text;
   std::fputs(text.c_str(), stdout);
   if (!o.out_dir.empty()) {
     std::ofstream(std::filesystem::path(o.out_dir) / "summary.json") << format_json(summaries);
-    std::ofstream(std::filesystem::path(o.out_dir) / "summary.txt") << format_table(spec, summaries);
+    std::ofstream(std::filesystem::path(o.out_dir) / "summary.txt") << format_table(spec, summaries) << span_text;
   }
   for (const auto& s : summaries)
     if (!s.all_finite) return 3;  // a run diverged: say so in the exit code too
@@ -115,7 +122,8 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
   auto* cmd = app.add_subcommand("sim", "fly a scenario in one process (no DDS) and print tracking metrics");
   cmd->add_option("scenario", options->scenario, "scenario file (configs/scenarios/*.yaml)")->required();
   cmd->add_option("--controller", options->controllers,
-                  "controller(s) to fly, comma separated: none, nominal, adaptive, logmap (default: the scenario's)")
+                  "controller(s) to fly, comma separated: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn "
+                  "(default: the scenario's)")
       ->delimiter(',');
   cmd->add_option("--seeds", options->seeds, "number of seeds (default: the scenario's 'seeds')");
   cmd->add_option("--seed", options->seed, "first seed (default: the scenario's 'seed')");
@@ -125,6 +133,8 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
                   "write the exact (hex-float) trace of the run, as trustfly-plant --trace does (one controller, one seed)");
   cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--model", options->model_path,
+                  "model file of the fnn controller (trustfly model train; default: controllers.fnn.model)");
   cmd->add_option("--jobs", options->jobs, "worker threads for independent seeds (default: all cores)");
   cmd->callback([&action, options] { action = [options] { return run(*options); }; });
 }

@@ -20,6 +20,8 @@ void register_sim(CLI::App& app, const GlobalOptions& global, Action& action);
 /// `trustfly log info|recover` (cmd_log.cpp).
 void register_log(CLI::App& app, Action& action);
 void register_up(CLI::App& app, const GlobalOptions& global, Action& action);
+/// `trustfly model train` (cmd_model.cpp).
+void register_model(CLI::App& app, Action& action);
 void register_status(CLI::App& app, const GlobalOptions& global, Action& action);
 
 }  // namespace tf::cli

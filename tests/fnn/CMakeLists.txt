@@ -13,3 +13,16 @@ trustfly_test(NAME fnn_alloc_test
   SOURCES allocation_test.cpp
   DEPS trustfly::fnn
   LABELS unit)
+# Offline training from a log: dataset (labels identical to the ESN's), errors, and the
+# fnn controller loading a model. Uses the CLI's log reader sources directly.
+set(cli_dir ${PROJECT_SOURCE_DIR}/services/trustfly)
+trustfly_test(NAME fnn_train_test
+  SOURCES model_train_test.cpp ${cli_dir}/flight_log.cpp ${cli_dir}/residual_dataset.cpp
+  DEPS trustfly::fnn trustfly::scenario trustfly::sim trustfly::mcap trustfly::dds trustfly::bridge
+  LABELS unit
+  TIMEOUT 600)
+target_include_directories(fnn_train_test PRIVATE ${cli_dir})
+# Stand-in recorder for scripts/table-5.2b (see record_run_mcap.cpp).
+add_executable(fnn_record_run record_run_mcap.cpp)
+target_link_libraries(fnn_record_run PRIVATE trustfly::scenario trustfly::sim trustfly::mcap trustfly::dds trustfly::bridge)
+trustfly_warnings(fnn_record_run)

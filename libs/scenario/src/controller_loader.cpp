@@ -6,7 +6,9 @@
 #include "tf/control/adaptive_geometric_controller.hpp"
 #include "tf/control/nominal_geometric_controller.hpp"
 #include "tf/dynamics/mixer.hpp"
+#include "tf/fnn/model_file.hpp"
 #include "tf/scenario/esn_loader.hpp"
+#include "tf/scenario/fnn_loader.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 
 namespace tf::scenario {
@@ -118,15 +120,16 @@ control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>
 sim::ControllerSettings load_controllers(const std::optional<config::Node>& node,
                                          const dynamics::VehicleParams& vehicle, double control_period_s) {
   sim::ControllerSettings settings;
-  std::optional<config::Node> nominal_node, adaptive_node, esn_node;
+  std::optional<config::Node> nominal_node, adaptive_node, esn_node, fnn_node;
   settings.open_loop_rotor_speed_radps = dynamics::hover_rotor_speeds(vehicle, vehicle.mass_kg);
   if (node) {
-    node->expect_keys({"default", "nominal", "adaptive", "esn", "none"});
-    settings.default_controller =
-        node->choice_or("default", "nominal", {"none", "nominal", "adaptive", "logmap", "esn", "adaptive+esn"});
+    node->expect_keys({"default", "nominal", "adaptive", "esn", "fnn", "none"});
+    settings.default_controller = node->choice_or("default", "nominal",
+                                                  {"none", "nominal", "adaptive", "logmap", "esn", "adaptive+esn", "fnn"});
     nominal_node = node->optional_child("nominal");
     adaptive_node = node->optional_child("adaptive");
     esn_node = node->optional_child("esn");
+    fnn_node = node->optional_child("fnn");
     if (const auto none = node->optional_child("none")) {
       none->expect_keys({"rotor_speed_radps"});
       const auto w = none->numbers("rotor_speed_radps", 4);
@@ -139,20 +142,35 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
   const config::Node where = adaptive_node ? *adaptive_node : node ? *node : config::Node::load_string("{}", "(defaults)");
   validated_at(where, [&] { control::AdaptiveGeometricController check(adaptive); });
   const auto esn = load_esn(esn_node, vehicle, control_period_s);
+  // The fnn compensation is clipped like the esn one unless its own limits say otherwise.
+  sim::ResidualModelControllerParams fnn_defaults;
+  fnn_defaults.force_envelope_N = esn.force_envelope_N;
+  fnn_defaults.torque_envelope_Nm = esn.torque_envelope_Nm;
+  const FnnSettings fnn = load_fnn(fnn_node, fnn_defaults);
+  settings.residual_model_path = fnn.model_path;
   settings.make = [nominal, adaptive](const std::string& name) -> std::unique_ptr<control::Controller> {
     if (name == "nominal") return std::make_unique<control::NominalGeometricController>(nominal);
     if (name == "adaptive") return std::make_unique<control::AdaptiveGeometricController>(adaptive);
     if (name == "logmap") return std::make_unique<control::AdaptiveGeometricController>(adaptive.without_adaptation());
-    if (name == "esn" || name == "adaptive+esn")
-      throw std::invalid_argument("controller '" + name + "' needs the run seed and period: use make_for_run");
+    if (name == "esn" || name == "adaptive+esn" || name == "fnn")
+      throw std::invalid_argument("controller '" + name + "' needs the run context: use make_for_run");
     throw std::invalid_argument("unknown controller '" + name +
-                                "'; expected one of: none, nominal, adaptive, logmap, esn, adaptive+esn");
+                                "'; expected one of: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn");
   };
   // (5.10)-(5.12) around the nominal law (`esn`, the thesis) or the adaptive one; the
   // run seed draws the reservoir, the run's period is the labels' T_s.
-  settings.make_for_run = [make = settings.make, nominal, adaptive, esn](
+  settings.make_for_run = [make = settings.make, nominal, adaptive, esn, fnn_params = fnn.params](
                               const std::string& name,
                               const sim::ControllerContext& context) -> std::unique_ptr<control::Controller> {
+    if (name == "fnn") {
+      // (5.10)-(5.12) around the nominal law with the offline model of 5.6.4.
+      if (context.residual_model_path.empty()) {
+        throw std::invalid_argument("controller 'fnn' needs a model file: controllers.fnn.model or --model FILE");
+      }
+      return std::make_unique<sim::ResidualModelController>(
+          std::make_unique<control::NominalGeometricController>(nominal),
+          fnn::read_model_file(context.residual_model_path), fnn_params, context.residual_model_path);
+    }
     if (name != "esn" && name != "adaptive+esn") return make(name);
     sim::LearningControllerParams p = esn;
     p.reservoir.seed = sim::learner_seed(context.run_seed);

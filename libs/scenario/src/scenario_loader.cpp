@@ -17,7 +17,7 @@ sim::ScenarioSpec load_scenario(const std::string& path) {
   const config::Node root = config::Node::load_file(path);
   root.expect_keys({"name", "description", "vehicle", "vehicle_id", "seed", "seeds", "duration_s", "control_period_s",
                     "physics_step_s", "initial_state", "sensors", "mass_schedule", "disturbances", "ground_effect",
-                    "trajectory", "controllers", "lockstep", "published_results"});
+                    "trajectory", "controllers", "lockstep", "published_results", "report_spans"});
   sim::ScenarioSpec spec;
   spec.source_file = path;
   spec.name = root.get<std::string>("name");
@@ -58,6 +58,17 @@ sim::ScenarioSpec load_scenario(const std::string& path) {
       r.mae_m = {mae[0], mae[1], mae[2]};
       r.source = e.get_or<std::string>("source", "");
       spec.published_results.push_back(r);
+    }
+  }
+  if (const auto n = root.optional_child("report_spans")) {
+    for (const auto& e : n->elements()) {
+      e.expect_keys({"from_s", "to_s", "label"});
+      sim::ReportSpan span;
+      span.from_s = e.number("from_s", 0, 1e6);
+      span.to_s = e.number("to_s", 0, 1e6);
+      if (!(span.to_s > span.from_s)) e.child("to_s").fail("expected to_s > from_s");
+      span.label = e.get_or<std::string>("label", "");
+      spec.report_spans.push_back(span);
     }
   }
   if (const auto n = root.optional_child("lockstep")) {

@@ -58,6 +58,11 @@ RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, 
         previous.esn_label_torque_body_Nm = ls.label.tail<3>();
       }
     }
+    if (const auto* model = control.residual_model()) {
+      const auto& rs = model->residual_status();
+      row.compensation_force_ned_N = rs.compensation.force_ned_N;
+      row.compensation_torque_body_Nm = rs.compensation.torque_body_Nm;
+    }
     if (k < steps) {
       row.command = command;
       row.disturbance = wrench.total;

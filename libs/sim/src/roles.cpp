@@ -91,11 +91,13 @@ ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& cont
   if (name_ != "none") {
     if (!spec.controllers.make) throw std::invalid_argument("scenario '" + spec.name + "' defines no controllers");
     if (spec.controllers.make_for_run) {
-      controller_ = spec.controllers.make_for_run(name_, ControllerContext{run_seed, spec.control_period_s});
+      controller_ = spec.controllers.make_for_run(
+          name_, ControllerContext{run_seed, spec.control_period_s, spec.controllers.residual_model_path});
     } else {
       controller_ = spec.controllers.make(name_);
     }
     learning_ = dynamic_cast<LearningController*>(controller_.get());
+    residual_model_ = dynamic_cast<const ResidualModelController*>(controller_.get());
   }
   command_.controller_id = name_;
 }

@@ -19,6 +19,7 @@
 #include "tf/dynamics/plant.hpp"
 #include "tf/dynamics/sensors.hpp"
 #include "tf/sim/learning_controller.hpp"
+#include "tf/sim/residual_model_controller.hpp"
 #include "tf/sim/scenario.hpp"
 
 namespace tf::sim {
@@ -88,12 +89,15 @@ class ControllerRole {
   const control::AllocationResult& allocation() const { return allocation_; }
   /// The learning controller (`esn`, `adaptive+esn`), or nullptr for other laws.
   const LearningController* learning() const { return learning_; }
+  /// The offline residual-model controller (`fnn`), or nullptr for other laws.
+  const ResidualModelController* residual_model() const { return residual_model_; }
 
  private:
   std::string name_;
   std::shared_ptr<const trajectory::Trajectory> trajectory_;
   std::unique_ptr<control::Controller> controller_;
   LearningController* learning_ = nullptr;  ///< controller_ if it learns (gets the applied wrench)
+  const ResidualModelController* residual_model_ = nullptr;  ///< controller_ if it is `fnn`
   dynamics::Mixer mixer_;
   control::PriorityAllocator allocator_;
   dynamics::RotorSpeeds open_loop_radps_;

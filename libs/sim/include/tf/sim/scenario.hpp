@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tf/control/adaptive_geometric_controller.hpp"
@@ -35,10 +36,16 @@ struct GroundEffectSwitch {
 
 /// What a controller may need to know about the run it flies, beyond its gains.
 struct ControllerContext {
+  ControllerContext() = default;
+  // A constructor rather than an aggregate, so that {seed, period} stays warning-free.
+  ControllerContext(std::uint64_t seed, double period_s, std::string model_path = {})
+      : run_seed(seed), control_period_s(period_s), residual_model_path(std::move(model_path)) {}
   /// The run seed; a learning controller seeds its reservoir with learner_seed(run_seed).
   std::uint64_t run_seed = 1;
   /// T_s, the control period (the ESN labels (5.5) use it), s.
   double control_period_s = 0.01;
+  /// Model file of the `fnn` controller (ControllerSettings::residual_model_path).
+  std::string residual_model_path;
 };
 
 /// The gains of every controller the scenario may be flown with; `trustfly sim
@@ -54,6 +61,9 @@ struct ControllerSettings {
   /// `adaptive+esn`), which `make` refuses.
   std::function<std::unique_ptr<control::Controller>(const std::string& name, const ControllerContext& context)>
       make_for_run;
+  /// The offline residual model the `fnn` controller loads (controllers.fnn.model, or
+  /// `trustfly sim --model`); empty: none given.
+  std::string residual_model_path;
   /// Rotor speeds for `controller: none` (open loop), rad/s.
   dynamics::RotorSpeeds open_loop_rotor_speed_radps{};
 };
@@ -63,6 +73,14 @@ struct PublishedResult {
   std::string controller;
   std::array<double, 3> mae_m{};
   std::string source;
+};
+
+/// A time span the summary reports separately (report_spans), e.g. in- and
+/// out-of-distribution parts of a test period.
+struct ReportSpan {
+  double from_s = 0.0;
+  double to_s = 0.0;
+  std::string label;
 };
 
 struct ScenarioSpec {
@@ -90,6 +108,8 @@ struct ScenarioSpec {
   ControllerSettings controllers;
 
   std::vector<PublishedResult> published_results;
+  /// Spans with their own MAE in the summary (empty: none).
+  std::vector<ReportSpan> report_spans;
 
   /// Lockstep: how long the plant waits for a peer's sample before it gives up, s.
   double peer_timeout_s = 10.0;

@@ -1,0 +1,24 @@
+#pragma once
+// `trustfly model train`: options shared by every model kind; each kind lives in its
+// own model_train_<kind>.cpp (fnn: the thesis's 5.6.4 offline baseline).
+#include <cstdint>
+#include <string>
+
+namespace tf::cli {
+
+struct ModelTrainOptions {
+  std::string kind;           ///< fnn
+  std::string log_path;       ///< MCAP with trustfly/state/measured and trustfly/actuator/command
+  std::string out_path;       ///< model file to write
+  std::string scenario_path;  ///< the scenario the log was flown with: vehicle (m, J, mixer) and T_s
+  double train_from_s = 0.0;
+  double train_until_s = 28.0;  ///< thesis 5.6.4: "data from 0-28 sec as training data"
+  std::uint64_t seed = 1;       ///< split and initial weights
+  int max_epochs = 1000;
+  int max_fail = 6;
+  int threads = 1;
+};
+
+int train_fnn(const ModelTrainOptions& options);
+
+}  // namespace tf::cli

@@ -1,0 +1,49 @@
+#include "residual_dataset.hpp"
+
+#include "tf/dynamics/mixer.hpp"
+
+namespace tf::cli {
+
+ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalModel& model,
+                                      const dynamics::VehicleParams& vehicle, double from_s, double until_s) {
+  const dynamics::Mixer mixer(vehicle);
+  esn::LabelMaker labels(model);
+  std::vector<Eigen::Matrix<double, 10, 1>> inputs;
+  std::vector<esn::Wrench6> targets;
+  ResidualDataset out;
+  Eigen::VectorXd u(esn::kQuadrotorInputCount);
+  const FlightSample* previous = nullptr;
+  for (const FlightSample& sample : log.samples) {
+    esn::AppliedWrench applied;
+    bool usable = previous != nullptr && previous->has_command;
+    if (usable) {
+      const dynamics::ThrustTorque w = mixer.thrust_torque(previous->rotor_speed_cmd_radps);
+      applied.thrust_N = w.thrust_N;
+      applied.torque_body_Nm = w.torque_body_Nm;
+    } else {
+      labels.reset();  // no wrench for the interval: the next label starts afresh
+    }
+    const esn::LabelResult r = labels.push(sample.state, applied);
+    if (previous != nullptr && previous->time_s >= from_s && previous->time_s < until_s) {
+      if (usable && r.valid && r.step == previous->step) {
+        esn::encode_input(previous->state, u);
+        inputs.emplace_back(u);
+        targets.push_back(r.label);
+        out.steps.push_back(previous->step);
+        out.times_s.push_back(previous->time_s);
+      } else {
+        ++out.skipped;
+      }
+    }
+    previous = &sample;
+  }
+  out.inputs.resize(esn::kQuadrotorInputCount, static_cast<Eigen::Index>(inputs.size()));
+  out.labels.resize(esn::kQuadrotorOutputCount, static_cast<Eigen::Index>(targets.size()));
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    out.inputs.col(static_cast<Eigen::Index>(i)) = inputs[i];
+    out.labels.col(static_cast<Eigen::Index>(i)) = targets[i];
+  }
+  return out;
+}
+
+}  // namespace tf::cli

@@ -1,0 +1,175 @@
+// Offline training data from a log: the labels equal the online learner's (one copy of
+// (5.5)), missing topics are named, and the fnn controller loads, checks and applies a
+// model through the same compensation as the ESN.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "flight_log.hpp"
+#include "residual_dataset.hpp"
+#include "run_mcap.hpp"
+#include "tf/fnn/lm_training.hpp"
+#include "tf/fnn/model_file.hpp"
+#include "tf/fnn/quadrotor_signature.hpp"
+#include "tf/scenario/scenario_loader.hpp"
+#include "tf/sim/embedded_run.hpp"
+
+namespace tf::cli {
+namespace {
+
+std::string source_dir() {
+  const char* dir = std::getenv("TRUSTFLY_SOURCE_DIR");
+  return dir ? dir : ".";
+}
+
+std::filesystem::path temp(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("tf-fnn-train-" + std::to_string(::getpid()) + "-" + name);
+}
+
+esn::NominalModel nominal_of(const sim::ScenarioSpec& spec) {
+  esn::NominalModel m;
+  m.mass_kg = spec.vehicle.mass_kg;
+  m.inertia_kgm2 = spec.vehicle.inertia_kgm2;
+  m.gravity_mps2 = spec.vehicle.gravity_mps2;
+  m.sample_time_s = spec.control_period_s;
+  return m;
+}
+
+TEST(ResidualDataset, LabelsAndInputsEqualTheOnlineLearners) {
+  auto spec = scenario::load_scenario(source_dir() + "/configs/scenarios/thesis-5.6.4.yaml");
+  spec.duration_s = 4.0;
+  const auto run = sim::run_embedded(spec, "esn", 3);
+  const auto path = temp("esn.mcap");
+  fnn::testing::write_run_mcap(path, run.rows, spec.vehicle_id);
+  const FlightLog log = read_flight_log(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(log.samples.size(), run.rows.size());
+  EXPECT_EQ(log.command_messages, run.rows.size() - 1);
+
+  const ResidualDataset data = make_residual_dataset(log, nominal_of(spec), spec.vehicle, 0.0, 1e9);
+  // Every step but the last has a label (the last has no successor).
+  ASSERT_EQ(data.inputs.cols(), static_cast<Eigen::Index>(run.rows.size() - 1));
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < data.inputs.cols(); ++i) {
+    const auto& row = run.rows[data.steps[static_cast<std::size_t>(i)]];
+    ASSERT_TRUE(row.esn_label_valid) << "step " << row.step;
+    esn::Wrench6 online;
+    online << row.esn_label_force_ned_N, row.esn_label_torque_body_Nm;
+    // The learner labels with the allocator's wrench, we with the mixer of the logged
+    // speeds (sqrt then square again): equal up to rounding.
+    worst = std::max(worst, (data.labels.col(i) - online).cwiseAbs().maxCoeff() / (1.0 + online.norm()));
+    EXPECT_DOUBLE_EQ(data.inputs(0, i), row.measured.position_ned_m.z());
+  }
+  EXPECT_LT(worst, 1e-9);
+  // The labels see the wind of (5.16): at t = 0 about 45.6 N north.
+  EXPECT_NEAR(data.labels(0, 5), 45.6, 1.5);
+}
+
+TEST(ResidualDataset, SpanSelectsByTime) {
+  auto spec = scenario::load_scenario(source_dir() + "/configs/scenarios/thesis-5.6.4.yaml");
+  spec.duration_s = 2.0;
+  const auto run = sim::run_embedded(spec, "nominal", 1);
+  const auto path = temp("span.mcap");
+  fnn::testing::write_run_mcap(path, run.rows, spec.vehicle_id);
+  const FlightLog log = read_flight_log(path);
+  std::filesystem::remove(path);
+  const ResidualDataset d = make_residual_dataset(log, nominal_of(spec), spec.vehicle, 0.5, 1.0);
+  ASSERT_EQ(d.inputs.cols(), 25);  // 0.50, 0.52, ..., 0.98 s
+  EXPECT_NEAR(d.times_s.front(), 0.5, 1e-12);
+  EXPECT_NEAR(d.times_s.back(), 0.98, 1e-12);
+}
+
+TEST(FlightLog, MissingTopicIsNamed) {
+  const auto path = temp("states-only.mcap");
+  {
+    mcap::Writer w(path);
+    const auto ch = w.add_channel(0, "trustfly/state/measured", "cdr", {});
+    trustfly_VehicleState s{};
+    s.R_ned_from_body_rowmajor[0] = s.R_ned_from_body_rowmajor[4] = s.R_ned_from_body_rowmajor[8] = 1.0;
+    w.write_message(ch, 1, 1, dds::encode(s));
+    w.close();
+  }
+  try {
+    read_flight_log(path);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no messages on topic 'trustfly/actuator/command'"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+// A model whose output is the constant `wrench` whatever the input: zero weights, the
+// output bias alone (normalised to [-1, 1] over +-100).
+fnn::FnnModel constant_model(const esn::Wrench6& wrench) {
+  fnn::FnnModel m;
+  m.input_names = fnn::quadrotor_input_names();
+  m.output_names = fnn::quadrotor_output_names();
+  m.input_scaler = fnn::MinMaxScaler(Eigen::VectorXd::Constant(10, -1), Eigen::VectorXd::Constant(10, 1));
+  m.output_scaler = fnn::MinMaxScaler(Eigen::VectorXd::Constant(6, -100), Eigen::VectorXd::Constant(6, 100));
+  m.parameters.assign(m.topology.parameter_count(), 0.0);
+  const std::size_t bias = m.parameters.size() - 6;
+  for (int i = 0; i < 6; ++i) m.parameters[bias + static_cast<std::size_t>(i)] = wrench[i] / 100.0;
+  return m;
+}
+
+TEST(FnnController, AppliesTheModelThroughTheCompensation) {
+  // Scenario A's constant [5, 3, 0] N: a model that knows it removes most of the
+  // nominal law's steady x/y error (the sinusoidal torque it does not know remains).
+  auto spec = scenario::load_scenario(source_dir() + "/configs/scenarios/thesis-5.6.3.yaml");
+  spec.duration_s = 10.0;
+  esn::Wrench6 w;
+  w << 5, 3, 0, 0, 0, 0;
+  const auto path = temp("constant.fnn");
+  fnn::write_model_file(path, constant_model(w));
+  spec.controllers.residual_model_path = path.string();
+  const auto fnn_run = sim::run_embedded(spec, "fnn", 1);
+  const auto nominal_run = sim::run_embedded(spec, "nominal", 1);
+  std::filesystem::remove(path);
+  for (const auto& r : fnn_run.rows) {
+    EXPECT_NEAR(r.compensation_force_ned_N.x(), 5.0, 1e-12);
+    EXPECT_NEAR(r.compensation_force_ned_N.y(), 3.0, 1e-12);
+  }
+  EXPECT_LT(fnn_run.metrics.mae_m[0], 0.5 * nominal_run.metrics.mae_m[0]);
+  EXPECT_LT(fnn_run.metrics.mae_m[1], 0.5 * nominal_run.metrics.mae_m[1]);
+}
+
+TEST(FnnController, ClipsToTheEnvelope) {
+  auto spec = scenario::load_scenario(source_dir() + "/configs/scenarios/thesis-5.6.3.yaml");
+  spec.duration_s = 0.2;
+  esn::Wrench6 w;
+  w << 80, -80, 0, 0, 0, 30;  // far outside 14.5 N / 5.8 N m
+  const auto path = temp("big.fnn");
+  fnn::write_model_file(path, constant_model(w));
+  spec.controllers.residual_model_path = path.string();
+  const auto run = sim::run_embedded(spec, "fnn", 1);
+  std::filesystem::remove(path);
+  EXPECT_NEAR(run.rows.front().compensation_force_ned_N.x(), 14.5, 1e-12);
+  EXPECT_NEAR(run.rows.front().compensation_force_ned_N.y(), -14.5, 1e-12);
+  EXPECT_NEAR(run.rows.front().compensation_torque_body_Nm.z(), 5.8, 1e-12);
+}
+
+TEST(FnnController, RefusesAModelWithOtherInputs) {
+  auto spec = scenario::load_scenario(source_dir() + "/configs/scenarios/thesis-5.6.3.yaml");
+  fnn::FnnModel m = constant_model(esn::Wrench6::Zero());
+  m.input_names[7] = "angular_velocity_x_ned_radps";
+  const auto path = temp("foreign.fnn");
+  fnn::write_model_file(path, m);
+  try {
+    spec.controllers.make_for_run("fnn", sim::ControllerContext(1, 0.02, path.string()));
+    FAIL();
+  } catch (const fnn::ModelFileError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() +
+                                         ": input_names[7]: expected 'angular_velocity_x_body_radps', got "
+                                         "'angular_velocity_x_ned_radps'");
+  }
+  std::filesystem::remove(path);
+  // No model at all: a clear error too.
+  EXPECT_THROW(spec.controllers.make_for_run("fnn", sim::ControllerContext(1, 0.02)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tf::cli
