@@ -34,6 +34,13 @@ void register_model(CLI::App& app, Action& action) {
   train->add_option("--max-fail", o->max_fail, "early stopping: epochs without validation improvement")
       ->capture_default_str();
   train->add_option("--threads", o->threads, "evaluation threads")->capture_default_str();
+  train->add_option("--step-solver", o->step_solver,
+                    "LM step: exact (Cholesky of the normal equations, as trainlm) or cg (inexact, conjugate gradients)")
+      ->check(CLI::IsMember({"exact", "cg"}))
+      ->capture_default_str();
+  train->add_option("--initial-mu", o->initial_mu, "initial LM damping mu (trust region radius 1/mu)")
+      ->capture_default_str();
+  train->add_flag("--verbose", o->verbose, "print the solver's progress per iteration");
   train->callback([&action, o] {
     action = [o] {
       if (o->kind == "fnn") return train_fnn(*o);

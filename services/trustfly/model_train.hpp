@@ -17,6 +17,9 @@ struct ModelTrainOptions {
   int max_epochs = 1000;
   int max_fail = 6;
   int threads = 1;
+  std::string step_solver = "exact";  ///< exact | cg (fnn::TrainingOptions::StepSolver)
+  double initial_mu = 1e-3;
+  bool verbose = false;
 };
 
 int train_fnn(const ModelTrainOptions& options);

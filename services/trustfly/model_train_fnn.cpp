@@ -84,6 +84,10 @@ int train_fnn(const ModelTrainOptions& o) {
   training.max_epochs = o.max_epochs;
   training.max_fail = o.max_fail;
   training.threads = o.threads;
+  training.initial_mu = o.initial_mu;
+  training.verbose = o.verbose;
+  training.step_solver =
+      o.step_solver == "cg" ? fnn::TrainingOptions::StepSolver::kConjugateGradient : fnn::TrainingOptions::StepSolver::kExact;
   const fnn::CascadeTopology topology;  // thesis 5.6.4: 10 inputs, 5 x 20 tanh, 6 outputs
   spdlog::info("training a {}-input, {} x {} tanh, {}-output cascade-forward network ({} parameters) by "
                "Levenberg-Marquardt, split 70/15/15, max_fail {}",
@@ -119,6 +123,11 @@ int train_fnn(const ModelTrainOptions& o) {
               topology.parameter_count(), r.epochs.size() - 1, r.best_epoch, r.stop_reason.c_str(), r.wall_time_s);
   std::printf("normalised MSE at the best epoch: train %.3g, validation %.3g, test %.3g\n", best.train_mse,
               best.validation_mse, best.test_mse);
+  std::printf("input ranges of the training span (mapminmax):\n");
+  for (int i = 0; i < topology.input_count; ++i) {
+    std::printf("  %-32s [%.6g, %.6g]\n", m.input_names[static_cast<std::size_t>(i)].c_str(), m.input_scaler.min()[i],
+                m.input_scaler.max()[i]);
+  }
   std::printf("prediction RMS vs labels (5.5)        f_n [N]  f_e [N]  f_d [N]  tau_x    tau_y    tau_z [N m]\n");
   const double end_s = all.times_s.empty() ? o.train_until_s : all.times_s.back() + period_s;
   for (const auto& [from, until, label] :

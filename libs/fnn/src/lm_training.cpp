@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -100,21 +101,57 @@ double normalised_mse(const CascadeTopology& topology, const std::vector<double>
 
 namespace {
 
+/// The parameter vector cut into Ceres parameter blocks: one per weight row (a unit's
+/// incoming weights) and one per bias vector, in layout order. Small blocks keep Ceres's
+/// block-Jacobi preconditioner (CG steps) small; the exact step does not care.
+struct ParameterBlocks {
+  std::vector<std::size_t> offsets, sizes;
+};
+
+ParameterBlocks parameter_blocks(const CascadeTopology& t) {
+  ParameterBlocks b;
+  const auto add = [&](std::size_t offset, int size, int count) {
+    for (int i = 0; i < count; ++i) {
+      b.offsets.push_back(offset + static_cast<std::size_t>(i) * static_cast<std::size_t>(size));
+      b.sizes.push_back(static_cast<std::size_t>(size));
+    }
+  };
+  for (int l = 0; l <= t.hidden_layer_count; ++l) {
+    const bool output = l == t.hidden_layer_count;
+    const int units = output ? t.output_count : t.units_per_layer;
+    const int fan_in = output ? t.output_fan_in() : t.fan_in(l);
+    const std::size_t offset = t.layer_offset(l);
+    add(offset, fan_in, units);                                                             // W rows
+    add(offset + static_cast<std::size_t>(units) * static_cast<std::size_t>(fan_in), units, 1);  // bias
+  }
+  return b;
+}
+
 /// The residuals of one training sample: net(x) - t, in normalised units. Each block
-/// owns its evaluator, so Ceres may evaluate blocks on several threads.
+/// owns its evaluator and scratch, so Ceres may evaluate blocks on several threads.
+/// Ceres passes the parameter blocks, which all point into one contiguous vector.
 class SampleResidual final : public ceres::CostFunction {
  public:
-  SampleResidual(const CascadeTopology& topology, Eigen::VectorXd x, Eigen::VectorXd t)
-      : net_(topology), x_(std::move(x)), t_(std::move(t)), y_(topology.output_count),
+  SampleResidual(const CascadeTopology& topology, const ParameterBlocks& blocks, Eigen::VectorXd x, Eigen::VectorXd t)
+      : net_(topology), blocks_(blocks), x_(std::move(x)), t_(std::move(t)), y_(topology.output_count),
         parameter_count_(topology.parameter_count()) {
     set_num_residuals(topology.output_count);
-    mutable_parameter_block_sizes()->push_back(static_cast<std::int32_t>(parameter_count_));
+    for (const std::size_t size : blocks_.sizes) mutable_parameter_block_sizes()->push_back(static_cast<std::int32_t>(size));
   }
 
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    // Block 0 starts the contiguous parameter vector (checked when the problem is built).
     const std::span<const double> p(parameters[0], parameter_count_);
-    if (jacobians != nullptr && jacobians[0] != nullptr) {
-      net_.forward_with_jacobian(p, x_, y_, jacobians[0]);
+    if (jacobians != nullptr) {
+      full_.resize(static_cast<std::size_t>(y_.size()) * parameter_count_);
+      net_.forward_with_jacobian(p, x_, y_, full_.data());
+      for (std::size_t b = 0; b < blocks_.sizes.size(); ++b) {
+        if (jacobians[b] == nullptr) continue;
+        for (Eigen::Index i = 0; i < y_.size(); ++i) {
+          const double* from = full_.data() + static_cast<std::size_t>(i) * parameter_count_ + blocks_.offsets[b];
+          std::copy(from, from + blocks_.sizes[b], jacobians[b] + static_cast<std::size_t>(i) * blocks_.sizes[b]);
+        }
+      }
     } else {
       net_.forward(p, x_, y_);
     }
@@ -124,8 +161,10 @@ class SampleResidual final : public ceres::CostFunction {
 
  private:
   mutable CascadeEvaluator net_;
+  const ParameterBlocks& blocks_;
   Eigen::VectorXd x_, t_;
   mutable Eigen::VectorXd y_;
+  mutable std::vector<double> full_;
   std::size_t parameter_count_;
 };
 
@@ -229,9 +268,15 @@ TrainedNetwork train_levenberg_marquardt(const CascadeTopology& topology, const 
   std::vector<double> parameters = initial_parameters(topology, options.seed);
 
   ceres::Problem problem;
+  const ParameterBlocks blocks = parameter_blocks(topology);
+  if (blocks.offsets.front() != 0 || blocks.offsets.back() + blocks.sizes.back() != parameters.size()) {
+    throw std::logic_error("parameter blocks do not tile the parameter vector");
+  }
+  std::vector<double*> block_pointers;
+  for (const std::size_t offset : blocks.offsets) block_pointers.push_back(parameters.data() + offset);
   for (const std::size_t i : split.train) {
     const auto c = static_cast<Eigen::Index>(i);
-    problem.AddResidualBlock(new SampleResidual(topology, x.col(c), t.col(c)), nullptr, parameters.data());
+    problem.AddResidualBlock(new SampleResidual(topology, blocks, x.col(c), t.col(c)), nullptr, block_pointers);
   }
 
   TrainingReport& report = out.report;
@@ -248,6 +293,15 @@ TrainedNetwork train_levenberg_marquardt(const CascadeTopology& topology, const 
   // LM step; Cholesky through LAPACK.
   solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   solver.dense_linear_algebra_library_type = ceres::LAPACK;
+  if (options.step_solver == TrainingOptions::StepSolver::kConjugateGradient) {
+    solver.linear_solver_type = ceres::CGNR;
+    solver.preconditioner_type = ceres::JACOBI;
+    // Closer to the exact step than Ceres's defaults (eta 0.1, from 0 iterations): at
+    // least 10 and at most 100 CG iterations, relative residual 1e-2.
+    solver.min_linear_solver_iterations = 10;
+    solver.max_linear_solver_iterations = 100;
+    solver.eta = 1e-2;
+  }
   solver.initial_trust_region_radius = 1.0 / options.initial_mu;
   solver.max_num_iterations = options.max_epochs;
   solver.gradient_tolerance = options.min_gradient;
@@ -255,8 +309,8 @@ TrainedNetwork train_levenberg_marquardt(const CascadeTopology& topology, const 
   solver.function_tolerance = 0.0;
   solver.parameter_tolerance = 0.0;
   solver.num_threads = options.threads;
-  solver.logging_type = ceres::SILENT;
-  solver.minimizer_progress_to_stdout = false;
+  solver.logging_type = options.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  solver.minimizer_progress_to_stdout = options.verbose;
   solver.update_state_every_iteration = true;
   solver.callbacks.push_back(&stopping);
 

@@ -43,6 +43,14 @@ struct TrainingOptions {
   std::uint64_t seed = 1;
   /// Ceres evaluation threads.
   int threads = 1;
+  /// How each LM step (J^T J + mu D) dx = -J^T r is solved: kExact forms and factors the
+  /// normal equations (Cholesky, as trainlm), O(n_p^2 N) per step; kConjugateGradient
+  /// solves them inexactly by CG on J and J^T products (Ceres CGNR, Jacobi
+  /// preconditioner), O(n_p N) per CG iteration.
+  enum class StepSolver { kExact, kConjugateGradient };
+  StepSolver step_solver = StepSolver::kExact;
+  /// Ceres's per-iteration progress on stdout.
+  bool verbose = false;
 
   /// Throws std::invalid_argument naming the field and the expected range.
   void validate() const;
