@@ -24,7 +24,10 @@ ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalMo
       labels.reset();  // no wrench for the interval: the next label starts afresh
     }
     const esn::LabelResult r = labels.push(sample.state, applied);
-    if (previous != nullptr && previous->time_s >= from_s && previous->time_s < until_s) {
+    // Stamps are sums of T_s: a nanosecond of slack keeps 27.99999999999 s out of a
+    // span that ends at 28 s.
+    constexpr double kSlack_s = 1e-9;
+    if (previous != nullptr && previous->time_s >= from_s - kSlack_s && previous->time_s < until_s - kSlack_s) {
       if (usable && r.valid && r.step == previous->step) {
         esn::encode_input(previous->state, u);
         inputs.emplace_back(u);

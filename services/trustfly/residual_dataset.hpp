@@ -23,7 +23,8 @@ struct ResidualDataset {
   std::size_t skipped = 0;  ///< steps without a usable label (gaps, missing command, non-finite)
 };
 
-/// Pairs for every step k with t_k in [from_s, until_s) that has a label. The wrench
+/// Pairs for every step k with t_k in [from_s, until_s) (1 ns of slack for the rounding of
+/// summed stamps) that has a label. The wrench
 /// held over [k, k+1] is the one the rotors were commanded to produce: the vehicle's
 /// mixer (2.4) applied to the logged rotor speed command (what the online learner
 /// records as "applied").

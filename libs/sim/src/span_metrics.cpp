@@ -16,7 +16,9 @@ SpanMae span_mae(const std::vector<ReportSpan>& spans, const std::string& contro
       std::array<double, 3> sum{};
       std::size_t n = 0;
       for (const auto& r : run.rows) {
-        if (r.time_s < spans[s].from_s || r.time_s >= spans[s].to_s) continue;
+        // Stamps are sums of T_s: a nanosecond of slack puts 27.99999999999 s into 28-31 s.
+        constexpr double kSlack_s = 1e-9;
+        if (r.time_s < spans[s].from_s - kSlack_s || r.time_s >= spans[s].to_s - kSlack_s) continue;
         const Eigen::Vector3d e = r.truth.position_ned_m - r.reference_position_ned_m;
         for (int i = 0; i < 3; ++i) sum[static_cast<std::size_t>(i)] += std::abs(e[i]);
         ++n;

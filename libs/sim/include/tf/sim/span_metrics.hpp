@@ -13,7 +13,7 @@ namespace tf::sim {
 
 struct SpanMae {
   std::string controller;
-  /// Per span, MAE per NED axis, mean over seeds (rows with from_s <= t < to_s).
+  /// Per span, MAE per NED axis, mean over seeds (rows with from_s <= t < to_s, 1 ns of slack).
   std::vector<std::array<double, 3>> mae_m;
 };
 
