@@ -26,3 +26,7 @@ target_include_directories(fnn_train_test PRIVATE ${cli_dir})
 add_executable(fnn_record_run record_run_mcap.cpp)
 target_link_libraries(fnn_record_run PRIVATE trustfly::scenario trustfly::sim trustfly::mcap trustfly::dds trustfly::bridge)
 trustfly_warnings(fnn_record_run)
+# The CLI end to end (record, train, fly, refuse a non-model file).
+add_test(NAME fnn_model_cli_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/model_cli_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(fnn_model_cli_test PROPERTIES TIMEOUT 600 LABELS unit)
