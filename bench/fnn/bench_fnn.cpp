@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   const auto run = tf::sim::run_embedded(spec, "esn", 1);
   std::vector<int> cols;
   for (std::size_t k = 0; k < run.rows.size(); ++k)
-    if (run.rows[k].time_s < 28.0 && run.rows[k].esn_label_valid) cols.push_back(static_cast<int>(k));
+    if (run.rows[k].time_s < 28.0 - 1e-9 && run.rows[k].esn_label_valid) cols.push_back(static_cast<int>(k));
   Eigen::MatrixXd x(10, static_cast<Eigen::Index>(cols.size())), t(6, static_cast<Eigen::Index>(cols.size()));
   for (std::size_t j = 0; j < cols.size(); ++j) {
     const auto& r = run.rows[static_cast<std::size_t>(cols[j])];
