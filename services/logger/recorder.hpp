@@ -31,6 +31,12 @@ struct RecorderOptions {
   std::vector<const dds::TopicSpec*> topics;
   /// Called for every heartbeat sample recorded (e.g. to stop when the plant finishes).
   std::function<void(const HeartbeatPeek&)> on_heartbeat;
+  /// Lockstep run: its per-step streams are transient-local (service::lockstep_qos), so
+  /// the logger requests their first steps too and the file starts at step 0 however
+  /// late it matches. Off (real time, or unknown): volatile readers, which match any writer.
+  bool lockstep = false;
+  /// MCAP Metadata records written at the start (e.g. "trustfly_run": the scenario).
+  std::vector<std::pair<std::string, mcap::Metadata>> metadata;
   void validate() const;
 };
 
@@ -42,9 +48,6 @@ struct TopicCounters {
   std::uint64_t lost_by_dds = 0;    ///< sample-lost status (total_count)
   std::uint32_t writers_seen = 0;
 };
-
-/// The channel metadata for a table topic (its QoS and type, and what the logger asked for).
-mcap::Metadata channel_metadata(const dds::TopicSpec& spec);
 
 /// Whether a topic carries exactly one sample per plant step, so that a jump in `step`
 /// from one writer is a lost sample.

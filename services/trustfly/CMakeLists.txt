@@ -4,5 +4,8 @@ trustfly_warnings(trustfly)
 install(TARGETS trustfly RUNTIME DESTINATION bin)
 target_sources(trustfly PRIVATE cmd_log.cpp)  # trustfly log info|recover
 target_link_libraries(trustfly PRIVATE trustfly::mcap)
+target_link_libraries(trustfly PRIVATE trustfly::recording)  # sim --out MCAP logs, report
+target_sources(trustfly PRIVATE cmd_report.cpp report_esp.cpp report_figures.cpp report_html.cpp)  # trustfly report
+target_link_libraries(trustfly PRIVATE trustfly::plot)
 target_sources(trustfly PRIVATE cmd_model.cpp model_train_fnn.cpp flight_log.cpp residual_dataset.cpp)  # trustfly model train
 target_link_libraries(trustfly PRIVATE trustfly::fnn)

@@ -7,7 +7,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -36,6 +38,7 @@ struct UpOptions {
   std::string manifest;
   bool json = false;
   std::string log_dir;
+  std::string run_dir;  // where recording services write (TRUSTFLY_RUN_DIR); default runs/<UTC time>
   std::optional<std::uint32_t> domain;
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
@@ -58,6 +61,25 @@ struct Tracked {
   unsigned restarts = 0;
   std::optional<ExitStatus> last_exit;
   std::vector<pid_t> pids;
+  double peak_rss_mb = 0.0;  // over all its runs
+  RssTrend rss;              // of its last run
+
+  void ended(const Supervisor::Exit& e) {
+    last_exit = e.status;
+    peak_rss_mb = std::max(peak_rss_mb, e.status.peak_rss_mb);
+    rss = e.rss;
+  }
+  std::string memory_text() const {
+    if (!last_exit) return {};
+    char text[96];
+    if (rss.sampled) {
+      std::snprintf(text, sizeof text, ", peak RSS %.1f MB (%.1f MB after %lld s, %.1f MB at the end)", peak_rss_mb,
+                    rss.settled_mb, static_cast<long long>(Supervisor::kRssSettle.count()), rss.newest_mb);
+    } else {
+      std::snprintf(text, sizeof text, ", peak RSS %.1f MB", peak_rss_mb);
+    }
+    return text;
+  }
 };
 
 std::string seconds(double s) {
@@ -160,6 +182,30 @@ class Launcher {
       services_.push_back(t);
     }
     plant_ = manifest_.plant_index();
+    // Recording services (the logger) write into the run directory, handed to every
+    // service as TRUSTFLY_RUN_DIR; made only when the set records and not for --dry-run.
+    const bool records = std::any_of(manifest_.services.begin(), manifest_.services.end(),
+                                     [](const deploy::ServiceSpec& s) { return s.executable == "trustfly-logger"; });
+    if (records && !options_.dry_run) {
+      run_dir_ = options_.run_dir.empty() ? new_run_directory("runs") : fs::path(options_.run_dir);
+      fs::create_directories(run_dir_);
+      for (auto& c : children_) c.env.push_back({"TRUSTFLY_RUN_DIR", run_dir_.string()});
+      spdlog::info("recording into {}", (run_dir_ / "run.mcap").string());
+    }
+  }
+
+  // runs/<UTC time>, or runs/<UTC time>-2, -3 ... when two launchers start in one second.
+  static fs::path new_run_directory(const fs::path& parent) {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    ::gmtime_r(&now, &utc);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
+    fs::create_directories(parent);
+    for (int n = 1;; ++n) {
+      const fs::path dir = parent / (n == 1 ? std::string(stamp) : std::string(stamp) + "-" + std::to_string(n));
+      if (fs::create_directory(dir)) return dir;
+    }
   }
 
   std::string dds_config() const {
@@ -241,7 +287,7 @@ class Launcher {
   // Handles a process end during the run; returns true when the run is over.
   bool on_exit(const Supervisor::Exit& e, Tracked& t) {
     const bool before_ready = t.life == Life::kStarting;
-    t.last_exit = e.status;
+    t.ended(e);
     const bool is_plant = plant_ && &t == &services_[*plant_];
     if (e.status.success()) {
       t.life = Life::kFinished;
@@ -335,7 +381,7 @@ class Launcher {
     auto record = [&](const std::vector<Supervisor::Exit>& exits, bool stopped_by_us) {
       for (const auto& e : exits) {
         Tracked& t = *std::find_if(services_.begin(), services_.end(), [&](const Tracked& x) { return x.id == e.id; });
-        t.last_exit = e.status;
+        t.ended(e);
         t.life = e.status.success() ? Life::kFinished : Life::kEnded;
         if (!e.status.success() && !stopped_by_us)
           fail("service '" + t.spec->name + "' (pid " + std::to_string(e.pid) + ") " + e.status.describe() +
@@ -421,7 +467,9 @@ class Launcher {
             << ", \"executable\": " << json_string(t.spec->executable) << ", \"pids\": [";
         for (std::size_t k = 0; k < t.pids.size(); ++k) out << (k ? ", " : "") << t.pids[k];
         out << "], \"restarts\": " << t.restarts
-            << ", \"exit\": " << json_string(t.last_exit ? t.last_exit->describe() : "not started") << "}";
+            << ", \"exit\": " << json_string(t.last_exit ? t.last_exit->describe() : "not started")
+            << ", \"peak_rss_mb\": " << t.peak_rss_mb << ", \"rss_settled_mb\": " << t.rss.settled_mb
+            << ", \"rss_end_mb\": " << t.rss.newest_mb << "}";
       }
       std::string summary = sim::format_json(summaries);
       while (!summary.empty() && summary.back() == '\n') summary.pop_back();
@@ -434,14 +482,14 @@ class Launcher {
                   failure_.empty() ? "" : (" (" + failure_ + ")").c_str());
       if (!summaries.empty()) std::fputs(sim::format_table(spec_, summaries).c_str(), stdout);
       for (const auto& n : notes) std::printf("note: %s\n", n.c_str());
-      std::string line = "services:";
+      std::string line = "services:\n";
       for (std::size_t n = 0; n < order_.size(); ++n) {
         const auto& t = services_[order_[n]];
-        line += std::string(n ? ";" : "") + " " + t.spec->name + " " +
+        line += std::string("  ") + t.spec->name + ": " +
                 (t.last_exit ? t.last_exit->describe() : std::string("not started")) +
-                (t.restarts ? " (" + std::to_string(t.restarts) + " restart(s))" : "");
+                (t.restarts ? " (" + std::to_string(t.restarts) + " restart(s))" : "") + t.memory_text() + "\n";
       }
-      std::printf("%s\n", line.c_str());
+      std::fputs(line.c_str(), stdout);
     }
     std::fflush(stdout);
     return exit_code;
@@ -453,6 +501,7 @@ class Launcher {
   std::uint64_t seed_ = 0;
   std::vector<std::size_t> order_;
   std::vector<ChildSpec> children_;
+  fs::path run_dir_;
   std::vector<Tracked> services_;
   std::optional<std::size_t> plant_;
   Outcome outcome_ = Outcome::kFailed;
@@ -469,6 +518,9 @@ void register_up(CLI::App& app, const GlobalOptions&, Action& action) {
   cmd->add_option("manifest", options->manifest, "deploy manifest, e.g. deploy/default.yaml")->required();
   cmd->add_flag("--json", options->json, "print the result as one JSON object (the summary as `trustfly sim --json`)");
   cmd->add_option("--log-dir", options->log_dir, "also write each service's output to DIR/<service>.log");
+  cmd->add_option("--run-dir", options->run_dir,
+                  "directory of the run's recording (TRUSTFLY_RUN_DIR; the logger writes run.mcap there); "
+                  "default: runs/<UTC time> when the manifest has a logger");
   cmd->add_option("--domain", options->domain, "override the manifest's DDS domain");
   cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", options->seed, "override the run seed");

@@ -1,6 +1,7 @@
 #include "residual_dataset.hpp"
 
 #include "tf/dynamics/mixer.hpp"
+#include "tf/sim/roles.hpp"
 
 namespace tf::cli {
 
@@ -17,7 +18,8 @@ ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalMo
     esn::AppliedWrench applied;
     bool usable = previous != nullptr && previous->has_command;
     if (usable) {
-      const dynamics::ThrustTorque w = mixer.thrust_torque(previous->rotor_speed_cmd_radps);
+      // The same function the online learner's applied wrench comes from.
+      const dynamics::ThrustTorque w = sim::applied_wrench(mixer, previous->rotor_speed_cmd_radps);
       applied.thrust_N = w.thrust_N;
       applied.torque_body_Nm = w.torque_body_Nm;
     } else {

@@ -26,8 +26,8 @@ struct ResidualDataset {
 /// Pairs for every step k with t_k in [from_s, until_s) (1 ns of slack for the rounding of
 /// summed stamps) that has a label. The wrench
 /// held over [k, k+1] is the one the rotors were commanded to produce: the vehicle's
-/// mixer (2.4) applied to the logged rotor speed command (what the online learner
-/// records as "applied").
+/// mixer (2.4) applied to the logged rotor speed command, sim::applied_wrench, the
+/// function the online learner's labels use.
 ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalModel& model,
                                       const dynamics::VehicleParams& vehicle, double from_s, double until_s);
 

@@ -57,12 +57,12 @@ TEST(ResidualDataset, LabelsAndInputsEqualTheOnlineLearners) {
     ASSERT_TRUE(row.esn_label_valid) << "step " << row.step;
     esn::Wrench6 online;
     online << row.esn_label_force_ned_N, row.esn_label_torque_body_Nm;
-    // The learner labels with the allocator's wrench, we with the mixer of the logged
-    // speeds (sqrt then square again): equal up to rounding.
-    worst = std::max(worst, (data.labels.col(i) - online).cwiseAbs().maxCoeff() / (1.0 + online.norm()));
+    // Both through sim::applied_wrench of the commanded speeds and esn::LabelMaker: the
+    // same bits.
+    worst = std::max(worst, (data.labels.col(i) - online).cwiseAbs().maxCoeff());
     EXPECT_DOUBLE_EQ(data.inputs(0, i), row.measured.position_ned_m.z());
   }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_EQ(worst, 0.0);
   // The labels see the wind of (5.16): at t = 0 about 45.6 N north.
   EXPECT_NEAR(data.labels(0, 5), 45.6, 1.5);
 }
@@ -159,7 +159,7 @@ TEST(FnnController, RefusesAModelWithOtherInputs) {
   const auto path = temp("foreign.fnn");
   fnn::write_model_file(path, m);
   try {
-    spec.controllers.make_for_run("fnn", sim::ControllerContext(1, 0.02, path.string()));
+    spec.controllers.make_for_run("fnn", sim::ControllerContext{1, 0.02, false, path.string()});
     FAIL();
   } catch (const fnn::ModelFileError& e) {
     EXPECT_EQ(std::string(e.what()), path.string() +
@@ -168,7 +168,7 @@ TEST(FnnController, RefusesAModelWithOtherInputs) {
   }
   std::filesystem::remove(path);
   // No model at all: a clear error too.
-  EXPECT_THROW(spec.controllers.make_for_run("fnn", sim::ControllerContext(1, 0.02)), std::invalid_argument);
+  EXPECT_THROW(spec.controllers.make_for_run("fnn", sim::ControllerContext{1, 0.02}), std::invalid_argument);
 }
 
 }  // namespace

@@ -142,6 +142,7 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
   const config::Node where = adaptive_node ? *adaptive_node : node ? *node : config::Node::load_string("{}", "(defaults)");
   validated_at(where, [&] { control::AdaptiveGeometricController check(adaptive); });
   const auto esn = load_esn(esn_node, vehicle, control_period_s);
+  settings.learning = esn;
   // The fnn compensation is clipped like the esn one unless its own limits say otherwise.
   sim::ResidualModelControllerParams fnn_defaults;
   fnn_defaults.force_envelope_N = esn.force_envelope_N;
@@ -159,7 +160,7 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
   };
   // (5.10)-(5.12) around the nominal law (`esn`, the thesis) or the adaptive one; the
   // run seed draws the reservoir, the run's period is the labels' T_s.
-  settings.make_for_run = [make = settings.make, nominal, adaptive, esn, fnn_params = fnn.params](
+  settings.make_for_run = [make = settings.make, nominal, adaptive, esn_settings = settings, fnn_params = fnn.params](
                               const std::string& name,
                               const sim::ControllerContext& context) -> std::unique_ptr<control::Controller> {
     if (name == "fnn") {
@@ -172,9 +173,7 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
           fnn::read_model_file(context.residual_model_path), fnn_params, context.residual_model_path);
     }
     if (name != "esn" && name != "adaptive+esn") return make(name);
-    sim::LearningControllerParams p = esn;
-    p.reservoir.seed = sim::learner_seed(context.run_seed);
-    p.model.sample_time_s = context.control_period_s;
+    const sim::LearningControllerParams p = sim::learning_params_for_run(esn_settings, context);
     std::unique_ptr<control::Controller> base;
     if (name == "esn") {
       base = std::make_unique<control::NominalGeometricController>(nominal);

@@ -17,6 +17,7 @@
 #include "tf/dynamics/plant.hpp"
 #include "tf/dynamics/sensors.hpp"
 #include "tf/dynamics/vehicle_params.hpp"
+#include "tf/sim/learning_controller.hpp"
 #include "tf/trajectory/trajectory.hpp"
 
 namespace tf::sim {
@@ -36,16 +37,15 @@ struct GroundEffectSwitch {
 
 /// What a controller may need to know about the run it flies, beyond its gains.
 struct ControllerContext {
-  ControllerContext() = default;
-  // A constructor rather than an aggregate, so that {seed, period} stays warning-free.
-  ControllerContext(std::uint64_t seed, double period_s, std::string model_path = {})
-      : run_seed(seed), control_period_s(period_s), residual_model_path(std::move(model_path)) {}
   /// The run seed; a learning controller seeds its reservoir with learner_seed(run_seed).
   std::uint64_t run_seed = 1;
   /// T_s, the control period (the ESN labels (5.5) use it), s.
   double control_period_s = 0.01;
+  /// True when a learner service trains the readout (the learning controller then only
+  /// compensates and checks the snapshots offered to it).
+  bool external_learner = false;
   /// Model file of the `fnn` controller (ControllerSettings::residual_model_path).
-  std::string residual_model_path;
+  std::string residual_model_path{};
 };
 
 /// The gains of every controller the scenario may be flown with; `trustfly sim
@@ -66,7 +66,16 @@ struct ControllerSettings {
   std::string residual_model_path;
   /// Rotor speeds for `controller: none` (open loop), rad/s.
   dynamics::RotorSpeeds open_loop_rotor_speed_radps{};
+  /// controllers.esn as loaded (reservoir seed and T_s not yet set for a run): what
+  /// make_for_run builds `esn` / `adaptive+esn` from, and what a learner service trains.
+  LearningControllerParams learning;
 };
+
+/// The learning parameters of one run: controllers.esn with the reservoir seed
+/// learner_seed(run_seed), T_s = the context's period and the learner placement. The
+/// controller's local reservoir and a learner service both come from here, so their
+/// fingerprints agree.
+LearningControllerParams learning_params_for_run(const ControllerSettings& settings, const ControllerContext& context);
 
 /// A result published for this scenario (e.g. the thesis's Table 5.2), printed beside ours.
 struct PublishedResult {
