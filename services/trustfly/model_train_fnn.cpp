@@ -39,7 +39,7 @@ std::array<double, 6> prediction_rms(fnn::Predictor& predictor, const ResidualDa
   Eigen::VectorXd y(6);
   for (Eigen::Index i = 0; i < data.inputs.cols(); ++i) {
     const double t = data.times_s[static_cast<std::size_t>(i)];
-    if (t < from_s || t >= until_s) continue;
+    if (t < from_s - 1e-9 || t >= until_s - 1e-9) continue;  // the dataset's 1 ns slack
     predictor.predict(data.inputs.col(i), y);
     for (int j = 0; j < 6; ++j) sum[static_cast<std::size_t>(j)] += std::pow(y[j] - data.labels(j, i), 2);
     ++count;
