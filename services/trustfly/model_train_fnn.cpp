@@ -2,10 +2,12 @@
 // and inputs (5.12b) from the log through the ESN's own functions, a 5 x 20
 // cascade-forward network trained by Levenberg-Marquardt with early stopping
 // (libs/fnn), written as a versioned model file the `fnn` controller loads.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include <spdlog/spdlog.h>
 

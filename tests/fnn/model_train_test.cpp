@@ -15,6 +15,7 @@
 #include "tf/fnn/quadrotor_signature.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/sim/embedded_run.hpp"
+#include "tf/sim/span_metrics.hpp"
 
 namespace tf::cli {
 namespace {
@@ -169,6 +170,30 @@ TEST(FnnController, RefusesAModelWithOtherInputs) {
   std::filesystem::remove(path);
   // No model at all: a clear error too.
   EXPECT_THROW(spec.controllers.make_for_run("fnn", sim::ControllerContext{1, 0.02}), std::invalid_argument);
+}
+
+TEST(SpanMae, AveragesEachSpanAndEachSeed) {
+  // Error e(t) = (t, -2t, 1) m at t = 0, 0.5, ..., 3.5 s (stamps as sums of 0.5 s);
+  // the second seed has twice the error. Span [1, 3): t = 1, 1.5, 2, 2.5.
+  std::vector<sim::RunResult> runs(2);
+  for (int seed = 0; seed < 2; ++seed) {
+    double t = 0.0;
+    for (int k = 0; k < 8; ++k, t += 0.5) {
+      sim::StepRecord r;
+      r.time_s = t;
+      r.truth.position_ned_m = (seed + 1.0) * Eigen::Vector3d(t, -2 * t, 1);
+      runs[static_cast<std::size_t>(seed)].rows.push_back(r);
+    }
+  }
+  const std::vector<sim::ReportSpan> spans{{1.0, 3.0, "a"}, {0.0, 0.5, "b"}};
+  const sim::SpanMae m = sim::span_mae(spans, "x", runs);
+  // Mean of |t| over the span is 1.75; seeds 1 and 2 average to 1.5 x that.
+  EXPECT_NEAR(m.mae_m[0][0], 1.5 * 1.75, 1e-12);
+  EXPECT_NEAR(m.mae_m[0][1], 1.5 * 3.5, 1e-12);
+  EXPECT_NEAR(m.mae_m[0][2], 1.5, 1e-12);
+  EXPECT_NEAR(m.mae_m[1][0], 0.0, 1e-12);  // only t = 0
+  const std::string table = sim::format_span_table(spans, {m});
+  EXPECT_NE(table.find("1-3 s a"), std::string::npos) << table;
 }
 
 }  // namespace

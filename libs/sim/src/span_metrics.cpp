@@ -35,13 +35,13 @@ SpanMae span_mae(const std::vector<ReportSpan>& spans, const std::string& contro
 std::string format_span_table(const std::vector<ReportSpan>& spans, const std::vector<SpanMae>& rows) {
   std::string text = "MAE per span [m] (mean over seeds)\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s %-30s %9s %9s %9s\n", "controller", "span", "x", "y", "z");
+  std::snprintf(line, sizeof line, "%-14s %-36s %9s %9s %9s\n", "controller", "span", "x", "y", "z");
   text += line;
   for (const auto& row : rows) {
     for (std::size_t s = 0; s < spans.size(); ++s) {
       char span[96];
       std::snprintf(span, sizeof span, "%g-%g s %s", spans[s].from_s, spans[s].to_s, spans[s].label.c_str());
-      std::snprintf(line, sizeof line, "%-14s %-30s %9.4f %9.4f %9.4f\n", row.controller.c_str(), span,
+      std::snprintf(line, sizeof line, "%-14s %-36s %9.4f %9.4f %9.4f\n", row.controller.c_str(), span,
                     row.mae_m[s][0], row.mae_m[s][1], row.mae_m[s][2]);
       text += line;
     }
