@@ -2,3 +2,4 @@
 foreach(area dynamics control esn fnn dds logger)
   add_subdirectory(${area})
 endforeach()
+add_subdirectory(tsne)  # t-SNE time for a 50 s readout history (trustfly analyze)

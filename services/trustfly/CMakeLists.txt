@@ -7,5 +7,7 @@ target_link_libraries(trustfly PRIVATE trustfly::mcap)
 target_link_libraries(trustfly PRIVATE trustfly::recording)  # sim --out MCAP logs, report
 target_sources(trustfly PRIVATE cmd_report.cpp report_esp.cpp report_figures.cpp report_html.cpp)  # trustfly report
 target_link_libraries(trustfly PRIVATE trustfly::plot)
+target_sources(trustfly PRIVATE cmd_analyze.cpp analyze_log.cpp analyze_outputs.cpp analyze_plot.cpp)  # trustfly analyze
+target_link_libraries(trustfly PRIVATE trustfly::analysis trustfly::tsne)
 target_sources(trustfly PRIVATE cmd_model.cpp model_train_fnn.cpp flight_log.cpp residual_dataset.cpp)  # trustfly model train
 target_link_libraries(trustfly PRIVATE trustfly::fnn)
