@@ -22,6 +22,8 @@ void register_log(CLI::App& app, Action& action);
 /// `trustfly replay FILE` (cmd_replay.cpp).
 void register_replay(CLI::App& app, Action& action);
 void register_up(CLI::App& app, const GlobalOptions& global, Action& action);
+/// `trustfly model train` (cmd_model.cpp).
+void register_model(CLI::App& app, Action& action);
 void register_status(CLI::App& app, const GlobalOptions& global, Action& action);
 /// `trustfly report FILE --out DIR` (cmd_report.cpp).
 void register_report(CLI::App& app, Action& action);

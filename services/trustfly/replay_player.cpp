@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -42,6 +43,54 @@ std::optional<std::uint64_t> stamp_step(std::span<const std::byte> cdr) {
     v |= static_cast<std::uint64_t>(cdr[kAt + i]) << (8 * (little_endian ? i : 7 - i));
   return v;
 }
+
+// --pace-topic: messages go out in step order (within a look-ahead window), not in log
+// time order. A logger whose readers matched a lockstep run late receives each stream's
+// first steps as one burst of transient-local history, so its log times can put state
+// k+1, even k+50, before command k; pacing in log-time order would then wait for an
+// output that needs a message still behind it. Within a topic, steps and log times
+// increase together, so each topic keeps its recorded order.
+class StepOrderedSource {
+ public:
+  StepOrderedSource(mcap::LogTimeOrder& order, std::size_t window) : order_(order), window_(window) {}
+
+  std::optional<mcap::MessageView> next() {
+    while (held_.size() < window_ && !exhausted_) {
+      const std::optional<mcap::MessageView> m = order_.next();
+      if (!m) {
+        exhausted_ = true;
+        break;
+      }
+      Held h{*m, std::vector<std::byte>(m->data.begin(), m->data.end())};
+      const std::uint64_t step = stamp_step(m->data).value_or(0);
+      held_.emplace(std::make_pair(step, arrival_++), std::move(h));
+    }
+    if (held_.empty()) return std::nullopt;
+    auto first = held_.begin();
+    current_ = std::move(first->second);
+    held_.erase(first);
+    current_.view.data = current_.bytes;
+    return current_.view;
+  }
+  void rewind() {
+    order_.rewind();
+    held_.clear();
+    exhausted_ = false;
+  }
+
+ private:
+  struct Held {
+    mcap::MessageView view;
+    std::vector<std::byte> bytes;
+  };
+  mcap::LogTimeOrder& order_;
+  std::size_t window_;
+  std::map<std::pair<std::uint64_t, std::uint64_t>, Held> held_;  // (step, arrival) -> message
+  std::uint64_t arrival_ = 0;
+  bool exhausted_ = false;
+  Held current_;
+};
+constexpr std::size_t kPaceLookAhead = 16384;  // messages; a start-up burst is a few hundred
 
 }  // namespace
 
@@ -176,6 +225,8 @@ ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>
     for (const auto& ci : reader.summary().chunk_indexes) first_log_ns = std::min(first_log_ns, ci.message_start_time_ns);
   }
   mcap::LogTimeOrder order(reader, first_log_ns + offset_ns);
+  StepOrderedSource by_step(order, kPaceLookAhead);
+  const bool step_order = pace_reader_ != nullptr;
   std::vector<Slot*> pending;  // written since the last acknowledgement wait
 
   // Loop n republishes with the source timestamps shifted by n x (the first pass's span
@@ -183,8 +234,10 @@ ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>
   std::uint64_t publish_min = std::numeric_limits<std::uint64_t>::max(), publish_max = 0, shift_ns = 0;
   std::uint32_t batch_count = 0;
   std::uint64_t sent_this_pass = 0;
-  std::optional<std::uint64_t> pass_first_log_ns;
+  bool pass_started = false;
+  std::uint64_t pass_first_log_ns = 0;
   std::uint64_t pass_last_log_ns = 0;
+  std::uint64_t pass_min_log_ns = std::numeric_limits<std::uint64_t>::max();
   Clock::time_point pass_wall_start;
   std::optional<Clock::time_point> first_write;
 
@@ -193,29 +246,39 @@ ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>
       out.stopped = true;
       break;
     }
-    const std::optional<mcap::MessageView> m = order.next();
+    const std::optional<mcap::MessageView> m = step_order ? by_step.next() : order.next();
     if (!m) {
-      if (pass_first_log_ns) out.log_span_s += static_cast<double>(pass_last_log_ns - *pass_first_log_ns) * 1e-9;
+      // (Span by the extremes: in step order, log times need not increase.)
+      if (pass_last_log_ns > pass_min_log_ns) out.log_span_s += static_cast<double>(pass_last_log_ns - pass_min_log_ns) * 1e-9;
       if (sent_this_pass > 0) ++out.loops;
       if (!options_.loop || sent_this_pass == 0) break;
-      order.rewind();
+      if (step_order) {
+        by_step.rewind();
+      } else {
+        order.rewind();
+      }
       shift_ns += publish_max - publish_min + 1;
       sent_this_pass = 0;
-      pass_first_log_ns.reset();
+      pass_started = false;
+      pass_min_log_ns = std::numeric_limits<std::uint64_t>::max();
+      pass_last_log_ns = 0;
       continue;
     }
     Slot* slot = slot_of(m->channel_id);
     if (slot == nullptr) continue;  // filtered out by --topics
-    if (!pass_first_log_ns) {
+    if (!pass_started) {
+      pass_started = true;
       pass_first_log_ns = m->log_time_ns;
       pass_wall_start = Clock::now();
       paced_step_.reset();  // each pass starts again at step 0
     }
-    pass_last_log_ns = m->log_time_ns;
+    pass_last_log_ns = std::max(pass_last_log_ns, m->log_time_ns);
+    pass_min_log_ns = std::min(pass_min_log_ns, m->log_time_ns);
     if (!options_.fast) {
       // Due at the recorded distance from the pass's first message, scaled by --rate.
+      const std::uint64_t since_ns = m->log_time_ns > pass_first_log_ns ? m->log_time_ns - pass_first_log_ns : 0;
       const auto due = pass_wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                                             static_cast<double>(m->log_time_ns - *pass_first_log_ns) * 1e-9 / options_.rate));
+                                             static_cast<double>(since_ns) * 1e-9 / options_.rate));
       while (Clock::now() < due && !stop_requested()) std::this_thread::sleep_until(std::min(due, Clock::now() + kStopCheck));
       if (stop_requested()) {
         out.stopped = true;

@@ -98,12 +98,14 @@ ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& cont
   if (name_ != "none") {
     if (!spec.controllers.make) throw std::invalid_argument("scenario '" + spec.name + "' defines no controllers");
     if (spec.controllers.make_for_run) {
-      const ControllerContext context{run_seed, spec.control_period_s, learner == LearnerPlacement::kExternal};
+      const ControllerContext context{run_seed, spec.control_period_s, learner == LearnerPlacement::kExternal,
+                                      spec.controllers.residual_model_path};
       controller_ = spec.controllers.make_for_run(name_, context);
     } else {
       controller_ = spec.controllers.make(name_);
     }
     learning_ = dynamic_cast<LearningController*>(controller_.get());
+    residual_model_ = dynamic_cast<const ResidualModelController*>(controller_.get());
   }
   command_.controller_id = name_;
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tf/control/adaptive_geometric_controller.hpp"
@@ -43,6 +44,8 @@ struct ControllerContext {
   /// True when a learner service trains the readout (the learning controller then only
   /// compensates and checks the snapshots offered to it).
   bool external_learner = false;
+  /// Model file of the `fnn` controller (ControllerSettings::residual_model_path).
+  std::string residual_model_path{};
 };
 
 /// The gains of every controller the scenario may be flown with; `trustfly sim
@@ -58,6 +61,9 @@ struct ControllerSettings {
   /// `adaptive+esn`), which `make` refuses.
   std::function<std::unique_ptr<control::Controller>(const std::string& name, const ControllerContext& context)>
       make_for_run;
+  /// The offline residual model the `fnn` controller loads (controllers.fnn.model, or
+  /// `trustfly sim --model`); empty: none given.
+  std::string residual_model_path;
   /// Rotor speeds for `controller: none` (open loop), rad/s.
   dynamics::RotorSpeeds open_loop_rotor_speed_radps{};
   /// controllers.esn as loaded (reservoir seed and T_s not yet set for a run): what
@@ -76,6 +82,14 @@ struct PublishedResult {
   std::string controller;
   std::array<double, 3> mae_m{};
   std::string source;
+};
+
+/// A time span the summary reports separately (report_spans), e.g. in- and
+/// out-of-distribution parts of a test period.
+struct ReportSpan {
+  double from_s = 0.0;
+  double to_s = 0.0;
+  std::string label;
 };
 
 struct ScenarioSpec {
@@ -103,6 +117,8 @@ struct ScenarioSpec {
   ControllerSettings controllers;
 
   std::vector<PublishedResult> published_results;
+  /// Spans with their own MAE in the summary (empty: none).
+  std::vector<ReportSpan> report_spans;
 
   /// Lockstep: how long the plant waits for a peer's sample before it gives up, s.
   double peer_timeout_s = 10.0;
