@@ -4,3 +4,5 @@ trustfly_warnings(trustfly)
 install(TARGETS trustfly RUNTIME DESTINATION bin)
 target_sources(trustfly PRIVATE cmd_log.cpp)  # trustfly log info|recover
 target_link_libraries(trustfly PRIVATE trustfly::mcap)
+target_sources(trustfly PRIVATE cmd_dataset.cpp dataset_log.cpp)  # trustfly dataset (Ch. 3 data sets)
+target_link_libraries(trustfly PRIVATE trustfly::dataset)

@@ -21,5 +21,7 @@ void register_sim(CLI::App& app, const GlobalOptions& global, Action& action);
 void register_log(CLI::App& app, Action& action);
 void register_up(CLI::App& app, const GlobalOptions& global, Action& action);
 void register_status(CLI::App& app, const GlobalOptions& global, Action& action);
+/// `trustfly dataset` (cmd_dataset.cpp): Ch. 3 data sets.
+void register_dataset(CLI::App& app, Action& action);
 
 }  // namespace tf::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   tf::cli::register_log(app, action);
   tf::cli::register_up(app, global, action);
   tf::cli::register_status(app, global, action);
+  tf::cli::register_dataset(app, action);
 
   try {
     app.parse(argc, argv);
