@@ -1,0 +1,91 @@
+#pragma once
+// The comparison and ablation grid of thesis Table 3.2 and the published Table 3.3.
+// Splits are chronological, as the shaded partitions of Figs. 3.5/3.6: full data = the
+// first 60 % for training and the last 20 % for testing; reduced data (models 7-10) = the
+// first 20 % for training, tested on the last 40 % (models 7, 8) or the last 80 % (models
+// 9, 10), the "evaluated on 40 % and 80 % of the data" of Fig. 3.7.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tf/dataset/feature_table.hpp"
+#include "tf/dynamics/vehicle_params.hpp"
+#include "tf/pinn/annealing.hpp"
+#include "tf/pinn/metrics.hpp"
+#include "tf/pinn/trainer.hpp"
+
+namespace tf::pinn {
+
+enum class Structure { kLinearized, kDnn, kPinn };
+const char* structure_name(Structure s);
+
+struct GridModel {
+  int id = 0;
+  Structure structure = Structure::kDnn;
+  bool batch_norm = false;
+  LambdaSchedule::Kind lambda = LambdaSchedule::Kind::kCyclical;  ///< PINN only
+  std::string dataset = "d1";
+  double train_fraction = 0.6;  ///< leading share of the rows used for training
+  double test_fraction = 0.2;   ///< trailing share of the rows used for testing
+  std::string describe() const;
+};
+
+/// Models 1-14 of Table 3.2.
+std::vector<GridModel> table_3_2_models();
+
+inline constexpr double kNotApplicable = std::numeric_limits<double>::quiet_NaN();
+
+struct PublishedRow {
+  int id;
+  const char* dataset;
+  double dy, dy_sd;
+  std::array<double, 3> dm, dm_sd;
+};
+/// Table 3.3 as printed (NaN = n/a).
+std::span<const PublishedRow> table_3_3_published();
+
+struct Split {
+  dataset::FeatureTable train;
+  dataset::FeatureTable test;
+};
+/// Throws std::invalid_argument if the fractions overlap or leave fewer than 2 rows.
+Split chronological_split(const dataset::FeatureTable& table, double train_fraction, double test_fraction);
+
+struct SeedResult {
+  std::uint64_t seed = 0;
+  Evaluation evaluation;
+  double seconds_per_epoch = 0.0;  ///< mean over epochs (0 for the linearised model)
+  double final_mse = 0.0;          ///< training MSE of the last epoch (standardised labels)
+};
+
+struct ModelSummary {
+  GridModel model;
+  std::vector<SeedResult> seeds;
+  double dy_mean = 0.0, dy_sd = 0.0;
+  std::array<double, 3> dm_mean{}, dm_sd{};
+  double seconds_per_epoch = 0.0;
+  std::size_t train_rows = 0, test_rows = 0;
+};
+
+/// Mean and (sample, n-1) standard deviation over seeds; sd is NaN for one seed.
+ModelSummary summarize(const GridModel& model, std::vector<SeedResult> seeds);
+
+/// Trains (or, for the linearised model, evaluates) one grid model for one seed.
+SeedResult run_grid_model(const GridModel& model, const Split& split, const dynamics::VehicleParams& vehicle,
+                          const TrainOptions& base, std::uint64_t seed);
+
+/// The table: our rows (mean, sd over seeds) beside the thesis's, plus the checks of the
+/// thesis's findings (learned >= 10x better than linearised; PINN beats DNN with 20 %).
+std::string format_table_3_3(const std::vector<ModelSummary>& ours, const std::string& heading);
+
+struct Finding {
+  std::string claim;
+  bool holds = false;
+  std::string detail;
+};
+std::vector<Finding> check_findings(const std::vector<ModelSummary>& ours);
+
+}  // namespace tf::pinn
