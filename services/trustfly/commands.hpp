@@ -23,5 +23,9 @@ void register_up(CLI::App& app, const GlobalOptions& global, Action& action);
 void register_status(CLI::App& app, const GlobalOptions& global, Action& action);
 /// `trustfly dataset` (cmd_dataset.cpp): Ch. 3 data sets.
 void register_dataset(CLI::App& app, Action& action);
+/// `trustfly model train --kind K` (cmd_model.cpp, dispatching per kind).
+void register_model(CLI::App& app, Action& action);
+/// `trustfly reproduce table-3.3` (cmd_reproduce.cpp).
+void register_reproduce(CLI::App& app, Action& action);
 
 }  // namespace tf::cli

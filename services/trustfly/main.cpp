@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   tf::cli::register_up(app, global, action);
   tf::cli::register_status(app, global, action);
   tf::cli::register_dataset(app, action);
+  tf::cli::register_model(app, action);
+  tf::cli::register_reproduce(app, action);
 
   try {
     app.parse(argc, argv);

@@ -162,8 +162,8 @@ TEST(Training, ReducesTheLossAndBeatsTheMeanPredictor) {
     std::vector<double> mean_prediction;
     for (std::size_t r = 0; r < test.rows(); ++r)
       for (std::size_t j = 0; j < 4; ++j) mean_prediction.push_back(model.standardizer().label_mean[j]);
-    const double baseline = evaluate(test, mean_prediction).mean_abs_error;
-    const auto e = evaluate(test, model.predict(test));
+    const double baseline = evaluate(test, mean_prediction, AxisScale{}).mean_abs_error;
+    const auto e = evaluate(test, model.predict(test), AxisScale{});
     EXPECT_LT(e.mean_abs_error, 0.25 * baseline) << model_kind_name(kind);
   }
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "tf/dynamics/mixer.hpp"
 
@@ -14,34 +15,29 @@ double torque_combination(std::span<const double> u4, int axis) {
   return s;
 }
 
-AxisSeries axis_series(const dataset::FeatureTable& table, std::span<const double> y, int axis) {
+AxisScale AxisScale::from_vehicle(const dynamics::VehicleParams& v) {
+  // (2.4) with w_j^2 = u_j w_max^2: tau_x = c_T l w_max^2 tau_x(u), tau_z = c_Q w_max^2 tau_z(u).
+  const double w2 = v.rotor.max_speed_radps * v.rotor.max_speed_radps;
+  AxisScale s;
+  s.radps2_per_unit[0] = v.rotor.thrust_coefficient_N_per_radps2 * w2 * v.moment_arm_m / v.inertia_kgm2(0, 0);
+  s.radps2_per_unit[1] = v.rotor.thrust_coefficient_N_per_radps2 * w2 * v.moment_arm_m / v.inertia_kgm2(1, 1);
+  s.radps2_per_unit[2] = v.rotor.torque_coefficient_Nm_per_radps2 * w2 / v.inertia_kgm2(2, 2);
+  return s;
+}
+
+AxisSeries axis_series(const dataset::FeatureTable& table, std::span<const double> y, int axis, const AxisScale& scale) {
   if (y.size() != table.rows() * 4) throw std::invalid_argument("axis_series: expected rows x 4 values");
   AxisSeries s;
+  const double k = scale.radps2_per_unit[static_cast<std::size_t>(axis)];
   for (std::size_t r = 0; r < table.rows(); ++r) {
-    s.angular_acceleration.push_back(table.feature(r, dataset::column::kAngularAccelBody + static_cast<std::size_t>(axis)));
-    s.torque_combination.push_back(torque_combination(y.subspan(r * 4, 4), axis));
+    s.angular_acceleration.push_back(
+        table.feature(r, dataset::column::kAngularAccelBody + static_cast<std::size_t>(axis)));
+    s.commanded_acceleration.push_back(k * torque_combination(y.subspan(r * 4, 4), axis));
   }
   return s;
 }
 
-namespace {
-
-double standard_deviation(const std::vector<double>& v) {
-  double mean = 0.0;
-  for (double x : v) mean += x / static_cast<double>(v.size());
-  double var = 0.0;
-  for (double x : v) var += (x - mean) * (x - mean) / static_cast<double>(v.size() - 1);
-  return std::sqrt(var);
-}
-
-void scale(std::vector<double>& v, double sd) {
-  if (!(sd > 0.0)) return;
-  for (double& x : v) x /= sd;
-}
-
-}  // namespace
-
-Evaluation evaluate(const dataset::FeatureTable& table, std::span<const double> predictions) {
+Evaluation evaluate(const dataset::FeatureTable& table, std::span<const double> predictions, const AxisScale& scale) {
   if (predictions.size() != table.labels.size())
     throw std::invalid_argument("evaluate: " + std::to_string(predictions.size()) + " predictions for " +
                                 std::to_string(table.labels.size()) + " labels");
@@ -57,17 +53,11 @@ Evaluation evaluate(const dataset::FeatureTable& table, std::span<const double> 
   e.mean_abs_error = abs_sum / static_cast<double>(predictions.size());
   e.rmse = std::sqrt(sq_sum / static_cast<double>(predictions.size()));
   for (int axis = 0; axis < 3; ++axis) {
-    auto label = axis_series(table, table.labels, axis);
-    auto pred = axis_series(table, predictions, axis);
-    const double sd_x = standard_deviation(label.angular_acceleration);
-    const double sd_y = standard_deviation(label.torque_combination);
-    scale(label.angular_acceleration, sd_x);
-    scale(pred.angular_acceleration, sd_x);
-    scale(label.torque_combination, sd_y);
-    scale(pred.torque_combination, sd_y);
+    const auto label = axis_series(table, table.labels, axis, scale);
+    const auto pred = axis_series(table, predictions, axis, scale);
     auto& a = e.axes[static_cast<std::size_t>(axis)];
-    a.label = confidence_ellipse(label.angular_acceleration, label.torque_combination);
-    a.prediction = confidence_ellipse(pred.angular_acceleration, pred.torque_combination);
+    a.label = confidence_ellipse(label.angular_acceleration, label.commanded_acceleration);
+    a.prediction = confidence_ellipse(pred.angular_acceleration, pred.commanded_acceleration);
     a.dm_deg = slope_difference_deg(a.label, a.prediction);
   }
   return e;

@@ -130,7 +130,8 @@ SeedResult run_grid_model(const GridModel& model, const Split& split, const dyna
   SeedResult r;
   r.seed = seed;
   if (model.structure == Structure::kLinearized) {
-    r.evaluation = evaluate(split.test, linearized_model_predict(split.test, vehicle));
+    r.test_predictions = linearized_model_predict(split.test, vehicle);
+    r.evaluation = evaluate(split.test, r.test_predictions, AxisScale::from_vehicle(vehicle));
     return r;
   }
   TrainOptions o = base;
@@ -140,7 +141,8 @@ SeedResult run_grid_model(const GridModel& model, const Split& split, const dyna
   o.lambda.kind = model.lambda;
   o.lambda.epochs = o.epochs;
   const auto trained = train_model(split.train, o);
-  r.evaluation = evaluate(split.test, trained.predict(split.test));
+  r.test_predictions = trained.predict(split.test);
+  r.evaluation = evaluate(split.test, r.test_predictions, AxisScale::from_vehicle(vehicle));
   double total = 0.0;
   for (const auto& e : trained.log()) total += e.seconds;
   r.seconds_per_epoch = total / static_cast<double>(trained.log().size());

@@ -6,13 +6,19 @@
 // is the rotor-command combination that produces the torque about axis i (the signs of
 // the mixer rows (2.4)). Fig. 3.2 draws w_dot against "the PWM signals utilised to
 // generate such acceleration"; the signed sum is that quantity for four rotors.
-// Both series are divided by the label's standard deviations before the ellipses are
-// fitted, so the angle does not depend on the units (the thesis is silent; see docs/pinn.md).
+// The angle of an ellipse depends on the units of its two axes, and the thesis does not
+// say which it used. We put both in rad/s^2: tau_i(u) is multiplied by the torque per unit
+// command over the inertia, c_T w_max^2 l / J_ii (roll, pitch) and c_Q w_max^2 / J_zz
+// (yaw), i.e. the angular acceleration the linearised model (3.2) expects from that
+// command. Points of the linearised model then lie on the 45 deg line; the labels deviate
+// from it by drag, motor lag and ground effect. (Standardising both axes instead would
+// pin every ellipse at +-45 deg.)
 #include <array>
 #include <span>
 #include <vector>
 
 #include "tf/dataset/feature_table.hpp"
+#include "tf/dynamics/vehicle_params.hpp"
 #include "tf/pinn/cce.hpp"
 
 namespace tf::pinn {
@@ -22,9 +28,15 @@ inline constexpr std::array<const char*, 3> kAxisNames = {"roll", "pitch", "yaw"
 /// tau_axis(u) for a row of four normalised commands (axis 0 roll, 1 pitch, 2 yaw).
 double torque_combination(std::span<const double> u4, int axis);
 
+/// rad/s^2 per unit of tau_axis(u), from the vehicle (see above).
+struct AxisScale {
+  std::array<double, 3> radps2_per_unit{1.0, 1.0, 1.0};
+  static AxisScale from_vehicle(const dynamics::VehicleParams& vehicle);
+};
+
 struct AxisConsistency {
-  ConfidenceEllipse label;       ///< in standardised coordinates
-  ConfidenceEllipse prediction;  ///< same scaling as the label
+  ConfidenceEllipse label;       ///< (w_dot_i, scaled tau_i(y)), rad/s^2
+  ConfidenceEllipse prediction;  ///< (w_dot_i, scaled tau_i(y_hat)), rad/s^2
   double dm_deg = 0.0;
 };
 
@@ -35,13 +47,14 @@ struct Evaluation {
 };
 
 /// `predictions` is row-major rows x 4 like table.labels.
-Evaluation evaluate(const dataset::FeatureTable& table, std::span<const double> predictions);
+Evaluation evaluate(const dataset::FeatureTable& table, std::span<const double> predictions, const AxisScale& scale);
 
-/// The (w_dot_i, tau_i) series of one axis, raw (for plots and the PCC of Fig. 3.2).
+/// The (w_dot_i, scaled tau_i) series of one axis, both rad/s^2 (plots, PCC of Fig. 3.2).
 struct AxisSeries {
   std::vector<double> angular_acceleration;
-  std::vector<double> torque_combination;
+  std::vector<double> commanded_acceleration;
 };
-AxisSeries axis_series(const dataset::FeatureTable& table, std::span<const double> labels_or_predictions, int axis);
+AxisSeries axis_series(const dataset::FeatureTable& table, std::span<const double> labels_or_predictions, int axis,
+                       const AxisScale& scale);
 
 }  // namespace tf::pinn

@@ -59,6 +59,7 @@ struct SeedResult {
   Evaluation evaluation;
   double seconds_per_epoch = 0.0;  ///< mean over epochs (0 for the linearised model)
   double final_mse = 0.0;          ///< training MSE of the last epoch (standardised labels)
+  std::vector<double> test_predictions;  ///< rows x 4, for the CCE plots
 };
 
 struct ModelSummary {
