@@ -2,3 +2,4 @@
 foreach(area dynamics control esn dds logger)
   add_subdirectory(${area})
 endforeach()
+add_subdirectory(pinn)  # Ch. 3 training time per epoch, DNN vs PINN

@@ -124,13 +124,13 @@ int run_table_3_3(ReproduceOptions o) {
   std::ofstream(std::filesystem::path(o.out) / "table-3.3.txt") << table;
 
   std::ofstream csv(std::filesystem::path(o.out) / "table-3.3-seeds.csv");
-  csv << "model,dataset,description,seed,train_rows,test_rows,dy,rmse,dm_roll,dm_pitch,dm_yaw,seconds_per_epoch,final_mse\n";
+  csv << "model,dataset,description,seed,train_rows,test_rows,dy,rmse,dm_roll,dm_pitch,dm_yaw,cpu_seconds_per_epoch,wall_seconds_per_epoch,final_mse\n";
   for (const auto& s : summaries)
     for (const auto& r : s.seeds)
       csv << s.model.id << ',' << s.model.dataset << ',' << s.model.describe() << ',' << r.seed << ',' << s.train_rows << ','
           << s.test_rows << ',' << r.evaluation.mean_abs_error << ',' << r.evaluation.rmse << ',' << r.evaluation.axes[0].dm_deg
           << ',' << r.evaluation.axes[1].dm_deg << ',' << r.evaluation.axes[2].dm_deg << ',' << r.seconds_per_epoch << ','
-          << r.final_mse << '\n';
+          << r.wall_seconds_per_epoch << ',' << r.final_mse << '\n';
 
   // Figs. 3.2 and 3.8 (first seed): the label CCEs of D1's test split, DNN vs PINN.
   auto summary_of = [&](int id) -> const pinn::ModelSummary* {
@@ -158,7 +158,7 @@ int run_table_3_3(ReproduceOptions o) {
   const auto* pinn_model = summary_of(4);
   if (dnn && pinn_model) {
     std::ostringstream t;
-    t << "training time per epoch (CPU, 1 thread, " << dnn->train_rows << " training rows): DNN (model 2) "
+    t << "training time per epoch (thread CPU time, 1 thread, " << dnn->train_rows << " training rows): DNN (model 2) "
       << dnn->seconds_per_epoch << " s, PINN (model 4) " << pinn_model->seconds_per_epoch << " s, ratio "
       << pinn_model->seconds_per_epoch / dnn->seconds_per_epoch << " (thesis: 234 s vs 373 s for 300 epochs, ratio 1.59)\n";
     std::printf("%s", t.str().c_str());

@@ -77,8 +77,8 @@ int run_model_train_torch(const std::string& kind, const std::vector<std::string
   double seconds = 0.0;
   std::vector<double> epoch_s;
   for (const auto& l : model.log()) {
-    seconds += l.seconds;
-    epoch_s.push_back(l.seconds);
+    seconds += l.cpu_seconds;
+    epoch_s.push_back(l.cpu_seconds);
   }
   std::sort(epoch_s.begin(), epoch_s.end());
   std::printf("final training MSE %.4e (standardised), test |dy| %.4e, rmse %.4e\n", model.log().back().mse,
@@ -86,14 +86,14 @@ int run_model_train_torch(const std::string& kind, const std::vector<std::string
   for (std::size_t a = 0; a < 3; ++a)
     std::printf("  %-5s CCE angle label %7.3f deg, prediction %7.3f deg, dm %.3f deg\n", pinn::kAxisNames[a],
                 e.axes[a].label.angle_deg, e.axes[a].prediction.angle_deg, e.axes[a].dm_deg);
-  std::printf("training %.2f s, per epoch median %.4f s\n", seconds, epoch_s[epoch_s.size() / 2]);
+  std::printf("training %.2f s CPU, per epoch median %.4f s CPU\n", seconds, epoch_s[epoch_s.size() / 2]);
   if (!out.empty()) {
     std::filesystem::create_directories(out);
     std::ofstream epochs(std::filesystem::path(out) / "epochs.csv");
-    epochs << "epoch,lambda,mse,lm_roll,lm_pitch,lm_yaw,seconds\n";
+    epochs << "epoch,lambda,mse,lm_roll,lm_pitch,lm_yaw,wall_s,cpu_s\n";
     for (const auto& l : model.log())
       epochs << l.epoch << ',' << l.lambda << ',' << l.mse << ',' << l.lm[0] << ',' << l.lm[1] << ',' << l.lm[2] << ','
-             << l.seconds << '\n';
+             << l.seconds << ',' << l.cpu_seconds << '\n';
     std::ofstream pred(std::filesystem::path(out) / "predictions.csv");
     pred.precision(10);
     pred << "time_s,u1,u2,u3,u4,u1_hat,u2_hat,u3_hat,u4_hat\n";

@@ -143,9 +143,13 @@ SeedResult run_grid_model(const GridModel& model, const Split& split, const dyna
   const auto trained = train_model(split.train, o);
   r.test_predictions = trained.predict(split.test);
   r.evaluation = evaluate(split.test, r.test_predictions, AxisScale::from_vehicle(vehicle));
-  double total = 0.0;
-  for (const auto& e : trained.log()) total += e.seconds;
-  r.seconds_per_epoch = total / static_cast<double>(trained.log().size());
+  double cpu = 0.0, wall = 0.0;
+  for (const auto& e : trained.log()) {
+    cpu += e.cpu_seconds;
+    wall += e.seconds;
+  }
+  r.seconds_per_epoch = cpu / static_cast<double>(trained.log().size());
+  r.wall_seconds_per_epoch = wall / static_cast<double>(trained.log().size());
   r.final_mse = trained.log().back().mse;
   return r;
 }
@@ -178,7 +182,7 @@ std::string format_table_3_3(const std::vector<ModelSummary>& ours, const std::s
   o << heading << "\n";
   char line[512];
   std::snprintf(line, sizeof line, "%-4s %-3s %-16s %-6s %10s %10s %8s %8s %8s %8s %8s %8s %9s\n", "data", "id", "model",
-                "source", "|dy|", "sd(|dy|)", "dm_phi", "sd", "dm_theta", "sd", "dm_psi", "sd", "s/epoch");
+                "source", "|dy|", "sd(|dy|)", "dm_phi", "sd", "dm_theta", "sd", "dm_psi", "sd", "cpu s/ep");
   o << line;
   std::string last_dataset;
   for (const auto& s : ours) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -123,6 +124,12 @@ torch::Tensor standardized_labels(const dataset::FeatureTable& t, const Standard
   return torch::from_blob(v.data(), {static_cast<std::int64_t>(t.rows()), 4}, torch::kFloat32).clone();
 }
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 void configure_torch_once() {
   static const bool done = [] {
     torch::set_num_threads(1);  // deterministic reductions; the 2 CI cores are shared
@@ -194,6 +201,7 @@ TrainedModel train_model(const dataset::FeatureTable& train, const TrainOptions&
   impl.net->train();
   for (std::uint32_t epoch = 0; epoch < options.epochs; ++epoch) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_seconds();
     std::shuffle(order.begin(), order.end(), rng);
     EpochLog log;
     log.epoch = epoch;
@@ -226,6 +234,7 @@ TrainedModel train_model(const dataset::FeatureTable& train, const TrainOptions&
     log.mse /= static_cast<double>(batches);
     for (double& v : log.lm) v /= static_cast<double>(batches);
     log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    log.cpu_seconds = thread_cpu_seconds() - cpu_start;
     impl.log.push_back(log);
   }
   impl.net->eval();

@@ -57,7 +57,8 @@ Split chronological_split(const dataset::FeatureTable& table, double train_fract
 struct SeedResult {
   std::uint64_t seed = 0;
   Evaluation evaluation;
-  double seconds_per_epoch = 0.0;  ///< mean over epochs (0 for the linearised model)
+  double seconds_per_epoch = 0.0;  ///< mean thread CPU time per epoch (0 for the linearised model)
+  double wall_seconds_per_epoch = 0.0;
   double final_mse = 0.0;          ///< training MSE of the last epoch (standardised labels)
   std::vector<double> test_predictions;  ///< rows x 4, for the CCE plots
 };

@@ -60,6 +60,9 @@ struct EpochLog {
   double mse = 0.0;                  ///< mean batch MSE (standardised labels)
   std::array<double, 3> lm{};        ///< mean batch L_LM per axis
   double seconds = 0.0;              ///< wall time of the epoch (for benchmarks only)
+  /// CPU time of the training thread in the epoch (torch runs single-threaded inline, so
+  /// this is the epoch's compute cost even when other processes share the cores).
+  double cpu_seconds = 0.0;
 };
 
 /// Feature/label standardisation fitted on a training table.

@@ -1,0 +1,3 @@
+add_executable(bench_pinn_epoch bench_pinn_epoch.cpp)
+target_link_libraries(bench_pinn_epoch PRIVATE trustfly::pinn)
+trustfly_warnings(bench_pinn_epoch)
