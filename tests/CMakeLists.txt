@@ -5,3 +5,5 @@ endforeach()
 # Post-hoc analysis: t-SNE (libs/tsne) and `trustfly analyze` (libs/analysis).
 add_subdirectory(tsne)
 add_subdirectory(analysis)
+add_subdirectory(dataset)  # Ch. 3 data sets
+add_subdirectory(pinn)     # Ch. 3 DNN/PINN

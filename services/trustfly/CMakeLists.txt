@@ -12,3 +12,8 @@ target_sources(trustfly PRIVATE cmd_analyze.cpp analyze_log.cpp analyze_outputs.
 target_link_libraries(trustfly PRIVATE trustfly::analysis trustfly::tsne)
 target_sources(trustfly PRIVATE cmd_model.cpp model_train_fnn.cpp flight_log.cpp residual_dataset.cpp)  # trustfly model train
 target_link_libraries(trustfly PRIVATE trustfly::fnn)
+target_sources(trustfly PRIVATE cmd_dataset.cpp dataset_log.cpp)  # trustfly dataset (Ch. 3 data sets)
+target_link_libraries(trustfly PRIVATE trustfly::dataset)
+# trustfly model train --kind dnn|pinn, trustfly reproduce table-3.3 (Ch. 3, libs/pinn)
+target_sources(trustfly PRIVATE model_train_torch.cpp cmd_reproduce.cpp cce_plot.cpp)
+target_link_libraries(trustfly PRIVATE trustfly::pinn)

@@ -1,22 +1,28 @@
-// `trustfly model train --kind KIND --log FILE.mcap --out MODEL ...`: learns a
-// residual-force model offline from a recorded flight. A thin dispatcher: each kind's
-// code is in model_train_<kind>.cpp.
+// `trustfly model train --kind KIND ...`: learns a model offline from recorded flights.
+// A thin dispatcher: each kind parses the options after --kind itself, so
+// `trustfly model train --kind pinn --help` shows that kind's options:
+//   fnn        the thesis's 5.6.4 cascade-forward residual-force network (below, and
+//              model_train_fnn.cpp)
+//   dnn, pinn  the Ch. 3 inverse-dynamics networks (model_train_torch.cpp)
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "model_train.hpp"
+#include "model_train_torch.hpp"
 
 namespace tf::cli {
+namespace {
 
-void register_model(CLI::App& app, Action& action) {
-  auto* model = app.add_subcommand("model", "offline residual models learned from recorded flights");
-  model->require_subcommand(1);
+int run_model_train_fnn(const std::vector<std::string>& args) {
+  CLI::App app{"trustfly model train --kind fnn: the thesis's 5.6.4 cascade-forward residual-force network, "
+               "trained by Levenberg-Marquardt with early stopping",
+               "trustfly model train --kind fnn"};
   auto o = std::make_shared<ModelTrainOptions>();
-  auto* train = model->add_subcommand("train", "train a residual-force model from a log and write the model file");
-  train->add_option("--kind", o->kind, "model kind: fnn (the thesis's 5.6.4 cascade-forward network)")
-      ->required()
-      ->check(CLI::IsMember({"fnn"}));
+  o->kind = "fnn";
+  CLI::App* train = &app;
   train->add_option("--log", o->log_path, "MCAP recording (trustfly-logger, trustfly sim --out)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -41,10 +47,38 @@ void register_model(CLI::App& app, Action& action) {
   train->add_option("--initial-mu", o->initial_mu, "initial LM damping mu (trust region radius 1/mu)")
       ->capture_default_str();
   train->add_flag("--verbose", o->verbose, "print the solver's progress per iteration");
-  train->callback([&action, o] {
-    action = [o] {
-      if (o->kind == "fnn") return train_fnn(*o);
-      throw std::invalid_argument("--kind: unknown model kind '" + o->kind + "'");
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return train_fnn(*o);
+}
+
+struct ModelOptions {
+  std::string kind;
+};
+
+}  // namespace
+
+void register_model(CLI::App& app, Action& action) {
+  auto options = std::make_shared<ModelOptions>();
+  auto* cmd = app.add_subcommand("model", "train data-driven models from recorded flights");
+  cmd->require_subcommand(1);
+  auto* train = cmd->add_subcommand("train", "train a model; the options after --kind depend on the kind "
+                                             "(trustfly model train --kind fnn --help)");
+  train->add_option("--kind", options->kind,
+                    "fnn (thesis 5.6.4 residual-force network) | dnn | pinn (thesis Ch. 3 inverse dynamics)")
+      ->required()
+      ->check(CLI::IsMember({"fnn", "dnn", "pinn"}));
+  train->allow_extras();
+  train->set_help_flag();  // --help goes to the kind's own parser
+  train->callback([&action, options, train] {
+    auto extras = train->remaining();
+    action = [options, extras] {
+      if (options->kind == "fnn") return run_model_train_fnn(extras);
+      return run_model_train_torch(options->kind, extras);
     };
   });
 }

@@ -29,5 +29,9 @@ void register_status(CLI::App& app, const GlobalOptions& global, Action& action)
 void register_report(CLI::App& app, Action& action);
 /// `trustfly analyze FILE --out DIR` (cmd_analyze.cpp).
 void register_analyze(CLI::App& app, Action& action);
+/// `trustfly dataset` (cmd_dataset.cpp): Ch. 3 data sets.
+void register_dataset(CLI::App& app, Action& action);
+/// `trustfly reproduce table-3.3` (cmd_reproduce.cpp).
+void register_reproduce(CLI::App& app, Action& action);
 
 }  // namespace tf::cli

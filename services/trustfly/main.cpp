@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   tf::cli::register_report(app, action);
   tf::cli::register_analyze(app, action);
   tf::cli::register_model(app, action);
+  tf::cli::register_dataset(app, action);
+  tf::cli::register_reproduce(app, action);
 
   try {
     app.parse(argc, argv);

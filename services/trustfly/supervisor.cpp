@@ -9,9 +9,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -227,6 +229,7 @@ pid_t Supervisor::start(std::size_t id) {
   ++c.starts;
   c.started_at = std::chrono::steady_clock::now();
   c.next_rss_sample = c.started_at + kRssSettle;
+  c.next_high_water_look = c.started_at;
   c.rss = {};
   started_pids_.push_back(pid);
   return pid;
@@ -270,17 +273,39 @@ void Supervisor::drain(Child& c, bool to_eof) {
   if (c.log.is_open()) c.log.flush();
 }
 
+namespace {
+// VmHWM and VmRSS of /proc/<pid>/status, MiB (kB there). VmHWM counts from exec: the
+// wait4 rusage peak would include the launcher's own image the child had before exec.
+bool read_memory_mb(pid_t pid, double& high_water_mb, double& resident_mb) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string key;
+  bool found_hwm = false, found_rss = false;
+  while (status >> key) {
+    long kb = 0;
+    if (key == "VmHWM:" && status >> kb) {
+      high_water_mb = static_cast<double>(kb) / 1024.0;
+      found_hwm = true;
+    } else if (key == "VmRSS:" && status >> kb) {
+      resident_mb = static_cast<double>(kb) / 1024.0;
+      found_rss = true;
+    }
+    status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return found_hwm && found_rss;
+}
+}  // namespace
+
 void Supervisor::sample_rss(Child& c) {
   const auto now = std::chrono::steady_clock::now();
+  if (now < c.next_high_water_look) return;
+  c.next_high_water_look = now + std::chrono::milliseconds(50);
+  double high_water_mb = 0.0, resident_mb = 0.0;
+  if (!read_memory_mb(c.pid, high_water_mb, resident_mb)) return;  // a zombie has no memory map
+  c.rss.high_water_mb = std::max(c.rss.high_water_mb, high_water_mb);
   if (now < c.next_rss_sample) return;
   c.next_rss_sample = now + std::chrono::seconds(1);
-  // /proc/<pid>/statm: size resident shared ... in pages.
-  std::ifstream statm("/proc/" + std::to_string(c.pid) + "/statm");
-  long size_pages = 0, resident_pages = 0;
-  if (!(statm >> size_pages >> resident_pages)) return;
-  const double mb = static_cast<double>(resident_pages) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-  if (!c.rss.sampled) c.rss.settled_mb = mb;
-  c.rss.newest_mb = mb;
+  if (!c.rss.sampled) c.rss.settled_mb = resident_mb;
+  c.rss.newest_mb = resident_mb;
   c.rss.sampled = true;
 }
 
@@ -290,14 +315,14 @@ std::vector<Supervisor::Exit> Supervisor::reap() {
     Child& c = children_[id];
     if (c.pid <= 0) continue;
     int status = 0;
-    rusage usage{};
-    const pid_t r = ::wait4(c.pid, &status, WNOHANG, &usage);
+    const pid_t r = ::waitpid(c.pid, &status, WNOHANG);
     if (r != c.pid) {
       sample_rss(c);
       continue;
     }
     ExitStatus s;
-    s.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: KiB
+    // Missed at most the last 50 ms of growth (a look per poll while it ran).
+    s.peak_rss_mb = c.rss.high_water_mb;
     if (WIFEXITED(status)) s.code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) s.signal = WTERMSIG(status);
     // The leader is gone; anything left in its group goes with it.

@@ -32,7 +32,8 @@ struct ChildSpec {
 struct ExitStatus {
   int code = 0;    ///< exit code when it exited
   int signal = 0;  ///< terminating signal, 0 when it exited
-  double peak_rss_mb = 0.0;  ///< the process's peak resident set (getrusage ru_maxrss), MiB
+  /// The service's peak resident set since it exec'd (VmHWM, sampled while it ran), MiB.
+  double peak_rss_mb = 0.0;
   bool success() const { return signal == 0 && code == 0; }
   /// "exited with code 1" or "was killed by signal 9 (SIGKILL)".
   std::string describe() const;
@@ -45,6 +46,7 @@ struct RssTrend {
   double settled_mb = 0.0;
   double newest_mb = 0.0;
   bool sampled = false;
+  double high_water_mb = 0.0;  ///< VmHWM at the last look (every poll, from the start)
 };
 
 class Supervisor {
@@ -101,6 +103,7 @@ class Supervisor {
     unsigned starts = 0;
     std::chrono::steady_clock::time_point started_at;
     std::chrono::steady_clock::time_point next_rss_sample;
+    std::chrono::steady_clock::time_point next_high_water_look;
     RssTrend rss;
   };
   void sample_rss(Child& child);
