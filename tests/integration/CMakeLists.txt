@@ -5,6 +5,7 @@ add_dependencies(lockstep_equivalence_test trustfly-plant trustfly-disturbance t
 
 trustfly_test(NAME replay_test SOURCES replay_test.cpp DEPS trustfly::mcap trustfly::dds LABELS integration TIMEOUT 300)
 add_dependencies(replay_test trustfly-logger trustfly trustfly-plant trustfly-disturbance trustfly-controller)
+set_tests_properties(replay_test PROPERTIES RUN_SERIAL TRUE)  # discovery races under load cost samples of volatile readers
 if(TARGET trustfly-learner)  # the learner service (#5): replayed states and commands reproduce its snapshots
   trustfly_test(NAME replay_learner_test SOURCES replay_learner_test.cpp DEPS trustfly::mcap trustfly::dds
                 LABELS integration TIMEOUT 300)

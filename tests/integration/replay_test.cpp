@@ -295,7 +295,10 @@ TEST(Replay, RecordedStatesIntoAFreshControllerReproduceItsCommands) {
   const auto domain = tf::testing::test_domain_id(36);
   const auto out = temp_path("controller-replay.mcap");
   tf::dds::Participant watcher({domain, {}});
-  ChildProcess logger(logger_command(out, domain, {"--stop-on", "", "--include", "trustfly/actuator/command"}));
+  // --mode lockstep: the logger gets the controller's first commands even if its reader
+  // is matched after they were written (transient-local lockstep streams).
+  ChildProcess logger(
+      logger_command(out, domain, {"--stop-on", "", "--include", "trustfly/actuator/command", "--mode", "lockstep"}));
   ChildProcess controller(service("controller", "1", domain));
   ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
   ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"controller"}, trustfly_SERVICE_STATE_READY, 60s));
@@ -398,6 +401,8 @@ TEST(Replay, PaceTopicLetsAKeepLastOneSubscriberSeeEveryStep) {
                        "exec " + trustfly() + " --log-level warn replay " + recording().string() +
                            " --topics trustfly/state/measured --fast --pace-topic trustfly/actuator/command "
                            "--pace-lag 1 --wait-timeout 60 --domain " + std::to_string(domain)});
+  // An answer written before the replay's pace reader is matched would be lost (volatile).
+  ASSERT_TRUE(answers.wait_for_readers(1, 60s));
   std::vector<std::uint64_t> seen;
   const auto give_up = std::chrono::steady_clock::now() + 60s;
   while (seen.size() < states.size() && std::chrono::steady_clock::now() < give_up) {
