@@ -1,5 +1,7 @@
 #include "tf/service/step_messages.hpp"
 
+#include "tf/bridge/snapshot.hpp"
+
 namespace tf::service {
 
 trustfly_ControllerStatus controller_status_message(const bridge::Stamp& stamp, const sim::ControllerRole& role,
@@ -35,38 +37,29 @@ trustfly_ControllerStatus controller_status_message(const bridge::Stamp& stamp, 
 
 trustfly_EsnWeightSnapshot esn_snapshot_message(const bridge::Stamp& stamp, const esn::Learner& learner,
                                                 std::vector<double>& weights) {
-  trustfly_EsnWeightSnapshot m{};
-  bridge::write_stamp(stamp, m);
   const auto w = learner.weights_rowmajor();
   weights.assign(w.begin(), w.end());
-  m.version = learner.version();
-  m.trained_through_step = learner.trained_through_step();
-  m.reservoir_fingerprint = learner.fingerprint();
-  m.feature_count = static_cast<std::uint32_t>(learner.feature_count());
-  m.output_count = static_cast<std::uint32_t>(learner.output_count());
-  m.readout_weights_rowmajor._length = m.readout_weights_rowmajor._maximum = static_cast<std::uint32_t>(weights.size());
-  m.readout_weights_rowmajor._buffer = weights.data();
-  m.readout_weights_rowmajor._release = false;
+  esn::SnapshotView view;
+  view.version = learner.version();
+  view.trained_through_step = learner.trained_through_step();
+  view.reservoir_fingerprint = learner.fingerprint();
+  view.feature_count = static_cast<std::uint32_t>(learner.feature_count());
+  view.output_count = static_cast<std::uint32_t>(learner.output_count());
+  view.weights_rowmajor = weights;
   const esn::TrainReport& report = learner.last_train_report();
-  m.window_samples = static_cast<std::uint32_t>(report.samples);
-  m.train_residual_rms = report.residual_rms;
-  m.condition_number = report.condition_number;
-  m.train_time_s = 0.0;
-  return m;
+  // train_time_s 0: a wall time would make two logs of the same run differ.
+  const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
+                                    report.condition_number, 0.0};
+  return bridge::to_message(stamp, view, stats);  // the learner service's own message
 }
 
 trustfly_ResidualEstimate residual_message(const bridge::Stamp& stamp, const ResidualOfStep& r) {
-  trustfly_ResidualEstimate m{};
-  bridge::write_stamp(stamp, m);
-  for (int i = 0; i < 3; ++i) {
-    m.force_estimate_ned_N[i] = r.prediction[i];
-    m.torque_estimate_body_Nm[i] = r.prediction[3 + i];
-    m.force_label_ned_N[i] = r.label[i];
-    m.torque_label_body_Nm[i] = r.label[3 + i];
-  }
-  m.label_valid = r.label_valid;
-  m.snapshot_version = r.snapshot_version;
-  return m;
+  bridge::ResidualReport report;
+  report.prediction = r.prediction;
+  report.label_valid = r.label_valid;
+  report.label = r.label;
+  report.snapshot_version = r.snapshot_version;
+  return bridge::to_message(stamp, report);
 }
 
 }  // namespace tf::service
