@@ -63,8 +63,6 @@ class LearnerLink {
   }
   /// Fixed text (no allocation in the control step).
   const char* reason() const { return reason_; }
-  bool heard() const { return heard_; }
-  std::uint64_t newest_report_step() const { return newest_report_step_; }
 
  private:
   std::uint64_t silence_steps_;
