@@ -441,7 +441,7 @@ class Launcher {
                         " states (steps " + std::to_string(rows.front().step) + ".." + std::to_string(rows.back().step) +
                         ", " + std::to_string(monitor.missing_states()) + " missing)");
       }
-    } else {
+    } else if (plant_) {  // a set without the plant (e.g. a learner host) has no states of its own to show
       notes.push_back("no state was received from the plant");
     }
     if (monitor.external_reference_active())

@@ -16,7 +16,8 @@ std::string source(const std::string& rel) { return std::string(std::getenv("TRU
 LoadOptions two_cpus() {
   LoadOptions o;
   o.cpu_count = 2;
-  o.known_topics = {"trustfly/state/true", "trustfly/reference/setpoint"};
+  // The launcher passes the whole DDS topic table; these are the ones the shipped manifests name.
+  o.known_topics = {"trustfly/state/true", "trustfly/reference/setpoint", "trustfly/learner/esn_weights"};
   return o;
 }
 
@@ -232,14 +233,14 @@ TEST(ManifestValidation, DomainRange) {
 
 TEST(ShippedManifests, EveryDeployManifestLoads) {
   std::size_t count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(source("deploy"))) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(source("deploy"))) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
     LoadOptions o = two_cpus();
     EXPECT_NO_THROW(tf::deploy::load_manifest(entry.path().string(), o));
     ++count;
   }
-  EXPECT_GE(count, 6u);  // default, three maneuvers, real time, foreign reference
+  EXPECT_GE(count, 9u);  // default, three maneuvers, real time x2, foreign reference, two hosts x2
 }
 
 }  // namespace

@@ -4,8 +4,12 @@
 # and the ESN controller (synchronous learner mode, lockstep) run in the other (core 0).
 # DDS crosses the veth: the run must complete and its exact trace must equal the
 # single-host embedded run (`trustfly sim --trace`), and the veth must have carried the
-# traffic (so the learner really was on the other side). The namespaces are made and
-# removed here; nothing reaches the machine's own interfaces. Needs root (CI is root).
+# traffic (so the learner really was on the other side). Then the same layout from its
+# deploy manifests, as a user starts it on two machines: `trustfly up
+# deploy/two-hosts/learner.yaml` in one namespace, `.../vehicle.yaml` in the other (the
+# interface named by TRUSTFLY_DDS_INTERFACE); the vehicle side's result must equal the
+# embedded run's and its recording must hold the learner's snapshots. The namespaces are
+# made and removed here; nothing reaches the machine's own interfaces. Needs root (CI is root).
 set -euo pipefail
 build="$1"
 src="$2"
@@ -65,3 +69,44 @@ if ! cmp -s "$work/embedded.trace" "$work/distributed.trace"; then
 fi
 if (( after - before < 100 )); then echo "FAIL: no DDS traffic crossed the veth"; exit 1; fi
 echo "PASS: learner on the other host, trace identical to the embedded run"
+
+# --- the same layout from the two deploy manifests, one launcher per "host" ---
+trustfly="$build/services/trustfly/trustfly"
+"$trustfly" sim "$scenario" --controller esn --seeds 1 --duration "$duration" --json > "$work/embedded.json" 2> /dev/null
+before=$(packets "$ground" vA)
+ip netns exec "$remote" env TRUSTFLY_DDS_INTERFACE=vB "$trustfly" up "$src/deploy/two-hosts/learner.yaml" \
+  --duration "$duration" --json --run-dir "$work/learner-host" > "$work/learner-host.json" 2> "$work/learner-host.log" &
+pids+=($!)
+status=0
+ip netns exec "$ground" env TRUSTFLY_DDS_INTERFACE=vA "$trustfly" up "$src/deploy/two-hosts/vehicle.yaml" \
+  --duration "$duration" --json --run-dir "$work/vehicle-host" > "$work/vehicle-host.json" 2> "$work/vehicle-host.log" || status=$?
+wait "${pids[0]}" || status=$?
+pids=()
+after=$(packets "$ground" vA)
+if (( status != 0 )); then
+  echo "FAIL: trustfly up of a two-host manifest failed (exit $status)"; tail -n 20 "$work"/*-host.log; exit 1
+fi
+python3 - "$work/vehicle-host.json" "$work/learner-host.json" "$work/embedded.json" <<'PY'
+import json, sys
+vehicle, learner, embedded = (json.load(open(p)) for p in sys.argv[1:])
+keys = ("mae_m", "rmse_m", "max_error_m", "steps")
+d, e = vehicle["summary"][0], embedded[0]
+print("vehicle host:", ", ".join(f"{k} {d[k]}" for k in keys), "| learner host:", learner["result"],
+      learner["services"][0]["exit"])
+if any(d[k] != e[k] for k in keys):
+    sys.exit("FAIL: the two-manifest run differs from the embedded one: " + ", ".join(f"{k} {e[k]}" for k in keys))
+if learner["result"] != "finished" or vehicle["result"] != "finished":
+    sys.exit("FAIL: a launcher did not finish its run")
+PY
+"$trustfly" log info "$work/vehicle-host/run.mcap" --json > "$work/log-info.json"
+python3 - "$work/log-info.json" <<'PY'
+import json, sys
+info = json.load(open(sys.argv[1]))
+topics = {t["topic"]: t for t in info["topics"]}
+n = topics.get("trustfly/learner/esn_weights", {}).get("messages", 0)
+print(f"vehicle host recording: {n} learner snapshots")
+if n == 0: sys.exit("FAIL: the vehicle host's recording holds no learner snapshot")
+PY
+echo "manifests: veth vA packets +$((after - before))"
+if (( after - before < 100 )); then echo "FAIL: no DDS traffic crossed the veth (manifest run)"; exit 1; fi
+echo "PASS: deploy/two-hosts manifests, one launcher per host, result equal to the embedded run"
