@@ -14,6 +14,7 @@
 #include <memory>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
@@ -63,6 +64,7 @@ struct Tracked {
   std::vector<pid_t> pids;
   double peak_rss_mb = 0.0;  // over all its runs
   RssTrend rss;              // of its last run
+  std::string killed_for;    // why the launcher killed its current run, if it did
 
   void ended(const Supervisor::Exit& e) {
     last_exit = e.status;
@@ -287,6 +289,7 @@ class Launcher {
   // Handles a process end during the run; returns true when the run is over.
   bool on_exit(const Supervisor::Exit& e, Tracked& t) {
     const bool before_ready = t.life == Life::kStarting;
+    const std::string killed_for = std::exchange(t.killed_for, {});
     t.ended(e);
     const bool is_plant = plant_ && &t == &services_[*plant_];
     if (e.status.success()) {
@@ -304,16 +307,36 @@ class Launcher {
       ++t.restarts;
       t.life = Life::kRestartPending;
       t.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(r.backoff_s));
-      spdlog::warn("{} (pid {}) {}: restarting it in {} (restart {} of {})", t.spec->name, e.pid,
-                   e.status.describe(), seconds(r.backoff_s), t.restarts, r.max_restarts);
+      spdlog::warn("{} (pid {}) {}{}: restarting it in {} (restart {} of {})", t.spec->name, e.pid,
+                   e.status.describe(), killed_for.empty() ? "" : " by the launcher: " + killed_for, seconds(r.backoff_s), t.restarts, r.max_restarts);
       return false;
     }
     t.life = Life::kEnded;
     fail("service '" + t.spec->name + "' (" + t.spec->executable + ", pid " + std::to_string(e.pid) + ") " +
-         e.status.describe() +
+         e.status.describe() + (killed_for.empty() ? "" : " by the launcher: " + killed_for) +
          (before_ready ? " before it was ready (its last lines are above)" : "") +
          (r.policy == deploy::RestartPolicy::kOnFailure ? " after " + std::to_string(t.restarts) + " restart(s)" : ""));
     return true;
+  }
+
+  // A ready service that still runs but whose heartbeat thread has gone quiet is frozen as
+  // a whole (SIGSTOP, a stall of its DDS stack, starvation): kill it, so that its restart
+  // policy or the run's failure follows as for a crash. Services that said FINISHED or
+  // FAILED are on their way out and are left to exit.
+  void kill_silent_services(Supervisor& supervisor, const RunMonitor& monitor, Clock::time_point now) {
+    for (Tracked& t : services_) {
+      if (t.life != Life::kReady || !t.killed_for.empty() || t.spec->silence_timeout_s <= 0.0 ||
+          !supervisor.running(t.id))
+        continue;
+      const HeartbeatSeen* hb = monitor.heartbeat(supervisor.pid(t.id));
+      if (!hb || hb->state == trustfly_SERVICE_STATE_FINISHED || hb->state == trustfly_SERVICE_STATE_FAILED) continue;
+      const double silent_s = std::chrono::duration<double>(now - hb->received_at).count();
+      if (silent_s < t.spec->silence_timeout_s) continue;
+      t.killed_for = "no heartbeat for " + seconds(silent_s) + " (silence_timeout_s " +
+                     seconds(t.spec->silence_timeout_s) + "): frozen";
+      spdlog::error("{} (pid {}): {}; killing it", t.spec->name, supervisor.pid(t.id), t.killed_for);
+      supervisor.kill(t.id);
+    }
   }
 
   void supervise(Supervisor& supervisor, RunMonitor& monitor) {
@@ -355,12 +378,15 @@ class Launcher {
           }
         }
       }
+      kill_silent_services(supervisor, monitor, now);
       if (plant_) {
         const Tracked& p = services_[*plant_];
         // RUNNING: the plant has matched its peers (see RunMonitor::observe_states).
         const HeartbeatSeen* beat = supervisor.running(p.id) ? monitor.heartbeat(supervisor.pid(p.id)) : nullptr;
-        if (beat && (beat->state == trustfly_SERVICE_STATE_RUNNING || beat->state == trustfly_SERVICE_STATE_FINISHED))
+        if (beat && (beat->state == trustfly_SERVICE_STATE_RUNNING || beat->state == trustfly_SERVICE_STATE_FINISHED)) {
+          if (!monitor.observing_states()) spdlog::info("{} is running: the scenario started", p.spec->name);
           monitor.observe_states();
+        }
         const HeartbeatSeen* hb = p.life == Life::kReady ? monitor.heartbeat(supervisor.pid(p.id)) : nullptr;
         if (hb && hb->state == trustfly_SERVICE_STATE_FINISHED && !plant_finished_at) plant_finished_at = now;
         // The plant said FINISHED; its exit normally follows within a few seconds (it waits

@@ -65,6 +65,7 @@ void RunMonitor::poll() {
     seen.step = b.step;
     seen.sim_time_s = b.sim_time_s;
     seen.uptime_s = b.uptime_s;
+    seen.received_at = std::chrono::steady_clock::now();
   });
   status_.take_each([&](const trustfly_ControllerStatus& s, const dds_sample_info_t&) {
     if (s.vehicle_id != spec_.vehicle_id) return;

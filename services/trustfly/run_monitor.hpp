@@ -24,6 +24,7 @@ struct HeartbeatSeen {
   std::uint64_t step = 0;
   double sim_time_s = 0.0;
   double uptime_s = 0.0;
+  std::chrono::steady_clock::time_point received_at{};  ///< of the newest beat, launcher's clock
 };
 
 const char* to_string(trustfly_ServiceState state);
@@ -40,6 +41,7 @@ class RunMonitor {
   /// vain). The states published before this reader matched are filled in afterwards by
   /// complete_prefix.
   void observe_states();
+  bool observing_states() const { return truth_.has_value(); }
 
   /// Takes everything that arrived.
   void poll();

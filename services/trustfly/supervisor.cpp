@@ -364,6 +364,10 @@ std::vector<Supervisor::Exit> Supervisor::poll(std::chrono::milliseconds timeout
   return reap();
 }
 
+void Supervisor::kill(std::size_t id) {
+  if (children_.at(id).pid > 0) ::kill(-children_[id].pid, SIGKILL);
+}
+
 std::vector<Supervisor::Exit> Supervisor::stop_all(const std::vector<std::size_t>& order,
                                                    std::chrono::nanoseconds grace) {
   std::vector<Exit> exits;

@@ -89,6 +89,10 @@ class Supervisor {
   /// The signal (SIGINT/SIGTERM) that asked the launcher to stop, 0 if none yet.
   int stop_signal() const { return stop_signal_; }
 
+  /// Kills (SIGKILL) the child's process group now, e.g. when it has frozen; its exit is
+  /// returned by a later poll().
+  void kill(std::size_t id);
+
   /// Stops the running children, in `order`: SIGTERM to each process group, then SIGKILL
   /// to the groups still alive after `grace`. Returns their exits.
   std::vector<Exit> stop_all(const std::vector<std::size_t>& order, std::chrono::nanoseconds grace);

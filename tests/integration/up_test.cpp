@@ -276,6 +276,41 @@ TEST(Up, MissingExecutableIsAClearError) {
   EXPECT_TRUE(started_pids(err).empty()) << err;
 }
 
+TEST(Up, FrozenPlantMeansFailsafeThenTheLauncherKillsItAndFails) {
+  // Real time: the plant freezes (SIGSTOP: its process, heartbeat thread included, stops).
+  // The controller, whose measured states stop coming, flies its failsafe; the launcher,
+  // whose heartbeats from the plant stop, kills it after silence_timeout_s and fails the
+  // run, stopping everything.
+  Scratch s("plantfrozen");
+  const auto manifest = s.write(
+      "m.yaml", "domain: " + std::to_string(tf::testing::test_domain_id(39)) + "\nmode: realtime\nscenario: " +
+                    source("configs/scenarios/hover.yaml") +
+                    "\nservices:\n"
+                    "  disturbance: {executable: trustfly-disturbance, cpu: [0]}\n"
+                    "  controller: {executable: trustfly-controller, cpu: [1]}\n"
+                    "  plant: {executable: trustfly-plant, cpu: [0], after: [disturbance], silence_timeout_s: 2}\n");
+  auto up = run_to_files({trustfly(), "up", manifest.string(), "--duration", "600"}, s);
+  ASSERT_TRUE(wait_for_text(s.dir / "err", "plant is running: the scenario started", *up)) << read_file(s.dir / "err");
+  const auto pids = started_pids(read_file(s.dir / "err"));
+  ASSERT_EQ(pids.count("plant"), 1u) << read_file(s.dir / "err");
+  ::kill(pids.at("plant"), SIGSTOP);
+  const auto code = up->wait(60s);
+  ASSERT_TRUE(code.has_value()) << "the launcher did not stop";
+  EXPECT_EQ(*code, 1);
+  const std::string out = read_file(s.dir / "out"), err = read_file(s.dir / "err");
+  const auto frozen = err.find("plant (pid " + std::to_string(pids.at("plant")) + "): no heartbeat for");
+  ASSERT_NE(frozen, std::string::npos) << err;
+  // The failsafe came before the kill: the controller noticed the missing states itself.
+  const auto failsafe = err.find("measured state missed its deadline");
+  ASSERT_NE(failsafe, std::string::npos) << err;
+  EXPECT_LT(failsafe, frozen) << err;
+  EXPECT_NE(out.find("failed (service 'plant' (trustfly-plant, pid " + std::to_string(pids.at("plant")) +
+                     ") was killed by signal 9 (SIGKILL) by the launcher: no heartbeat for"),
+            std::string::npos)
+      << out;
+  expect_gone(pids);
+}
+
 TEST(Up, KilledLearnerIsRestartedAndItsSnapshotsReadopted) {
   // Real time (the flight goes on while the learner is down): the ESN controller with an
   // asynchronous learner that the launcher restarts on failure. Killed mid-flight, the

@@ -162,6 +162,9 @@ ServiceSpec parse_service(const Node& node, std::string name, const std::string&
   const std::string ready = node.choice_or("ready", "heartbeat", {"heartbeat", "started"});
   s.ready = ready == "heartbeat" ? Readiness::kHeartbeat : Readiness::kStarted;
   s.ready_timeout_s = node.number_or("ready_timeout_s", s.ready_timeout_s, 0.1, 3600.0);
+  s.silence_timeout_s = node.number_or("silence_timeout_s", s.silence_timeout_s, 0.0, 3600.0);
+  if (s.silence_timeout_s > 0.0 && s.silence_timeout_s < 1.0)
+    node.child("silence_timeout_s").fail("expected 0 (never) or at least 1 s (the heartbeat comes every 0.5 s)");
   if (const auto after = node.optional_child("after")) {
     s.after_where = after->where();
     for (const auto& a : one_or_many(*after)) s.after.push_back(a.as<std::string>());
@@ -235,7 +238,7 @@ const std::vector<std::string>& manifest_keys() {
 
 const std::vector<std::string>& service_keys() {
   static const std::vector<std::string> keys{"name",    "executable", "args",  "config",          "cpu",
-                                             "priority", "env",       "restart", "ready", "ready_timeout_s", "after"};
+                                             "priority", "env",       "restart", "ready", "ready_timeout_s", "silence_timeout_s", "after"};
   return keys;
 }
 

@@ -63,6 +63,10 @@ struct ServiceSpec {
   RestartSpec restart;
   Readiness ready = Readiness::kHeartbeat;
   double ready_timeout_s = 30.0;
+  /// A ready service whose heartbeat (2 Hz, from its own thread) stops for this long is
+  /// frozen (stopped, deadlocked as a whole, starved): the launcher kills it and its
+  /// restart policy applies. 0: never.
+  double silence_timeout_s = 5.0;
   std::vector<std::string> after;  ///< names that must be ready before this one starts
   std::string where;        ///< "file:line:col" of the entry, for messages
   std::string after_where;  ///< "file:line:col" of its `after:` (or of the entry)
