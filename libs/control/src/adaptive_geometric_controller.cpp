@@ -12,6 +12,7 @@
 #include "tf/control/gain_condition.hpp"
 #include "tf/dynamics/presets.hpp"
 #include "tf/math/so3.hpp"
+#include "collective_thrust.hpp"
 #include "validation.hpp"
 
 namespace tf::control {
@@ -98,12 +99,7 @@ void AdaptiveGeometricParams::validate() const {
   if (gain_check_inertia_max_eigenvalue_kgm2 < gain_check_inertia_min_eigenvalue_kgm2) {
     throw std::invalid_argument(p + "gain_check_inertia_max_eigenvalue_kgm2: expected >= the minimum");
   }
-  if (!(min_thrust_N >= 0.0) || !std::isfinite(min_thrust_N)) {
-    throw std::invalid_argument(p + "min_thrust_N: expected finite >= 0");
-  }
-  if (!(max_thrust_N > min_thrust_N)) {
-    throw std::invalid_argument(p + "max_thrust_N: expected > min_thrust_N (may be +infinity)");
-  }
+  detail::require_thrust_limits(min_thrust_N, max_thrust_N, p);
   detail::require_positive(min_force_N, p + "min_force_N");
   if (!(thrust_axis_error_blend_start_rad > 0.0) ||
       !(thrust_axis_error_blend_end_rad > thrust_axis_error_blend_start_rad) ||
@@ -346,21 +342,14 @@ dynamics::ThrustTorque AdaptiveGeometricController::update(const dynamics::Rigid
     s.thrust_vector_ned_N = f.force_ned_N;
     mass_regressor = -e_v.dot(u);  // v~^T (K_v v~ + p~ + g e3 - v_r'), (4.2)
   } else {
-    desired.R_ned_from_desired = ref.attitude.R_ned_from_desired;
-    desired.angular_velocity_desired_radps = ref.attitude.angular_velocity_desired_radps;
-    desired.angular_acceleration_desired_radps2 = ref.attitude.angular_acceleration_desired_radps2;
-    thrust_N = ref.attitude.thrust_N.value_or(m_bar * P.gravity_mps2);
+    const auto command = detail::attitude_mode_command(ref.attitude, m_bar * P.gravity_mps2);
+    desired = command.desired;
+    thrust_N = command.thrust_N;
     s.velocity_error_ned_mps = v - ref.velocity_ned_mps;
     s.thrust_vector_ned_N = -thrust_N * desired.R_ned_from_desired.col(2);
   }
   s.saturation.thrust_direction_degenerate = desired.degenerate;
-  if (thrust_N < P.min_thrust_N) {
-    thrust_N = P.min_thrust_N;
-    s.saturation.thrust_at_min = true;
-  } else if (thrust_N > P.max_thrust_N) {
-    thrust_N = P.max_thrust_N;
-    s.saturation.thrust_at_max = true;
-  }
+  thrust_N = detail::clamp_collective_thrust_N(thrust_N, P.min_thrust_N, P.max_thrust_N, s.saturation);
 
   // Attitude errors (4.11), (4.12) in the body frame.
   const Mat3& R_d = desired.R_ned_from_desired;

@@ -6,6 +6,7 @@
 
 #include "tf/control/desired_attitude.hpp"
 #include "tf/math/so3.hpp"
+#include "collective_thrust.hpp"
 #include "validation.hpp"
 
 namespace tf::control {
@@ -23,12 +24,7 @@ void NominalGeometricParams::validate() const {
   detail::require_spd(Kv_N_per_mps, p + "Kv_N_per_mps");
   detail::require_spd(Kr_Nm_per_rad, p + "Kr_Nm_per_rad");
   detail::require_spd(Kw_Nms_per_rad, p + "Kw_Nms_per_rad");
-  if (!(min_thrust_N >= 0.0) || !std::isfinite(min_thrust_N)) {
-    throw std::invalid_argument(p + "min_thrust_N: expected finite >= 0");
-  }
-  if (!(max_thrust_N > min_thrust_N)) {
-    throw std::invalid_argument(p + "max_thrust_N: expected > min_thrust_N (may be +infinity)");
-  }
+  detail::require_thrust_limits(min_thrust_N, max_thrust_N, p);
   detail::require_positive(min_force_N, p + "min_force_N");
 }
 
@@ -107,20 +103,13 @@ dynamics::ThrustTorque NominalGeometricController::update(const dynamics::RigidB
     thrust_N = -f.force_ned_N.dot(R.col(2));  // Mellinger: project on the current thrust axis
     s.thrust_vector_ned_N = f.force_ned_N;
   } else {
-    desired.R_ned_from_desired = ref.attitude.R_ned_from_desired;
-    desired.angular_velocity_desired_radps = ref.attitude.angular_velocity_desired_radps;
-    desired.angular_acceleration_desired_radps2 = ref.attitude.angular_acceleration_desired_radps2;
-    thrust_N = ref.attitude.thrust_N.value_or(m * P.gravity_mps2);
+    const auto command = detail::attitude_mode_command(ref.attitude, m * P.gravity_mps2);
+    desired = command.desired;
+    thrust_N = command.thrust_N;
     s.thrust_vector_ned_N = -thrust_N * desired.R_ned_from_desired.col(2);
   }
   s.saturation.thrust_direction_degenerate = desired.degenerate;
-  if (thrust_N < P.min_thrust_N) {
-    thrust_N = P.min_thrust_N;
-    s.saturation.thrust_at_min = true;
-  } else if (thrust_N > P.max_thrust_N) {
-    thrust_N = P.max_thrust_N;
-    s.saturation.thrust_at_max = true;
-  }
+  thrust_N = detail::clamp_collective_thrust_N(thrust_N, P.min_thrust_N, P.max_thrust_N, s.saturation);
 
   const Mat3& R_ref = desired.R_ned_from_desired;
   const Vec3 r = 0.5 * math::vee(R_ref.transpose() * R - R.transpose() * R_ref);  // (5.8c)
