@@ -240,7 +240,7 @@ TEST(ShippedManifests, EveryDeployManifestLoads) {
     EXPECT_NO_THROW(tf::deploy::load_manifest(entry.path().string(), o));
     ++count;
   }
-  EXPECT_GE(count, 9u);  // default, three maneuvers, real time x2, foreign reference, two hosts x2
+  EXPECT_GE(count, 10u);  // default, four maneuvers, real time x2, foreign reference, two hosts x2
 }
 
 }  // namespace
