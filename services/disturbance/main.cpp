@@ -55,7 +55,7 @@ int run(const service::CommonOptions& common) {
       const bridge::Stamp stamp{m.vehicle_id, m.step, m.sim_time_s, core::wall_time_ns()};
       wrench_writer.write(bridge::to_message(stamp, wrench, storage));
       heartbeat.set_progress(m.step, m.sim_time_s);
-      if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, "lockstep");
+      if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);  // as the plant and the controller say
       next_step = m.step + 1;
     });
   }
