@@ -7,7 +7,7 @@
 # Manifest keys: deploy/README.md.
 #   trustfly up deploy/foreign-reference.yaml      # then start the setpoint publisher
 description: hover.yaml in real time, reference from an offboard publisher
-domain: 46
+domain: 49
 mode: realtime
 scenario: ../configs/scenarios/hover.yaml
 foreign_roles: [trustfly/reference/setpoint]

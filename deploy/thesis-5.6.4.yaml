@@ -6,7 +6,7 @@
 #   trustfly up deploy/thesis-5.6.4.yaml
 # Manifest keys: deploy/README.md.
 description: Table 5.2 scenario B, ESN controller with its learner on core 1, lockstep over DDS
-domain: 45
+domain: 47
 mode: lockstep
 scenario: ../configs/scenarios/thesis-5.6.4.yaml
 

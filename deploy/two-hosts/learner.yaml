@@ -6,7 +6,7 @@
 #   TRUSTFLY_DDS_INTERFACE=eth0 trustfly up deploy/two-hosts/learner.yaml
 # Manifest keys: deploy/README.md; the DDS set-up: deploy/two-hosts/cyclonedds.xml.
 description: Table 5.2 scenario A, learner host (the ESN learner alone); vehicle on another host
-domain: 44
+domain: 48
 mode: lockstep
 scenario: ../../configs/scenarios/thesis-5.6.3.yaml
 cyclonedds_config: cyclonedds.xml

@@ -10,7 +10,7 @@
 # which the two hosts are started does not matter within that time.
 # Manifest keys: deploy/README.md; the DDS set-up: deploy/two-hosts/cyclonedds.xml.
 description: Table 5.2 scenario A, vehicle host (plant, disturbance, ESN controller, logger); learner on another host
-domain: 44
+domain: 48
 mode: lockstep
 scenario: ../../configs/scenarios/thesis-5.6.3.yaml
 cyclonedds_config: cyclonedds.xml

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 
 #include "tf/deploy/manifest_loader.hpp"
@@ -241,6 +242,20 @@ TEST(ShippedManifests, EveryDeployManifestLoads) {
     ++count;
   }
   EXPECT_GE(count, 10u);  // default, four maneuvers, real time x2, foreign reference, two hosts x2
+}
+
+TEST(ShippedManifests, EachServiceSetHasItsOwnDomain) {
+  // Two shipped sets started side by side must not fly in each other's topics; only the
+  // halves of one layout (the manifests of one directory under deploy/) share a domain.
+  std::map<std::uint32_t, std::filesystem::path> set_of_domain;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(source("deploy"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto m = tf::deploy::load_manifest(entry.path().string(), two_cpus());
+    const auto set = entry.path().parent_path() == source("deploy") ? entry.path() : entry.path().parent_path();
+    const auto [it, inserted] = set_of_domain.emplace(m.domain_id, set);
+    EXPECT_TRUE(inserted || it->second == set)
+        << entry.path() << " uses domain " << m.domain_id << " as " << it->second << " does";
+  }
 }
 
 }  // namespace
