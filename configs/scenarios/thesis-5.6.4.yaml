@@ -36,7 +36,15 @@ trajectory:
 controllers:
   default: nominal
   nominal:
-    preset: thesis_ch5
+    preset: thesis_ch5         # scenario A's gains: one nominal law for Table 5.2
+    # w_ref (5.8d) is the angular velocity of R_ref, and R_ref follows -f_u, which holds
+    # -f_a_hat (5.10, and the text after (5.12b)); so the rate of the compensation is fed
+    # forward too (filtered over 0.05 s; NominalGeometricParams). This wind changes by
+    # up to 4.5 N/s in the test period: without it the 10 rad/s attitude loop lags the
+    # tilt by ~0.02 rad (0.7 N of thrust in the wrong direction), which was most of the
+    # ESN's test-period y and z error (0.035 / 0.015 m -> 0.006 / 0.001 m). Scenario A's
+    # force is constant, so the option would change little there; it is not set there.
+    compensation_rate_filter_s: 0.05
   # The 5.6.3 learner settings (see thesis-5.6.3.yaml for the two documented deviations
   # about when learning starts), with a force envelope that holds this wind: up to
   # 54.5 N north (t = 4.4 s) and 30 N east, about 1.9 m g; the envelope is 2.2 m g.

@@ -30,6 +30,9 @@ void NominalGeometricParams::validate() const {
     throw std::invalid_argument(p + "max_thrust_N: expected > min_thrust_N (may be +infinity)");
   }
   detail::require_positive(min_force_N, p + "min_force_N");
+  if (!(compensation_rate_filter_s >= 0.0) || !std::isfinite(compensation_rate_filter_s)) {
+    throw std::invalid_argument(p + "compensation_rate_filter_s: expected finite >= 0 s");
+  }
 }
 
 NominalGeometricParams NominalGeometricParams::for_vehicle(double mass_kg, const Mat3& inertia_kgm2,
@@ -71,6 +74,9 @@ void NominalGeometricController::reset() {
   status_ = ControllerStatus{};
   status_.mass_estimate_kg = params_.mass_kg;
   status_.inertia_estimate_kgm2 = params_.inertia_kgm2;
+  has_previous_compensation_ = false;
+  previous_compensation_force_ned_N_.setZero();
+  compensation_rate_ned_Nps_.setZero();
 }
 
 dynamics::ThrustTorque NominalGeometricController::update(const dynamics::RigidBodyState& state,
@@ -102,6 +108,18 @@ dynamics::ThrustTorque NominalGeometricController::update(const dynamics::RigidB
     // f'' ~ m s_ref; see the adaptive controller and libs/control/README.md.
     f.force_rate_ned_Nps = m * ref.jerk_ned_mps3;
     f.force_acceleration_ned_Nps2 = m * ref.snap_ned_mps4;
+    if (P.feed_forward_compensation_rate) {
+      // d/dt of the -f_a_hat term of f_u: the compensation's own rate (file comment).
+      const Vec3& c = compensation_.force_ned_N;
+      if (has_previous_compensation_) {
+        const Vec3 raw = (c - previous_compensation_force_ned_N_) / dt_s;
+        const double a = dt_s / (P.compensation_rate_filter_s + dt_s);
+        compensation_rate_ned_Nps_ += a * (raw - compensation_rate_ned_Nps_);
+      }
+      previous_compensation_force_ned_N_ = c;
+      has_previous_compensation_ = true;
+      f.force_rate_ned_Nps -= compensation_rate_ned_Nps_;
+    }
     desired = desired_attitude_from_thrust(f, ref.yaw_rad, ref.yaw_rate_radps,
                                            ref.yaw_acceleration_radps2, R.col(2), P.min_force_N);
     thrust_N = -f.force_ned_N.dot(R.col(2));  // Mellinger: project on the current thrust axis

@@ -34,7 +34,7 @@ control::NominalGeometricParams load_nominal(const std::optional<config::Node>& 
       vehicle.mass_kg, vehicle.inertia_kgm2, 1.84, 10.0);
   if (node) {
     node->expect_keys({"preset", "position_bandwidth_radps", "attitude_bandwidth_radps", "Kp_N_per_m",
-                       "Kv_N_per_mps", "Kr_Nm_per_rad", "Kw_Nms_per_rad"});
+                       "Kv_N_per_mps", "Kr_Nm_per_rad", "Kw_Nms_per_rad", "compensation_rate_filter_s"});
     if (node->has("preset")) {
       node->choice("preset", {"thesis_ch5"});
       p = control::NominalGeometricParams::thesis_ch5();
@@ -48,6 +48,12 @@ control::NominalGeometricParams load_nominal(const std::optional<config::Node>& 
     if (node->has("Kv_N_per_mps")) p.Kv_N_per_mps = diag3(*node, "Kv_N_per_mps");
     if (node->has("Kr_Nm_per_rad")) p.Kr_Nm_per_rad = diag3(*node, "Kr_Nm_per_rad");
     if (node->has("Kw_Nms_per_rad")) p.Kw_Nms_per_rad = diag3(*node, "Kw_Nms_per_rad");
+    // Present: feed the compensation's rate forward into w_ref, filtered with this
+    // time constant (NominalGeometricParams::feed_forward_compensation_rate).
+    if (node->has("compensation_rate_filter_s")) {
+      p.feed_forward_compensation_rate = true;
+      p.compensation_rate_filter_s = node->number_or("compensation_rate_filter_s", 0.0, 0.0, 10.0);
+    }
   }
   // The model is the vehicle's nominal one, whatever preset the gains came from.
   p.gravity_mps2 = vehicle.gravity_mps2;

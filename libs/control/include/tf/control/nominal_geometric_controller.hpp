@@ -15,6 +15,13 @@
 // (5.8d) writes w - w_ref with both in the body frame at R = R_ref.
 // (5.7) has no gyroscopic or angular-acceleration feed-forward, so neither do we.
 //
+// Optional (feed_forward_compensation_rate, off by default): R_ref follows -f_u, and
+// f_u contains -f_a_hat (5.10), so the angular velocity of R_ref also has the rate of
+// the compensation. With this option that rate, a low-pass filtered difference of
+// consecutive compensations, enters f' and hence w_ref; without it, a compensation that
+// changes (a time-varying wind, scenario B) is tracked by the attitude loop with a lag
+// of about K_w / K_r times the tilt rate, and the thrust then points slightly wrong.
+//
 // Attitude-only mode: R_ref, w_ref from the reference, T = reference thrust or m g.
 #include <limits>
 
@@ -37,6 +44,11 @@ struct NominalGeometricParams {
   double min_thrust_N = 0.0;
   double max_thrust_N = std::numeric_limits<double>::infinity();
   double min_force_N = 1e-6;
+  /// Add the rate of the force compensation to f' (see the file comment); off by default.
+  bool feed_forward_compensation_rate = false;
+  /// Time constant of the first-order filter on that rate, s (>= 0; 0: the raw
+  /// difference of two consecutive compensations over dt).
+  double compensation_rate_filter_s = 0.0;
 
   void validate() const;
 
@@ -69,6 +81,11 @@ class NominalGeometricController final : public Controller {
   NominalGeometricParams params_;
   DisturbanceCompensation compensation_;
   ControllerStatus status_;
+  // feed_forward_compensation_rate: the force compensation of the previous update and
+  // the filtered rate of the compensation, N/s.
+  bool has_previous_compensation_ = false;
+  Eigen::Vector3d previous_compensation_force_ned_N_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d compensation_rate_ned_Nps_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace tf::control
