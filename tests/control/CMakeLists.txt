@@ -5,6 +5,7 @@ trustfly_test(NAME control_test
     gain_condition_test.cpp
     adaptive_controller_test.cpp
     nominal_controller_test.cpp
+    compensation_rate_test.cpp
     allocation_test.cpp
     allocation_free_test.cpp
     slow_loop_disturbance_test.cpp
