@@ -73,6 +73,11 @@ report_spans:                  # Fig. 5.6: the FNN's training span and its test 
   - {from_s: 31, to_s: 39, label: "test, out-of-distribution"}
   - {from_s: 39, to_s: 50, label: "test, in-distribution"}
   - {from_s: 28, to_s: 50, label: "whole test period"}
+# The thesis's Table 5.2 B. `trustfly sim` prints them beside the whole-flight MAE; the
+# like-for-like comparison is the "28-50 s whole test period" row of the span table
+# (scripts/table-5.2b prints it beside these): from the 5.6.3 start (level, at rest, 1 m
+# off the figure-8) under 45.6 N of wind at t = 0 the thesis's x value is not reachable
+# over the whole flight (docs/scenarios.md, "How we read 5.6.4").
 published_results:
   - {controller: fnn, mae_m: [0.0905, 0.0842, 0.0060], source: "thesis Table 5.2, scenario B (FNN)"}
   - {controller: esn, mae_m: [0.0036, 0.0167, 0.0028], source: "thesis Table 5.2, scenario B, mean of 20 seeds"}
