@@ -77,7 +77,11 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     }
     const auto& lr = learning->compensator().local_readout();
     snapshots.emplace(participant, weights_qos, std::size_t{lr.feature_count} * lr.output_count);
-    residuals.emplace(participant, dds::topic_spec("residual_estimate"), residual_qos);
+    // The residual reports tell a synchronous controller what to wait for, and a real-time
+    // one whether the learner keeps up (LearnerLink). An asynchronous lockstep controller
+    // uses neither (the learner's liveliness is the snapshot writer's), so it does not
+    // subscribe: one sample per step less to receive on the controller's core.
+    if (sync || realtime) residuals.emplace(participant, dds::topic_spec("residual_estimate"), residual_qos);
   }
   spdlog::info("scenario '{}', controller {}{}, {} mode, DDS domain {}", spec.name, name,
                learns ? " (learner: " + lopt.mode + ")" : std::string(), common.mode, common.domain_id);
@@ -124,7 +128,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // A learner restarted by its supervisor has new writers and counts versions from 1.
   dds_instance_handle_t report_writer = 0, snapshot_writer = 0;
   auto take_learner = [&] {
-    residuals->take_each([&](const trustfly_ResidualEstimate& r, const dds_sample_info_t& info) {
+    if (residuals) residuals->take_each([&](const trustfly_ResidualEstimate& r, const dds_sample_info_t& info) {
       if (info.publication_handle != report_writer) {
         if (report_writer != 0) {
           spdlog::info("step {}: reports from a new learner run", r.step);

@@ -4,9 +4,17 @@
 // what the in-process learner is given), slides the window, retrains the readout (5.3)
 // and publishes
 //   trustfly/learner/esn_weights  the snapshot, after every retrain (trained through k-1)
+//                                 unless the next state is already waiting (see below)
 //   trustfly/learner/residual     its prediction y[k] and the label of k-1, every state;
-//                                 snapshot_version names the newest readout, so a
-//                                 synchronous controller knows what to wait for
+//                                 snapshot_version names the newest published readout,
+//                                 so a synchronous controller knows what to wait for
+// A learner that is behind (asynchronous controller, or catching up on the late-joiner
+// history) does not publish a readout that the next state's retrain supersedes at once:
+// an asynchronous controller only ever adopts the newest one, and each snapshot costs a
+// 5 kB sample on the wire and a check on the controller's core. When it has caught up,
+// the newest readout goes out. A synchronous controller never lets the plant run ahead
+// of the learner (state k+1 needs command k, which waits for this snapshot), so there
+// every readout is published, in order, as before.
 // The reservoir is the controller's (same configuration, seed learner_seed(run seed)),
 // so the fingerprints agree. Ends after the scenario's last state, or on SIGTERM.
 #include <spdlog/spdlog.h>
@@ -48,8 +56,8 @@ struct LearnerEndpoints {
   void wait_for_peers(nanoseconds timeout) {
     if (!states.wait_for_writers(1, timeout))
       throw std::runtime_error("no writer of 'trustfly/state/measured' (the plant) appeared within the peer timeout");
-    if (!weights.wait_for_readers(1, timeout) || !residuals.wait_for_readers(1, timeout))
-      spdlog::warn("nobody reads the snapshots yet; training anyway");
+    // An asynchronous lockstep controller reads the snapshots only, not the reports.
+    if (!weights.wait_for_readers(1, timeout)) spdlog::warn("nobody reads the snapshots yet; training anyway");
   }
 
   dds::Reader<trustfly_VehicleState> states;
@@ -58,7 +66,7 @@ struct LearnerEndpoints {
   dds::Writer<trustfly_ResidualEstimate> residuals;
 };
 
-int run(const service::CommonOptions& common) {
+int run(const service::CommonOptions& common, std::uint64_t snapshot_interval) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
   const bool realtime = common.mode == "realtime";
@@ -96,7 +104,9 @@ int run(const service::CommonOptions& common) {
   const auto command_patience = realtime ? seconds_ns(spec.control_period_s) : peer_timeout;
   const auto silence_limit = seconds_ns(spec.peer_timeout_s + 5.0);
   learner::StatePairing pairing;
-  std::uint64_t processed = 0, trained = 0, inexact = 0;
+  std::uint64_t processed = 0, trained = 0, inexact = 0, published = 0;
+  std::uint64_t published_version = 0;  // newest readout version on the wire
+  double last_step_time_s = 0.0;         // duration of the step that trained it
   bool running = false;
   auto last_input = Clock::now();
   auto front_since = Clock::now();
@@ -145,8 +155,13 @@ int run(const service::CommonOptions& common) {
     const esn::LearnerStepResult& r = learner.step(pair->state, pair->applied);
     const double step_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
     const bridge::Stamp stamp{spec.vehicle_id, pair->state.step, pair->sim_time_s, core::wall_time_ns()};
-    if (r.trained) {
-      ++trained;
+    if (r.trained) ++trained;
+    if (r.trained) last_step_time_s = step_time_s;
+    // Publish the newest readout unless the next state is already in (it retrains at once).
+    if (drain() > 0) last_input = Clock::now();
+    const bool due = learner.version() >= published_version + snapshot_interval ||
+                     (learner.version() > published_version && pair->state.step >= last_step);
+    if (due && !pairing.has_state()) {
       esn::SnapshotView snapshot;
       snapshot.version = learner.version();
       snapshot.trained_through_step = learner.trained_through_step();
@@ -156,15 +171,17 @@ int run(const service::CommonOptions& common) {
       snapshot.weights_rowmajor = learner.weights_rowmajor();
       const auto& report = learner.last_train_report();
       const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
-                                        report.condition_number, step_time_s};
+                                        report.condition_number, last_step_time_s};
       // The snapshot before the residual report that announces it (see the file comment).
       io.weights.write(bridge::to_message(stamp, snapshot, stats));
+      published_version = learner.version();
+      ++published;
     }
     bridge::ResidualReport report;
     report.prediction = r.prediction;
     report.label_valid = r.label.valid;
     report.label = r.label.label;
-    report.snapshot_version = learner.version();
+    report.snapshot_version = published_version;
     io.residuals.write(bridge::to_message(stamp, report));
     ++processed;
     heartbeat.set_progress(pair->state.step, pair->sim_time_s);
@@ -178,8 +195,9 @@ int run(const service::CommonOptions& common) {
   dds_wait_for_acks(io.weights.handle(), DDS_SECS(2));
   dds_wait_for_acks(io.residuals.handle(), DDS_SECS(2));
   heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, service::stop_requested() ? "stopped" : "scenario ended");
-  spdlog::info("learned from {} states ({} without their own command), {} retrains, last version {}", processed,
-               inexact, trained, learner.version());
+  spdlog::info("learned from {} states ({} without their own command), {} retrains, {} snapshots published "
+               "(the others superseded before they were sent), last version {}",
+               processed, inexact, trained, published, learner.version());
   return 0;
 }
 
@@ -189,8 +207,14 @@ int main(int argc, char** argv) {
   CLI::App app{"trustfly-learner: online ESN residual learner (thesis Ch. 5)", "trustfly-learner"};
   tf::service::CommonOptions common;
   tf::service::add_common_options(app, common);
+  std::uint64_t snapshot_interval = 1;
+  app.add_option("--snapshot-interval", snapshot_interval,
+                 "publish a readout only when it is this many retrains newer than the last one published "
+                 "(1: every retrain; a synchronous controller needs 1, an asynchronous one adopts the newest)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   tf::core::init_logging("learner", common.log_level);
   tf::service::install_stop_handlers();
-  return tf::service::run_service("learner", [&] { return run(common); });
+  return tf::service::run_service("learner", [&] { return run(common, snapshot_interval); });
 }
