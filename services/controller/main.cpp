@@ -165,10 +165,17 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       residuals->wait(std::chrono::microseconds(500));
     }
   };
+  // The step whose learner output was last waited for (each step waits at most once).
+  std::optional<std::uint64_t> waited_for;
   auto prepare_learning = [&](std::uint64_t step) {
     learning->set_step(step);
     if (sync) {
-      wait_for_learner(step);
+      if (waited_for != step) {
+        wait_for_learner(step);
+      } else {
+        take_learner();  // anything that came in while the state was taken
+      }
+      waited_for = step;
     } else {
       take_learner();
     }
@@ -217,6 +224,15 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     const auto wait_for = realtime ? std::chrono::duration_cast<std::chrono::nanoseconds>(
                                          std::chrono::duration<double>(spec.control_period_s))
                                    : std::chrono::nanoseconds(std::chrono::milliseconds(100));
+    // Synchronous mode: the plant's state k reaches us before the learner's answer to it
+    // (the learner needs that state), so after step 0 wait for the learner first and take
+    // the state when it is done: one wake-up per step instead of two (state, then report).
+    // Lockstep states come in order, so the next one is state next_step.
+    if (sync && next_step > 0 && waited_for != next_step) {
+      learning->set_step(next_step);
+      wait_for_learner(next_step);
+      waited_for = next_step;
+    }
     const bool got = state_reader.wait(wait_for);
     if (realtime && last_state) {
       const auto missed = state_reader.deadline_missed_status();
