@@ -17,6 +17,10 @@
 // (snapshot_version_applied 0) and so do the heartbeat and the log.
 #include <spdlog/spdlog.h>
 
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+
 
 #include "learner_link.hpp"
 #include "snapshot_receiver.hpp"
@@ -38,6 +42,7 @@ using Clock = std::chrono::steady_clock;
 struct LearnerOptions {
   std::string mode = "async";       ///< async | sync | embedded
   std::uint64_t silence_steps = 1;  ///< real time: reports may lag this many steps
+  bool answer_in_listener = true;   ///< lockstep without a synchronous learner: see run()
 };
 
 int run(const service::CommonOptions& common, const std::string& controller_name, const LearnerOptions& lopt) {
@@ -219,6 +224,65 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     status_writer.write(status);
   };
 
+  // Lockstep with nobody to wait for but the plant (no learner, or an asynchronous one):
+  // answer each state on Cyclone's receive thread, in a data-available listener, instead
+  // of waking this thread for it: one thread wake-up less per step on the critical path
+  // (bench_dds_roundtrip: a round trip costs 29 us in listener mode, 50 us with a
+  // waitset). This thread only watches for the end, a signal and the peer timeout.
+  // The callback's writes are reliable and may block while a reader lags by more than the
+  // writer keeps; the acknowledgements that free them arrive on the participant's unicast
+  // receive thread, while the states come by multicast (two or more readers, the default
+  // loopback configuration) on another one. A configuration without multicast data would
+  // put both on one thread: --answer-in-listener=false answers from this thread instead.
+  if (!realtime && !sync && lopt.answer_in_listener) {
+    std::mutex mutex;
+    std::condition_variable finished;
+    std::exception_ptr failure;
+    auto answer = [&] {  // with `mutex` held
+      if (failure || next_step > last_step) return;
+      try {
+        reference_reader.take_each([&](const trustfly_ReferenceSetpoint& r, const dds_sample_info_t&) {
+          if (!external) spdlog::info("external reference received: it takes over from the scenario trajectory");
+          external = bridge::reference_point(r);
+        });
+        state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
+          last_sample = Clock::now();
+          last_state = m;
+          if (external_learner) prepare_learning(m.step);
+          publish(m, m.sim_time_s);
+          if (learning) report_fallback();
+          heartbeat.set_progress(m.step, m.sim_time_s);
+          if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
+          next_step = m.step + 1;
+        });
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      if (failure || next_step > last_step) finished.notify_all();
+    };
+    state_reader.on_data_available([&] {
+      std::lock_guard lock(mutex);
+      answer();
+    });
+    {
+      std::unique_lock lock(mutex);
+      answer();  // states that came before the listener
+      while (!failure && next_step <= last_step) {
+        finished.wait_for(lock, std::chrono::milliseconds(100));
+        if (failure || next_step > last_step) break;
+        if (service::stop_requested()) {
+          failure = std::make_exception_ptr(std::runtime_error("stopped by signal"));
+        } else if (Clock::now() - last_sample > timeout) {
+          failure = std::make_exception_ptr(std::runtime_error(
+              "no sample on topic 'trustfly/state/measured' (the plant) for " +
+              std::to_string(spec.peer_timeout_s + 5.0) + " s"));
+        }
+      }
+    }
+    state_reader.on_data_available({});  // waits for a running callback
+    if (failure) std::rethrow_exception(failure);
+  }
+
   while (next_step <= last_step) {
     if (service::stop_requested()) throw std::runtime_error("stopped by signal");
     const auto wait_for = realtime ? std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -310,6 +374,10 @@ int main(int argc, char** argv) {
                  "esn controllers: async (newest snapshot of trustfly-learner), sync (lockstep: wait for the "
                  "snapshot trained through k-1; identical to the embedded run) or embedded (train in process)")
       ->check(CLI::IsMember({"async", "sync", "embedded"}));
+  app.add_option("--answer-in-listener", learner.answer_in_listener,
+                 "lockstep without --learner sync: compute and publish each command on Cyclone's receive "
+                 "thread (one wake-up less per step); false: on the main thread")
+      ->capture_default_str();
   app.add_option("--learner-silence-steps", learner.silence_steps,
                  "real time: the learner is lost when its reports lag the control step by more than this")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000}));

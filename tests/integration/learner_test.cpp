@@ -1,8 +1,9 @@
 // The distributed learner (trustfly-learner) feeding the controller's ESN compensation:
 //  - synchronous lockstep: plant + disturbance + controller(esn, sync) + learner, four
 //    processes over DDS, fly thesis-5.6.3 bit for bit like the embedded runner;
-//  - asynchronous, real time (50 Hz): the learner's newest snapshots make the error far
-//    smaller than the nominal law's;
+//  - asynchronous lockstep (the throughput configuration) and asynchronous real time
+//    (50 Hz): the learner's newest snapshots make the error far smaller than the
+//    nominal law's;
 //  - real time, the learner SIGKILLed mid-flight: the controller stops compensating
 //    within two control periods of the learner's last report, never re-adopts stale
 //    weights, and the flight completes within the nominal law's error;
@@ -143,6 +144,59 @@ TEST(Learner, SynchronousLockstepRunEqualsTheEmbeddedOneBitForBit) {
   EXPECT_GT(log.rows.back().snapshots_applied, spec.step_count() - 10);
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
     ASSERT_EQ(log.rows[k].snapshot_version_applied, embedded.rows[k].esn_version) << "step " << k;
+  }
+}
+
+TEST(Learner, AsynchronousLockstepRunAppliesTheLearnersSnapshotsAndCompensates) {
+  // The throughput configuration of bench/lockstep: the controller answers on the receive
+  // thread, does not read the residual reports, and the learner skips snapshots that are
+  // superseded before they are sent (here: publishes every 2nd readout). The lockstep
+  // does not wait for the learner, so how fresh its weights are depends on the load; the
+  // staleness limit (5 steps) bounds what is applied.
+  const double duration_s = 20.0;
+  const auto domain = tf::testing::test_domain_id(35);
+  const std::string duration = std::to_string(duration_s);
+  tf::dds::Participant participant({domain, {}});
+  StatusLog log(participant);
+  ChildProcess learner(service("learner", "1", domain, duration, "lockstep", {"--snapshot-interval", "2"}));
+  ChildProcess controller(
+      service("controller", "1", domain, duration, "lockstep", {"--controller", "esn", "--learner", "async"}));
+  ChildProcess disturbance(service("disturbance", "0", domain, duration, "lockstep"));
+  ChildProcess plant(service("plant", "0", domain, duration, "lockstep"));
+  const auto until = std::chrono::steady_clock::now() + 120s;
+  while (!plant.wait(0ms) && std::chrono::steady_clock::now() < until) log.pump_for(50ms);
+  ASSERT_EQ(plant.wait(60s), 0);
+  ASSERT_EQ(controller.wait(30s), 0);
+  ASSERT_EQ(learner.wait(30s), 0);
+  ASSERT_EQ(disturbance.wait(30s), 0);
+  log.pump_for(300ms);
+
+  const auto spec = scenario(duration_s);
+  // The status reader is keep-all and matched before the run: one status per step.
+  ASSERT_EQ(log.rows.size(), spec.step_count() + 1);
+  for (std::size_t i = 0; i < log.rows.size(); ++i) ASSERT_EQ(log.rows[i].step, i);
+  std::size_t compensated = 0;
+  std::uint64_t previous_version = 0;
+  for (const auto& s : log.rows) {
+    compensated += s.snapshot_version_applied > 0 ? 1u : 0u;
+    // Versions applied only grow (a newer snapshot, or the base law = 0 in a fallback).
+    if (s.snapshot_version_applied > 0) {
+      EXPECT_GE(s.snapshot_version_applied, previous_version) << "step " << s.step;
+      previous_version = s.snapshot_version_applied;
+    }
+  }
+  EXPECT_GT(compensated, log.rows.size() * 9 / 10);
+  const auto nominal = tf::sim::run_embedded(spec, "nominal", spec.seed).metrics.mae_m;
+  const auto mae = log.mae_m();
+  std::printf("async lockstep, %.0f s: ESN MAE [%.4f, %.4f, %.4f] m (%zu of %zu steps compensated), nominal "
+              "[%.4f, %.4f, %.4f] m\n",
+              duration_s, mae[0], mae[1], mae[2], compensated, log.rows.size(), nominal[0], nominal[1], nominal[2]);
+  for (int i = 0; i < 2; ++i) {
+    const auto axis = static_cast<std::size_t>(i);
+    EXPECT_LT(mae[axis], 0.3 * nominal[axis]) << "axis " << i;
+  }
+  if (log.rows.back().snapshots_rejected > 0) {
+    EXPECT_STREQ(log.rows.back().last_reject_reason, tf::esn::to_string(tf::esn::SnapshotDecision::kStale));
   }
 }
 
