@@ -20,6 +20,9 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 
 #include "pairing.hpp"
 #include "tf/bridge/messages.hpp"
@@ -66,7 +69,7 @@ struct LearnerEndpoints {
   dds::Writer<trustfly_ResidualEstimate> residuals;
 };
 
-int run(const service::CommonOptions& common, std::uint64_t snapshot_interval) {
+int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, bool answer_in_listener) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
   const bool realtime = common.mode == "realtime";
@@ -122,7 +125,117 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval) {
     });
   };
 
-  while (true) {
+  // Learns from one state and its command, publishes; true after the scenario's last state.
+  auto learn = [&](const learner::StatePairing::Pair& pair) {
+    if (!pair.exact && pair.state.step > 0) ++inexact;
+
+    const auto t0 = Clock::now();
+    const esn::LearnerStepResult& r = learner.step(pair.state, pair.applied);
+    const double step_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const bridge::Stamp stamp{spec.vehicle_id, pair.state.step, pair.sim_time_s, core::wall_time_ns()};
+    if (r.trained) ++trained;
+    if (r.trained) last_step_time_s = step_time_s;
+    // Publish the newest readout unless the next state is already in (it retrains at once).
+    if (drain() > 0) last_input = Clock::now();
+    const bool due = learner.version() >= published_version + snapshot_interval ||
+                     (learner.version() > published_version && pair.state.step >= last_step);
+    if (due && !pairing.has_state()) {
+      esn::SnapshotView snapshot;
+      snapshot.version = learner.version();
+      snapshot.trained_through_step = learner.trained_through_step();
+      snapshot.reservoir_fingerprint = learner.fingerprint();
+      snapshot.feature_count = static_cast<std::uint32_t>(learner.feature_count());
+      snapshot.output_count = static_cast<std::uint32_t>(learner.output_count());
+      snapshot.weights_rowmajor = learner.weights_rowmajor();
+      const auto& report = learner.last_train_report();
+      const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
+                                        report.condition_number, last_step_time_s};
+      // The snapshot before the residual report that announces it (see the file comment).
+      io.weights.write(bridge::to_message(stamp, snapshot, stats));
+      published_version = learner.version();
+      ++published;
+    }
+    bridge::ResidualReport report;
+    report.prediction = r.prediction;
+    report.label_valid = r.label.valid;
+    report.label = r.label.label;
+    report.snapshot_version = published_version;
+    io.residuals.write(bridge::to_message(stamp, report));
+    ++processed;
+    heartbeat.set_progress(pair.state.step, pair.sim_time_s);
+    if (!running) {
+      spdlog::info("first state: step {}", pair.state.step);
+      running = true;
+      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
+    }
+    return pair.state.step >= last_step;
+  };
+
+  // Lockstep: learn on Cyclone's receive thread, in data-available listeners of the states
+  // and the commands, instead of waking this thread for each (in synchronous mode the
+  // learner is on the critical path: plant -> learner -> controller -> plant). This thread
+  // watches for the end, a signal and the peer timeouts. (The writes may block only while
+  // a reader lags by more than the writer keeps; see trustfly-controller's listener.)
+  bool finished = false;
+  if (!realtime && answer_in_listener) {
+    std::mutex mutex;
+    std::condition_variable done;
+    std::exception_ptr failure;
+    auto on_data = [&] {  // with `mutex` held
+      if (failure || finished) return;
+      try {
+        while (!finished) {
+          if (drain() > 0) last_input = Clock::now();
+          if (!pairing.has_state()) break;
+          if (pairing.front_step() != front_step) {
+            front_step = pairing.front_step();
+            front_since = Clock::now();
+          }
+          const auto pair = pairing.next(false);
+          if (!pair) break;  // its command is not in yet
+          finished = learn(*pair);
+        }
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      if (failure || finished) done.notify_all();
+    };
+    auto locked = [&] {
+      std::lock_guard lock(mutex);
+      on_data();
+    };
+    io.states.on_data_available(locked);
+    io.commands.on_data_available(locked);
+    {
+      std::unique_lock lock(mutex);
+      on_data();  // what came before the listeners
+      while (!failure && !finished) {
+        done.wait_for(lock, std::chrono::milliseconds(20));
+        if (failure || finished) break;
+        on_data();  // a sample that slipped in between a take and the listener's trigger
+        const auto now = Clock::now();
+        if (service::stop_requested()) {
+          spdlog::info("stopped by signal after {} states", processed);
+          break;
+        }
+        if (!pairing.has_state() && now - last_input > silence_limit) {
+          failure = std::make_exception_ptr(std::runtime_error(
+              "no sample on topic 'trustfly/state/measured' (the plant) for " +
+              std::to_string(spec.peer_timeout_s + 5.0) + " s, after " + std::to_string(processed) + " states"));
+        } else if (pairing.has_state() && pairing.front_step() == front_step && now - front_since > command_patience) {
+          failure = std::make_exception_ptr(std::runtime_error(
+              "no command of step " + std::to_string(front_step - 1) +
+              " on topic 'trustfly/actuator/command' (the controller) within the peer timeout"));
+        }
+      }
+    }
+    io.states.on_data_available({});  // wait for a running callback
+    io.commands.on_data_available({});
+    if (failure) std::rethrow_exception(failure);
+    finished = true;
+  }
+
+  while (!finished) {
     if (service::stop_requested()) {
       spdlog::info("stopped by signal after {} states", processed);
       break;
@@ -149,48 +262,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval) {
       io.commands.wait(std::chrono::microseconds(200));
       continue;
     }
-    if (!pair->exact && pair->state.step > 0) ++inexact;
-
-    const auto t0 = Clock::now();
-    const esn::LearnerStepResult& r = learner.step(pair->state, pair->applied);
-    const double step_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    const bridge::Stamp stamp{spec.vehicle_id, pair->state.step, pair->sim_time_s, core::wall_time_ns()};
-    if (r.trained) ++trained;
-    if (r.trained) last_step_time_s = step_time_s;
-    // Publish the newest readout unless the next state is already in (it retrains at once).
-    if (drain() > 0) last_input = Clock::now();
-    const bool due = learner.version() >= published_version + snapshot_interval ||
-                     (learner.version() > published_version && pair->state.step >= last_step);
-    if (due && !pairing.has_state()) {
-      esn::SnapshotView snapshot;
-      snapshot.version = learner.version();
-      snapshot.trained_through_step = learner.trained_through_step();
-      snapshot.reservoir_fingerprint = learner.fingerprint();
-      snapshot.feature_count = static_cast<std::uint32_t>(learner.feature_count());
-      snapshot.output_count = static_cast<std::uint32_t>(learner.output_count());
-      snapshot.weights_rowmajor = learner.weights_rowmajor();
-      const auto& report = learner.last_train_report();
-      const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
-                                        report.condition_number, last_step_time_s};
-      // The snapshot before the residual report that announces it (see the file comment).
-      io.weights.write(bridge::to_message(stamp, snapshot, stats));
-      published_version = learner.version();
-      ++published;
-    }
-    bridge::ResidualReport report;
-    report.prediction = r.prediction;
-    report.label_valid = r.label.valid;
-    report.label = r.label.label;
-    report.snapshot_version = published_version;
-    io.residuals.write(bridge::to_message(stamp, report));
-    ++processed;
-    heartbeat.set_progress(pair->state.step, pair->sim_time_s);
-    if (!running) {
-      spdlog::info("first state: step {}", pair->state.step);
-      running = true;
-      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
-    }
-    if (pair->state.step >= last_step) break;
+    if (learn(*pair)) break;
   }
   dds_wait_for_acks(io.weights.handle(), DDS_SECS(2));
   dds_wait_for_acks(io.residuals.handle(), DDS_SECS(2));
@@ -213,8 +285,13 @@ int main(int argc, char** argv) {
                  "(1: every retrain; a synchronous controller needs 1, an asynchronous one adopts the newest)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000}))
       ->capture_default_str();
+  bool answer_in_listener = true;
+  app.add_option("--answer-in-listener", answer_in_listener,
+                 "lockstep: learn and publish on Cyclone's receive thread (one wake-up less per state); "
+                 "false: on the main thread")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   tf::core::init_logging("learner", common.log_level);
   tf::service::install_stop_handlers();
-  return tf::service::run_service("learner", [&] { return run(common, snapshot_interval); });
+  return tf::service::run_service("learner", [&] { return run(common, snapshot_interval, answer_in_listener); });
 }
