@@ -30,6 +30,7 @@
 #include "tf/control/failsafe.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
+#include "tf/dds/receive_thread.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/service/step_messages.hpp"
 #include "tf/sim/roles.hpp"
@@ -230,10 +231,11 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // (bench_dds_roundtrip: a round trip costs 29 us in listener mode, 50 us with a
   // waitset). This thread only watches for the end, a signal and the peer timeout.
   // The callback's writes are reliable and may block while a reader lags by more than the
-  // writer keeps; the acknowledgements that free them arrive on the participant's unicast
-  // receive thread, while the states come by multicast (two or more readers, the default
-  // loopback configuration) on another one. A configuration without multicast data would
-  // put both on one thread: --answer-in-listener=false answers from this thread instead.
+  // writer keeps, until acknowledgements arrive: unicast, on the participant's unicast
+  // receive thread. So the listener answers only on the multicast receive thread (states
+  // with two or more readers, the default loopback configuration); a state that comes on
+  // the unicast one (a single reader, e.g. a replay) is answered by this thread, as a
+  // waitset loop would. --answer-in-listener=false: always this thread.
   if (!realtime && !sync && lopt.answer_in_listener) {
     std::mutex mutex;
     std::condition_variable finished;
@@ -260,15 +262,23 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       }
       if (failure || next_step > last_step) finished.notify_all();
     };
+    bool pending = false;  // a state came on another thread: this one answers it
     state_reader.on_data_available([&] {
       std::lock_guard lock(mutex);
-      answer();
+      if (dds::on_multicast_receive_thread()) {
+        answer();
+      } else {
+        pending = true;
+        finished.notify_all();
+      }
     });
     {
       std::unique_lock lock(mutex);
       answer();  // states that came before the listener
       while (!failure && next_step <= last_step) {
         finished.wait_for(lock, std::chrono::milliseconds(100));
+        pending = false;
+        answer();  // what came on the unicast thread, or slipped between a take and a trigger
         if (failure || next_step > last_step) break;
         if (service::stop_requested()) {
           failure = std::make_exception_ptr(std::runtime_error("stopped by signal"));

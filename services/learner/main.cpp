@@ -29,6 +29,7 @@
 #include "tf/bridge/snapshot.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
+#include "tf/dds/receive_thread.hpp"
 #include "tf/esn/learner.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/roles.hpp"
@@ -174,8 +175,9 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   // Lockstep: learn on Cyclone's receive thread, in data-available listeners of the states
   // and the commands, instead of waking this thread for each (in synchronous mode the
   // learner is on the critical path: plant -> learner -> controller -> plant). This thread
-  // watches for the end, a signal and the peer timeouts. (The writes may block only while
-  // a reader lags by more than the writer keeps; see trustfly-controller's listener.)
+  // watches for the end, a signal and the peer timeouts. The listeners learn only on the
+  // multicast receive thread; data on the unicast one (where the acknowledgements that
+  // release a blocked write arrive) is left to this thread (see dds::on_multicast_receive_thread).
   bool finished = false;
   if (!realtime && answer_in_listener) {
     std::mutex mutex;
@@ -200,9 +202,15 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
       }
       if (failure || finished) done.notify_all();
     };
+    bool pending = false;  // data came on another thread: this one learns from it
     auto locked = [&] {
       std::lock_guard lock(mutex);
-      on_data();
+      if (dds::on_multicast_receive_thread()) {
+        on_data();
+      } else {
+        pending = true;
+        done.notify_all();
+      }
     };
     io.states.on_data_available(locked);
     io.commands.on_data_available(locked);
@@ -211,8 +219,9 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
       on_data();  // what came before the listeners
       while (!failure && !finished) {
         done.wait_for(lock, std::chrono::milliseconds(20));
+        pending = false;
+        on_data();  // what came on a unicast thread, or slipped between a take and a trigger
         if (failure || finished) break;
-        on_data();  // a sample that slipped in between a take and the listener's trigger
         const auto now = Clock::now();
         if (service::stop_requested()) {
           spdlog::info("stopped by signal after {} states", processed);
