@@ -17,6 +17,7 @@
 // (snapshot_version_applied 0) and so do the heartbeat and the log.
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -262,22 +263,26 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       }
       if (failure || next_step > last_step) finished.notify_all();
     };
-    bool pending = false;  // a state came on another thread: this one answers it
+    std::atomic<bool> pending{false};  // a state came on another thread: this one answers it
     state_reader.on_data_available([&] {
-      std::lock_guard lock(mutex);
       if (dds::on_multicast_receive_thread()) {
+        std::lock_guard lock(mutex);
         answer();
-      } else {
-        pending = true;
-        finished.notify_all();
+        return;
       }
+      // Not `mutex` here: its holder may be blocked in a write that waits for this very
+      // thread to process the acknowledgements. (A wake-up lost to the race between the
+      // predicate and the wait costs at most the 100 ms of the wait.)
+      pending.store(true);
+      finished.notify_all();
     });
     {
       std::unique_lock lock(mutex);
       answer();  // states that came before the listener
       while (!failure && next_step <= last_step) {
-        finished.wait_for(lock, std::chrono::milliseconds(100));
-        pending = false;
+        finished.wait_for(lock, std::chrono::milliseconds(100),
+                          [&] { return pending.load() || failure || next_step > last_step; });
+        pending.store(false);
         answer();  // what came on the unicast thread, or slipped between a take and a trigger
         if (failure || next_step > last_step) break;
         if (service::stop_requested()) {

@@ -19,6 +19,7 @@
 // so the fingerprints agree. Ends after the scenario's last state, or on SIGTERM.
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -202,15 +203,17 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
       }
       if (failure || finished) done.notify_all();
     };
-    bool pending = false;  // data came on another thread: this one learns from it
+    std::atomic<bool> pending{false};  // data came on another thread: this one learns from it
     auto locked = [&] {
-      std::lock_guard lock(mutex);
       if (dds::on_multicast_receive_thread()) {
+        std::lock_guard lock(mutex);
         on_data();
-      } else {
-        pending = true;
-        done.notify_all();
+        return;
       }
+      // Not `mutex` here: its holder may be blocked in a write that waits for this very
+      // thread to process the acknowledgements (a lost wake-up costs at most 20 ms).
+      pending.store(true);
+      done.notify_all();
     };
     io.states.on_data_available(locked);
     io.commands.on_data_available(locked);
@@ -218,8 +221,8 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
       std::unique_lock lock(mutex);
       on_data();  // what came before the listeners
       while (!failure && !finished) {
-        done.wait_for(lock, std::chrono::milliseconds(20));
-        pending = false;
+        done.wait_for(lock, std::chrono::milliseconds(20), [&] { return pending.load() || failure || finished; });
+        pending.store(false);
         on_data();  // what came on a unicast thread, or slipped between a take and a trigger
         if (failure || finished) break;
         const auto now = Clock::now();
