@@ -17,6 +17,11 @@
 // (snapshot_version_applied 0) and so do the heartbeat and the log.
 #include <spdlog/spdlog.h>
 
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+
 
 #include "learner_link.hpp"
 #include "snapshot_receiver.hpp"
@@ -26,6 +31,7 @@
 #include "tf/control/failsafe.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
+#include "tf/dds/receive_thread.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/service/step_messages.hpp"
 #include "tf/sim/roles.hpp"
@@ -38,6 +44,7 @@ using Clock = std::chrono::steady_clock;
 struct LearnerOptions {
   std::string mode = "async";       ///< async | sync | embedded
   std::uint64_t silence_steps = 1;  ///< real time: reports may lag this many steps
+  bool answer_in_listener = true;   ///< lockstep without a synchronous learner: see run()
 };
 
 int run(const service::CommonOptions& common, const std::string& controller_name, const LearnerOptions& lopt) {
@@ -77,7 +84,11 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     }
     const auto& lr = learning->compensator().local_readout();
     snapshots.emplace(participant, weights_qos, std::size_t{lr.feature_count} * lr.output_count);
-    residuals.emplace(participant, dds::topic_spec("residual_estimate"), residual_qos);
+    // The residual reports tell a synchronous controller what to wait for, and a real-time
+    // one whether the learner keeps up (LearnerLink). An asynchronous lockstep controller
+    // uses neither (the learner's liveliness is the snapshot writer's), so it does not
+    // subscribe: one sample per step less to receive on the controller's core.
+    if (sync || realtime) residuals.emplace(participant, dds::topic_spec("residual_estimate"), residual_qos);
   }
   spdlog::info("scenario '{}', controller {}{}, {} mode, DDS domain {}", spec.name, name,
                learns ? " (learner: " + lopt.mode + ")" : std::string(), common.mode, common.domain_id);
@@ -124,7 +135,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // A learner restarted by its supervisor has new writers and counts versions from 1.
   dds_instance_handle_t report_writer = 0, snapshot_writer = 0;
   auto take_learner = [&] {
-    residuals->take_each([&](const trustfly_ResidualEstimate& r, const dds_sample_info_t& info) {
+    if (residuals) residuals->take_each([&](const trustfly_ResidualEstimate& r, const dds_sample_info_t& info) {
       if (info.publication_handle != report_writer) {
         if (report_writer != 0) {
           spdlog::info("step {}: reports from a new learner run", r.step);
@@ -161,10 +172,17 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       residuals->wait(std::chrono::microseconds(500));
     }
   };
+  // The step whose learner output was last waited for (each step waits at most once).
+  std::optional<std::uint64_t> waited_for;
   auto prepare_learning = [&](std::uint64_t step) {
     learning->set_step(step);
     if (sync) {
-      wait_for_learner(step);
+      if (waited_for != step) {
+        wait_for_learner(step);
+      } else {
+        take_learner();  // anything that came in while the state was taken
+      }
+      waited_for = step;
     } else {
       take_learner();
     }
@@ -208,11 +226,92 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     status_writer.write(status);
   };
 
+  // Lockstep with nobody to wait for but the plant (no learner, or an asynchronous one):
+  // answer each state on Cyclone's receive thread, in a data-available listener, instead
+  // of waking this thread for it: one thread wake-up less per step on the critical path
+  // (bench_dds_roundtrip: a round trip costs 29 us in listener mode, 50 us with a
+  // waitset). This thread only watches for the end, a signal and the peer timeout.
+  // The callback's writes are reliable and may block while a reader lags by more than the
+  // writer keeps, until acknowledgements arrive: unicast, on the participant's unicast
+  // receive thread. So the listener answers only on the multicast receive thread (states
+  // with two or more readers, the default loopback configuration); a state that comes on
+  // the unicast one (a single reader, e.g. a replay) is answered by this thread, as a
+  // waitset loop would. --answer-in-listener=false: always this thread.
+  if (!realtime && !sync && lopt.answer_in_listener) {
+    std::mutex mutex;
+    std::condition_variable finished;
+    std::exception_ptr failure;
+    auto answer = [&] {  // with `mutex` held
+      if (failure || next_step > last_step) return;
+      try {
+        reference_reader.take_each([&](const trustfly_ReferenceSetpoint& r, const dds_sample_info_t&) {
+          if (!external) spdlog::info("external reference received: it takes over from the scenario trajectory");
+          external = bridge::reference_point(r);
+        });
+        state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
+          last_sample = Clock::now();
+          last_state = m;
+          if (external_learner) prepare_learning(m.step);
+          publish(m, m.sim_time_s);
+          if (learning) report_fallback();
+          heartbeat.set_progress(m.step, m.sim_time_s);
+          if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
+          next_step = m.step + 1;
+        });
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      if (failure || next_step > last_step) finished.notify_all();
+    };
+    std::atomic<bool> pending{false};  // a state came on another thread: this one answers it
+    state_reader.on_data_available([&] {
+      if (dds::on_multicast_receive_thread()) {
+        std::lock_guard lock(mutex);
+        answer();
+        return;
+      }
+      // Not `mutex` here: its holder may be blocked in a write that waits for this very
+      // thread to process the acknowledgements. (A wake-up lost to the race between the
+      // predicate and the wait costs at most the 100 ms of the wait.)
+      pending.store(true);
+      finished.notify_all();
+    });
+    {
+      std::unique_lock lock(mutex);
+      answer();  // states that came before the listener
+      while (!failure && next_step <= last_step) {
+        finished.wait_for(lock, std::chrono::milliseconds(100),
+                          [&] { return pending.load() || failure || next_step > last_step; });
+        pending.store(false);
+        answer();  // what came on the unicast thread, or slipped between a take and a trigger
+        if (failure || next_step > last_step) break;
+        if (service::stop_requested()) {
+          failure = std::make_exception_ptr(std::runtime_error("stopped by signal"));
+        } else if (Clock::now() - last_sample > timeout) {
+          failure = std::make_exception_ptr(std::runtime_error(
+              "no sample on topic 'trustfly/state/measured' (the plant) for " +
+              std::to_string(spec.peer_timeout_s + 5.0) + " s"));
+        }
+      }
+    }
+    state_reader.on_data_available({});  // waits for a running callback
+    if (failure) std::rethrow_exception(failure);
+  }
+
   while (next_step <= last_step) {
     if (service::stop_requested()) throw std::runtime_error("stopped by signal");
     const auto wait_for = realtime ? std::chrono::duration_cast<std::chrono::nanoseconds>(
                                          std::chrono::duration<double>(spec.control_period_s))
                                    : std::chrono::nanoseconds(std::chrono::milliseconds(100));
+    // Synchronous mode: the plant's state k reaches us before the learner's answer to it
+    // (the learner needs that state), so after step 0 wait for the learner first and take
+    // the state when it is done: one wake-up per step instead of two (state, then report).
+    // Lockstep states come in order, so the next one is state next_step.
+    if (sync && next_step > 0 && waited_for != next_step) {
+      learning->set_step(next_step);
+      wait_for_learner(next_step);
+      waited_for = next_step;
+    }
     const bool got = state_reader.wait(wait_for);
     if (realtime && last_state) {
       const auto missed = state_reader.deadline_missed_status();
@@ -290,6 +389,10 @@ int main(int argc, char** argv) {
                  "esn controllers: async (newest snapshot of trustfly-learner), sync (lockstep: wait for the "
                  "snapshot trained through k-1; identical to the embedded run) or embedded (train in process)")
       ->check(CLI::IsMember({"async", "sync", "embedded"}));
+  app.add_option("--answer-in-listener", learner.answer_in_listener,
+                 "lockstep without --learner sync: compute and publish each command on Cyclone's receive "
+                 "thread (one wake-up less per step); false: on the main thread")
+      ->capture_default_str();
   app.add_option("--learner-silence-steps", learner.silence_steps,
                  "real time: the learner is lost when its reports lag the control step by more than this")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000}));
