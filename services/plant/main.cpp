@@ -3,8 +3,11 @@
 //            (matched by sequence number), integrate one period, publish state k+1.
 //  realtime: advance on the wall clock at the control rate, holding the newest command
 //            and disturbance; count late commands, measure loop latency and wake-up jitter.
+#include <sys/mman.h>
 #include <time.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <thread>
 
@@ -16,6 +19,7 @@
 #include "tf/dds/matched.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/embedded_run.hpp"
+#include "tf/sim/latency_histogram.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace {
@@ -74,6 +78,35 @@ struct PlantEndpoints {
   dds::Reader<trustfly_DisturbanceWrench> wrench;
 };
 
+// The exact trace, streamed a row per step as the run goes (the plant keeps no rows:
+// its memory does not grow with the run's length). Opened before the run so a bad path
+// fails before anything flies.
+class TraceStream {
+ public:
+  explicit TraceStream(const std::string& path) : path_(path) {
+    if (path_.empty()) return;
+    out_.rdbuf()->pubsetbuf(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    out_.open(path_);
+    require(static_cast<bool>(out_), "cannot open the trace file " + path_ + " for writing");
+    sim::write_exact_trace_header(out_);
+  }
+  void write(const sim::StepRecord& row) {
+    if (!path_.empty()) sim::write_exact_trace_row(out_, row);
+  }
+  void finish() {
+    if (path_.empty()) return;
+    out_.flush();
+    require(static_cast<bool>(out_), "cannot write the trace to " + path_);
+    out_.close();
+    spdlog::info("wrote the exact trace to {}", path_);
+  }
+
+ private:
+  std::string path_;
+  std::vector<char> buffer_ = std::vector<char>(1u << 16);
+  std::ofstream out_;
+};
+
 sim::StepRecord record_of(const sim::PlantRole& plant) {
   sim::StepRecord row = sim::make_step_record(plant.step(), plant.time_s(), plant.truth(), plant.measured(), {});
   row.rotor_speed_radps = plant.plant().rotor_speed_radps();
@@ -82,49 +115,108 @@ sim::StepRecord record_of(const sim::PlantRole& plant) {
 }
 
 void run_lockstep(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEndpoints& io, nanoseconds timeout,
-                  service::Heartbeat& heartbeat, std::vector<sim::StepRecord>& rows) {
+                  service::Heartbeat& heartbeat, TraceStream& trace) {
   const std::uint64_t steps = spec.step_count();
   for (std::uint64_t k = 0; k <= steps; ++k) {
     io.publish(plant, spec.vehicle_id);
     heartbeat.set_progress(k, plant.time_s());
     sim::StepRecord row = record_of(plant);
     if (k == steps) {
-      rows.push_back(row);
+      trace.write(row);
       break;
     }
     row.command = service::wait_for_step(io.command, k, timeout,
                                          [](const trustfly_ActuatorCommand& m) { return bridge::actuator_command(m); });
-    row.disturbance = service::wait_for_step(io.wrench, k, timeout, [](const trustfly_DisturbanceWrench& m) {
-      return bridge::disturbance_wrench(m).total;
-    });
+    row.disturbance = service::wait_for_step(io.wrench, k, timeout,
+                                             [](const trustfly_DisturbanceWrench& m) { return bridge::disturbance_total(m); });
     plant.advance(row.command.rotor_speed_cmd_radps, row.disturbance);
-    rows.push_back(std::move(row));
+    trace.write(row);
   }
 }
 
+struct RealtimeOptions {
+  /// Sleep until this long before each tick, then spin on the clock: the kernel's
+  /// wake-up latency (tens of us on this VM) lands before the tick instead of after it.
+  nanoseconds busy_wait{0};
+};
+
+// Constant memory, whatever the run's length: counters and fixed histograms.
 struct RealtimeReport {
   std::uint64_t late_commands = 0;   // no command of step k by the tick of step k+1
   std::uint64_t missing_wrench = 0;  // same for the disturbance
   std::uint64_t overruns = 0;        // ticks that started more than one period late
-  std::vector<double> loop_latency_s;  // state k published -> command k received
-  std::vector<double> wakeup_jitter_s; // tick lateness
+  sim::LatencyHistogram loop_latency;   // state k published -> command k received
+  sim::LatencyHistogram wakeup_jitter;  // tick lateness
+  sim::LatencyHistogram publish_time;   // writing the two states (where a stall would show)
 };
 
-void sleep_until(Clock::time_point t) {
-  const auto ns = duration_cast<nanoseconds>(t.time_since_epoch()).count();
+// Keeps every page the process touches resident (no major fault, no reclaim under the
+// other engineers' builds) and touches the stack the loop will use. MCL_ONFAULT: lock
+// pages as they are touched rather than populating every mapping now (each thread's
+// 8 MB stack would otherwise become resident: the 32 MB memory goal). The loop's heap
+// is fixed before it starts, so after the first steps nothing faults. Needs
+// CAP_IPC_LOCK or a sufficient RLIMIT_MEMLOCK; a failure is a warning.
+void lock_memory() {
+  if (::mlockall(MCL_CURRENT | MCL_FUTURE | MCL_ONFAULT) != 0) {
+    spdlog::warn("mlockall failed ({}): page faults may delay the real-time loop", std::strerror(errno));
+    return;
+  }
+  constexpr std::size_t kStack_bytes = 256 * 1024;
+  unsigned char stack[kStack_bytes];
+  std::memset(stack, 0, sizeof stack);
+  asm volatile("" : : "r"(stack) : "memory");  // keep the writes: the point is touching the pages
+}
+
+void sleep_until(Clock::time_point t, nanoseconds busy_wait) {
+  const auto ns = duration_cast<nanoseconds>((t - busy_wait).time_since_epoch()).count();
   timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
   // steady_clock is CLOCK_MONOTONIC on Linux/libstdc++.
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR && !service::stop_requested()) {
   }
+  while (busy_wait.count() > 0 && Clock::now() < t) {
+  }
 }
 
-RealtimeReport run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEndpoints& io,
-                            service::Heartbeat& heartbeat, std::vector<sim::StepRecord>& rows) {
-  RealtimeReport report;
+// One waitset over the command and the wrench readers, so the loop sleeps until either
+// arrives (instead of waking every 200 us to look at the wrench).
+class StepInputs {
+ public:
+  explicit StepInputs(const dds::Participant& participant, PlantEndpoints& io)
+      : waitset_(dds::check(dds_create_waitset(participant.handle()), "creating the plant's input waitset")),
+        command_(dds::check(dds_create_readcondition(io.command.handle(), DDS_ANY_STATE),
+                            "creating a read condition on 'trustfly/actuator/command'")),
+        wrench_(dds::check(dds_create_readcondition(io.wrench.handle(), DDS_ANY_STATE),
+                           "creating a read condition on 'trustfly/disturbance/wrench'")) {
+    dds::check(dds_waitset_attach(waitset_.handle(), command_.handle(), 0), "attaching the command condition");
+    dds::check(dds_waitset_attach(waitset_.handle(), wrench_.handle(), 1), "attaching the wrench condition");
+  }
+  ~StepInputs() {
+    dds_waitset_detach(waitset_.handle(), command_.handle());
+    dds_waitset_detach(waitset_.handle(), wrench_.handle());
+  }
+  StepInputs(const StepInputs&) = delete;
+  StepInputs& operator=(const StepInputs&) = delete;
+  void wait(nanoseconds timeout) { dds_waitset_wait(waitset_.handle(), nullptr, 0, timeout.count()); }
+
+ private:
+  dds::Entity waitset_, command_, wrench_;
+};
+
+std::string us(double s) { return fmt::format("{:.1f}", s * 1e6); }
+
+// The heartbeat's detail holds 127 characters.
+std::string realtime_detail(const RealtimeReport& r) {
+  const auto jitter = r.wakeup_jitter.summary();
+  return fmt::format("realtime: {} late, {} overruns; jitter p50/p99/max {}/{}/{} us", r.late_commands, r.overruns,
+                     us(jitter.p50_s), us(jitter.p99_s), us(jitter.max_s));
+}
+
+void run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEndpoints& io, StepInputs& inputs,
+                  const RealtimeOptions& options, service::Heartbeat& heartbeat, TraceStream& trace,
+                  RealtimeReport& report) {
   const auto period = duration_cast<nanoseconds>(std::chrono::duration<double>(spec.control_period_s));
   const std::uint64_t steps = spec.step_count();
-  report.loop_latency_s.reserve(steps);
-  report.wakeup_jitter_s.reserve(steps);
+  const auto status_every_steps = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(1.0 / spec.control_period_s));
   bridge::ActuatorCommand held_command;
   held_command.rotor_speed_cmd_radps = plant.plant().rotor_speed_radps();  // until the first command
   dynamics::DisturbanceInput held_wrench;
@@ -133,10 +225,11 @@ RealtimeReport run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant
     if (service::stop_requested()) throw std::runtime_error("stopped by signal");
     const auto published_at = Clock::now();
     io.publish(plant, spec.vehicle_id);
+    report.publish_time.add(std::chrono::duration<double>(Clock::now() - published_at).count());
     heartbeat.set_progress(k, plant.time_s());
     sim::StepRecord row = record_of(plant);
     if (k == steps) {
-      rows.push_back(row);
+      trace.write(row);
       break;
     }
     // Collect what arrives until the next tick; the newest command wins.
@@ -144,30 +237,34 @@ RealtimeReport run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant
     bool command_on_time = false, wrench_on_time = false;
     while (true) {
       io.command.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
-        held_command = bridge::actuator_command(m);
+        held_command = bridge::actuator_command(m);  // controller ids fit the string's inline buffer
         if (m.step == k && !command_on_time) {
           command_on_time = true;
-          report.loop_latency_s.push_back(std::chrono::duration<double>(Clock::now() - published_at).count());
+          report.loop_latency.add(std::chrono::duration<double>(Clock::now() - published_at).count());
         }
       });
       io.wrench.take_each([&](const trustfly_DisturbanceWrench& m, const dds_sample_info_t&) {
-        held_wrench = bridge::disturbance_wrench(m).total;
+        held_wrench = bridge::disturbance_total(m);
         wrench_on_time = wrench_on_time || m.step == k;
       });
       const auto now = Clock::now();
       if (now >= next_tick || (command_on_time && wrench_on_time)) break;
-      io.command.wait(std::min<nanoseconds>(next_tick - now, std::chrono::microseconds(200)));
+      inputs.wait(next_tick - now);
     }
     if (!command_on_time) ++report.late_commands;
     if (!wrench_on_time) ++report.missing_wrench;
     row.command = held_command;
     row.disturbance = held_wrench;
     plant.advance(held_command.rotor_speed_cmd_radps, held_wrench);
-    rows.push_back(std::move(row));
+    trace.write(row);
 
-    sleep_until(next_tick);
+    if ((k + 1) % status_every_steps == 0) {
+      // Once a second, the figures so far in the heartbeat's detail (`trustfly status`).
+      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, realtime_detail(report));
+    }
+    sleep_until(next_tick, options.busy_wait);
     const auto woke = Clock::now();
-    report.wakeup_jitter_s.push_back(std::chrono::duration<double>(woke - next_tick).count());
+    report.wakeup_jitter.add(std::chrono::duration<double>(woke - next_tick).count());
     if (woke - next_tick > period) {
       // Far behind (the process was stopped or starved): restart the schedule rather than
       // integrating a burst of steps to catch up.
@@ -177,10 +274,9 @@ RealtimeReport run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant
       tick = next_tick;
     }
   }
-  return report;
 }
 
-int run(const service::CommonOptions& common, const std::string& trace_path) {
+int run(const service::CommonOptions& common, const std::string& trace_path, const RealtimeOptions& options) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
   dds::Participant participant({common.domain_id, common.dds_config});
@@ -194,33 +290,36 @@ int run(const service::CommonOptions& common, const std::string& trace_path) {
   heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
 
   sim::PlantRole plant(spec, seed);
-  std::vector<sim::StepRecord> rows;
-  rows.reserve(spec.step_count() + 1);
+  TraceStream trace(trace_path);
   const auto wall_start = Clock::now();
   const std::uint64_t steps = spec.step_count();
+  std::string finished = "scenario ended";
   if (common.mode == "realtime") {
-    const auto r = run_realtime(spec, plant, io, heartbeat, rows);
-    const auto latency = service::latency_stats(r.loop_latency_s);
-    const auto jitter = service::latency_stats(r.wakeup_jitter_s);
+    lock_memory();
+    StepInputs inputs(participant, io);
+    RealtimeReport r;
+    run_realtime(spec, plant, io, inputs, options, heartbeat, trace, r);
+    const auto latency = r.loop_latency.summary();
+    const auto jitter = r.wakeup_jitter.summary();
+    const auto publish = r.publish_time.summary();
     spdlog::info("real time at {:.0f} Hz: {} late commands, {} missing disturbances, {} overruns of {} steps",
                  1.0 / spec.control_period_s, r.late_commands, r.missing_wrench, r.overruns, steps);
-    spdlog::info("loop latency state->command p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us ({} samples)",
-                 latency.p50_s * 1e6, latency.p99_s * 1e6, latency.max_s * 1e6, latency.count);
-    spdlog::info("wake-up jitter p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us", jitter.p50_s * 1e6,
-                 jitter.p99_s * 1e6, jitter.max_s * 1e6);
+    spdlog::info("loop latency state->command p50 {} us, p99 {} us, max {} us ({} samples)", us(latency.p50_s),
+                 us(latency.p99_s), us(latency.max_s), latency.count);
+    spdlog::info("wake-up jitter p50 {} us, p99 {} us, max {} us (busy-wait tail {} us)", us(jitter.p50_s),
+                 us(jitter.p99_s), us(jitter.max_s), options.busy_wait.count() / 1000);
+    spdlog::info("publishing the states p50 {} us, p99 {} us, max {} us", us(publish.p50_s), us(publish.p99_s),
+                 us(publish.max_s));
+    // The FINISHED heartbeat carries the figures to `trustfly up`'s summary.
+    finished = realtime_detail(r);
   } else {
-    run_lockstep(spec, plant, io, timeout, heartbeat, rows);
+    run_lockstep(spec, plant, io, timeout, heartbeat, trace);
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   spdlog::info("scenario finished: {} steps in {:.3f} s wall ({:.0f} steps/s, {:.1f}x real time)", steps, wall_s,
                static_cast<double>(steps) / wall_s, spec.duration_s / wall_s);
-  if (!trace_path.empty()) {
-    std::ofstream out(trace_path);
-    sim::write_exact_trace(out, rows);
-    require(static_cast<bool>(out), "cannot write the trace to " + trace_path);
-    spdlog::info("wrote the exact trace to {}", trace_path);
-  }
-  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, "scenario ended");
+  trace.finish();
+  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, finished);
   // Let the peers see the final state before the writers go away.
   dds_wait_for_acks(io.truth.handle(), DDS_SECS(2));
   dds_wait_for_acks(io.measured.handle(), DDS_SECS(2));
@@ -235,8 +334,15 @@ int main(int argc, char** argv) {
   tf::service::add_common_options(app, common);
   std::string trace_path;
   app.add_option("--trace", trace_path, "write the exact (hex-float) trace of the run to this file");
+  double busy_wait_us = 0.0;
+  app.add_option("--busy-wait-us", busy_wait_us,
+                 "real time: sleep until this long before each tick, then spin on the clock (0: sleep only)")
+      ->check(CLI::Range(0.0, 500.0))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  RealtimeOptions options;
+  options.busy_wait = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double, std::micro>(busy_wait_us));
   tf::core::init_logging("plant", common.log_level);
   tf::service::install_stop_handlers();
-  return tf::service::run_service("plant", [&] { return run(common, trace_path); });
+  return tf::service::run_service("plant", [&] { return run(common, trace_path, options); });
 }

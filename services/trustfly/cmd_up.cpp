@@ -425,20 +425,19 @@ class Launcher {
     const std::string controller = monitor.controller_id().empty() ? spec_.controllers.default_controller
                                                                    : monitor.controller_id();
     monitor.complete_prefix(controller, manifest_.mode == deploy::RunMode::kLockstep);
-    const auto& rows = monitor.rows();
+    const std::uint64_t states = monitor.states();
     std::vector<std::string> notes;
-    if (!rows.empty()) {
+    if (states > 0) {
       sim::RunResult run;
       run.controller = controller;
       run.seed = seed_;
-      run.rows = rows;
-      run.metrics = sim::tracking_metrics(rows);
+      run.metrics = monitor.metrics();
       run.wall_time_s = monitor.wall_s();
       summaries.push_back(sim::summarize(spec_, controller, {run}));
       if (!summaries.back().all_finite && exit_code == 0) exit_code = 3;  // diverged, as `trustfly sim`
-      if (rows.size() != spec_.step_count() + 1 || monitor.missing_states() > 0) {
-        notes.push_back("partial run: " + std::to_string(rows.size()) + " of " + std::to_string(spec_.step_count() + 1) +
-                        " states (steps " + std::to_string(rows.front().step) + ".." + std::to_string(rows.back().step) +
+      if (states != spec_.step_count() + 1 || monitor.missing_states() > 0) {
+        notes.push_back("partial run: " + std::to_string(states) + " of " + std::to_string(spec_.step_count() + 1) +
+                        " states (steps " + std::to_string(monitor.first_step()) + ".." + std::to_string(monitor.last_step()) +
                         ", " + std::to_string(monitor.missing_states()) + " missing)");
       }
     } else {
@@ -447,6 +446,14 @@ class Launcher {
     if (monitor.external_reference_active())
       notes.push_back("an external reference (trustfly/reference/setpoint) was active: the controller followed it, "
                       "the errors are against the scenario's trajectory");
+    if (manifest_.mode != deploy::RunMode::kLockstep && plant_ && !services_[*plant_].pids.empty()) {
+      // The plant's loop figures travel in its FINISHED heartbeat; the controller's
+      // deadline misses in its status.
+      const HeartbeatSeen* hb = monitor.heartbeat(services_[*plant_].pids.back());
+      if (hb && hb->state == trustfly_SERVICE_STATE_FINISHED) notes.push_back("plant " + hb->detail);
+      notes.push_back("controller: " + std::to_string(monitor.deadline_misses()) +
+                      " deadline misses of the measured state");
+    }
     if (monitor.plant_restarts() > 0)
       notes.push_back("the plant restarted the scenario " + std::to_string(monitor.plant_restarts()) +
                       " time(s); the metrics are of its last run");
@@ -456,7 +463,7 @@ class Launcher {
       out << "{\"manifest\": " << json_string(manifest_.source_file) << ", \"result\": " << json_string(outcome_name(outcome_))
           << ", \"exit_code\": " << exit_code << ", \"failure\": " << json_string(failure_)
           << ", \"domain\": " << manifest_.domain_id << ", \"mode\": " << json_string(deploy::to_string(manifest_.mode))
-          << ", \"seed\": " << seed_ << ", \"states\": " << rows.size()
+          << ", \"seed\": " << seed_ << ", \"states\": " << states
           << ", \"missing_states\": " << monitor.missing_states()
           << ", \"reconstructed_states\": " << monitor.reconstructed_states()
           << ", \"external_reference_active\": " << (monitor.external_reference_active() ? "true" : "false")
@@ -469,7 +476,7 @@ class Launcher {
         out << "], \"restarts\": " << t.restarts
             << ", \"exit\": " << json_string(t.last_exit ? t.last_exit->describe() : "not started")
             << ", \"peak_rss_mb\": " << t.peak_rss_mb << ", \"rss_settled_mb\": " << t.rss.settled_mb
-            << ", \"rss_end_mb\": " << t.rss.newest_mb << "}";
+            << ", \"rss_1min_mb\": " << t.rss.minute_mb << ", \"rss_end_mb\": " << t.rss.newest_mb << "}";
       }
       std::string summary = sim::format_json(summaries);
       while (!summary.empty() && summary.back() == '\n') summary.pop_back();

@@ -48,9 +48,7 @@ RunMonitor::RunMonitor(const dds::Participant& participant, const sim::ScenarioS
       run_seed_(run_seed),
       participant_(participant),
       status_(participant, dds::topic_spec("controller_status"), newest_few()),
-      heartbeats_(participant, dds::topic_spec("heartbeat")) {
-  rows_.reserve(spec.step_count() + 1);
-}
+      heartbeats_(participant, dds::topic_spec("heartbeat")) {}
 
 void RunMonitor::observe_states() {
   if (!truth_) truth_.emplace(participant_, dds::topic_spec("state_true"), keep_all());
@@ -70,20 +68,22 @@ void RunMonitor::poll() {
     if (s.vehicle_id != spec_.vehicle_id) return;
     if (controller_id_.empty()) controller_id_ = s.controller_id;
     external_reference_active_ = external_reference_active_ || s.external_reference_active;
+    deadline_misses_ = std::max(deadline_misses_, s.deadline_misses);
   });
   if (!truth_) return;
   truth_->take_each(
       [&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
         if (m.vehicle_id != spec_.vehicle_id) return;
         const auto now = std::chrono::steady_clock::now();
-        if (!rows_.empty() && m.step <= rows_.back().step) {
+        if (tracking_.samples() > 0 && m.step <= tracking_.last_step()) {
           // The plant started the scenario over (a restart): measure its latest run.
           ++plant_restarts_;
-          rows_.clear();
+          tracking_.reset();
+          first_received_.reset();
           missing_states_ = 0;
           first_state_.reset();
         }
-        const std::uint64_t expected = rows_.empty() ? 0 : rows_.back().step + 1;
+        const std::uint64_t expected = tracking_.samples() == 0 ? 0 : tracking_.last_step() + 1;
         if (m.step != expected) missing_states_ += m.step - expected;
         if (!first_state_) first_state_ = now;
         last_state_ = now;
@@ -91,7 +91,10 @@ void RunMonitor::poll() {
         // scenario's reference sampled at the state's time (the controller samples the
         // same trajectory at the same double).
         const dynamics::RigidBodyState truth = bridge::rigid_body_state(m);
-        rows_.push_back(sim::make_step_record(m.step, m.sim_time_s, truth, truth, spec_.trajectory->sample(m.sim_time_s)));
+        const sim::StepRecord row =
+            sim::make_step_record(m.step, m.sim_time_s, truth, truth, spec_.trajectory->sample(m.sim_time_s));
+        if (!first_received_) first_received_ = row;
+        tracking_.add(row);
       },
       1u << 20);
 }
@@ -110,9 +113,10 @@ bool same_bits(const dynamics::RigidBodyState& a, const dynamics::RigidBodyState
 }  // namespace
 
 std::uint64_t RunMonitor::complete_prefix(const std::string& controller, bool lockstep) {
-  if (rows_.empty() || rows_.front().step == 0) return 0;
-  const std::uint64_t first = rows_.front().step;
+  if (!first_received_ || first_received_->step == 0) return 0;
+  const std::uint64_t first = first_received_->step;
   if (!lockstep && first != 1) return 0;
+  // Added only once the check below passed (the sums are exact: order does not matter).
   std::vector<sim::StepRecord> prefix;
   sim::PlantRole plant(spec_, run_seed_);
   sim::DisturbanceRole disturbance(spec_, run_seed_);
@@ -133,10 +137,10 @@ std::uint64_t RunMonitor::complete_prefix(const std::string& controller, bool lo
     const auto& wrench = disturbance.compute(t, plant.truth());
     const auto& command = control->compute(t, plant.measured());
     plant.advance(command.rotor_speed_cmd_radps, wrench.total);
-    if (plant.time_s() != rows_.front().time_s || !same_bits(plant.truth(), rows_.front().truth)) {
+    if (plant.time_s() != first_received_->time_s || !same_bits(plant.truth(), first_received_->truth)) {
       spdlog::warn("states 0..{} were published before the launcher's reader matched, and flying them here does "
                    "not reproduce state {} exactly: the metrics cover steps {}..{} only",
-                   first - 1, first, first, rows_.back().step);
+                   first - 1, first, first, tracking_.last_step());
       return 0;
     }
   }
@@ -147,7 +151,7 @@ std::uint64_t RunMonitor::complete_prefix(const std::string& controller, bool lo
                  "scenario (checked: state {} is reproduced bit for bit)",
                  first - 1, first);
   }
-  rows_.insert(rows_.begin(), prefix.begin(), prefix.end());
+  for (const auto& row : prefix) tracking_.add(row);
   missing_states_ -= first;
   reconstructed_states_ = first;
   return first;

@@ -13,6 +13,7 @@
 
 #include "tf/dds/endpoint.hpp"
 #include "tf/sim/run_record.hpp"
+#include "tf/sim/tracking_accumulator.hpp"
 #include "tf/sim/scenario.hpp"
 
 namespace tf::cli {
@@ -47,9 +48,14 @@ class RunMonitor {
   /// The newest heartbeat of the process `pid`, if one was seen.
   const HeartbeatSeen* heartbeat(pid_t pid) const;
 
-  /// Rows of the plant's current run (steps 0..k), as the embedded runner records them
-  /// for the metrics: the true state and the scenario's reference at its sim time.
-  const std::vector<sim::StepRecord>& rows() const { return rows_; }
+  /// The tracking metrics of the plant's current run (steps 0..k) as the embedded runner
+  /// computes them: the true state against the scenario's reference at its sim time,
+  /// kept as running sums (constant memory, whatever the run's length).
+  sim::TrackingMetrics metrics() const { return tracking_.metrics(); }
+  /// States received (and reconstructed) of the current run, and their step range.
+  std::uint64_t states() const { return tracking_.samples(); }
+  std::uint64_t first_step() const { return tracking_.first_step(); }
+  std::uint64_t last_step() const { return tracking_.last_step(); }
   /// States that did not arrive in sequence (a gap, or the run started before the reader).
   std::uint64_t missing_states() const { return missing_states_; }
   /// Times the plant restarted the scenario (its state went back to step 0).
@@ -68,6 +74,8 @@ class RunMonitor {
 
   /// The controller's name from its status (empty if no status was seen).
   const std::string& controller_id() const { return controller_id_; }
+  /// The controller's count of measured states that missed their deadline (real time).
+  std::uint32_t deadline_misses() const { return deadline_misses_; }
   /// Whether any controller status said an external reference was active.
   bool external_reference_active() const { return external_reference_active_; }
 
@@ -79,13 +87,16 @@ class RunMonitor {
   dds::Reader<trustfly_ControllerStatus> status_;
   dds::Reader<trustfly_ServiceHeartbeat> heartbeats_;
   std::map<pid_t, HeartbeatSeen> beats_;
-  std::vector<sim::StepRecord> rows_;
+  sim::TrackingAccumulator tracking_;
+  /// The first state received of the current run (complete_prefix checks it).
+  std::optional<sim::StepRecord> first_received_;
   std::uint64_t reconstructed_states_ = 0;
   std::uint64_t missing_states_ = 0;
   unsigned plant_restarts_ = 0;
   std::optional<std::chrono::steady_clock::time_point> first_state_, last_state_;
   std::string controller_id_;
   bool external_reference_active_ = false;
+  std::uint32_t deadline_misses_ = 0;
 };
 
 /// Watches DDS discovery (the built-in DCPSPublication topic) for writers of the given

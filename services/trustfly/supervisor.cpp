@@ -305,6 +305,7 @@ void Supervisor::sample_rss(Child& c) {
   if (now < c.next_rss_sample) return;
   c.next_rss_sample = now + std::chrono::seconds(1);
   if (!c.rss.sampled) c.rss.settled_mb = resident_mb;
+  if (c.rss.minute_mb == 0.0 && now - c.started_at >= std::chrono::seconds(60)) c.rss.minute_mb = resident_mb;
   c.rss.newest_mb = resident_mb;
   c.rss.sampled = true;
 }

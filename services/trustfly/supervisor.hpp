@@ -45,6 +45,7 @@ struct ExitStatus {
 struct RssTrend {
   double settled_mb = 0.0;
   double newest_mb = 0.0;
+  double minute_mb = 0.0;  ///< the first sample after 60 s (0: the run was shorter)
   bool sampled = false;
   double high_water_mb = 0.0;  ///< VmHWM at the last look (every poll, from the start)
 };

@@ -4,3 +4,13 @@ trustfly_test(NAME sim_test
   SOURCES sim_test_support.cpp flip_test.cpp large_attitude_error_test.cpp helix_adaptation_test.cpp
           determinism_test.cpp thesis_ch5_test.cpp learning_controller_test.cpp
   DEPS trustfly::scenario)
+# Constant-memory run metrics (exact sums, tracking accumulator, latency histogram).
+trustfly_test(NAME sim_metrics_test
+  SOURCES running_metrics_test.cpp
+  DEPS trustfly::sim
+  LABELS unit)
+# Separate binary: it replaces the global allocation functions to count heap use.
+trustfly_test(NAME plant_step_alloc_test
+  SOURCES plant_step_allocation_test.cpp sim_test_support.cpp
+  DEPS trustfly::scenario
+  LABELS unit)

@@ -107,12 +107,18 @@ trustfly_DisturbanceWrench to_message(const Stamp& stamp, const DisturbanceWrenc
   return m;
 }
 
+dynamics::DisturbanceInput disturbance_total(const trustfly_DisturbanceWrench& m) {
+  dynamics::DisturbanceInput total;
+  total.force_ned_N = get(m.force_ned_N);
+  total.torque_body_Nm = get(m.torque_body_Nm);
+  total.thrust_ratio = m.thrust_ratio;
+  total.wind_velocity_ned_mps = get(m.wind_velocity_ned_mps);
+  return total;
+}
+
 DisturbanceWrench disturbance_wrench(const trustfly_DisturbanceWrench& m) {
   DisturbanceWrench w;
-  w.total.force_ned_N = get(m.force_ned_N);
-  w.total.torque_body_Nm = get(m.torque_body_Nm);
-  w.total.thrust_ratio = m.thrust_ratio;
-  w.total.wind_velocity_ned_mps = get(m.wind_velocity_ned_mps);
+  w.total = disturbance_total(m);
   w.ground_effect_model = m.ground_effect_model;
   for (std::uint32_t i = 0; i < m.components._length; ++i) {
     const auto& c = m.components._buffer[i];

@@ -5,35 +5,15 @@
 #include <cstring>
 
 #include "tf/math/so3.hpp"
+#include "tf/sim/tracking_accumulator.hpp"
 
 namespace tf::sim {
 
 TrackingMetrics tracking_metrics(const std::vector<StepRecord>& rows) {
-  TrackingMetrics m;
-  m.samples = rows.size();
-  if (rows.empty()) return m;
-  std::array<double, 3> abs_sum{}, sq_sum{};
-  for (const auto& r : rows) {
-    const Eigen::Vector3d e = r.truth.position_ned_m - r.reference_position_ned_m;
-    if (!e.allFinite()) {
-      m.finite = false;
-      continue;
-    }
-    for (int i = 0; i < 3; ++i) {
-      abs_sum[static_cast<std::size_t>(i)] += std::abs(e[i]);
-      sq_sum[static_cast<std::size_t>(i)] += e[i] * e[i];
-    }
-    m.max_error_m = std::max(m.max_error_m, e.norm());
-  }
-  const double n = static_cast<double>(rows.size());
-  for (std::size_t i = 0; i < 3; ++i) {
-    m.mae_m[i] = m.finite ? abs_sum[i] / n : INFINITY;
-    m.rmse_m[i] = m.finite ? std::sqrt(sq_sum[i] / n) : INFINITY;
-  }
-  const auto& last = rows.back();
-  m.final_error_m = (last.truth.position_ned_m - last.reference_position_ned_m).norm();
-  if (!m.finite) m.max_error_m = m.final_error_m = INFINITY;
-  return m;
+  // The running form's sums are exact, so this equals what a service accumulates step by step.
+  TrackingAccumulator acc;
+  for (const auto& r : rows) acc.add(r);
+  return acc.metrics();
 }
 
 namespace {
@@ -113,26 +93,32 @@ void put_state_hex(std::ostream& out, const dynamics::RigidBodyState& s) {
 }
 }  // namespace
 
-void write_exact_trace(std::ostream& out, const std::vector<StepRecord>& rows) {
+void write_exact_trace_header(std::ostream& out) {
   out << "# step time | truth p v R w | measured p v R w | thrust torque rotor_cmd | force torque ratio wind\n";
-  for (const auto& r : rows) {
-    out << r.step;
-    put_hex(out, &r.time_s, 1);
-    out << " |";
-    put_state_hex(out, r.truth);
-    out << " |";
-    put_state_hex(out, r.measured);
-    out << " |";
-    put_hex(out, &r.command.thrust_torque.thrust_N, 1);
-    put_hex(out, r.command.thrust_torque.torque_body_Nm.data(), 3);
-    put_hex(out, r.command.rotor_speed_cmd_radps.data(), 4);
-    out << " |";
-    put_hex(out, r.disturbance.force_ned_N.data(), 3);
-    put_hex(out, r.disturbance.torque_body_Nm.data(), 3);
-    put_hex(out, &r.disturbance.thrust_ratio, 1);
-    put_hex(out, r.disturbance.wind_velocity_ned_mps.data(), 3);
-    out << '\n';
-  }
+}
+
+void write_exact_trace_row(std::ostream& out, const StepRecord& r) {
+  out << r.step;
+  put_hex(out, &r.time_s, 1);
+  out << " |";
+  put_state_hex(out, r.truth);
+  out << " |";
+  put_state_hex(out, r.measured);
+  out << " |";
+  put_hex(out, &r.command.thrust_torque.thrust_N, 1);
+  put_hex(out, r.command.thrust_torque.torque_body_Nm.data(), 3);
+  put_hex(out, r.command.rotor_speed_cmd_radps.data(), 4);
+  out << " |";
+  put_hex(out, r.disturbance.force_ned_N.data(), 3);
+  put_hex(out, r.disturbance.torque_body_Nm.data(), 3);
+  put_hex(out, &r.disturbance.thrust_ratio, 1);
+  put_hex(out, r.disturbance.wind_velocity_ned_mps.data(), 3);
+  out << '\n';
+}
+
+void write_exact_trace(std::ostream& out, const std::vector<StepRecord>& rows) {
+  write_exact_trace_header(out);
+  for (const auto& r : rows) write_exact_trace_row(out, r);
 }
 
 namespace {

@@ -54,6 +54,8 @@ struct DisturbanceWrench {
 /// At most 8 components travel (the IDL bound); throws std::invalid_argument beyond.
 trustfly_DisturbanceWrench to_message(const Stamp& stamp, const DisturbanceWrench& wrench,
                                       std::vector<trustfly_WrenchComponent>& storage);
+/// The total only (what the plant integrates), without copying the components: no allocation.
+dynamics::DisturbanceInput disturbance_total(const trustfly_DisturbanceWrench& m);
 DisturbanceWrench disturbance_wrench(const trustfly_DisturbanceWrench& m);
 
 // --- helpers -------------------------------------------------------------------------

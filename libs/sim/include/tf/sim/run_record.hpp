@@ -41,7 +41,8 @@ struct StepRecord {
   std::uint64_t esn_version = 0;
 };
 
-/// Position tracking error statistics of one run, per NED axis, over every row.
+/// Position tracking error statistics of one run, per NED axis, over every row
+/// (TrackingAccumulator computes them step by step).
 struct TrackingMetrics {
   std::array<double, 3> mae_m{};
   std::array<double, 3> rmse_m{};
@@ -60,6 +61,10 @@ void write_csv(std::ostream& out, const std::vector<StepRecord>& rows);
 /// command and the disturbance, as hexadecimal floats. Two runs agree bit for bit exactly
 /// when their traces are equal text; the plant service writes this with --trace.
 void write_exact_trace(std::ostream& out, const std::vector<StepRecord>& rows);
+/// The same, a row at a time (a service streams its trace as it runs): the header line,
+/// then one line per row. Neither allocates.
+void write_exact_trace_header(std::ostream& out);
+void write_exact_trace_row(std::ostream& out, const StepRecord& row);
 
 /// True when both runs have identical rows, bit for bit (for lockstep equivalence).
 bool identical(const std::vector<StepRecord>& a, const std::vector<StepRecord>& b, std::string* first_difference);
