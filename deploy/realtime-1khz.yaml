@@ -1,11 +1,18 @@
 # Real time at 1 kHz for a minute (configs/scenarios/realtime-1khz.yaml), every service on
 # core 0 so that core 1 is free (bench/realtime/bench-realtime puts a CPU hog there to
 # show the loop does not care). SCHED_FIFO where permitted (else a warning and the
-# default policy). Manifest keys: deploy/README.md.
+# default policy). Manifest keys: deploy/README.md; what was measured: docs/realtime.md.
 #   trustfly up deploy/realtime-1khz.yaml
+# Why all on core 0: the step is a chain (state -> command and wrench -> plant) of about
+# 100 us; on one core its wake-ups are local, and splitting it over two cores (the
+# disturbance on core 1) measured a longer loop (p50 168 vs 109 us, cross-core wake-ups
+# are expensive in this VM) with no fewer misses. The plant outranks its peers: it
+# publishes the state, then sleeps in its waitset while they answer.
 description: 60 s hover in real time at 1 kHz, all services on core 0
 domain: 46
 mode: realtime
+# Data unicast, multicast for discovery only (see the file).
+cyclonedds_config: ../configs/cyclonedds/realtime.xml
 scenario: ../configs/scenarios/realtime-1khz.yaml
 
 services:
@@ -19,6 +26,9 @@ services:
     priority: {fifo: 30}
   plant:
     executable: trustfly-plant
+    # Sleep until 100 us before each tick, then spin: the kernel's wake-up latency
+    # (p50 ~40 us here) lands before the tick (10 % of core 0 at 1 kHz).
+    args: [--busy-wait-us, "100"]
     cpu: [0]
     priority: {fifo: 50}
     after: [disturbance]   # the controller is READY only once it hears the plant

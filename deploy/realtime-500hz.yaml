@@ -13,6 +13,8 @@
 description: hover.yaml in real time at 500 Hz, ESN controller with its learner, recorded
 domain: 45
 mode: realtime
+# Data unicast, multicast for discovery only (see the file).
+cyclonedds_config: ../configs/cyclonedds/realtime.xml
 scenario: ../configs/scenarios/hover.yaml
 
 services:
@@ -27,7 +29,7 @@ services:
     priority: {fifo: 30}
   plant:
     executable: trustfly-plant
-    args: [--busy-wait-us, "50"]
+    args: [--busy-wait-us, "100"]   # sleep to 100 us before each tick, then spin
     cpu: [0]
     priority: {fifo: 50}
     after: [disturbance, logger]   # the controller is READY only once it hears the plant
