@@ -11,8 +11,6 @@
 description: 60 s hover in real time at 1 kHz, all services on core 0
 domain: 46
 mode: realtime
-# Data unicast, multicast for discovery only (see the file).
-cyclonedds_config: ../configs/cyclonedds/realtime.xml
 scenario: ../configs/scenarios/realtime-1khz.yaml
 
 services:

@@ -13,8 +13,6 @@
 description: hover.yaml in real time at 500 Hz, ESN controller with its learner, recorded
 domain: 45
 mode: realtime
-# Data unicast, multicast for discovery only (see the file).
-cyclonedds_config: ../configs/cyclonedds/realtime.xml
 scenario: ../configs/scenarios/hover.yaml
 
 services:
