@@ -6,3 +6,4 @@ add_subdirectory(disturbance)
 add_subdirectory(controller)
 add_subdirectory(learner)
 add_subdirectory(logger)
+add_subdirectory(pinn)  # trustfly-pinn: the torch-linked Ch. 3 commands

@@ -14,6 +14,6 @@ target_sources(trustfly PRIVATE cmd_model.cpp model_train_fnn.cpp flight_log.cpp
 target_link_libraries(trustfly PRIVATE trustfly::fnn)
 target_sources(trustfly PRIVATE cmd_dataset.cpp dataset_log.cpp)  # trustfly dataset (Ch. 3 data sets)
 target_link_libraries(trustfly PRIVATE trustfly::dataset)
-# trustfly model train --kind dnn|pinn, trustfly reproduce table-3.3 (Ch. 3, libs/pinn)
-target_sources(trustfly PRIVATE model_train_torch.cpp cmd_reproduce.cpp cce_plot.cpp)
-target_link_libraries(trustfly PRIVATE trustfly::pinn)
+# trustfly model train --kind dnn|pinn, trustfly reproduce table-3.3 (Ch. 3): exec
+# trustfly-pinn (services/pinn), so trustfly does not link libtorch
+target_sources(trustfly PRIVATE cmd_reproduce.cpp pinn_exec.cpp)

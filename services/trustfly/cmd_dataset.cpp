@@ -3,7 +3,8 @@
 // and a controller in the embedded runner, and writes
 //   DIR/<name>.mcap       the run as a log (logger format: state, command, disturbance)
 //   DIR/<name>.csv        the (3.1) feature/label table sampled every 0.05 s
-//   DIR/<name>.info.txt   what was flown (samples, peak speeds, sources)
+//   DIR/<name>.info.txt   what was flown (samples, peak speeds, sources) and what the
+//                         table contains (speeds, tilts, PCCs, affine fit; dataset_statistics.hpp)
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "commands.hpp"
 #include "dataset_log.hpp"
 #include "tf/dataset/dataset_spec.hpp"
+#include "tf/dataset/dataset_statistics.hpp"
 #include "tf/dataset/table_csv.hpp"
 
 namespace tf::cli {
@@ -44,11 +46,14 @@ int run_dataset(const DatasetOptions& o) {
        << generated.peak_reference_speed_mps << "\npeak_flown_speed_mps " << generated.peak_flown_speed_mps
        << "\nmax_tracking_error_m " << generated.run.metrics.max_error_m << "\nmcap_messages " << counts.messages
        << "\n";
+  const auto statistics = dataset::format_statistics(dataset::dataset_statistics(generated.table));
+  info << statistics;
   std::printf("%s: %zu samples (%zu features), %.0f s of flight, peak speed %.2f m/s (reference %.2f), "
               "max tracking error %.2f m -> %s.csv%s\n",
               spec.name.c_str(), generated.table.rows(), generated.table.feature_count(), generated.scenario.duration_s,
               generated.peak_flown_speed_mps, generated.peak_reference_speed_mps, generated.run.metrics.max_error_m,
               base.string().c_str(), o.no_mcap ? "" : (", " + base.string() + ".mcap").c_str());
+  std::printf("%s", statistics.c_str());
   return 0;
 }
 

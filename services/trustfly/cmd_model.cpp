@@ -3,7 +3,8 @@
 // `trustfly model train --kind pinn --help` shows that kind's options:
 //   fnn        the thesis's 5.6.4 cascade-forward residual-force network (below, and
 //              model_train_fnn.cpp)
-//   dnn, pinn  the Ch. 3 inverse-dynamics networks (model_train_torch.cpp)
+//   dnn, pinn  the Ch. 3 inverse-dynamics networks, trained in trustfly-pinn (the
+//              executable that links libtorch, services/pinn), which this execs
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -11,7 +12,7 @@
 
 #include "commands.hpp"
 #include "model_train.hpp"
-#include "model_train_torch.hpp"
+#include "pinn_exec.hpp"
 
 namespace tf::cli {
 namespace {
@@ -78,7 +79,9 @@ void register_model(CLI::App& app, Action& action) {
     auto extras = train->remaining();
     action = [options, extras] {
       if (options->kind == "fnn") return run_model_train_fnn(extras);
-      return run_model_train_torch(options->kind, extras);
+      std::vector<std::string> args{"model", "train", "--kind", options->kind};
+      args.insert(args.end(), extras.begin(), extras.end());
+      return exec_pinn(args);
     };
   });
 }

@@ -1,191 +1,22 @@
-// `trustfly reproduce table-3.3 [--reduced]`: the comparison and ablation grid of thesis
-// Table 3.2 over several seeds on our D1/D2/D3 (flown by `trustfly dataset`'s code from
-// configs/datasets/*.yaml), printed beside the thesis's Table 3.3 with the checks of its
-// findings, plus the CCE plots of Figs. 3.2 and 3.8 and the training time per epoch.
-//   full:     5 seeds x 300 epochs, every model (docs/pinn.md has the measured table)
-//   --reduced 2 seeds x 20 epochs, flagged REDUCED in every output (CI)
-#include <algorithm>
-#include <atomic>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <map>
-#include <memory>
-#include <mutex>
-#include <sstream>
-#include <thread>
-
-#include "cce_plot.hpp"
+// `trustfly reproduce table-3.3 ...`: reproduces a thesis result on trustfly's own data.
+// The work (training on libtorch) happens in trustfly-pinn; this command hands it every
+// argument after `reproduce` unchanged (services/pinn/reproduce_table_3_3.cpp has the
+// options; `trustfly reproduce --help` shows them).
 #include "commands.hpp"
-#include "tf/dataset/dataset_spec.hpp"
-#include "tf/dataset/table_csv.hpp"
-#include "tf/pinn/table_3_3.hpp"
+#include "pinn_exec.hpp"
 
 namespace tf::cli {
-namespace {
-
-struct ReproduceOptions {
-  std::string what;
-  bool reduced = false;
-  int seeds = 0;   // 0: 5 (full) or 2 (reduced)
-  int epochs = 0;  // 0: 300 (full) or 20 (reduced)
-  std::uint64_t first_seed = 1;
-  std::string datasets_dir = "configs/datasets";
-  std::string out = "runs/table-3.3";
-  std::vector<int> models;
-  int jobs = 1;
-  double flight_scale = 1.0;
-};
-
-int run_table_3_3(ReproduceOptions o) {
-  if (o.seeds == 0) o.seeds = o.reduced ? 2 : 5;
-  if (o.epochs == 0) o.epochs = o.reduced ? 20 : 300;
-  if (o.seeds < 1 || o.epochs < 1 || o.jobs < 1)
-    throw std::invalid_argument("--seeds, --epochs and --jobs must be >= 1");
-  const bool flagged = o.reduced || o.seeds < 5 || o.epochs < 300 || o.flight_scale < 1.0;
-  std::filesystem::create_directories(o.out);
-
-  auto models = pinn::table_3_2_models();
-  if (!o.models.empty())
-    std::erase_if(models, [&](const pinn::GridModel& m) { return std::find(o.models.begin(), o.models.end(), m.id) == o.models.end(); });
-  if (models.empty()) throw std::invalid_argument("--models: no model of Table 3.2 selected (ids 1..14)");
-
-  // Fly the data sets the selected models need.
-  std::map<std::string, dataset::FeatureTable> tables;
-  dynamics::VehicleParams vehicle;
-  for (const auto& m : models) {
-    if (tables.count(m.dataset)) continue;
-    auto spec = dataset::load_dataset_spec(o.datasets_dir + "/" + m.dataset + ".yaml");
-    spec.generator.duration_s *= o.flight_scale;
-    const auto generated = dataset::generate_dataset(spec);
-    vehicle = generated.scenario.vehicle;
-    dataset::write_table_csv((std::filesystem::path(o.out) / (m.dataset + ".csv")).string(), generated.table);
-    std::printf("%s: %zu samples, %zu features, peak speed %.2f m/s\n", m.dataset.c_str(), generated.table.rows(),
-                generated.table.feature_count(), generated.peak_flown_speed_mps);
-    tables.emplace(m.dataset, generated.table);
-  }
-
-  pinn::TrainOptions base;
-  base.epochs = static_cast<std::uint32_t>(o.epochs);
-  base.lambda.epochs = base.epochs;
-
-  struct Job {
-    std::size_t model;
-    std::uint64_t seed;
-  };
-  std::vector<Job> jobs;
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    // The linearised model has no randomness: one evaluation.
-    const int n = models[i].structure == pinn::Structure::kLinearized ? 1 : o.seeds;
-    for (int s = 0; s < n; ++s) jobs.push_back({i, o.first_seed + static_cast<std::uint64_t>(s)});
-  }
-  std::vector<std::vector<pinn::SeedResult>> results(models.size());
-  std::vector<pinn::Split> splits;
-  for (const auto& m : models) splits.push_back(pinn::chronological_split(tables.at(m.dataset), m.train_fraction, m.test_fraction));
-  std::mutex mutex;
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  std::string error;
-  auto worker = [&] {
-    for (std::size_t j = next++; j < jobs.size(); j = next++) {
-      try {
-        auto r = pinn::run_grid_model(models[jobs[j].model], splits[jobs[j].model], vehicle, base, jobs[j].seed);
-        std::lock_guard lock(mutex);
-        std::printf("[%zu/%zu] model %d seed %llu: |dy| %.3e dm %.2f %.2f %.2f deg\n", ++done, jobs.size(),
-                    models[jobs[j].model].id, static_cast<unsigned long long>(jobs[j].seed), r.evaluation.mean_abs_error,
-                    r.evaluation.axes[0].dm_deg, r.evaluation.axes[1].dm_deg, r.evaluation.axes[2].dm_deg);
-        std::fflush(stdout);
-        results[jobs[j].model].push_back(std::move(r));
-      } catch (const std::exception& e) {
-        std::lock_guard lock(mutex);
-        if (error.empty()) error = e.what();
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < o.jobs; ++t) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
-  if (!error.empty()) throw std::runtime_error(error);
-
-  std::vector<pinn::ModelSummary> summaries;
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    std::sort(results[i].begin(), results[i].end(), [](const auto& a, const auto& b) { return a.seed < b.seed; });
-    auto s = pinn::summarize(models[i], results[i]);
-    s.train_rows = splits[i].train.rows();
-    s.test_rows = splits[i].test.rows();
-    summaries.push_back(std::move(s));
-  }
-  std::ostringstream heading;
-  heading << "Table 3.3 on trustfly data: " << o.seeds << " seeds x " << o.epochs << " epochs"
-          << (flagged ? "  ** REDUCED (fewer seeds/epochs/data than the full grid; not the documented result) **" : "")
-          << "\n|dy| = mean |y - y_hat| of the normalised rotor commands on the test split; dm in degrees";
-  const auto table = pinn::format_table_3_3(summaries, heading.str());
-  std::printf("\n%s", table.c_str());
-  std::ofstream(std::filesystem::path(o.out) / "table-3.3.txt") << table;
-
-  std::ofstream csv(std::filesystem::path(o.out) / "table-3.3-seeds.csv");
-  csv << "model,dataset,description,seed,train_rows,test_rows,dy,rmse,dm_roll,dm_pitch,dm_yaw,cpu_seconds_per_epoch,wall_seconds_per_epoch,final_mse\n";
-  for (const auto& s : summaries)
-    for (const auto& r : s.seeds)
-      csv << s.model.id << ',' << s.model.dataset << ',' << s.model.describe() << ',' << r.seed << ',' << s.train_rows << ','
-          << s.test_rows << ',' << r.evaluation.mean_abs_error << ',' << r.evaluation.rmse << ',' << r.evaluation.axes[0].dm_deg
-          << ',' << r.evaluation.axes[1].dm_deg << ',' << r.evaluation.axes[2].dm_deg << ',' << r.seconds_per_epoch << ','
-          << r.wall_seconds_per_epoch << ',' << r.final_mse << '\n';
-
-  // Figs. 3.2 and 3.8 (first seed): the label CCEs of D1's test split, DNN vs PINN.
-  auto summary_of = [&](int id) -> const pinn::ModelSummary* {
-    for (const auto& s : summaries)
-      if (s.model.id == id) return &s;
-    return nullptr;
-  };
-  const auto out_path = [&](const char* name) { return (std::filesystem::path(o.out) / name).string(); };
-  bool plots_ok = true;
-  if (const auto* m2 = summary_of(2)) {
-    const auto& test = splits[static_cast<std::size_t>(m2 - summaries.data())].test;
-    plots_ok &= write_cce_plot(out_path("fig-3.2-cce-labels-d1"), "Fig. 3.2: 3-sigma CCE of the D1 test labels", test, {}, "", vehicle);
-    plots_ok &= write_cce_plot(out_path("fig-3.8-cce-dnn-d1"), "Fig. 3.8: vanilla DNN (model 2), seed 1", test,
-                               m2->seeds.front().test_predictions, "DNN", vehicle);
-  }
-  if (const auto* m4 = summary_of(4)) {
-    const auto& test = splits[static_cast<std::size_t>(m4 - summaries.data())].test;
-    plots_ok &= write_cce_plot(out_path("fig-3.8-cce-pinn-d1"), "Fig. 3.8: PINN (model 4), seed 1", test,
-                               m4->seeds.front().test_predictions, "PINN", vehicle);
-  }
-  if (!plots_ok) std::fprintf(stderr, "trustfly: warning: a gnuplot plot failed (scripts kept in %s)\n", o.out.c_str());
-
-  // Training time per epoch, DNN (model 2) vs PINN (model 4), as Sec. 3.4.4 compares.
-  const auto* dnn = summary_of(2);
-  const auto* pinn_model = summary_of(4);
-  if (dnn && pinn_model) {
-    std::ostringstream t;
-    t << "training time per epoch (thread CPU time, 1 thread, " << dnn->train_rows << " training rows): DNN (model 2) "
-      << dnn->seconds_per_epoch << " s, PINN (model 4) " << pinn_model->seconds_per_epoch << " s, ratio "
-      << pinn_model->seconds_per_epoch / dnn->seconds_per_epoch << " (thesis: 234 s vs 373 s for 300 epochs, ratio 1.59)\n";
-    std::printf("%s", t.str().c_str());
-    std::ofstream(std::filesystem::path(o.out) / "epoch-times.txt") << t.str();
-  }
-  std::printf("wrote %s/{table-3.3.txt,table-3.3-seeds.csv,fig-3.*.png,d*.csv}\n", o.out.c_str());
-  return 0;
-}
-
-}  // namespace
 
 void register_reproduce(CLI::App& app, Action& action) {
-  auto o = std::make_shared<ReproduceOptions>();
-  auto* cmd = app.add_subcommand("reproduce", "reproduce a thesis result on trustfly's own data");
-  cmd->add_option("what", o->what, "table-3.3")->required()->check(CLI::IsMember({"table-3.3"}));
-  cmd->add_flag("--reduced", o->reduced, "CI form: 2 seeds x 20 epochs (flagged REDUCED)");
-  cmd->add_option("--seeds", o->seeds, "seeds per model (default 5, reduced 2)");
-  cmd->add_option("--first-seed", o->first_seed, "first seed")->capture_default_str();
-  cmd->add_option("--epochs", o->epochs, "epochs T (default 300, reduced 20)");
-  cmd->add_option("--models", o->models, "only these model ids of Table 3.2 (e.g. 1,2,4)")->delimiter(',');
-  cmd->add_option("--flight-scale", o->flight_scale, "scale the data sets' flight durations (< 1: flagged)")
-      ->check(CLI::Range(0.05, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--datasets", o->datasets_dir, "directory of d1.yaml, d2.yaml, d3.yaml")->capture_default_str();
-  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "trainings in parallel (one thread each)")->capture_default_str();
-  cmd->callback([&action, o] { action = [o] { return run_table_3_3(*o); }; });
+  auto* cmd = app.add_subcommand("reproduce", "reproduce a thesis result on trustfly's own data (table-3.3; "
+                                              "runs trustfly-pinn)");
+  cmd->prefix_command();   // everything after `reproduce` goes to trustfly-pinn as is
+  cmd->set_help_flag();    // ... including --help
+  cmd->callback([&action, cmd] {
+    std::vector<std::string> args{"reproduce"};
+    for (auto& a : cmd->remaining()) args.push_back(a);
+    action = [args] { return exec_pinn(args); };
+  });
 }
 
 }  // namespace tf::cli

@@ -1,12 +1,15 @@
-// `trustfly model train --kind dnn|pinn --data TABLE.csv [options]`: trains the vanilla
-// DNN or the PINN of thesis Ch. 3 on a (3.1) table written by `trustfly dataset`, reports
-// |dy| and the CCE slope differences dm on the chronological test split, and writes
+// `trustfly model train --kind dnn|pinn --data TABLE.csv [options]` (trustfly execs
+// `trustfly-pinn model train ...`): trains the vanilla DNN or the PINN of thesis Ch. 3 on
+// a (3.1) table written by `trustfly dataset`, reports |dy| and the CCE slope differences
+// dm on the chronological test split, and writes
 //   OUT/epochs.csv       per epoch: lambda, MSE, L_LM per axis, seconds
 //   OUT/predictions.csv  test rows: time, labels, predictions
 //   OUT/cce.png          3-sigma CCE plot of the test split (Fig. 3.8), via gnuplot
 #include "model_train_torch.hpp"
 
-#include <CLI/CLI.hpp>
+#include <memory>
+
+#include "pinn_commands.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -111,6 +114,22 @@ int run_model_train_torch(const std::string& kind, const std::vector<std::string
     std::printf("wrote %s/{epochs.csv,predictions.csv%s}\n", out.c_str(), plot ? ",cce.png" : "");
   }
   return 0;
+}
+
+void register_model_train(CLI::App& app, Action& action) {
+  auto kind = std::make_shared<std::string>();
+  auto* model = app.add_subcommand("model", "train the Ch. 3 inverse-dynamics networks");
+  model->require_subcommand(1);
+  auto* train = model->add_subcommand("train", "train a DNN or PINN (trustfly model train --kind pinn --help)");
+  train->add_option("--kind", *kind, "dnn | pinn (thesis Ch. 3 inverse dynamics)")
+      ->required()
+      ->check(CLI::IsMember({"dnn", "pinn"}));
+  train->allow_extras();
+  train->set_help_flag();  // --help goes to the kind's own parser
+  train->callback([&action, kind, train] {
+    auto extras = train->remaining();
+    action = [kind, extras] { return run_model_train_torch(*kind, extras); };
+  });
 }
 
 }  // namespace tf::cli

@@ -1,5 +1,6 @@
 #pragma once
-// `trustfly model train --kind dnn|pinn ...` (thesis Ch. 3), dispatched from cmd_model.cpp.
+// `trustfly model train --kind dnn|pinn ...` (thesis Ch. 3): `trustfly-pinn model train`
+// (pinn_commands.hpp), which `trustfly model train` execs.
 #include <string>
 #include <vector>
 
