@@ -2,14 +2,18 @@
 // is computed exactly from run rows; CSV round trip; errors name the file and place.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <random>
 #include <filesystem>
 #include <fstream>
 
 #include "tf/config/yaml_node.hpp"
 #include "tf/dataset/dataset_spec.hpp"
+#include "tf/dataset/dataset_statistics.hpp"
 #include "tf/dataset/feature_table.hpp"
 #include "tf/dataset/pilot_trajectory.hpp"
+#include "tf/dataset/stick_trajectory.hpp"
 #include "tf/dataset/table_csv.hpp"
 #include "tf/dynamics/presets.hpp"
 
@@ -134,7 +138,7 @@ TEST(DatasetSpec, ShippedFilesLoadAndTyposAreNamed) {
 
 TEST(GenerateDataset, D2FliesNearTheGroundWithGroundEffectAndIsDeterministic) {
   auto spec = load_dataset_spec(source_dir() + "/configs/datasets/d2.yaml");
-  spec.generator.duration_s = 40;  // a short flight keeps the test quick
+  spec.scale_duration(40.0 / spec.duration_s());  // a short flight keeps the test quick
   const auto a = generate_dataset(spec);
   const auto b = generate_dataset(spec);
   EXPECT_EQ(a.table.features, b.table.features);
@@ -147,7 +151,86 @@ TEST(GenerateDataset, D2FliesNearTheGroundWithGroundEffectAndIsDeterministic) {
   }
   EXPECT_GT(min_alt, 0.05);
   EXPECT_LT(max_alt, 1.6);
-  EXPECT_LE(a.peak_flown_speed_mps, 1.2 * spec.generator.max_speed_mps);
+  ASSERT_EQ(spec.generator_type, DatasetSpec::Generator::kStick);
+  EXPECT_LE(a.peak_flown_speed_mps, 1.2 * spec.stick.max_speed_mps);
+}
+
+TEST(StickTrajectory, KeepsItsLimitsStaysInTheBoxAndIsConsistent) {
+  StickPilotParams p;
+  p.seed = 5;
+  p.duration_s = 300;
+  const StickTrajectory t(p);
+  EXPECT_NEAR(t.duration_s(), p.duration_s, StickTrajectory::kStepS);
+  double vmax_h = 0, amax_h = 0, vz_up = 0, vz_down = 0;
+  double lowest_altitude = 1e9;
+  int fast = 0, samples = 0;
+  for (double s = 0; s + 0.01 <= t.duration_s(); s += 0.0037) {
+    const auto r = t.sample(s);
+    const double vh = std::hypot(r.velocity_ned_mps.x(), r.velocity_ned_mps.y());
+    vmax_h = std::max(vmax_h, vh);
+    amax_h = std::max(amax_h, std::hypot(r.acceleration_ned_mps2.x(), r.acceleration_ned_mps2.y()));
+    vz_up = std::max(vz_up, -r.velocity_ned_mps.z());
+    vz_down = std::max(vz_down, r.velocity_ned_mps.z());
+    lowest_altitude = std::min(lowest_altitude, -r.position_ned_m.z());
+    fast += vh > 0.75 * p.max_speed_mps ? 1 : 0;
+    ++samples;
+    EXPECT_LE(r.jerk_ned_mps3.norm(), p.max_jerk_mps3 + 1e-9);
+    for (int i = 0; i < 2; ++i) {  // walls: turned back within a stopping distance
+      EXPECT_GE(r.position_ned_m[i], p.box_min_ned_m[i] - 2.0);
+      EXPECT_LE(r.position_ned_m[i], p.box_max_ned_m[i] + 2.0);
+    }
+    // The derivatives are those of the position (central differences, constant jerk).
+    const double h = 1e-4;
+    const auto a = t.sample(s - h), b = t.sample(s + h);
+    if (std::floor((s - h) / StickTrajectory::kStepS) == std::floor((s + h) / StickTrajectory::kStepS)) {
+      EXPECT_NEAR(((b.position_ned_m - a.position_ned_m) / (2 * h) - r.velocity_ned_mps).norm(), 0.0, 1e-6);
+      EXPECT_NEAR(((b.velocity_ned_mps - a.velocity_ned_mps) / (2 * h) - r.acceleration_ned_mps2).norm(), 0.0, 1e-6);
+      EXPECT_NEAR((b.yaw_rad - a.yaw_rad) / (2 * h) - r.yaw_rate_radps, 0.0, 1e-6);
+    }
+  }
+  // The velocity loop never exceeds the stick's range; the reference reaches it.
+  EXPECT_LE(vmax_h, p.max_speed_mps + 1e-6);
+  EXPECT_GT(vmax_h, 0.95 * p.max_speed_mps);
+  EXPECT_LE(amax_h, p.max_acceleration_mps2 + 1e-6);
+  EXPECT_GT(amax_h, 0.95 * p.max_acceleration_mps2);
+  EXPECT_LE(vz_up, p.max_climb_mps + 1e-6);
+  EXPECT_LE(vz_down, p.max_descent_mps + 1e-6);
+  EXPECT_GT(lowest_altitude, p.min_altitude_m - 0.5);
+  // Continuous flight: a good share of the time above 3/4 of full stick speed.
+  EXPECT_GT(fast, samples / 10);
+  // Seeded.
+  const StickTrajectory same(p);
+  EXPECT_EQ(same.sample(123.4).position_ned_m, t.sample(123.4).position_ned_m);
+  p.seed = 6;
+  EXPECT_NE(StickTrajectory(p).sample(123.4).position_ned_m, t.sample(123.4).position_ned_m);
+}
+
+TEST(DatasetStatistics, AffineLabelsFitExactlyAndPccHasTheMixerSign) {
+  // Labels affine in the features with a roll combination that is exactly w_dot_x:
+  // R^2 = 1, residual 0, PCC(roll) = 1; pitch/yaw combinations are constant (PCC 0).
+  FeatureTable t;
+  t.feature_names = feature_names(false);
+  t.label_names = {"u1", "u2", "u3", "u4"};
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int r = 0; r < 200; ++r) {
+    t.time_s.push_back(0.05 * r);
+    std::vector<double> x(16);
+    for (auto& v : x) v = 0.1 * g(rng);
+    x[column::kRoll] = 0.2 * g(rng);
+    x[column::kPitch] = 0.2 * g(rng);
+    t.features.insert(t.features.end(), x.begin(), x.end());
+    const double base = 0.5 + 0.1 * x[column::kAccelerationNed + 2];
+    const double roll = 0.01 * x[column::kAngularAccelBody];  // kRollSign = (-1, 1, 1, -1) / 4 each
+    for (double s : {-1.0, 1.0, 1.0, -1.0}) t.labels.push_back(base + s * roll / 4.0);
+  }
+  const auto s = dataset_statistics(t);
+  EXPECT_NEAR(s.affine_r2, 1.0, 1e-9);
+  EXPECT_NEAR(s.affine_mean_abs_residual, 0.0, 1e-9);
+  EXPECT_NEAR(s.pcc_angular_acceleration_vs_command[0], 1.0, 1e-9);
+  EXPECT_NEAR(s.saturated_fraction, 0.0, 1e-12);
+  EXPECT_GT(s.tilt_deg.max, 0.0);
+  EXPECT_LE(s.tilt_deg.p50, s.tilt_deg.p95);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ namespace {
 TEST(ReducedTable33, PipelineAndRobustFindings) {
   const char* src = std::getenv("TRUSTFLY_SOURCE_DIR");
   auto spec = dataset::load_dataset_spec(std::string(src ? src : ".") + "/configs/datasets/d1.yaml");
-  spec.generator.duration_s *= 0.3;
+  spec.scale_duration(0.3);
   const auto d1 = dataset::generate_dataset(spec);
   ASSERT_GT(d1.table.rows(), 4000u);
 

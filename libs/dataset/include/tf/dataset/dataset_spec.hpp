@@ -7,6 +7,7 @@
 
 #include "tf/dataset/feature_table.hpp"
 #include "tf/dataset/pilot_trajectory.hpp"
+#include "tf/dataset/stick_trajectory.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/scenario.hpp"
 
@@ -17,8 +18,18 @@ struct DatasetSpec {
   std::string source_file;
   std::string scenario_path;  ///< resolved relative to the data-set file
   std::string controller = "nominal";
-  PilotTrajectoryParams generator;
+  /// generator.type: `stick` (a manual pilot in a PX4-style position mode,
+  /// StickTrajectory) or `waypoints` (minimum-snap legs between random waypoints,
+  /// PilotTrajectory).
+  enum class Generator { kWaypoints, kStick } generator_type = Generator::kStick;
+  PilotTrajectoryParams generator;  ///< generator.type: waypoints
+  StickPilotParams stick;           ///< generator.type: stick
   FeatureOptions features;
+
+  /// The flight time of the selected generator, s.
+  double duration_s() const;
+  /// Scales the flight time (shorter flights for tests and reduced runs).
+  void scale_duration(double factor);
 };
 
 /// Throws config::ConfigError naming file:line:column and the key.
