@@ -18,6 +18,7 @@
 #include "cce_plot.hpp"
 #include "pinn_commands.hpp"
 #include "tf/dataset/dataset_spec.hpp"
+#include "tf/dataset/dataset_statistics.hpp"
 #include "tf/dataset/table_csv.hpp"
 #include "tf/pinn/table_3_3.hpp"
 
@@ -62,6 +63,12 @@ int run_table_3_3(ReproduceOptions o) {
     dataset::write_table_csv((std::filesystem::path(o.out) / (m.dataset + ".csv")).string(), generated.table);
     std::printf("%s: %zu samples, %zu features, peak speed %.2f m/s\n", m.dataset.c_str(), generated.table.rows(),
                 generated.table.feature_count(), generated.peak_flown_speed_mps);
+    // What the data contain (speeds, tilt, saturation, PCC of Fig. 3.2, affine fit).
+    const auto statistics = dataset::format_statistics(dataset::dataset_statistics(generated.table));
+    std::ofstream(std::filesystem::path(o.out) / (m.dataset + ".info.txt")) << statistics;
+    std::string one_line = statistics;
+    std::replace(one_line.begin(), one_line.end(), '\n', ' ');
+    std::printf("  %s\n", one_line.c_str());
     tables.emplace(m.dataset, generated.table);
   }
 
@@ -164,7 +171,7 @@ int run_table_3_3(ReproduceOptions o) {
     std::printf("%s", t.str().c_str());
     std::ofstream(std::filesystem::path(o.out) / "epoch-times.txt") << t.str();
   }
-  std::printf("wrote %s/{table-3.3.txt,table-3.3-seeds.csv,fig-3.*.png,d*.csv}\n", o.out.c_str());
+  std::printf("wrote %s/{table-3.3.txt,table-3.3-seeds.csv,fig-3.*.png,d*.csv,d*.info.txt}\n", o.out.c_str());
   return 0;
 }
 
