@@ -6,6 +6,7 @@
 //   --reduced 2 seeds x 20 epochs, flagged REDUCED in every output (CI)
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +37,7 @@ struct ReproduceOptions {
   std::vector<int> models;
   int jobs = 1;
   double flight_scale = 1.0;
+  double time_budget_min = 0.0;  // 0: none; else no training starts after this much wall time
 };
 
 int run_table_3_3(ReproduceOptions o) {
@@ -80,12 +82,15 @@ int run_table_3_3(ReproduceOptions o) {
     std::size_t model;
     std::uint64_t seed;
   };
+  // Seed-major order: every model's first seed, then every model's second, ... so a run
+  // cut short by --time-budget-min still covers the whole grid with fewer seeds.
   std::vector<Job> jobs;
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    // The linearised model has no randomness: one evaluation.
-    const int n = models[i].structure == pinn::Structure::kLinearized ? 1 : o.seeds;
-    for (int s = 0; s < n; ++s) jobs.push_back({i, o.first_seed + static_cast<std::uint64_t>(s)});
-  }
+  for (int s = 0; s < o.seeds; ++s)
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      // The linearised model has no randomness: one evaluation.
+      if (s > 0 && models[i].structure == pinn::Structure::kLinearized) continue;
+      jobs.push_back({i, o.first_seed + static_cast<std::uint64_t>(s)});
+    }
   std::vector<std::vector<pinn::SeedResult>> results(models.size());
   std::vector<pinn::Split> splits;
   for (const auto& m : models) splits.push_back(pinn::chronological_split(tables.at(m.dataset), m.train_fraction, m.test_fraction));
@@ -93,8 +98,16 @@ int run_table_3_3(ReproduceOptions o) {
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::string error;
+  const auto started = std::chrono::steady_clock::now();
+  std::atomic<bool> out_of_time{false};
   auto worker = [&] {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      const double elapsed_min =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
+      if (o.time_budget_min > 0.0 && elapsed_min > o.time_budget_min) {
+        out_of_time = true;
+        break;
+      }
       try {
         auto r = pinn::run_grid_model(models[jobs[j].model], splits[jobs[j].model], vehicle, base, jobs[j].seed);
         std::lock_guard lock(mutex);
@@ -115,16 +128,29 @@ int run_table_3_3(ReproduceOptions o) {
   if (!error.empty()) throw std::runtime_error(error);
 
   std::vector<pinn::ModelSummary> summaries;
+  std::vector<pinn::Split> kept_splits;
+  int fewest_seeds = o.seeds;
   for (std::size_t i = 0; i < models.size(); ++i) {
+    if (models[i].structure != pinn::Structure::kLinearized)
+      fewest_seeds = std::min(fewest_seeds, static_cast<int>(results[i].size()));
+    if (results[i].empty()) continue;  // not reached within --time-budget-min
     std::sort(results[i].begin(), results[i].end(), [](const auto& a, const auto& b) { return a.seed < b.seed; });
     auto s = pinn::summarize(models[i], results[i]);
     s.train_rows = splits[i].train.rows();
     s.test_rows = splits[i].test.rows();
     summaries.push_back(std::move(s));
+    kept_splits.push_back(splits[i]);
   }
+  splits = std::move(kept_splits);
+  if (summaries.empty()) throw std::runtime_error("--time-budget-min: no training finished");
   std::ostringstream heading;
   heading << "Table 3.3 on trustfly data: " << o.seeds << " seeds x " << o.epochs << " epochs"
-          << (flagged ? "  ** REDUCED (fewer seeds/epochs/data than the full grid; not the documented result) **" : "")
+          << (flagged || fewest_seeds < 5 ? "  ** REDUCED (fewer seeds/epochs/data than the full grid; not the documented result) **" : "")
+          << (out_of_time ? "\n** PARTIAL: --time-budget-min " + std::to_string(o.time_budget_min) + " reached after " +
+                                std::to_string(done.load()) + " of " + std::to_string(jobs.size()) +
+                                " trainings; models have " + std::to_string(fewest_seeds) + " to " +
+                                std::to_string(o.seeds) + " seeds (the seeds column of table-3.3-seeds.csv) **"
+                          : std::string())
           << "\n|dy| = mean |y - y_hat| of the normalised rotor commands on the test split; dm in degrees";
   const auto table = pinn::format_table_3_3(summaries, heading.str());
   std::printf("\n%s", table.c_str());
@@ -192,6 +218,11 @@ void register_reproduce(CLI::App& app, Action& action) {
   cmd->add_option("--datasets", o->datasets_dir, "directory of d1.yaml, d2.yaml, d3.yaml")->capture_default_str();
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "trainings in parallel (one thread each)")->capture_default_str();
+  cmd->add_option("--time-budget-min", o->time_budget_min,
+                  "start no training after this many minutes of wall time (0: none); the table then has the seeds "
+                  "done (seed-major order: every model's seed 1 first) and is flagged PARTIAL")
+      ->check(CLI::Range(0.0, 1e5))
+      ->capture_default_str();
   cmd->callback([&action, o] { action = [o] { return run_table_3_3(*o); }; });
 }
 

@@ -4,7 +4,7 @@
 //  - every metric is finite and the learned models beat the training-mean predictor
 //    (after 20 epochs they are only ~30 % better: a weak but seed-robust margin);
 //  - the linearised model (3.2) is physically consistent: its prediction ellipse lies on
-//    the 45 deg line by construction and its dm stays small (thesis Sec. 3.4.3, "the
+//    the 45 deg line by construction (rows without a clamped command) and its dm stays small (thesis Sec. 3.4.3, "the
 //    linearized model exhibited relatively small values for dm").
 // The thesis's ">= 10x better than linearised" finding is printed, not asserted: on our
 // data it does not hold (docs/pinn.md).
@@ -15,6 +15,8 @@
 #include <cstdlib>
 
 #include "tf/dataset/dataset_spec.hpp"
+#include "tf/pinn/linearized_model.hpp"
+#include "tf/pinn/metrics.hpp"
 #include "tf/pinn/table_3_3.hpp"
 
 namespace tf::pinn {
@@ -62,10 +64,26 @@ TEST(ReducedTable33, PipelineAndRobustFindings) {
   }
   const auto& linear = summaries.front();
   ASSERT_EQ(linear.model.id, 1);
-  for (std::size_t a = 0; a < 3; ++a) {
-    EXPECT_NEAR(linear.seeds.front().evaluation.axes[a].prediction.angle_deg, 45.0, 1.0) << kAxisNames[a];
-    EXPECT_LT(linear.dm_mean[a], 10.0) << kAxisNames[a];
+  for (std::size_t a = 0; a < 3; ++a) EXPECT_LT(linear.dm_mean[a], 10.0) << kAxisNames[a];
+  // On the rows where no linearised command is clamped to [0, 1] (the stick pilot
+  // saturates rotors now and then), its ellipse lies on the 45 deg line by construction.
+  const auto linear_all = linearized_model_predict(split.test, d1.scenario.vehicle);
+  dataset::FeatureTable unclamped = split.test.slice(0, 0);
+  std::vector<double> unclamped_predictions;
+  for (std::size_t r = 0; r < split.test.rows(); ++r) {
+    bool clamped = false;
+    for (std::size_t j = 0; j < 4; ++j) clamped |= linear_all[r * 4 + j] <= 0.0 || linear_all[r * 4 + j] >= 1.0;
+    if (clamped) continue;
+    const auto row = split.test.slice(r, r + 1);
+    unclamped.time_s.push_back(row.time_s[0]);
+    unclamped.features.insert(unclamped.features.end(), row.features.begin(), row.features.end());
+    unclamped.labels.insert(unclamped.labels.end(), row.labels.begin(), row.labels.end());
+    unclamped_predictions.insert(unclamped_predictions.end(), linear_all.begin() + static_cast<std::ptrdiff_t>(r * 4),
+                                 linear_all.begin() + static_cast<std::ptrdiff_t>(r * 4 + 4));
   }
+  ASSERT_GT(unclamped.rows(), split.test.rows() / 2);
+  const auto e = evaluate(unclamped, unclamped_predictions, AxisScale::from_vehicle(d1.scenario.vehicle));
+  for (std::size_t a = 0; a < 3; ++a) EXPECT_NEAR(e.axes[a].prediction.angle_deg, 45.0, 1.0) << kAxisNames[a];
 }
 
 }  // namespace
