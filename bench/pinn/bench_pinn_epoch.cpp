@@ -3,11 +3,15 @@
 // split (60 % of the flight, ~9k rows), CPU, one thread. The DNN is the baseline; the
 // ratio is PINN / DNN. Prints median and p99 per epoch of each, and 300-epoch totals.
 // The figure of merit is the training thread's CPU time (the 2 cores are shared, so wall
-// time measures the neighbours); the wall median is printed beside it.
-//   bench_pinn_epoch [DATASET.yaml] [EPOCHS]   (default configs/datasets/d1.yaml, 10)
+// time measures the neighbours); the wall median is printed beside it. The four models
+// are trained in interleaved rounds (DNN, PINN, DNN+BN, PINN+BN, DNN, ...), so a change
+// of the neighbours' load during the command hits every model alike.
+//   bench_pinn_epoch [DATASET.yaml] [EPOCHS] [ROUNDS]
+//   (default configs/datasets/d1.yaml, 10 epochs per model, in 5 rounds of 2)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -35,15 +39,17 @@ Stats stats(std::vector<double> v) {
 int main(int argc, char** argv) {
   const std::string spec_path = argc > 1 ? argv[1] : "configs/datasets/d1.yaml";
   const int epochs = argc > 2 ? std::atoi(argv[2]) : 10;
-  if (epochs < 1) {
-    std::fprintf(stderr, "bench_pinn_epoch: EPOCHS must be >= 1\n");
+  const int rounds = argc > 3 ? std::atoi(argv[3]) : 5;
+  if (epochs < 1 || rounds < 1 || epochs % rounds != 0) {
+    std::fprintf(stderr, "bench_pinn_epoch: EPOCHS and ROUNDS must be >= 1, EPOCHS a multiple of ROUNDS\n");
     return 2;
   }
   try {
     const auto generated = tf::dataset::generate_dataset(tf::dataset::load_dataset_spec(spec_path));
     const auto split = tf::pinn::chronological_split(generated.table, 0.6, 0.2);
-    std::printf("bench_pinn_epoch: %s, %zu training rows, 10 x 25 network, batch 64, %d epochs each, CPU 1 thread\n",
-                spec_path.c_str(), split.train.rows(), epochs);
+    std::printf("bench_pinn_epoch: %s, %zu training rows, 10 x 25 network, batch 64, %d epochs each in %d interleaved "
+                "rounds, CPU 1 thread\n",
+                spec_path.c_str(), split.train.rows(), epochs, rounds);
     struct Case {
       const char* name;
       tf::pinn::ModelKind kind;
@@ -53,21 +59,27 @@ int main(int argc, char** argv) {
                           {"PINN (model 4)", tf::pinn::ModelKind::kPinn, false},
                           {"DNN+BN (model 5)", tf::pinn::ModelKind::kDnn, true},
                           {"PINN+BN (model 6)", tf::pinn::ModelKind::kPinn, true}};
-    std::vector<Stats> results;
-    for (const auto& c : cases) {
-      tf::pinn::TrainOptions o;
-      o.kind = c.kind;
-      o.network.batch_norm = c.bn;
-      o.epochs = static_cast<std::uint32_t>(epochs);
-      o.lambda.epochs = 300;  // the thesis schedule; lambda's value does not change the cost
-      const auto model = tf::pinn::train_model(split.train, o);
-      std::vector<double> cpu, wall;
-      for (const auto& e : model.log()) {
-        cpu.push_back(e.cpu_seconds);
-        wall.push_back(e.seconds);
+    constexpr std::size_t kCases = std::size(cases);
+    std::vector<std::vector<double>> cpu(kCases), wall(kCases);
+    for (int round = 0; round < rounds; ++round)
+      for (std::size_t i = 0; i < kCases; ++i) {
+        tf::pinn::TrainOptions o;
+        o.kind = cases[i].kind;
+        o.network.batch_norm = cases[i].bn;
+        o.epochs = static_cast<std::uint32_t>(epochs / rounds);
+        o.seed = static_cast<std::uint64_t>(round + 1);
+        o.lambda.epochs = 300;  // the thesis schedule; lambda's value does not change the cost
+        const auto model = tf::pinn::train_model(split.train, o);
+        for (const auto& e : model.log()) {
+          cpu[i].push_back(e.cpu_seconds);
+          wall[i].push_back(e.seconds);
+        }
       }
-      results.push_back(stats(cpu));
-      const Stats w = stats(wall);
+    std::vector<Stats> results;
+    for (std::size_t i = 0; i < kCases; ++i) {
+      const auto& c = cases[i];
+      results.push_back(stats(cpu[i]));
+      const Stats w = stats(wall[i]);
       std::printf("  %-18s per epoch CPU median %.4f s  p99 %.4f s  (wall median %.4f s)  -> 300 epochs %.1f s CPU\n",
                   c.name, results.back().median_s, results.back().p99_s, w.median_s, 300.0 * results.back().median_s);
     }
