@@ -130,9 +130,12 @@ int run_table_3_3(ReproduceOptions o) {
   std::vector<pinn::ModelSummary> summaries;
   std::vector<pinn::Split> kept_splits;
   int fewest_seeds = o.seeds;
+  int most_seeds = 0;
   for (std::size_t i = 0; i < models.size(); ++i) {
-    if (models[i].structure != pinn::Structure::kLinearized)
+    if (models[i].structure != pinn::Structure::kLinearized) {
       fewest_seeds = std::min(fewest_seeds, static_cast<int>(results[i].size()));
+      most_seeds = std::max(most_seeds, static_cast<int>(results[i].size()));
+    }
     if (results[i].empty()) continue;  // not reached within --time-budget-min
     std::sort(results[i].begin(), results[i].end(), [](const auto& a, const auto& b) { return a.seed < b.seed; });
     auto s = pinn::summarize(models[i], results[i]);
@@ -149,7 +152,7 @@ int run_table_3_3(ReproduceOptions o) {
           << (out_of_time ? "\n** PARTIAL: --time-budget-min " + std::to_string(o.time_budget_min) + " reached after " +
                                 std::to_string(done.load()) + " of " + std::to_string(jobs.size()) +
                                 " trainings; models have " + std::to_string(fewest_seeds) + " to " +
-                                std::to_string(o.seeds) + " seeds (the seeds column of table-3.3-seeds.csv) **"
+                                std::to_string(most_seeds) + " of " + std::to_string(o.seeds) + " seeds (the seeds column of table-3.3-seeds.csv) **"
                           : std::string())
           << "\n|dy| = mean |y - y_hat| of the normalised rotor commands on the test split; dm in degrees";
   const auto table = pinn::format_table_3_3(summaries, heading.str());
