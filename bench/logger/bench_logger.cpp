@@ -5,13 +5,20 @@
 //   2. logger, flat out: the same publisher, trustfly-logger recording to a file;
 //   3. logger, paced: the target rate (default 10,000 samples/s over four topics) for a
 //      while, then the file is read back: recorded == published means no loss, and the
-//      logger's peak RSS is reported.
+//      logger's peak RSS is reported, with its RSS every --rss-interval seconds (read
+//      from /proc/<pid>/status by this process) and the growth rate from the first
+//      sample after the warm-up to the last, in MB per hour.
 // Usage: bench_logger [--seconds S] [--rate N] [--paced-seconds S] [--dir DIR]
+//                     [--rss-interval S] [--logger EXE] [--logger-log FILE]
+// --logger-log keeps the logger's own output (its memory lines: heap in use / free,
+// chunk index spill) in FILE instead of dropping its info lines.
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -45,17 +52,70 @@ tfd::QosOverrides keep_all() {
 
 const char* kTopics[] = {"state_true", "state_measured", "actuator_command", "controller_status"};
 
-pid_t spawn(std::vector<std::string> argv) {
+pid_t spawn(std::vector<std::string> argv, const std::string& output_file = "") {
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!output_file.empty()) {
+    posix_spawn_file_actions_addopen(&actions, 1, output_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  }
   pid_t pid = -1;
-  if (posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) {
-    std::perror("posix_spawn");
+  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    std::fprintf(stderr, "posix_spawn %s: %s\n", args[0], std::strerror(rc));
     std::exit(1);
   }
   return pid;
 }
+
+/// VmRSS of another process, in bytes (0 if it is gone).
+std::uint64_t rss_of(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stoull(line.substr(6)) * 1024;
+  }
+  return 0;
+}
+
+/// Prints a process's RSS every `interval_s` until stopped; keeps (elapsed s, RSS) pairs.
+class RssSampler {
+ public:
+  RssSampler(pid_t pid, double interval_s) : pid_(pid), interval_s_(interval_s) {
+    if (interval_s_ > 0) thread_ = std::thread([this] { run(); });
+  }
+  ~RssSampler() { stop(); }
+  void stop() {
+    stop_.store(true);
+    if (thread_.joinable()) thread_.join();
+  }
+  const std::vector<std::pair<double, double>>& samples() const { return samples_; }
+
+ private:
+  void run() {
+    const auto start = Clock::now();
+    auto next = start;
+    while (!stop_.load()) {
+      next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(interval_s_));
+      while (!stop_.load() && Clock::now() < next) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (stop_.load()) break;
+      const double t = std::chrono::duration<double>(Clock::now() - start).count();
+      const double mb = static_cast<double>(rss_of(pid_)) / 1e6;
+      samples_.emplace_back(t, mb);
+      std::printf("  logger RSS at %7.0f s: %7.2f MB\n", t, mb);
+      std::fflush(stdout);
+    }
+  }
+  pid_t pid_;
+  double interval_s_;
+  std::atomic<bool> stop_{false};
+  std::vector<std::pair<double, double>> samples_;
+  std::thread thread_;
+};
 
 int stop_and_wait(pid_t pid) {
   ::kill(pid, SIGTERM);
@@ -160,11 +220,21 @@ std::uint64_t json_number(const std::string& json, const std::string& key) {
   return at == std::string::npos ? 0 : std::stoull(json.substr(at + key.size() + 4));
 }
 
+/// Sum of every `"key": N` in the stats (per-topic fields).
+std::uint64_t json_sum(const std::string& json, const std::string& key) {
+  std::uint64_t sum = 0;
+  const std::string needle = "\"" + key + "\": ";
+  for (auto at = json.find(needle); at != std::string::npos; at = json.find(needle, at + 1))
+    sum += std::stoull(json.substr(at + needle.size()));
+  return sum;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc >= 4 && std::string(argv[1]) == "sink") return run_sink(static_cast<std::uint32_t>(std::stoul(argv[2])), argv[3]);
-  double seconds = 3.0, rate = 10000.0, paced_seconds = 10.0;
+  double seconds = 3.0, rate = 10000.0, paced_seconds = 10.0, rss_interval_s = 0.0;
+  std::string logger_exe = TRUSTFLY_LOGGER_EXE, logger_log;
   std::filesystem::path dir = std::filesystem::temp_directory_path();
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -172,8 +242,13 @@ int main(int argc, char** argv) {
     else if (a == "--rate") rate = std::stod(argv[i + 1]);
     else if (a == "--paced-seconds") paced_seconds = std::stod(argv[i + 1]);
     else if (a == "--dir") dir = argv[i + 1];
+    else if (a == "--rss-interval") rss_interval_s = std::stod(argv[i + 1]);
+    else if (a == "--logger") logger_exe = argv[i + 1];
+    else if (a == "--logger-log") logger_log = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: bench_logger [--seconds S] [--rate N] [--paced-seconds S] [--dir DIR]\n");
+      std::fprintf(stderr,
+                   "usage: bench_logger [--seconds S] [--rate N] [--paced-seconds S] [--dir DIR] [--rss-interval S] "
+                   "[--logger EXE] [--logger-log FILE]\n");
       return 2;
     }
   }
@@ -198,13 +273,19 @@ int main(int argc, char** argv) {
                 sps * g_bytes_per_sample / 1e6, static_cast<unsigned long long>(r.samples),
                 static_cast<unsigned long long>(received), "-");
   }
-  auto logger_phase = [&](const char* name, double secs, double target_rate) {
+  auto logger_phase = [&](const char* name, double secs, double target_rate, bool sample_rss) {
     const auto file = dir / ("bench-logger-" + std::to_string(::getpid()) + ".mcap");
     const auto stats = dir / ("bench-logger-" + std::to_string(::getpid()) + ".json");
-    const pid_t logger = spawn({TRUSTFLY_LOGGER_EXE, "--out", file.string(), "--domain", std::to_string(domain),
-                                "--stop-on", "", "--log-level", "warn", "--stats", stats.string()});
+    const bool keep_log = sample_rss && !logger_log.empty();
+    const std::string status_every = std::to_string(rss_interval_s > 0 ? rss_interval_s : 60.0);
+    const pid_t logger = spawn({logger_exe, "--out", file.string(), "--domain", std::to_string(domain), "--stop-on", "",
+                                "--log-level", keep_log ? "info" : "warn", "--status-interval", status_every,
+                                "--stats", stats.string()},
+                               keep_log ? logger_log : "");
     if (!pub.wait_for_reader()) std::exit(1);
+    RssSampler sampler(logger, sample_rss ? rss_interval_s : 0.0);
     const auto r = pub.publish(secs, target_rate);
+    sampler.stop();
     stop_and_wait(logger);
     const std::string json = read_text(stats);
     tf::mcap::Reader reader(file);
@@ -222,12 +303,35 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(r.samples), static_cast<unsigned long long>(bench_recorded),
                 static_cast<double>(json_number(json, "peak_rss_bytes")) / 1e6,
                 bench_recorded == r.samples ? "" : "  LOSS");
+    std::printf("  logger: gaps %llu, lost by DDS %llu, RSS at stop %.2f MB, heap in use %.2f MB, heap free %.2f MB, "
+                "chunk index spilled %.1f kB, file %.1f MB\n",
+                static_cast<unsigned long long>(json_sum(json, "gaps")),
+                static_cast<unsigned long long>(json_sum(json, "lost_by_dds")),
+                static_cast<double>(json_number(json, "rss_bytes")) / 1e6,
+                static_cast<double>(json_number(json, "heap_in_use_bytes")) / 1e6,
+                static_cast<double>(json_number(json, "heap_free_bytes")) / 1e6,
+                static_cast<double>(json_number(json, "chunk_index_spill_bytes")) / 1e3,
+                static_cast<double>(json_number(json, "file_bytes")) / 1e6);
+    const auto& rss = sampler.samples();
+    if (rss.size() >= 3) {
+      // Growth from the second sample (past the warm-up) to the last, per hour.
+      const auto& [t0, m0] = rss[1];
+      const auto& [t1, m1] = rss.back();
+      double low = m0, high = m0;
+      for (std::size_t i = 1; i < rss.size(); ++i) {
+        low = std::min(low, rss[i].second);
+        high = std::max(high, rss[i].second);
+      }
+      std::printf("  logger RSS trend: %.2f MB at %.0f s -> %.2f MB at %.0f s (%+.2f MB/h; range %.2f-%.2f MB)\n", m0,
+                  t0, m1, t1, (m1 - m0) / (t1 - t0) * 3600.0, low, high);
+    }
+    std::fflush(stdout);
     std::filesystem::remove(file);
     std::filesystem::remove(stats);
   };
-  logger_phase("logger, flat out", seconds, 0);
+  logger_phase("logger, flat out", seconds, 0, false);
   char label[64];
   std::snprintf(label, sizeof label, "logger, paced %.0f/s for %.0f s", rate, paced_seconds);
-  logger_phase(label, paced_seconds, rate);
+  logger_phase(label, paced_seconds, rate, true);
   return 0;
 }

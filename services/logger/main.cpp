@@ -40,6 +40,8 @@ struct LoggerOptions {
   double linger_s = 0.5;
   double max_duration_s = 0.0;
   std::string stats_path;
+  double status_interval_s = 5.0;
+  double trim_interval_s = 60.0;
   std::uint32_t vehicle_id = 0;
   // Set by `trustfly up` like for every service (deploy/README.md): the run's scenario
   // goes into the file as the "trustfly_run" metadata record (what `trustfly report`
@@ -78,12 +80,15 @@ std::string stats_json(const logger::Recorder& recorder, const std::string& stop
   o << "{\"file\": \"" << json_escape(recorder.writer().path().string()) << "\", \"stop_reason\": \""
     << json_escape(stop_reason) << "\", \"wall_s\": " << wall_s << ", \"samples\": " << recorder.total_samples()
     << ", \"file_bytes\": " << recorder.writer().bytes_written() << ", \"peak_rss_bytes\": " << memory.peak_rss_bytes
-    << ", \"topics\": [";
+    << ", \"rss_bytes\": " << memory.rss_bytes << ", \"heap_in_use_bytes\": " << memory.heap_in_use_bytes
+    << ", \"heap_free_bytes\": " << memory.heap_free_bytes
+    << ", \"chunk_index_spill_bytes\": " << recorder.writer().chunk_index_bytes() << ", \"topics\": [";
   bool first = true;
   for (const auto& [spec, c] : recorder.counters()) {
     o << (first ? "" : ", ") << "{\"topic\": \"" << spec->name << "\", \"samples\": " << c.samples
       << ", \"bytes\": " << c.bytes << ", \"writers\": " << c.writers_seen << ", \"gaps\": " << c.gaps
-      << ", \"missing_steps\": " << c.missing_steps << ", \"lost_by_dds\": " << c.lost_by_dds << "}";
+      << ", \"missing_steps\": " << c.missing_steps << ", \"lost_by_dds\": " << c.lost_by_dds
+      << ", \"writers_forgotten\": " << c.writers_forgotten << "}";
     first = false;
   }
   o << "]}\n";
@@ -133,6 +138,8 @@ int run(LoggerOptions o) {
 
   const auto started = Clock::now();
   auto last_status = started;
+  auto last_trim = started;
+  std::int64_t trimmed_bytes = 0;  // RSS returned by malloc_trim since the last status line
   std::string stop_reason;
   while (stop_reason.empty()) {
     const std::size_t n = recorder.poll(std::chrono::milliseconds(100));
@@ -145,12 +152,23 @@ int run(LoggerOptions o) {
     }
     if (o.max_duration_s > 0 && std::chrono::duration<double>(now - started).count() >= o.max_duration_s)
       stop_reason = "max duration";
-    if (now - last_status >= std::chrono::seconds(5)) {
+    // Freed heap pages go back to the system now and then, so that fragmentation (the
+    // chunk buffers, Cyclone's sample buffers) does not read as growth.
+    if (o.trim_interval_s > 0 && std::chrono::duration<double>(now - last_trim).count() >= o.trim_interval_s) {
+      last_trim = now;
+      trimmed_bytes += logger::trim_heap();
+    }
+    if (std::chrono::duration<double>(now - last_status).count() >= o.status_interval_s) {
       last_status = now;
-      const auto memory = logger::memory_use();
-      spdlog::info("{} samples, {:.1f} MB written, RSS {:.1f} MB", recorder.total_samples(),
-                   static_cast<double>(recorder.writer().bytes_written()) / 1e6,
-                   static_cast<double>(memory.rss_bytes) / 1e6);
+      const auto m = logger::memory_use();
+      spdlog::info(
+          "{} samples, {:.1f} MB written, RSS {:.2f} MB (peak {:.2f}), heap in use {:.2f} MB, heap free {:.2f} MB, "
+          "chunk index spilled {:.1f} kB, trimmed {:.2f} MB",
+          recorder.total_samples(), static_cast<double>(recorder.writer().bytes_written()) / 1e6,
+          static_cast<double>(m.rss_bytes) / 1e6, static_cast<double>(m.peak_rss_bytes) / 1e6,
+          static_cast<double>(m.heap_in_use_bytes) / 1e6, static_cast<double>(m.heap_free_bytes) / 1e6,
+          static_cast<double>(recorder.writer().chunk_index_bytes()) / 1e3, static_cast<double>(trimmed_bytes) / 1e6);
+      trimmed_bytes = 0;
       heartbeat.set_progress(recorder.total_samples(), 0.0);
     }
   }
@@ -199,6 +217,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-duration", o.max_duration_s, "stop after this many seconds (0: no limit)");
   app.add_option("--stats", o.stats_path, "write per-topic counts, gaps, losses and peak RSS as JSON to this file");
+  app.add_option("--status-interval", o.status_interval_s, "log counts and memory (RSS, heap) this often, s")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--trim-interval", o.trim_interval_s, "return free heap pages to the system this often, s (0: never)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--vehicle-id", o.vehicle_id, "vehicle id of the logger's own heartbeat")->capture_default_str();
   app.add_option("--scenario", o.scenario, "the run's scenario file: recorded as the metadata record trustfly_run");
   app.add_option("--mode", o.mode, "lockstep: also record the first steps of streams matched late")

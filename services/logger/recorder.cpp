@@ -1,5 +1,7 @@
 #include "recorder.hpp"
 
+#include <malloc.h>
+
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -54,7 +56,11 @@ struct Recorder::Topic {
   bool per_step = false;
   bool heartbeat = false;
   TopicCounters counters;
-  std::map<dds_instance_handle_t, std::uint64_t> last_step;  // per writer
+  struct WriterTrack {
+    std::uint64_t last_step = 0;
+    std::uint64_t heard_at = 0;  ///< samples of this topic before its newest one
+  };
+  std::map<dds_instance_handle_t, WriterTrack> writers;  // at most kMaxTrackedWriters
 };
 
 Recorder::Recorder(const dds::Participant& participant, RecorderOptions options)
@@ -91,6 +97,33 @@ Recorder::~Recorder() {
   }
 }
 
+void Recorder::track_step(Topic& t, dds_instance_handle_t writer, std::uint64_t step) {
+  auto it = t.writers.find(writer);
+  if (it == t.writers.end()) {
+    if (t.writers.size() >= kMaxTrackedWriters) {
+      // Forget the writer heard least recently (one linear pass, only when a new writer
+      // appears with the map full).
+      auto oldest = t.writers.begin();
+      for (auto w = t.writers.begin(); w != t.writers.end(); ++w)
+        if (w->second.heard_at < oldest->second.heard_at) oldest = w;
+      t.writers.erase(oldest);
+      ++t.counters.writers_forgotten;
+    }
+    t.writers.emplace(writer, Topic::WriterTrack{step, t.counters.samples});
+    ++t.counters.writers_seen;
+    return;
+  }
+  Topic::WriterTrack& w = it->second;
+  if (step > w.last_step + 1) {
+    ++t.counters.gaps;
+    t.counters.missing_steps += step - w.last_step - 1;
+    spdlog::warn("{}: gap after step {}: next sample from that writer is step {} ({} missing)", t.spec->name,
+                 w.last_step, step, step - w.last_step - 1);
+  }
+  w.last_step = step;
+  w.heard_at = t.counters.samples;
+}
+
 std::size_t Recorder::drain(Topic& t) {
   std::size_t taken = 0;
   while (true) {
@@ -102,20 +135,7 @@ std::size_t Recorder::drain(Topic& t) {
       ++t.counters.samples;
       t.counters.bytes += s.cdr.size();
       if (t.per_step) {
-        if (const auto stamp = peek_stamp(s.cdr)) {
-          auto [it, first] = t.last_step.try_emplace(s.publication_handle, stamp->step);
-          if (first) {
-            ++t.counters.writers_seen;
-          } else {
-            if (stamp->step > it->second + 1) {
-              ++t.counters.gaps;
-              t.counters.missing_steps += stamp->step - it->second - 1;
-              spdlog::warn("{}: gap after step {}: next sample from that writer is step {} ({} missing)",
-                           t.spec->name, it->second, stamp->step, stamp->step - it->second - 1);
-            }
-            it->second = stamp->step;
-          }
-        }
+        if (const auto stamp = peek_stamp(s.cdr)) track_step(t, s.publication_handle, stamp->step);
       }
       if (t.heartbeat && options_.on_heartbeat) {
         if (const auto beat = peek_heartbeat(s.cdr)) options_.on_heartbeat(*beat);
@@ -171,7 +191,17 @@ MemoryUse memory_use() {
     if (key == "VmHWM:") m.peak_rss_bytes = kib * 1024;
     if (key == "VmRSS:") m.rss_bytes = kib * 1024;
   }
+  const struct mallinfo2 heap = ::mallinfo2();
+  m.heap_in_use_bytes = heap.uordblks + heap.hblkhd;
+  m.heap_free_bytes = heap.fordblks;
+  m.heap_arenas_bytes = heap.arena;
   return m;
+}
+
+std::int64_t trim_heap() {
+  const auto before = memory_use().rss_bytes;
+  ::malloc_trim(0);
+  return static_cast<std::int64_t>(before) - static_cast<std::int64_t>(memory_use().rss_bytes);
 }
 
 }  // namespace tf::logger

@@ -47,7 +47,15 @@ struct TopicCounters {
   std::uint64_t missing_steps = 0;  ///< steps skipped over by those jumps
   std::uint64_t lost_by_dds = 0;    ///< sample-lost status (total_count)
   std::uint32_t writers_seen = 0;
+  /// Writers whose step tracking was dropped to keep the map bounded (kMaxTrackedWriters):
+  /// a gap in one of those after it is heard again cannot be seen.
+  std::uint64_t writers_forgotten = 0;
 };
+
+/// Per topic, at most this many writers' last steps are kept (each ~64 bytes): a
+/// long run with restarting publishers must not grow the logger. The least recently
+/// heard writer is forgotten first.
+inline constexpr std::size_t kMaxTrackedWriters = 256;
 
 /// Whether a topic carries exactly one sample per plant step, so that a jump in `step`
 /// from one writer is a lost sample.
@@ -73,6 +81,7 @@ class Recorder {
 
  private:
   std::size_t drain(Topic& topic);
+  void track_step(Topic& topic, dds_instance_handle_t writer, std::uint64_t step);
   RecorderOptions options_;
   const dds::Participant& participant_;
   mcap::Writer writer_;
@@ -83,11 +92,20 @@ class Recorder {
   bool finished_ = false;
 };
 
-/// Peak and current resident set size of this process, in bytes (from /proc/self/status).
+/// Peak and current resident set size of this process, in bytes (from /proc/self/status),
+/// and glibc's heap accounting (mallinfo2), which tells growth apart: heap in use grows
+/// with live allocations (ours or Cyclone's); heap free grows with fragmentation (freed
+/// but not returned; malloc_trim gives it back); RSS beyond both is code, stacks, mapped
+/// files and page cache of the output.
 struct MemoryUse {
   std::uint64_t peak_rss_bytes = 0;
   std::uint64_t rss_bytes = 0;
+  std::uint64_t heap_in_use_bytes = 0;  ///< uordblks + hblkhd (mmapped blocks)
+  std::uint64_t heap_free_bytes = 0;    ///< fordblks: free in the arenas
+  std::uint64_t heap_arenas_bytes = 0;  ///< arena: sbrk'd + mmapped arena memory
 };
 MemoryUse memory_use();
+/// Returns the heaps' free pages to the system (malloc_trim(0)); the RSS it saves.
+std::int64_t trim_heap();
 
 }  // namespace tf::logger

@@ -37,6 +37,8 @@ class ByteWriter {
   }
   void end_record(std::size_t at);
   std::size_t size() const { return out_.size(); }
+  /// The bytes written from position `at` on (valid until the next write).
+  std::span<const std::byte> since(std::size_t at) const { return std::span<const std::byte>(out_).subspan(at); }
 
  private:
   void put_le(std::uint64_t v, int bytes) {

@@ -124,6 +124,9 @@ void Reader::read_summary() {
       case Opcode::kStatistics: summary_.statistics = detail::parse_statistics(r); break;
       case Opcode::kSummaryOffset: summary_.summary_offsets.push_back(detail::parse_summary_offset(r)); break;
       case Opcode::kMetadataIndex: summary_.metadata_indexes.push_back(detail::parse_metadata_index(r)); break;
+      case Opcode::kAttachmentIndex:
+        summary_.attachment_indexes.push_back(detail::parse_attachment_index(r));
+        break;
       default: break;
     }
   }
@@ -222,6 +225,29 @@ std::vector<MetadataRecord> Reader::metadata() const {
   return out;
 }
 
+std::vector<Attachment> Reader::attachments() const {
+  const FileSource& f = *file_;
+  std::vector<Attachment> out;
+  std::vector<std::byte> bytes;
+  for (const auto& ai : summary_.attachment_indexes) {
+    f.read(ai.offset, ai.length, bytes, "Attachment record");
+    if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(Opcode::kAttachment) ||
+        le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != ai.length)
+      throw FormatError(f.name(), ai.offset,
+                        "AttachmentIndex '" + ai.name + "' points to a " +
+                            opcode_name(static_cast<std::uint8_t>(bytes[0])) + " record, not an Attachment record of " +
+                            std::to_string(ai.length) + " bytes");
+    ByteCursor c(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes), ai.offset + kRecordPrefixBytes,
+                 f.name(), "Attachment");
+    Attachment a = detail::parse_attachment(c);
+    if (a.name != ai.name)
+      throw FormatError(f.name(), ai.offset,
+                        "Attachment record is named '" + a.name + "' but its index says '" + ai.name + "'");
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
 ValidationReport validate(const std::filesystem::path& path) {
   // The data section first: a truncated file is then reported at the record it cuts.
   FileSource file(path);
@@ -229,7 +255,8 @@ ValidationReport validate(const std::filesystem::path& path) {
   const Reader reader(path);  // footer, summary CRC, summary offsets
   const Summary& s = reader.summary();
   const std::string& name = file.name();
-  (void)reader.metadata();  // every MetadataIndex points at its Metadata record
+  (void)reader.metadata();     // every MetadataIndex points at its Metadata record
+  (void)reader.attachments();  // every AttachmentIndex at its Attachment, CRC checked
   if (!scan.data_end_offset) throw FormatError(name, scan.end_of_good_records, "no DataEnd record");
   const std::uint64_t data_end_length = kRecordPrefixBytes + 4;
   if (*scan.data_end_offset + data_end_length != s.footer.summary_start)
@@ -252,6 +279,8 @@ ValidationReport validate(const std::filesystem::path& path) {
     mismatch("chunk_count", st.chunk_count, scan.chunks.size());
     mismatch("schema_count", st.schema_count, scan.schemas.size());
     mismatch("channel_count", st.channel_count, scan.channels.size());
+    mismatch("metadata_count", st.metadata_count, scan.metadata_count);
+    mismatch("attachment_count", st.attachment_count, scan.attachment_count);
     if (scan.message_count > 0) {
       mismatch("message_start_time", st.message_start_time_ns, scan.message_start_time_ns);
       mismatch("message_end_time", st.message_end_time_ns, scan.message_end_time_ns);

@@ -1,5 +1,7 @@
 #include "record_codec.hpp"
 
+#include "tf/mcap/crc32.hpp"
+
 #include <cstdio>
 
 namespace tf::mcap {
@@ -147,6 +149,31 @@ void encode(ByteWriter& w, const MetadataIndex& r) {
   w.end_record(at);
 }
 
+void encode(ByteWriter& w, const Attachment& r) {
+  const auto at = w.begin_record(op(Opcode::kAttachment));
+  const std::size_t fields_at = w.size();
+  w.u64(r.log_time_ns);
+  w.u64(r.create_time_ns);
+  w.string(r.name);
+  w.string(r.media_type);
+  w.u64(r.data.size());
+  w.raw(r.data);
+  w.u32(crc32(w.since(fields_at)));
+  w.end_record(at);
+}
+
+void encode(ByteWriter& w, const AttachmentIndex& r) {
+  const auto at = w.begin_record(op(Opcode::kAttachmentIndex));
+  w.u64(r.offset);
+  w.u64(r.length);
+  w.u64(r.log_time_ns);
+  w.u64(r.create_time_ns);
+  w.u64(r.data_size);
+  w.string(r.name);
+  w.string(r.media_type);
+  w.end_record(at);
+}
+
 void encode_data_end(ByteWriter& w, std::uint32_t data_section_crc) {
   const auto at = w.begin_record(op(Opcode::kDataEnd));
   w.u32(data_section_crc);
@@ -280,6 +307,44 @@ MetadataRecord parse_metadata(ByteCursor& c) {
     std::string key = map.string("key");
     r.metadata[std::move(key)] = map.string("value");
   }
+  return r;
+}
+
+Attachment parse_attachment(ByteCursor& c) {
+  Attachment r;
+  const std::uint64_t at = c.offset();
+  r.log_time_ns = c.u64("log_time");
+  r.create_time_ns = c.u64("create_time");
+  r.name = c.string("name");
+  r.media_type = c.string("media_type");
+  const auto data = c.bytes64("data");
+  r.data.assign(data.begin(), data.end());
+  const std::uint32_t stored = c.u32("crc");
+  if (stored != 0) {
+    // The CRC covers log_time through data: recompute it from the decoded fields.
+    std::vector<std::byte> fields;
+    ByteWriter w(fields);
+    w.u64(r.log_time_ns);
+    w.u64(r.create_time_ns);
+    w.string(r.name);
+    w.string(r.media_type);
+    w.u64(r.data.size());
+    w.raw(r.data);
+    if (crc32(fields) != stored)
+      c.fail_at(at, "corrupted: Attachment '" + r.name + "' CRC differs from the stored one");
+  }
+  return r;
+}
+
+AttachmentIndex parse_attachment_index(ByteCursor& c) {
+  AttachmentIndex r;
+  r.offset = c.u64("offset");
+  r.length = c.u64("length");
+  r.log_time_ns = c.u64("log_time");
+  r.create_time_ns = c.u64("create_time");
+  r.data_size = c.u64("data_size");
+  r.name = c.string("name");
+  r.media_type = c.string("media_type");
   return r;
 }
 

@@ -16,6 +16,10 @@ void encode(ByteWriter& w, const Statistics& r);
 void encode(ByteWriter& w, const SummaryOffset& r);
 void encode(ByteWriter& w, const MetadataRecord& r);
 void encode(ByteWriter& w, const MetadataIndex& r);
+/// Attachment: log time, create time, name, media type, data (uint64 length), CRC of the
+/// preceding fields.
+void encode(ByteWriter& w, const Attachment& r);
+void encode(ByteWriter& w, const AttachmentIndex& r);
 void encode_data_end(ByteWriter& w, std::uint32_t data_section_crc);
 /// A MessageIndex record: (log time, offset in the chunk's records) per message.
 void encode_message_index(ByteWriter& w, std::uint16_t channel_id,
@@ -43,6 +47,9 @@ Statistics parse_statistics(ByteCursor& c);
 SummaryOffset parse_summary_offset(ByteCursor& c);
 MetadataRecord parse_metadata(ByteCursor& c);
 MetadataIndex parse_metadata_index(ByteCursor& c);
+/// Checks the record's CRC (when not 0); a mismatch is a FormatError naming the attachment.
+Attachment parse_attachment(ByteCursor& c);
+AttachmentIndex parse_attachment_index(ByteCursor& c);
 std::uint32_t parse_data_end(ByteCursor& c);
 struct MessageIndexRecord {
   std::uint16_t channel_id = 0;

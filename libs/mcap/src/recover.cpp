@@ -50,6 +50,18 @@ RecoveryReport recover(const std::filesystem::path& input, const std::filesystem
       ++report.messages;
     }
   };
+  // Metadata (the run's scenario) and attachments are top-level records between chunks;
+  // they are carried over in file order.
+  callbacks.on_metadata = [&](const MetadataRecord& m) {
+    ensure_writer(header_known ? header_seen : Header{});
+    writer->write_metadata(m.name, m.metadata);
+    ++report.metadata_records;
+  };
+  callbacks.on_attachment = [&](const Attachment& a) {
+    ensure_writer(header_known ? header_seen : Header{});
+    writer->write_attachment(a);
+    ++report.attachments;
+  };
   // Peek at the Header so the recovered file keeps its profile and library.
   {
     try {

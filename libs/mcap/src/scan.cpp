@@ -98,8 +98,20 @@ class Scanner {
       case Opcode::kMessageIndex:
         message_index(c, record_offset);
         break;
+      case Opcode::kMetadata: {
+        const MetadataRecord m = parse_metadata(c);
+        ++result_.metadata_count;
+        if (callbacks_.on_metadata) callbacks_.on_metadata(m);
+        break;
+      }
+      case Opcode::kAttachment: {
+        const Attachment a = parse_attachment(c);
+        ++result_.attachment_count;
+        if (callbacks_.on_attachment) callbacks_.on_attachment(a);
+        break;
+      }
       default:
-        break;  // attachments, metadata and summary-only records carry no messages
+        break;  // summary-only records carry no data
     }
   }
 

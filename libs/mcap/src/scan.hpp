@@ -21,6 +21,10 @@ struct ScanCallbacks {
   std::function<void(const Channel&)> on_channel;
   /// The messages of one complete, CRC-checked chunk (or one top-level message).
   std::function<void(std::span<const MessageView>)> on_messages;
+  /// Top-level Metadata and Attachment records, in file order (an Attachment whose CRC
+  /// fails is a FormatError: strict mode throws, lenient mode stops there).
+  std::function<void(const MetadataRecord&)> on_metadata;
+  std::function<void(const Attachment&)> on_attachment;
 };
 
 struct ScanResult {
@@ -34,6 +38,8 @@ struct ScanResult {
   std::map<std::uint64_t, std::uint64_t> chunks;  ///< good chunk offset -> record length
   std::uint64_t corrupt_chunks = 0;
   std::map<std::uint64_t, std::uint16_t> message_indexes;  ///< MessageIndex offset -> channel
+  std::uint64_t metadata_count = 0;
+  std::uint64_t attachment_count = 0;
   std::optional<std::uint64_t> data_end_offset;  ///< where DataEnd starts, if reached
   std::uint32_t stored_data_crc = 0;
   std::uint32_t computed_data_crc = 0;  ///< over [0, data_end_offset)

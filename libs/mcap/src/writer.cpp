@@ -1,5 +1,8 @@
 #include "tf/mcap/writer.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -13,6 +16,33 @@ namespace tf::mcap {
 
 using detail::ByteWriter;
 
+namespace {
+
+/// An anonymous read/write file in `dir` for the summary's chunk indexes: O_TMPFILE (no
+/// name, gone when closed or when the process dies), else a named file unlinked at once.
+/// Beside the output rather than in /tmp, which may be a tmpfs (memory).
+std::FILE* open_spill_file(const std::filesystem::path& output) {
+  std::filesystem::path dir = output.parent_path();
+  if (dir.empty()) dir = ".";
+  int fd = ::open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    std::string name = (dir / ("." + output.filename().string() + ".chunk-index-XXXXXX")).string();
+    fd = ::mkostemp(name.data(), O_CLOEXEC);
+    if (fd < 0)
+      throw std::runtime_error(output.string() + ": cannot create the chunk index spill file in " + dir.string() +
+                               ": " + std::strerror(errno));
+    ::unlink(name.c_str());
+  }
+  std::FILE* f = ::fdopen(fd, "w+b");
+  if (f == nullptr) {
+    ::close(fd);
+    throw std::runtime_error(output.string() + ": cannot open the chunk index spill file: " + std::strerror(errno));
+  }
+  return f;
+}
+
+}  // namespace
+
 void WriterOptions::validate() const {
   if (chunk_size_bytes < 1024 || chunk_size_bytes > (1ull << 30)) {
     throw std::invalid_argument("WriterOptions.chunk_size_bytes: expected 1024 .. 1073741824 bytes, got " +
@@ -24,6 +54,13 @@ Writer::Writer(const std::filesystem::path& path, WriterOptions options) : path_
   options_.validate();
   file_ = std::fopen(path.c_str(), "wb");
   if (file_ == nullptr) throw std::runtime_error(path.string() + ": cannot create: " + std::strerror(errno));
+  try {
+    chunk_index_spill_ = open_spill_file(path);
+  } catch (...) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw;
+  }
   chunk_records_.reserve(static_cast<std::size_t>(options_.chunk_size_bytes) + 4096);
   std::vector<std::byte> head(kMagic.size());
   std::memcpy(head.data(), kMagic.data(), kMagic.size());
@@ -33,13 +70,15 @@ Writer::Writer(const std::filesystem::path& path, WriterOptions options) : path_
 }
 
 Writer::~Writer() {
-  if (file_ == nullptr) return;
-  try {
-    close();
-  } catch (...) {
-    std::fclose(file_);
-    file_ = nullptr;
+  if (file_ != nullptr) {
+    try {
+      close();
+    } catch (...) {
+      std::fclose(file_);
+      file_ = nullptr;
+    }
   }
+  if (chunk_index_spill_ != nullptr) std::fclose(chunk_index_spill_);
 }
 
 void Writer::require_open(const char* action) const {
@@ -85,6 +124,7 @@ std::uint16_t Writer::add_channel(std::uint16_t schema_id, const std::string& to
   write_bytes(scratch_, true);
   channels_.push_back(std::move(channel));
   next_sequence_.push_back(0);
+  chunk_message_index_.emplace_back();
   statistics_.channel_count = static_cast<std::uint32_t>(channels_.size());
   return channels_.back().id;
 }
@@ -134,6 +174,20 @@ void Writer::write_metadata(const std::string& name, const Metadata& metadata) {
   statistics_.metadata_count = static_cast<std::uint32_t>(metadata_indexes_.size());
 }
 
+void Writer::write_attachment(const Attachment& attachment) {
+  require_open("write_attachment");
+  // Like a Metadata record it goes straight to the file: the open chunk is written later,
+  // so the record lands between chunks.
+  scratch_.clear();
+  ByteWriter w(scratch_);
+  detail::encode(w, attachment);
+  attachment_indexes_.push_back(AttachmentIndex{offset_, scratch_.size(), attachment.log_time_ns,
+                                                attachment.create_time_ns, attachment.data.size(), attachment.name,
+                                                attachment.media_type});
+  write_bytes(scratch_, true);
+  statistics_.attachment_count = static_cast<std::uint32_t>(attachment_indexes_.size());
+}
+
 void Writer::write_chunk() {
   if (chunk_records_.empty()) return;
   ChunkIndex index;
@@ -162,20 +216,30 @@ void Writer::write_chunk() {
 
   const std::uint64_t indexes_start = offset_;
   scratch_.clear();
-  for (auto& [channel, entries] : chunk_message_index_) {
+  for (std::size_t channel = 0; channel < chunk_message_index_.size(); ++channel) {
+    auto& entries = chunk_message_index_[channel];
+    if (entries.empty()) continue;  // a channel with no message in this chunk has no index
     std::stable_sort(entries.begin(), entries.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
-    index.message_index_offsets[channel] = indexes_start + scratch_.size();
+    const auto id = static_cast<std::uint16_t>(channel);
+    index.message_index_offsets[id] = indexes_start + scratch_.size();
     ByteWriter iw(scratch_);
-    detail::encode_message_index(iw, channel, entries);
+    detail::encode_message_index(iw, id, entries);
   }
   write_bytes(scratch_, true);
   index.message_index_length = offset_ - indexes_start;
-  chunk_indexes_.push_back(std::move(index));
-  statistics_.chunk_count = static_cast<std::uint32_t>(chunk_indexes_.size());
+
+  // The chunk index goes to the spill file, encoded as the summary will hold it.
+  scratch_.clear();
+  ByteWriter cw(scratch_);
+  detail::encode(cw, index);
+  if (std::fwrite(scratch_.data(), 1, scratch_.size(), chunk_index_spill_) != scratch_.size())
+    throw std::runtime_error(path_.string() + ": writing the chunk index spill file failed: " + std::strerror(errno));
+  chunk_index_bytes_ += scratch_.size();
+  ++statistics_.chunk_count;
 
   chunk_records_.clear();
-  chunk_message_index_.clear();
+  for (auto& entries : chunk_message_index_) entries.clear();
   if (std::fflush(file_) != 0)
     throw std::runtime_error(path_.string() + ": flush failed: " + std::strerror(errno));
 }
@@ -197,44 +261,72 @@ void Writer::close() {
   }
   write_bytes(scratch_, false);
 
-  // Summary: each group's records, with a SummaryOffset for every non-empty group.
-  const std::uint64_t summary_start = offset_;
-  std::vector<std::byte> summary;
-  ByteWriter w(summary);
-  std::vector<SummaryOffset> groups;
-  auto group = [&](Opcode opcode, auto&& emit) {
-    const std::uint64_t start = summary_start + summary.size();
-    emit();
-    const std::uint64_t length = summary_start + summary.size() - start;
-    if (length > 0) groups.push_back({static_cast<std::uint8_t>(opcode), start, length});
-  };
-  group(Opcode::kSchema, [&] {
-    for (const auto& s : schemas_) detail::encode(w, s);
-  });
-  group(Opcode::kChannel, [&] {
-    for (const auto& c : channels_) detail::encode(w, c);
-  });
-  group(Opcode::kStatistics, [&] { detail::encode(w, statistics_); });
-  group(Opcode::kChunkIndex, [&] {
-    for (const auto& c : chunk_indexes_) detail::encode(w, c);
-  });
-  group(Opcode::kMetadataIndex, [&] {
-    for (const auto& m : metadata_indexes_) detail::encode(w, m);
-  });
-  const std::uint64_t summary_offset_start = summary_start + summary.size();
-  for (const auto& g : groups) detail::encode(w, g);
-  // The summary CRC covers the summary and the footer up to (not including) the CRC.
-  Footer footer{summary_start, summary_offset_start, 0};
-  detail::encode(w, footer);
-  const std::uint32_t crc = crc32(std::span<const std::byte>(summary).first(summary.size() - 4));
-  summary.resize(summary.size() - 4);
-  w.u32(crc);
-  for (unsigned char b : kMagic) summary.push_back(static_cast<std::byte>(b));
-  write_bytes(summary, false);
+  write_summary();
+  std::fclose(chunk_index_spill_);
+  chunk_index_spill_ = nullptr;
 
   std::FILE* f = file_;
   file_ = nullptr;
   if (std::fclose(f) != 0) throw std::runtime_error(path_.string() + ": close failed: " + std::strerror(errno));
+}
+
+void Writer::write_summary() {
+  // Summary: each group's records, with a SummaryOffset for every non-empty group. The
+  // chunk index group streams from the spill file; the CRC is accumulated piece by piece
+  // (it covers the summary and the footer up to, not including, the CRC field).
+  const std::uint64_t summary_start = offset_;
+  std::uint32_t crc = 0;
+  auto emit = [&](std::span<const std::byte> bytes) {
+    write_bytes(bytes, false);
+    crc = crc32_update(crc, bytes);
+  };
+  std::vector<SummaryOffset> groups;
+  std::vector<std::byte> part;
+  auto group = [&](Opcode opcode, auto&& encode_records) {
+    part.clear();
+    ByteWriter w(part);
+    encode_records(w);
+    if (!part.empty()) groups.push_back({static_cast<std::uint8_t>(opcode), offset_, part.size()});
+    emit(part);
+  };
+  group(Opcode::kSchema, [&](ByteWriter& w) {
+    for (const auto& s : schemas_) detail::encode(w, s);
+  });
+  group(Opcode::kChannel, [&](ByteWriter& w) {
+    for (const auto& c : channels_) detail::encode(w, c);
+  });
+  group(Opcode::kStatistics, [&](ByteWriter& w) { detail::encode(w, statistics_); });
+  if (chunk_index_bytes_ > 0) {
+    groups.push_back({static_cast<std::uint8_t>(Opcode::kChunkIndex), offset_, chunk_index_bytes_});
+    if (std::fflush(chunk_index_spill_) != 0 || std::fseek(chunk_index_spill_, 0, SEEK_SET) != 0)
+      throw std::runtime_error(path_.string() + ": rewinding the chunk index spill file failed: " + std::strerror(errno));
+    std::vector<std::byte> block(64 * 1024);
+    std::uint64_t left = chunk_index_bytes_;
+    while (left > 0) {
+      const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(left, block.size()));
+      if (std::fread(block.data(), 1, want, chunk_index_spill_) != want)
+        throw std::runtime_error(path_.string() + ": reading the chunk index spill file back failed at byte " +
+                                 std::to_string(chunk_index_bytes_ - left));
+      emit(std::span<const std::byte>(block).first(want));
+      left -= want;
+    }
+  }
+  group(Opcode::kAttachmentIndex, [&](ByteWriter& w) {
+    for (const auto& a : attachment_indexes_) detail::encode(w, a);
+  });
+  group(Opcode::kMetadataIndex, [&](ByteWriter& w) {
+    for (const auto& m : metadata_indexes_) detail::encode(w, m);
+  });
+  const std::uint64_t summary_offset_start = offset_;
+  part.clear();
+  ByteWriter w(part);
+  for (const auto& g : groups) detail::encode(w, g);
+  detail::encode(w, Footer{summary_start, summary_offset_start, 0});
+  part.resize(part.size() - 4);  // the CRC field, written below
+  crc = crc32_update(crc, part);
+  w.u32(crc);
+  for (unsigned char b : kMagic) part.push_back(static_cast<std::byte>(b));
+  write_bytes(part, false);
 }
 
 }  // namespace tf::mcap

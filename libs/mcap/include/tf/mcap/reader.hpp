@@ -29,6 +29,7 @@ struct Summary {
   std::optional<Statistics> statistics;
   std::vector<SummaryOffset> summary_offsets;
   std::vector<MetadataIndex> metadata_indexes;  ///< in file order
+  std::vector<AttachmentIndex> attachment_indexes;  ///< in file order
   std::uint64_t file_size = 0;
 };
 
@@ -54,6 +55,8 @@ class Reader {
 
   /// Every Metadata record the summary indexes, in file order.
   std::vector<MetadataRecord> metadata() const;
+  /// Every Attachment record the summary indexes, in file order, each CRC checked.
+  std::vector<Attachment> attachments() const;
 
  private:
   void read_summary();

@@ -115,6 +115,26 @@ struct MetadataIndex {
   std::string name;
 };
 
+/// A named blob in the data section (e.g. a file that belongs with the recording).
+struct Attachment {
+  std::uint64_t log_time_ns = 0;
+  std::uint64_t create_time_ns = 0;
+  std::string name;
+  std::string media_type;
+  std::vector<std::byte> data;
+};
+
+/// Where an Attachment record is (summary section).
+struct AttachmentIndex {
+  std::uint64_t offset = 0;  ///< file offset of the Attachment record's opcode
+  std::uint64_t length = 0;  ///< whole record, prefix included
+  std::uint64_t log_time_ns = 0;
+  std::uint64_t create_time_ns = 0;
+  std::uint64_t data_size = 0;
+  std::string name;
+  std::string media_type;
+};
+
 struct SummaryOffset {
   std::uint8_t group_opcode = 0;
   std::uint64_t group_start = 0;

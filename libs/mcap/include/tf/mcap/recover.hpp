@@ -17,6 +17,8 @@ struct RecoveryReport {
   std::uint64_t chunks_corrupt = 0;    ///< skipped: CRC mismatch
   std::size_t schemas = 0;
   std::size_t channels = 0;
+  std::uint64_t metadata_records = 0;  ///< carried over
+  std::uint64_t attachments = 0;       ///< carried over
   std::uint64_t input_size = 0;
   std::uint64_t bytes_used = 0;        ///< input bytes up to the end of the last intact record
   bool input_was_finished = false;     ///< the input reached DataEnd (it had a summary)

@@ -4,10 +4,14 @@
 // DataEnd with the data-section CRC; a summary with Schema, Channel, Statistics and
 // ChunkIndex groups and their SummaryOffset records; Footer with the summary CRC.
 //
-// Memory is bounded by one chunk: a chunk is written and flushed to the operating system
-// as soon as its records reach `chunk_size_bytes`, so a crash loses at most the open
-// chunk, and `recover()` (recover.hpp) rebuilds the summary from the complete ones. What
-// grows with the file is one ChunkIndex per chunk (about 100 bytes per chunk).
+// Memory is bounded by one chunk, however long the file: a chunk is written and flushed
+// to the operating system as soon as its records reach `chunk_size_bytes`, so a crash
+// loses at most the open chunk, and `recover()` (recover.hpp) rebuilds the summary from
+// the complete ones. The one summary group that grows with the file, a ChunkIndex per
+// chunk (73 + 10 x channels bytes encoded), is not kept in memory: each is encoded once
+// and appended to an anonymous spill file in the output's directory (O_TMPFILE, so a
+// crash leaves nothing behind), which close() copies into the summary. What stays in
+// memory grows only with the number of channels, schemas and metadata records.
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -53,6 +57,8 @@ class Writer {
 
   /// Appends a top-level Metadata record (outside the chunks), indexed in the summary.
   void write_metadata(const std::string& name, const Metadata& metadata);
+  /// Appends a top-level Attachment record (outside the chunks), indexed in the summary.
+  void write_attachment(const Attachment& attachment);
 
   /// Closes the open chunk (if any) and hands the bytes to the operating system.
   void flush();
@@ -63,12 +69,16 @@ class Writer {
   const Statistics& statistics() const noexcept { return statistics_; }
   /// Bytes written to the file so far (the open chunk not included).
   std::uint64_t bytes_written() const noexcept { return offset_; }
+  /// Encoded ChunkIndex bytes spilled so far (on disk, not in memory): the summary's
+  /// growth with the file's length.
+  std::uint64_t chunk_index_bytes() const noexcept { return chunk_index_bytes_; }
   const std::filesystem::path& path() const noexcept { return path_; }
 
  private:
   void write_bytes(std::span<const std::byte> bytes, bool data_section);
   void write_chunk();
   void require_open(const char* action) const;
+  void write_summary();
 
   std::filesystem::path path_;
   WriterOptions options_;
@@ -79,13 +89,17 @@ class Writer {
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
   std::vector<std::uint32_t> next_sequence_;  ///< per channel id
-  std::vector<ChunkIndex> chunk_indexes_;
+  std::FILE* chunk_index_spill_ = nullptr;  ///< encoded ChunkIndex records, in file order
+  std::uint64_t chunk_index_bytes_ = 0;
   std::vector<MetadataIndex> metadata_indexes_;
+  std::vector<AttachmentIndex> attachment_indexes_;
   Statistics statistics_;
 
   // The open chunk.
   std::vector<std::byte> chunk_records_;
-  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_message_index_;
+  // Per channel id: (log time, offset in the chunk) of its messages in the open chunk.
+  // Cleared, not freed, after each chunk, so the steady state allocates nothing.
+  std::vector<std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_message_index_;
   std::uint64_t chunk_start_ns_ = 0;
   std::uint64_t chunk_end_ns_ = 0;
   std::vector<std::byte> scratch_;
