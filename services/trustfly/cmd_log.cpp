@@ -1,6 +1,7 @@
 // `trustfly log info FILE [--json]`: what an MCAP log holds (duration, topics with types,
 // message counts and rates), from its summary. `trustfly log recover FILE [--out FILE]`:
-// a valid, indexed copy of a log whose writer died, with every complete chunk.
+// a valid, indexed copy of a log whose writer died, with every complete chunk and the
+// Metadata records (the run's scenario) and attachments written before the crash.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -104,6 +105,8 @@ int recover(const LogOptions& o) {
   std::printf("recovered %llu messages in %llu complete chunks (%zu channels, %zu schemas) to %s\n",
               static_cast<unsigned long long>(r.messages), static_cast<unsigned long long>(r.chunks_kept), r.channels,
               r.schemas, out.c_str());
+  std::printf("carried over %llu metadata record(s) and %llu attachment(s)\n",
+              static_cast<unsigned long long>(r.metadata_records), static_cast<unsigned long long>(r.attachments));
   std::printf("used %llu of %llu input bytes%s\n", static_cast<unsigned long long>(r.bytes_used),
               static_cast<unsigned long long>(r.input_size),
               r.input_was_finished ? " (the input was a finished file)" : "");

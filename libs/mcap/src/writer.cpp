@@ -18,9 +18,10 @@ using detail::ByteWriter;
 
 namespace {
 
-/// An anonymous read/write file in `dir` for the summary's chunk indexes: O_TMPFILE (no
-/// name, gone when closed or when the process dies), else a named file unlinked at once.
-/// Beside the output rather than in /tmp, which may be a tmpfs (memory).
+/// An anonymous read/write file for the summary's chunk indexes: in the output's
+/// directory (O_TMPFILE: no name, gone when closed or when the process dies; else a named
+/// file unlinked at once), rather than in /tmp, which may be a tmpfs (memory). Where the
+/// output's directory takes no files (e.g. the output is /proc/self/fd/N), tmpfile().
 std::FILE* open_spill_file(const std::filesystem::path& output) {
   std::filesystem::path dir = output.parent_path();
   if (dir.empty()) dir = ".";
@@ -28,10 +29,12 @@ std::FILE* open_spill_file(const std::filesystem::path& output) {
   if (fd < 0) {
     std::string name = (dir / ("." + output.filename().string() + ".chunk-index-XXXXXX")).string();
     fd = ::mkostemp(name.data(), O_CLOEXEC);
-    if (fd < 0)
-      throw std::runtime_error(output.string() + ": cannot create the chunk index spill file in " + dir.string() +
-                               ": " + std::strerror(errno));
-    ::unlink(name.c_str());
+    if (fd >= 0) ::unlink(name.c_str());
+  }
+  if (fd < 0) {
+    if (std::FILE* f = std::tmpfile()) return f;
+    throw std::runtime_error(output.string() + ": cannot create the chunk index spill file (in " + dir.string() +
+                             " or the temporary directory): " + std::strerror(errno));
   }
   std::FILE* f = ::fdopen(fd, "w+b");
   if (f == nullptr) {
