@@ -72,14 +72,22 @@ pid_t spawn(std::vector<std::string> argv, const std::string& output_file = "") 
   return pid;
 }
 
-/// VmRSS of another process, in bytes (0 if it is gone).
-std::uint64_t rss_of(pid_t pid) {
+/// Resident memory of another process, in bytes (0 if it is gone): all of it, the
+/// anonymous part (heap, stacks: what the process allocated) and the file-backed part
+/// (pages of its executable and shared libraries, mapped in as code paths first run).
+struct Rss {
+  std::uint64_t total = 0, anon = 0, file = 0;
+};
+Rss rss_of(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  Rss r;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::stoull(line.substr(6)) * 1024;
+    if (line.rfind("VmRSS:", 0) == 0) r.total = std::stoull(line.substr(6)) * 1024;
+    if (line.rfind("RssAnon:", 0) == 0) r.anon = std::stoull(line.substr(8)) * 1024;
+    if (line.rfind("RssFile:", 0) == 0) r.file = std::stoull(line.substr(8)) * 1024;
   }
-  return 0;
+  return r;
 }
 
 /// Prints a process's RSS every `interval_s` until stopped; keeps (elapsed s, RSS) pairs.
@@ -104,9 +112,11 @@ class RssSampler {
       while (!stop_.load() && Clock::now() < next) std::this_thread::sleep_for(std::chrono::milliseconds(100));
       if (stop_.load()) break;
       const double t = std::chrono::duration<double>(Clock::now() - start).count();
-      const double mb = static_cast<double>(rss_of(pid_)) / 1e6;
+      const Rss rss = rss_of(pid_);
+      const double mb = static_cast<double>(rss.total) / 1e6;
       samples_.emplace_back(t, mb);
-      std::printf("  logger RSS at %7.0f s: %7.2f MB\n", t, mb);
+      std::printf("  logger RSS at %7.0f s: %7.2f MB (anonymous %.2f, file-backed %.2f)\n", t, mb,
+                  static_cast<double>(rss.anon) / 1e6, static_cast<double>(rss.file) / 1e6);
       std::fflush(stdout);
     }
   }

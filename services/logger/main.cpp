@@ -80,7 +80,8 @@ std::string stats_json(const logger::Recorder& recorder, const std::string& stop
   o << "{\"file\": \"" << json_escape(recorder.writer().path().string()) << "\", \"stop_reason\": \""
     << json_escape(stop_reason) << "\", \"wall_s\": " << wall_s << ", \"samples\": " << recorder.total_samples()
     << ", \"file_bytes\": " << recorder.writer().bytes_written() << ", \"peak_rss_bytes\": " << memory.peak_rss_bytes
-    << ", \"rss_bytes\": " << memory.rss_bytes << ", \"heap_in_use_bytes\": " << memory.heap_in_use_bytes
+    << ", \"rss_bytes\": " << memory.rss_bytes << ", \"rss_anon_bytes\": " << memory.rss_anon_bytes
+    << ", \"rss_file_bytes\": " << memory.rss_file_bytes << ", \"heap_in_use_bytes\": " << memory.heap_in_use_bytes
     << ", \"heap_free_bytes\": " << memory.heap_free_bytes
     << ", \"chunk_index_spill_bytes\": " << recorder.writer().chunk_index_bytes() << ", \"topics\": [";
   bool first = true;
@@ -162,10 +163,11 @@ int run(LoggerOptions o) {
       last_status = now;
       const auto m = logger::memory_use();
       spdlog::info(
-          "{} samples, {:.1f} MB written, RSS {:.2f} MB (peak {:.2f}), heap in use {:.2f} MB, heap free {:.2f} MB, "
-          "chunk index spilled {:.1f} kB, trimmed {:.2f} MB",
+          "{} samples, {:.1f} MB written, RSS {:.2f} MB (peak {:.2f}; anonymous {:.2f}, file-backed {:.2f}), heap in "
+          "use {:.2f} MB, heap free {:.2f} MB, chunk index spilled {:.1f} kB, trimmed {:.2f} MB",
           recorder.total_samples(), static_cast<double>(recorder.writer().bytes_written()) / 1e6,
           static_cast<double>(m.rss_bytes) / 1e6, static_cast<double>(m.peak_rss_bytes) / 1e6,
+          static_cast<double>(m.rss_anon_bytes) / 1e6, static_cast<double>(m.rss_file_bytes) / 1e6,
           static_cast<double>(m.heap_in_use_bytes) / 1e6, static_cast<double>(m.heap_free_bytes) / 1e6,
           static_cast<double>(recorder.writer().chunk_index_bytes()) / 1e3, static_cast<double>(trimmed_bytes) / 1e6);
       trimmed_bytes = 0;

@@ -190,6 +190,8 @@ MemoryUse memory_use() {
     fields >> key >> kib;
     if (key == "VmHWM:") m.peak_rss_bytes = kib * 1024;
     if (key == "VmRSS:") m.rss_bytes = kib * 1024;
+    if (key == "RssAnon:") m.rss_anon_bytes = kib * 1024;
+    if (key == "RssFile:") m.rss_file_bytes = kib * 1024;
   }
   const struct mallinfo2 heap = ::mallinfo2();
   m.heap_in_use_bytes = heap.uordblks + heap.hblkhd;

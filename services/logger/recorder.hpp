@@ -100,6 +100,8 @@ class Recorder {
 struct MemoryUse {
   std::uint64_t peak_rss_bytes = 0;
   std::uint64_t rss_bytes = 0;
+  std::uint64_t rss_anon_bytes = 0;  ///< RssAnon: heap, stacks
+  std::uint64_t rss_file_bytes = 0;  ///< RssFile: executable and shared libraries' pages
   std::uint64_t heap_in_use_bytes = 0;  ///< uordblks + hblkhd (mmapped blocks)
   std::uint64_t heap_free_bytes = 0;    ///< fordblks: free in the arenas
   std::uint64_t heap_arenas_bytes = 0;  ///< arena: sbrk'd + mmapped arena memory

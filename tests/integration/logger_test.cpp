@@ -1,9 +1,12 @@
 // trustfly-logger against real processes: it records a three-service lockstep run
 // completely (the recorded true states equal the embedded run's bit for bit), finalises
-// a valid file on SIGTERM, and leaves a recoverable one when killed.
+// a valid file on SIGTERM, and leaves a recoverable one when killed (with its scenario
+// metadata, which the recovered file's report uses).
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 #include <thread>
@@ -183,9 +186,15 @@ TEST(Logger, AKilledLoggerLeavesAFileThatRecoverRepairs) {
   const auto domain = tf::testing::test_domain_id(23);
   const auto file = temp_path("killed.mcap");
   const auto repaired = temp_path("killed.recovered.mcap");
+  const auto report_dir = temp_path("killed.report");
+  const std::string scenario = source_path("configs/scenarios/hover.yaml");
   tf::dds::Participant participant({domain, {}});
-  ChildProcess logger(logger_command(
-      file, domain, {"--stop-on", "", "--include", "trustfly/state/true", "--chunk-size", "4096", "--flush-interval", "0.2"}));
+  // --scenario/--seed as trustfly up passes them: the file starts with the trustfly_run
+  // Metadata record, which the recovered file must keep (report and analyze rebuild the
+  // run from it).
+  ChildProcess logger(logger_command(file, domain,
+                                     {"--stop-on", "", "--include", "trustfly/state/true", "--chunk-size", "4096",
+                                      "--flush-interval", "0.2", "--scenario", scenario, "--seed", "5"}));
   tf::dds::Writer<trustfly_VehicleState> writer(participant, tf::dds::topic_spec("state_true"), keep_all());
   ASSERT_TRUE(writer.wait_for_readers(1, 30s));
   std::mt19937_64 rng(11);
@@ -201,9 +210,10 @@ TEST(Logger, AKilledLoggerLeavesAFileThatRecoverRepairs) {
   ASSERT_EQ(logger.wait(30s), 128 + SIGKILL);
 
   EXPECT_THROW(tf::mcap::Reader r(file), tf::mcap::FormatError);
-  const std::string out = run_capture(binary_path("services/trustfly/trustfly") + " log recover " + file.string() +
-                                      " --out " + repaired.string());
+  const std::string trustfly = binary_path("services/trustfly/trustfly");
+  const std::string out = run_capture(trustfly + " log recover " + file.string() + " --out " + repaired.string());
   EXPECT_NE(out.find("valid, 2000 messages"), std::string::npos) << out;
+  EXPECT_NE(out.find("carried over 1 metadata record(s)"), std::string::npos) << out;
   tf::mcap::Reader reader(repaired);
   std::size_t i = 0;
   reader.for_each_message([&](const tf::mcap::Channel&, const tf::mcap::MessageView& m) {
@@ -213,6 +223,27 @@ TEST(Logger, AKilledLoggerLeavesAFileThatRecoverRepairs) {
     ++i;
   });
   EXPECT_EQ(i, sent.size());
+  const auto metadata = reader.metadata();
+  ASSERT_EQ(metadata.size(), 1u);
+  EXPECT_EQ(metadata[0].name, "trustfly_run");
+  EXPECT_EQ(metadata[0].metadata.at("scenario_name"), "hover");
+  EXPECT_EQ(metadata[0].metadata.at("seed"), "5");
+  std::ifstream scenario_in(scenario);
+  const std::string scenario_text((std::istreambuf_iterator<char>(scenario_in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(metadata[0].metadata.at("scenario_yaml"), scenario_text);
+
+  // The report of the recovered file runs on the recorded scenario (a copy of its YAML
+  // under scenario/, the scenario's name in the table), not on values guessed from the log.
+  const std::string report =
+      run_capture(trustfly + " report " + repaired.string() + " --out " + report_dir.string() + " 2>&1; echo exit=$?");
+  EXPECT_NE(report.find("exit=0"), std::string::npos) << report;
+  std::ifstream copy(report_dir / "scenario" / "configs" / "scenarios" / "scenario.yaml");
+  const std::string copied((std::istreambuf_iterator<char>(copy)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(copied, scenario_text);
+  std::ifstream summary_in(report_dir / "summary.txt");
+  const std::string summary((std::istreambuf_iterator<char>(summary_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("hover"), std::string::npos) << summary;
   std::filesystem::remove(file);
   std::filesystem::remove(repaired);
+  std::filesystem::remove_all(report_dir);
 }

@@ -1,11 +1,12 @@
 // libs/plot: tables resolve columns by name and write exact CSV; scripts carry every
 // series with its columns; bad figures are refused naming the field; gnuplot renders a
-// PNG whose header and size are those asked for.
+// PNG whose header and size are those asked for; the key never covers the data.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <cmath>
 #include <sstream>
 
@@ -134,6 +135,62 @@ TEST(PlotRender, GnuplotWritesAPngOfTheRequestedSize) {
   bad.panels[0].series[0].style = "nosuchstyle";
   EXPECT_THROW(render(bad, dir / "bad.png", png_terminal()), std::runtime_error);
   std::filesystem::remove_all(dir);
+}
+
+// The report's Fig. 5.4 panel (esn_prediction.png) showed its lines broken from ~15 s on
+// in f_a north/east: both series run along the top of the range there, where the
+// opaque key box sat and painted over them. The key must cover nothing: the figure must
+// come out the same, pixel for pixel, when the key is drawn without its opaque box.
+TEST(PlotRender, TheKeyHidesNoPartOfTheData) {
+  if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot (gnuplot-nox) not installed";
+  const auto dir = temp_dir();
+  // Like f_a north of a learning run: a start-up transient from -1, then ~5 N to the end.
+  Table t({"time_s", "label", "pred"});
+  for (int i = 0; i < 1000; ++i) {
+    const double time_s = 0.02 * i;
+    const double settle = 1.0 - std::exp(-time_s / 0.1);
+    t.add_row({time_s, 5.0 + 0.02 * std::sin(time_s), -1.0 + 6.0 * settle + 0.03 * std::cos(3.0 * time_s)});
+  }
+  t.write_csv(dir / "t.csv");
+  Figure f;
+  f.title = "ESN prediction against the label";
+  f.width_px = 1000;
+  f.height_px = 500;
+  for (int k = 0; k < 2; ++k) {
+    Panel p;
+    p.x_label = "time [s]";
+    p.y_label = "f_a north [N]";
+    p.series = {Series::of(t, dir / "t.csv", "time_s", "label", "label"),
+                Series::of(t, dir / "t.csv", "time_s", "pred", "ESN prediction")};
+    p.series[1].dashed = true;
+    f.panels.push_back(p);
+  }
+  const std::string terminal = png_terminal();
+  render(f, dir / "as_is.png", terminal);
+  // The same script with every key drawn without a box fill ("noopaque" wins over an
+  // earlier "opaque" on the same line).
+  std::istringstream script(gnuplot_script(f, dir / "no_fill.png", terminal));
+  std::ostringstream variant;
+  std::size_t keys = 0;
+  for (std::string line; std::getline(script, line);) {
+    if (line.rfind("set key", 0) == 0) {
+      line += " noopaque";
+      ++keys;
+    }
+    variant << line << "\n";
+  }
+  ASSERT_EQ(keys, 2u) << "each panel sets its key";
+  std::ofstream(dir / "no_fill.gp") << variant.str();
+  ASSERT_EQ(std::system(("gnuplot '" + (dir / "no_fill.gp").string() + "'").c_str()), 0);
+  auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string a = bytes(dir / "as_is.png"), b = bytes(dir / "no_fill.png");
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "the key's box paints over part of the plot (compare " << (dir / "as_is.png") << " and "
+                      << (dir / "no_fill.png") << ")";
+  if (a == b) std::filesystem::remove_all(dir);
 }
 
 }  // namespace

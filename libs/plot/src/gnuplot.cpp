@@ -42,7 +42,11 @@ Captured run(const std::string& command) {
 
 void panel_script(std::ostringstream& out, const Panel& p) {
   // Every panel starts from gnuplot's defaults (reset keeps terminal, output and multiplot).
-  out << "reset\nset datafile separator ','\nset datafile columnheaders\nset grid\nset key top right opaque\n";
+  // The key goes below the panel, outside the data: an opaque key inside (top right)
+  // painted over the series running there (Fig. 5.4's f_a north/east from ~15 s on).
+  // Below rather than beside keeps the stacked panels' time axes the same width; one
+  // line of extra height keeps it off the x label.
+  out << "reset\nset datafile separator ','\nset datafile columnheaders\nset grid\nset key below horizontal height 1\n";
   if (!p.title.empty()) out << "set title " << quoted(p.title) << "\n";
   if (!p.x_label.empty()) out << "set xlabel " << quoted(p.x_label) << "\n";
   if (!p.y_label.empty()) out << "set ylabel " << quoted(p.y_label) << "\n";
