@@ -182,6 +182,47 @@ TEST(Logger, SigtermFinalisesAValidFileWithEverySample) {
   std::filesystem::remove(file);
 }
 
+// The per-writer step tracking is bounded (kMaxTrackedWriters = 256 per topic): with
+// 260 short-lived writers, the 5 heard least recently are forgotten, while a writer
+// heard all along is still tracked, so its one skipped step still counts as a gap.
+TEST(Logger, StepTrackingForgetsTheWritersHeardLeastRecently) {
+  const auto domain = tf::testing::test_domain_id(24);
+  const auto file = temp_path("writers.mcap");
+  const auto stats = temp_path("writers.json");
+  tf::dds::Participant participant({domain, {}});
+  ChildProcess logger(logger_command(
+      file, domain, {"--stop-on", "", "--include", "trustfly/state/true", "--stats", stats.string()}));
+  tf::dds::Writer<trustfly_VehicleState> steady(participant, tf::dds::topic_spec("state_true"), keep_all());
+  ASSERT_TRUE(steady.wait_for_readers(1, 30s));
+  std::mt19937_64 rng(24);
+  std::uint64_t steady_step = 0;
+  steady.write(seeded_state(steady_step++, rng));
+  for (int w = 0; w < 260; ++w) {
+    tf::dds::Writer<trustfly_VehicleState> brief(participant, tf::dds::topic_spec("state_true"), keep_all());
+    ASSERT_TRUE(brief.wait_for_readers(1, 30s)) << "writer " << w;
+    brief.write(seeded_state(100, rng));
+    brief.write(seeded_state(101, rng));
+    ASSERT_EQ(dds_wait_for_acks(brief.handle(), DDS_SECS(30)), DDS_RETCODE_OK);
+    steady.write(seeded_state(steady_step++, rng));
+  }
+  ++steady_step;  // one step the steady writer skips
+  steady.write(seeded_state(steady_step, rng));
+  ASSERT_EQ(dds_wait_for_acks(steady.handle(), DDS_SECS(30)), DDS_RETCODE_OK);
+  ::kill(logger.pid(), SIGTERM);
+  ASSERT_EQ(logger.wait(30s), 0);
+  const std::string text = run_capture("cat " + stats.string());
+  const auto topic = text.find("{\"topic\": \"trustfly/state/true\"");
+  ASSERT_NE(topic, std::string::npos) << text;
+  const std::string entry = text.substr(topic, text.find('}', topic) - topic);
+  EXPECT_NE(entry.find("\"samples\": " + std::to_string(1 + 260 * 3 + 1)), std::string::npos) << entry;
+  EXPECT_NE(entry.find("\"writers\": 261"), std::string::npos) << entry;
+  EXPECT_NE(entry.find("\"writers_forgotten\": 5"), std::string::npos) << entry;
+  EXPECT_NE(entry.find("\"gaps\": 1,"), std::string::npos) << entry;
+  EXPECT_NE(entry.find("\"missing_steps\": 1,"), std::string::npos) << entry;
+  std::filesystem::remove(file);
+  std::filesystem::remove(stats);
+}
+
 TEST(Logger, AKilledLoggerLeavesAFileThatRecoverRepairs) {
   const auto domain = tf::testing::test_domain_id(23);
   const auto file = temp_path("killed.mcap");
