@@ -9,7 +9,8 @@
 //      from /proc/<pid>/status by this process) and the growth rate from the first
 //      sample after the warm-up to the last, in MB per hour.
 // Usage: bench_logger [--seconds S] [--rate N] [--paced-seconds S] [--dir DIR]
-//                     [--rss-interval S] [--logger EXE] [--logger-log FILE]
+//                     [--rss-interval S] [--logger EXE] [--logger-log FILE] [--domain N]
+// The default domain is 201..230 (by pid), away from the tests' and other benchmarks'.
 // --logger-log keeps the logger's own output (its memory lines: heap in use / free,
 // chunk index spill) in FILE instead of dropping its info lines.
 #include <fcntl.h>
@@ -244,6 +245,7 @@ std::uint64_t json_sum(const std::string& json, const std::string& key) {
 int main(int argc, char** argv) {
   if (argc >= 4 && std::string(argv[1]) == "sink") return run_sink(static_cast<std::uint32_t>(std::stoul(argv[2])), argv[3]);
   double seconds = 3.0, rate = 10000.0, paced_seconds = 10.0, rss_interval_s = 0.0;
+  std::uint32_t domain = 0;
   std::string logger_exe = TRUSTFLY_LOGGER_EXE, logger_log;
   std::filesystem::path dir = std::filesystem::temp_directory_path();
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -253,16 +255,20 @@ int main(int argc, char** argv) {
     else if (a == "--paced-seconds") paced_seconds = std::stod(argv[i + 1]);
     else if (a == "--dir") dir = argv[i + 1];
     else if (a == "--rss-interval") rss_interval_s = std::stod(argv[i + 1]);
+    else if (a == "--domain") domain = static_cast<std::uint32_t>(std::stoul(argv[i + 1]));
     else if (a == "--logger") logger_exe = argv[i + 1];
     else if (a == "--logger-log") logger_log = argv[i + 1];
     else {
       std::fprintf(stderr,
                    "usage: bench_logger [--seconds S] [--rate N] [--paced-seconds S] [--dir DIR] [--rss-interval S] "
-                   "[--logger EXE] [--logger-log FILE]\n");
+                   "[--logger EXE] [--logger-log FILE] [--domain N]\n");
       return 2;
     }
   }
-  const std::uint32_t domain = 150 + static_cast<std::uint32_t>(::getpid() % 50);
+  // Above the ids the tests (tests/support: 1..200) and the other benchmarks (100..199)
+  // pick from: a test that happens to share the domain would be recorded too (its
+  // samples counted, its participants in the logger's memory).
+  if (domain == 0) domain = 201 + static_cast<std::uint32_t>(::getpid() % 30);
   const std::string self = std::filesystem::canonical("/proc/self/exe").string();
   tfd::Participant participant({domain, {}});
   Publisher pub(participant);
@@ -313,6 +319,12 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(r.samples), static_cast<unsigned long long>(bench_recorded),
                 static_cast<double>(json_number(json, "peak_rss_bytes")) / 1e6,
                 bench_recorded == r.samples ? "" : "  LOSS");
+    // One writer per benchmark topic (the per-step topics are the ones whose writers the
+    // logger counts), else someone else's samples were recorded too.
+    const std::uint64_t writers = json_sum(json, "writers");
+    if (writers > std::size(kTopics))
+      std::printf("  FOREIGN WRITERS: the logger heard %llu writers, expected %zu: the counts are not this run's\n",
+                  static_cast<unsigned long long>(writers), std::size(kTopics));
     std::printf("  logger: gaps %llu, lost by DDS %llu, RSS at stop %.2f MB, heap in use %.2f MB, heap free %.2f MB, "
                 "chunk index spilled %.1f kB, file %.1f MB\n",
                 static_cast<unsigned long long>(json_sum(json, "gaps")),
