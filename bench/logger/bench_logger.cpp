@@ -10,7 +10,8 @@
 //      sample after the warm-up to the last, in MB per hour.
 // Usage: bench_logger [--seconds S] [--rate N] [--paced-seconds S] [--dir DIR]
 //                     [--rss-interval S] [--logger EXE] [--logger-log FILE] [--domain N]
-// The default domain is 201..230 (by pid), away from the tests' and other benchmarks'.
+// The default domain is 201..230 (by pid), away from the tests' and other benchmarks';
+// all three processes also carry a discovery tag of their own (isolated_config).
 // --logger-log keeps the logger's own output (its memory lines: heap in use / free,
 // chunk index spill) in FILE instead of dropping its info lines.
 #include <fcntl.h>
@@ -135,11 +136,26 @@ int stop_and_wait(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-int run_sink(std::uint32_t domain, const std::string& count_file) {
+/// The built-in loopback configuration with a discovery tag of its own: participants
+/// with another tag (or none) never discover these, whatever domain they use, so no
+/// test or other benchmark running meanwhile is recorded into the measurement.
+std::string isolated_config(const std::string& tag) {
+  std::string xml = tfd::builtin_loopback_config();
+  const std::string discovery = "<Discovery>";
+  const auto at = xml.find(discovery);
+  if (at == std::string::npos) {
+    std::fprintf(stderr, "bench_logger: the built-in Cyclone configuration has no <Discovery> element\n");
+    std::exit(1);
+  }
+  xml.insert(at + discovery.size(), "<Tag>" + tag + "</Tag>");
+  return xml;
+}
+
+int run_sink(std::uint32_t domain, const std::string& config, const std::string& count_file) {
   struct sigaction action {};
   action.sa_handler = [](int) { g_stop.store(true); };
   sigaction(SIGTERM, &action, nullptr);
-  tfd::Participant participant({domain, {}});
+  tfd::Participant participant({domain, config});
   std::vector<std::unique_ptr<tfd::RawReader>> readers;
   for (const char* id : kTopics) readers.push_back(std::make_unique<tfd::RawReader>(participant, tfd::topic_spec(id), keep_all()));
   std::uint64_t count = 0, bytes = 0;
@@ -243,7 +259,8 @@ std::uint64_t json_sum(const std::string& json, const std::string& key) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 4 && std::string(argv[1]) == "sink") return run_sink(static_cast<std::uint32_t>(std::stoul(argv[2])), argv[3]);
+  if (argc >= 5 && std::string(argv[1]) == "sink")
+    return run_sink(static_cast<std::uint32_t>(std::stoul(argv[2])), argv[3], argv[4]);
   double seconds = 3.0, rate = 10000.0, paced_seconds = 10.0, rss_interval_s = 0.0;
   std::uint32_t domain = 0;
   std::string logger_exe = TRUSTFLY_LOGGER_EXE, logger_log;
@@ -270,13 +287,14 @@ int main(int argc, char** argv) {
   // samples counted, its participants in the logger's memory).
   if (domain == 0) domain = 201 + static_cast<std::uint32_t>(::getpid() % 30);
   const std::string self = std::filesystem::canonical("/proc/self/exe").string();
-  tfd::Participant participant({domain, {}});
+  const std::string config = isolated_config("bench-logger-" + std::to_string(::getpid()));
+  tfd::Participant participant({domain, config});
   Publisher pub(participant);
   std::printf("%-34s %12s %10s %10s %10s %12s\n", "phase", "samples/s", "MB/s", "published", "recorded", "peak RSS MB");
 
   {  // 1. raw DDS
     const auto counts = dir / ("bench-logger-sink-" + std::to_string(::getpid()));
-    const pid_t sink = spawn({self, "sink", std::to_string(domain), counts.string()});
+    const pid_t sink = spawn({self, "sink", std::to_string(domain), config, counts.string()});
     if (!pub.wait_for_reader()) return 1;
     const auto r = pub.publish(seconds, 0);
     stop_and_wait(sink);
@@ -294,7 +312,8 @@ int main(int argc, char** argv) {
     const auto stats = dir / ("bench-logger-" + std::to_string(::getpid()) + ".json");
     const bool keep_log = sample_rss && !logger_log.empty();
     const std::string status_every = std::to_string(rss_interval_s > 0 ? rss_interval_s : 60.0);
-    const pid_t logger = spawn({logger_exe, "--out", file.string(), "--domain", std::to_string(domain), "--stop-on", "",
+    const pid_t logger = spawn({logger_exe, "--out", file.string(), "--domain", std::to_string(domain), "--dds-config",
+                                config, "--stop-on", "",
                                 "--log-level", keep_log ? "info" : "warn", "--status-interval", status_every,
                                 "--stats", stats.string()},
                                keep_log ? logger_log : "");
