@@ -214,7 +214,13 @@ TEST(Logger, StepTrackingForgetsTheWritersHeardLeastRecently) {
   const auto topic = text.find("{\"topic\": \"trustfly/state/true\"");
   ASSERT_NE(topic, std::string::npos) << text;
   const std::string entry = text.substr(topic, text.find('}', topic) - topic);
-  EXPECT_NE(entry.find("\"samples\": " + std::to_string(1 + 260 * 3 + 1)), std::string::npos) << entry;
+  // Every sample is recorded or counted lost (churning 260 writers under load, DDS may
+  // report a few lost to the logger's reader): none goes missing silently.
+  auto count_of = [&](const std::string& key) {
+    const auto at = entry.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1L : std::stol(entry.substr(at + key.size() + 4));
+  };
+  EXPECT_EQ(count_of("samples") + count_of("lost_by_dds"), 1 + 260 * 3 + 1) << entry;
   EXPECT_NE(entry.find("\"writers\": 261"), std::string::npos) << entry;
   EXPECT_NE(entry.find("\"writers_forgotten\": 5"), std::string::npos) << entry;
   EXPECT_NE(entry.find("\"gaps\": 1,"), std::string::npos) << entry;
