@@ -20,6 +20,7 @@
 #include "report_html.hpp"
 #include "tf/plot/gnuplot.hpp"
 #include "tf/service/run_log_reader.hpp"
+#include "tf/sim/span_metrics.hpp"
 #include "tf/sim/summary.hpp"
 
 namespace tf::cli {
@@ -67,7 +68,13 @@ int run(const ReportOptions& o) {
   result.metrics = sim::tracking_metrics(result.rows);
   // wall_time_s stays 0: a log does not say how fast the run was flown ("x real" 0).
   const std::vector<sim::ControllerSummary> summaries{sim::summarize(spec, controller, {result})};
-  const std::string table = sim::format_table(spec, summaries);
+  // The scenario's spans (5.6.4: in and out of the FNN's training distribution) as
+  // `trustfly sim` prints them, below the table; the plots shade the same spans.
+  const std::string table =
+      sim::format_table(spec, summaries) +
+      (spec.report_spans.empty()
+           ? ""
+           : sim::format_span_table(spec.report_spans, {sim::span_mae(spec.report_spans, controller, {result})}));
   const std::string json = sim::format_json(summaries);
   write_text(out_dir / "summary.txt", table);
   write_text(out_dir / "summary.json", json);

@@ -335,6 +335,23 @@ Eigen::Matrix3d true_inertia_kgm2(const sim::ScenarioSpec& scenario, double time
   return J;
 }
 
+// The scenario's report_spans (e.g. 5.6.4's FNN training span and the in- and
+// out-of-distribution parts of its test period) shaded on every plot over time, as
+// Fig. 5.6 marks them. A span that holds another ("whole test period") is left to the
+// table: shading it too would cover its parts twice.
+void mark_report_spans(const std::vector<sim::ReportSpan>& spans, ReportPlan& plan) {
+  std::vector<plot::Band> bands;
+  for (const auto& s : spans) {
+    const bool holds_another = std::any_of(spans.begin(), spans.end(), [&](const sim::ReportSpan& o) {
+      return &o != &s && o.from_s >= s.from_s && o.to_s <= s.to_s && (o.from_s > s.from_s || o.to_s < s.to_s);
+    });
+    if (!holds_another) bands.push_back({s.from_s, s.to_s, s.label});
+  }
+  for (auto& f : plan.figures)
+    for (auto& panel : f.figure.panels)
+      if (!panel.three_d && panel.x_label.rfind("time", 0) == 0) panel.bands = bands;
+}
+
 ReportPlan plan_report(const service::LoggedRun& run, const std::optional<esn::EspReport>& esp_report,
                        const std::string& esp_why_not, const sim::ScenarioSpec* scenario, const fs::path& out_dir) {
   ReportPlan plan;
@@ -344,6 +361,7 @@ ReportPlan plan_report(const service::LoggedRun& run, const std::optional<esn::E
   estimates(run, scenario, out_dir, plan);
   disturbance(run, out_dir, plan);
   esp(esp_report, esp_why_not, out_dir, plan);
+  if (scenario) mark_report_spans(scenario->report_spans, plan);
   return plan;
 }
 

@@ -102,6 +102,31 @@ TEST(PlotScript, BadFiguresNameTheField) {
   EXPECT_THROW(f.validate(), std::invalid_argument);
 }
 
+TEST(PlotScript, BandsShadeTheirSpanBehindTheDataAndAreChecked) {
+  Figure f;
+  f.title = "bands";
+  Panel p;
+  p.series.push_back({"y", "data.csv", 1, 2});
+  p.bands = {{0.0, 28.0, "training"}, {31.0, 39.0, "out-of-distribution"}};
+  f.panels.push_back(p);
+  const std::string script = gnuplot_script(f, "out.png");
+  EXPECT_NE(script.find("set object 1 rect from 0, graph 0 to 28, graph 1 behind"), std::string::npos) << script;
+  EXPECT_NE(script.find("set object 2 rect from 31, graph 0 to 39, graph 1 behind"), std::string::npos) << script;
+  EXPECT_NE(script.find("set label 2 'out-of-distribution' at 35, graph 0.89 center front"), std::string::npos);
+  // Each panel starts from `reset`, so a band does not leak into the next panel.
+  f.panels.push_back(f.panels.front());
+  f.panels.back().bands.clear();
+  const std::string two = gnuplot_script(f, "out.png");
+  EXPECT_LT(two.rfind("set object"), two.rfind("reset"));
+  f.panels.back().bands = {{5.0, 5.0, "empty"}};
+  try {
+    f.validate();
+    FAIL() << "an empty band was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("band 'empty': expected finite from_x < to_x"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PlotRender, GnuplotWritesAPngOfTheRequestedSize) {
   if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot (gnuplot-nox) not installed";
   const auto dir = temp_dir();

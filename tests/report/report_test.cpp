@@ -118,6 +118,39 @@ TEST(Report, ANominalRunSkipsTheEsnPlotsWithANote) {
   std::filesystem::remove_all(r.report_dir);
 }
 
+TEST(Report, ScenarioSpansAreTabulatedAndShadedOnThePlotsOverTime) {
+  // 5.6.4 names the FNN's training span and the in- and out-of-distribution parts of its
+  // test period (report_spans): the report's table has their MAE as `trustfly sim`
+  // prints it, and every plot over time shades the spans that hold no other span.
+  const auto run_dir = test_dir("spans-run");
+  const auto report_dir = test_dir("spans-report");
+  const auto sim = run_command(trustfly() + " sim " + source_path("configs/scenarios/thesis-5.6.4.yaml") +
+                               " --controller nominal --seeds 1 --duration 40 --out " + run_dir.string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const auto r = run_command(trustfly() + " report " + (run_dir / "run.mcap").string() + " --out " +
+                             report_dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto sim_spans = sim.output.find("test, out-of-distribution");
+  ASSERT_NE(sim_spans, std::string::npos) << sim.output;
+  const auto line_of = [](const std::string& text, std::size_t at) {
+    const auto from = text.rfind('\n', at) + 1;
+    return text.substr(from, text.find('\n', at) - from);
+  };
+  const auto report_spans = r.output.find("test, out-of-distribution");
+  ASSERT_NE(report_spans, std::string::npos) << r.output;
+  EXPECT_EQ(line_of(r.output, report_spans), line_of(sim.output, sim_spans));
+  const std::string errors_script = read_file(report_dir / "position_error.gp");
+  EXPECT_NE(errors_script.find("set object 1 rect from 0, graph 0 to 28, graph 1 behind"), std::string::npos)
+      << errors_script;
+  EXPECT_NE(errors_script.find("set object 3 rect from 31, graph 0 to 39, graph 1 behind"), std::string::npos);
+  EXPECT_NE(errors_script.find("'test, out-of-distribution' at 35, graph 0.96"), std::string::npos);
+  EXPECT_EQ(errors_script.find("whole test period"), std::string::npos) << "the span holding the others is shaded";
+  // No band on the 3-D trajectory.
+  EXPECT_EQ(read_file(report_dir / "trajectory_3d.gp").find("set object"), std::string::npos);
+  std::filesystem::remove_all(run_dir);
+  std::filesystem::remove_all(report_dir);
+}
+
 TEST(Report, InertiaErrorFollowsTheScenarioSchedule) {
   // Helix (4.6.3): J jumps to diag(0.0030, 0.0037, 0.0051) at 10 s; the nominal law keeps
   // J_hat = 1e-4 diag(0.5829, 0.7169, 1), so |J_hat - J|_2 is 0 before and, both being

@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -57,6 +58,17 @@ void panel_script(std::ostringstream& out, const Panel& p) {
   if (p.three_d) out << "set ticslevel 0\n";
   // 5 % headroom above and below, so a constant series does not vanish into the border.
   if (!p.three_d) out << "set offsets 0, 0, graph 0.05, graph 0.05\n";
+  // Bands: light fills behind the data in alternating tints, their labels inside the top
+  // on two alternating lines (neighbouring short spans would print over each other).
+  static constexpr const char* kBandColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"};
+  for (std::size_t b = 0; b < p.bands.size(); ++b) {
+    const Band& band = p.bands[b];
+    out << "set object " << b + 1 << " rect from " << band.from_x << ", graph 0 to " << band.to_x
+        << ", graph 1 behind fillcolor rgb '" << kBandColours[b % 4] << "' fillstyle transparent solid 0.12 noborder\n";
+    if (!band.label.empty())
+      out << "set label " << b + 1 << " " << quoted(band.label) << " at " << 0.5 * (band.from_x + band.to_x)
+          << ", graph " << (b % 2 == 0 ? "0.96" : "0.89") << " center front font ',9'\n";
+  }
   out << (p.three_d ? "splot " : "plot ");
   for (std::size_t i = 0; i < p.series.size(); ++i) {
     const Series& s = p.series[i];
@@ -103,6 +115,12 @@ void Figure::validate() const {
                                     (p.three_d ? " and a 3-D panel needs z_column" : ""));
       if (s.style.empty() || s.style.find_first_of("\n;'") != std::string::npos)
         throw std::invalid_argument(where + ": series '" + s.title + "': style '" + s.style + "' is not a plot style");
+    }
+    for (const Band& b : p.bands) {
+      if (p.three_d) throw std::invalid_argument(where + ".bands: only 2-D panels take bands");
+      if (!std::isfinite(b.from_x) || !std::isfinite(b.to_x) || !(b.to_x > b.from_x))
+        throw std::invalid_argument(where + ": band '" + b.label + "': expected finite from_x < to_x, got " +
+                                    std::to_string(b.from_x) + " .. " + std::to_string(b.to_x));
     }
   }
 }

@@ -29,6 +29,14 @@ struct Series {
                     const std::string& y, const std::string& z, const std::string& title);
 };
 
+/// A shaded stretch of a 2-D panel's x axis, labelled at its top (e.g. the in- and
+/// out-of-distribution spans of a test period, Fig. 5.6), drawn behind the series.
+struct Band {
+  double from_x = 0.0;
+  double to_x = 0.0;
+  std::string label;
+};
+
 struct Panel {
   std::string title;
   std::string x_label;
@@ -41,6 +49,7 @@ struct Panel {
   bool reverse_y = false;
   bool reverse_z = false;
   std::vector<Series> series;
+  std::vector<Band> bands;  ///< 2-D panels only
 };
 
 struct Figure {
@@ -49,7 +58,8 @@ struct Figure {
   int height_px = 600;
   std::vector<Panel> panels;  ///< stacked top to bottom
   /// Throws std::invalid_argument naming the field (no panels, a panel without series,
-  /// a 3-D series without z, sizes outside 100..10000 px, bad columns).
+  /// a 3-D series without z, sizes outside 100..10000 px, bad columns, a band that is
+  /// empty, not finite or on a 3-D panel).
   void validate() const;
 };
 
