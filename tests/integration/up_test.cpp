@@ -291,6 +291,9 @@ TEST(Up, FrozenPlantMeansFailsafeThenTheLauncherKillsItAndFails) {
                     "  plant: {executable: trustfly-plant, cpu: [0], after: [disturbance], silence_timeout_s: 2}\n");
   auto up = run_to_files({trustfly(), "up", manifest.string(), "--duration", "600"}, s);
   ASSERT_TRUE(wait_for_text(s.dir / "err", "plant is running: the scenario started", *up)) << read_file(s.dir / "err");
+  // Pacing, not a threshold: the real-time plant says RUNNING at its first tick; let the
+  // controller fly on its states for a while before they stop.
+  std::this_thread::sleep_for(1s);
   const auto pids = started_pids(read_file(s.dir / "err"));
   ASSERT_EQ(pids.count("plant"), 1u) << read_file(s.dir / "err");
   ::kill(pids.at("plant"), SIGSTOP);
