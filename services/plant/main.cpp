@@ -8,7 +8,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -69,6 +71,44 @@ struct PlantEndpoints {
       require(Clock::now() < give_up,
               "the controller's reader of 'trustfly/state/measured' did not appear within the peer timeout");
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+
+  // Recorders (a logger) are not peers of the lockstep: nothing waits for them, and a
+  // lockstep run outruns the 64-state late-joiner history within milliseconds. So the
+  // plant can be told to wait for them too: every participant heard beating as one of
+  // `services` must read both state topics before state 0 goes out.
+  void wait_for_recorders(const dds::Participant& p, const std::vector<std::string>& services,
+                          nanoseconds timeout) {
+    if (services.empty()) return;
+    dds::QosOverrides keep_all;
+    keep_all.history_depth = 0;
+    keep_all.deadline = nanoseconds(0);
+    dds::Reader<trustfly_ServiceHeartbeat> beats(p, dds::topic_spec("heartbeat"), keep_all);
+    std::map<std::string, std::vector<dds_guid_t>> heard;  // service -> its participants
+    const auto give_up = Clock::now() + timeout;
+    for (;;) {
+      beats.take_each([&](const trustfly_ServiceHeartbeat& beat, const dds_sample_info_t& info) {
+        const std::string name = beat.service_name;
+        if (std::find(services.begin(), services.end(), name) == services.end()) return;
+        if (beat.state == trustfly_SERVICE_STATE_FINISHED || beat.state == trustfly_SERVICE_STATE_FAILED) return;
+        if (const auto guid = dds::publishing_participant(beats.handle(), info.publication_handle))
+          if (!dds::includes_all(heard[name], {*guid})) heard[name].push_back(*guid);
+      });
+      std::string missing;
+      for (const auto& name : services) {
+        const auto& who = heard[name];
+        if (who.empty()) {
+          missing = "no heartbeat of '" + name + "'";
+        } else if (!dds::includes_all(dds::matched_participants(truth.handle()), who) ||
+                   !dds::includes_all(dds::matched_participants(measured.handle()), who)) {
+          missing = "'" + name + "' does not read both 'trustfly/state/true' and 'trustfly/state/measured'";
+        }
+        if (!missing.empty()) break;
+      }
+      if (missing.empty()) return;
+      require(Clock::now() < give_up, "--wait-for-recorders: " + missing + " within the peer timeout");
+      beats.wait(std::chrono::milliseconds(5));
     }
   }
 
@@ -276,7 +316,8 @@ void run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEnd
   }
 }
 
-int run(const service::CommonOptions& common, const std::string& trace_path, const RealtimeOptions& options) {
+int run(const service::CommonOptions& common, const std::string& trace_path, const RealtimeOptions& options,
+        const std::vector<std::string>& recorders) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
   dds::Participant participant({common.domain_id, common.dds_config});
@@ -287,6 +328,7 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
   PlantEndpoints io(participant, service::stream_qos(common, spec));
   const auto timeout = duration_cast<nanoseconds>(std::chrono::duration<double>(spec.peer_timeout_s));
   io.wait_for_peers(timeout);
+  io.wait_for_recorders(participant, recorders, timeout);
   heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
 
   sim::PlantRole plant(spec, seed);
@@ -339,10 +381,15 @@ int main(int argc, char** argv) {
                  "real time: sleep until this long before each tick, then spin on the clock (0: sleep only)")
       ->check(CLI::Range(0.0, 500.0))
       ->capture_default_str();
+  std::vector<std::string> recorders;
+  app.add_option("--wait-for-recorders", recorders,
+                 "service names (e.g. logger) whose participants must read both state topics before state 0, "
+                 "so a recording holds the run from its first step")
+      ->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   RealtimeOptions options;
   options.busy_wait = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double, std::micro>(busy_wait_us));
   tf::core::init_logging("plant", common.log_level);
   tf::service::install_stop_handlers();
-  return tf::service::run_service("plant", [&] { return run(common, trace_path, options); });
+  return tf::service::run_service("plant", [&] { return run(common, trace_path, options, recorders); });
 }

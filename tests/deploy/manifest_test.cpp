@@ -1,6 +1,8 @@
 // Manifest loading and validation: every error names file:line and what was expected.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <map>
 #include <fstream>
@@ -113,6 +115,25 @@ TEST(Manifest, ServiceArgumentsCarryTheTopLevelOptions) {
                                           "lockstep",   "--seed",        "3",        "--duration", "0.1",
                                           "--log-level", "warn"};
   EXPECT_EQ(args, expected);
+}
+
+TEST(Manifest, PlantWaitsForALoggerOfEveryTopic) {
+  auto plant_args = [](const std::string& services) {
+    const Manifest m = load(kHead + "services:\n" + services);
+    return tf::deploy::service_arguments(m, m.services[*m.plant_index()]);
+  };
+  auto waits = [](const std::vector<std::string>& a) {
+    return std::find(a.begin(), a.end(), "--wait-for-recorders") != a.end();
+  };
+  EXPECT_FALSE(waits(plant_args("  - {executable: trustfly-plant}\n")));
+  EXPECT_TRUE(waits(plant_args("  - {executable: trustfly-plant}\n  - {executable: trustfly-logger}\n")));
+  // A logger of some topics may not read the states: the plant would wait in vain.
+  EXPECT_FALSE(waits(plant_args("  - {executable: trustfly-plant}\n"
+                                "  - {executable: trustfly-logger, args: [--include, command]}\n")));
+  // Named in the plant's own args: not added a second time.
+  const auto own = plant_args("  - {executable: trustfly-plant, args: [--wait-for-recorders, logger]}\n"
+                              "  - {executable: trustfly-logger}\n");
+  EXPECT_EQ(std::count(own.begin(), own.end(), "--wait-for-recorders"), 1);
 }
 
 TEST(ManifestValidation, UnknownTopLevelKeyNamesItsLineAndSuggests) {

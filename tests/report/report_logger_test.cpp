@@ -77,7 +77,9 @@ TEST(ReportOfLoggerFile, DistributedRunGivesTheEmbeddedMetrics) {
   ChildProcess disturbance(service("disturbance", "0", scenario, domain, duration));
   ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"controller", "disturbance"}, trustfly_SERVICE_STATE_READY, 60s));
   ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
-  ChildProcess plant(service("plant", "0", scenario, domain, duration));
+  auto plant_command = service("plant", "0", scenario, domain, duration);
+  plant_command.insert(plant_command.end(), {"--wait-for-recorders", "logger"});
+  ChildProcess plant(plant_command);
   ASSERT_EQ(plant.wait(120s), 0);
   ASSERT_EQ(controller.wait(30s), 0);
   ASSERT_EQ(disturbance.wait(30s), 0);
@@ -91,12 +93,13 @@ TEST(ReportOfLoggerFile, DistributedRunGivesTheEmbeddedMetrics) {
   const auto report = run_command(tf_cli + "report " + file.string() + " --json --out " + out.string());
   ASSERT_EQ(report.first, 0) << report.second;
 
-  // The logger may join after the plant's first states (volatile topics; the plant waits
-  // for its peers, not for recorders), so compare step by step on what was logged.
+  // The plant waited for the logger to read both state topics (--wait-for-recorders):
+  // every state is in the recording. (Without it a lockstep run outran the 64-state
+  // late-joiner history under load, and CI saw 75 of 101.)
   const Csv embedded = read_csv(embedded_dir / "nominal_seed1.csv");
   const Csv logged = read_csv(out / "trajectory.csv");
   ASSERT_EQ(embedded.rows.size(), 101u);
-  ASSERT_GE(logged.rows.size(), 95u) << "the logger missed more than a few states";
+  ASSERT_EQ(logged.rows.size(), embedded.rows.size()) << "the logger missed states";
   std::array<double, 3> abs_sum{};
   for (std::size_t i = 0; i < logged.rows.size(); ++i) {
     const auto k = static_cast<std::size_t>(logged.at(i, "step"));

@@ -33,6 +33,14 @@ std::vector<dds_guid_t> matched_participants(dds_entity_t endpoint) {
   return out;
 }
 
+std::optional<dds_guid_t> publishing_participant(dds_entity_t reader, dds_instance_handle_t publication_handle) {
+  dds_builtintopic_endpoint_t* data = dds_get_matched_publication_data(reader, publication_handle);
+  if (data == nullptr) return std::nullopt;
+  const dds_guid_t p = data->participant_key;
+  dds_builtintopic_free_endpoint(data);
+  return p;
+}
+
 bool includes_all(const std::vector<dds_guid_t>& present, const std::vector<dds_guid_t>& required) {
   return std::all_of(required.begin(), required.end(), [&](const dds_guid_t& r) {
     return std::any_of(present.begin(), present.end(), [&](const dds_guid_t& p) { return same(p, r); });

@@ -1,5 +1,6 @@
 #include "tf/deploy/manifest.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -51,6 +52,20 @@ std::string exact_number(double v) {
   out << v;
   return out.str();
 }
+
+bool has_arg(const std::vector<std::string>& args, const std::string& option) {
+  return std::any_of(args.begin(), args.end(),
+                     [&](const std::string& a) { return a == option || a.rfind(option + "=", 0) == 0; });
+}
+
+// A logger told to --include or --exclude topics may not read the states; the plant
+// would wait for it in vain, so only a logger of everything is waited for by default.
+bool records_every_topic(const Manifest& m) {
+  return std::any_of(m.services.begin(), m.services.end(), [](const ServiceSpec& s) {
+    return s.executable == kLoggerExecutable && !has_arg(s.args, "--include") && !has_arg(s.args, "--exclude");
+  });
+}
+
 }  // namespace
 
 std::vector<std::string> service_arguments(const Manifest& m, const ServiceSpec& s) {
@@ -62,6 +77,8 @@ std::vector<std::string> service_arguments(const Manifest& m, const ServiceSpec&
   if (!m.cyclonedds_config.empty()) a.insert(a.end(), {"--dds-config", "file://" + m.cyclonedds_config});
   for (const auto& c : s.config_files) a.insert(a.end(), {"--" + c.option, c.path});
   a.insert(a.end(), s.args.begin(), s.args.end());
+  if (s.executable == kPlantExecutable && records_every_topic(m) && !has_arg(s.args, "--wait-for-recorders"))
+    a.insert(a.end(), {"--wait-for-recorders", "logger"});  // the logger's heartbeat name
   return a;
 }
 

@@ -16,6 +16,7 @@ const std::vector<std::string>& known_executables();
 bool is_known_executable(std::string_view name);
 /// The executable that owns simulation time (its end is the end of the run).
 inline constexpr std::string_view kPlantExecutable = "trustfly-plant";
+inline constexpr std::string_view kLoggerExecutable = "trustfly-logger";
 
 /// The paths tried for `executable`, in order, given the launcher's own path:
 ///   1. <launcher dir>/<executable>                        (installed)

@@ -99,6 +99,9 @@ struct Manifest {
 /// The arguments the launcher passes to a service after its executable path: the common
 /// service options from the manifest's top level (--scenario, --domain, --mode, --seed,
 /// --duration, --peer-timeout, --dds-config), its config files, then its own `args`.
+/// A plant in a set with a logger that records every topic also gets
+/// `--wait-for-recorders logger` (unless its args name recorders themselves), so the
+/// recording holds the run from state 0.
 std::vector<std::string> service_arguments(const Manifest& manifest, const ServiceSpec& service);
 
 /// Options the launcher sets from the manifest's top level; a service's `args` may not.
