@@ -12,3 +12,10 @@ target_include_directories(trustfly_recording PUBLIC include)
 target_link_libraries(trustfly_recording PUBLIC trustfly::dds trustfly::bridge trustfly::sim trustfly::scenario trustfly::mcap trustfly::idl_text)
 trustfly_warnings(trustfly_recording)
 add_library(trustfly::recording ALIAS trustfly_recording)
+
+# The parse-and-run tail of the command-line executables' main() (trustfly, trustfly-pinn).
+add_library(trustfly_cli STATIC src/cli_main.cpp)
+target_include_directories(trustfly_cli PUBLIC include)
+target_link_libraries(trustfly_cli PUBLIC CLI11::CLI11)
+trustfly_warnings(trustfly_cli)
+add_library(trustfly::cli ALIAS trustfly_cli)

@@ -2,11 +2,9 @@
 // own executable so the `trustfly` command line does not link (and start) libtorch.
 // `trustfly model train --kind dnn|pinn ...` and `trustfly reproduce ...` exec this
 // binary, found beside `trustfly`, with the same arguments.
-#include <cstdio>
-#include <exception>
-
 #include "pinn_commands.hpp"
 #include "tf/core/version.hpp"
+#include "tf/service/cli_main.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"trustfly-pinn: thesis Ch. 3 DNN/PINN training and Table 3.3 (run by `trustfly model train --kind "
@@ -17,15 +15,5 @@ int main(int argc, char** argv) {
   tf::cli::Action action;
   tf::cli::register_model_train(app, action);
   tf::cli::register_reproduce(app, action);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
-    return action ? action() : 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "trustfly: error: %s\n", e.what());
-    return 1;
-  }
+  return tf::service::run_cli(app, argc, argv, action);
 }

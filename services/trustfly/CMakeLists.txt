@@ -17,3 +17,4 @@ target_link_libraries(trustfly PRIVATE trustfly::dataset)
 # trustfly model train --kind dnn|pinn, trustfly reproduce table-3.3 (Ch. 3): exec
 # trustfly-pinn (services/pinn), so trustfly does not link libtorch
 target_sources(trustfly PRIVATE cmd_reproduce.cpp pinn_exec.cpp)
+target_link_libraries(trustfly PRIVATE trustfly::cli)  # main(): parse and run (services/common)

@@ -1,11 +1,9 @@
 // trustfly: one command line for the whole stack. Services are their own executables;
 // this tool runs experiments and inspects the topic contract.
-#include <cstdio>
-#include <exception>
-
 #include "commands.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/version.hpp"
+#include "tf/service/cli_main.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"trustfly: a DDS-based distributed flight stack for quadrotors", "trustfly"};
@@ -28,16 +26,6 @@ int main(int argc, char** argv) {
   tf::cli::register_dataset(app, action);
   tf::cli::register_reproduce(app, action);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
-    tf::core::init_logging("trustfly", global.log_level);
-    return action ? action() : 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "trustfly: error: %s\n", e.what());
-    return 1;
-  }
+  return tf::service::run_cli(app, argc, argv, action,
+                              [&] { tf::core::init_logging("trustfly", global.log_level); });
 }
