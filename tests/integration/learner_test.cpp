@@ -103,27 +103,58 @@ struct StatusLog {
   std::size_t report_count = 0;
 };
 
+// Extra arguments per service of one flight (every service also gets kScenario, the
+// domain, the duration and the mode).
+struct ServiceArgs {
+  std::vector<std::string> learner, controller, plant;
+};
+
+// One four-process flight: the test's participant and status log first (so the keep-all
+// readers exist before any service publishes), then learner, controller and disturbance,
+// and the plant last (it starts the run). Plant and disturbance on core 0, controller and
+// learner on core 1. Destroyed in reverse order: a service still running is killed.
+struct Flight {
+  Flight(std::uint32_t domain, double duration_s, const std::string& mode, const ServiceArgs& args)
+      : participant({domain, {}}),
+        log(participant),
+        learner(service("learner", "1", domain, std::to_string(duration_s), mode, args.learner)),
+        controller(service("controller", "1", domain, std::to_string(duration_s), mode, args.controller)),
+        disturbance(service("disturbance", "0", domain, std::to_string(duration_s), mode)),
+        plant(service("plant", "0", domain, std::to_string(duration_s), mode, args.plant)) {}
+
+  // Reads statuses while the plant flies (keep-all readers must not fall too far behind),
+  // for at most `give_up`; the caller then checks the plant's exit.
+  void pump_while_the_plant_runs(std::chrono::seconds give_up) {
+    const auto until = std::chrono::steady_clock::now() + give_up;
+    while (!plant.wait(0ms) && std::chrono::steady_clock::now() < until) log.pump_for(50ms);
+  }
+
+  // Every service exits with 0 (the plant within `plant_timeout`, the others 30 s after
+  // it), then the last statuses are read.
+  void expect_all_exit_cleanly(std::chrono::seconds plant_timeout) {
+    ASSERT_EQ(plant.wait(plant_timeout), 0);
+    ASSERT_EQ(controller.wait(30s), 0);
+    ASSERT_EQ(learner.wait(30s), 0);
+    ASSERT_EQ(disturbance.wait(30s), 0);
+    log.pump_for(300ms);
+  }
+
+  tf::dds::Participant participant;
+  StatusLog log;
+  ChildProcess learner, controller, disturbance, plant;
+};
+
 }  // namespace
 
 TEST(Learner, SynchronousLockstepRunEqualsTheEmbeddedOneBitForBit) {
   const double duration_s = 4.0;
   const auto domain = tf::testing::test_domain_id(31);
-  const std::string duration = std::to_string(duration_s);
   const std::string trace = (std::filesystem::temp_directory_path() /
                              ("tf-learner-sync-" + std::to_string(::getpid()) + ".trace"))
                                 .string();
-  tf::dds::Participant participant({domain, {}});
-  StatusLog log(participant);
-  ChildProcess learner(service("learner", "1", domain, duration, "lockstep"));
-  ChildProcess controller(
-      service("controller", "1", domain, duration, "lockstep", {"--controller", "esn", "--learner", "sync"}));
-  ChildProcess disturbance(service("disturbance", "0", domain, duration, "lockstep"));
-  ChildProcess plant(service("plant", "0", domain, duration, "lockstep", {"--trace", trace}));
-  ASSERT_EQ(plant.wait(180s), 0);
-  ASSERT_EQ(controller.wait(30s), 0);
-  ASSERT_EQ(learner.wait(30s), 0);
-  ASSERT_EQ(disturbance.wait(30s), 0);
-  log.pump_for(300ms);
+  Flight flight(domain, duration_s, "lockstep", {{}, {"--controller", "esn", "--learner", "sync"}, {"--trace", trace}});
+  ASSERT_NO_FATAL_FAILURE(flight.expect_all_exit_cleanly(180s));
+  const StatusLog& log = flight.log;
 
   const auto spec = scenario(duration_s);
   const auto embedded = tf::sim::run_embedded(spec, "esn", spec.seed);
@@ -155,21 +186,11 @@ TEST(Learner, AsynchronousLockstepRunAppliesTheLearnersSnapshotsAndCompensates) 
   // staleness limit (5 steps) bounds what is applied.
   const double duration_s = 20.0;
   const auto domain = tf::testing::test_domain_id(35);
-  const std::string duration = std::to_string(duration_s);
-  tf::dds::Participant participant({domain, {}});
-  StatusLog log(participant);
-  ChildProcess learner(service("learner", "1", domain, duration, "lockstep", {"--snapshot-interval", "2"}));
-  ChildProcess controller(
-      service("controller", "1", domain, duration, "lockstep", {"--controller", "esn", "--learner", "async"}));
-  ChildProcess disturbance(service("disturbance", "0", domain, duration, "lockstep"));
-  ChildProcess plant(service("plant", "0", domain, duration, "lockstep"));
-  const auto until = std::chrono::steady_clock::now() + 120s;
-  while (!plant.wait(0ms) && std::chrono::steady_clock::now() < until) log.pump_for(50ms);
-  ASSERT_EQ(plant.wait(60s), 0);
-  ASSERT_EQ(controller.wait(30s), 0);
-  ASSERT_EQ(learner.wait(30s), 0);
-  ASSERT_EQ(disturbance.wait(30s), 0);
-  log.pump_for(300ms);
+  Flight flight(domain, duration_s, "lockstep",
+                {{"--snapshot-interval", "2"}, {"--controller", "esn", "--learner", "async"}, {}});
+  flight.pump_while_the_plant_runs(120s);
+  ASSERT_NO_FATAL_FAILURE(flight.expect_all_exit_cleanly(60s));
+  const StatusLog& log = flight.log;
 
   const auto spec = scenario(duration_s);
   // The status reader is keep-all, but the controller may publish its first statuses
@@ -207,20 +228,10 @@ TEST(Learner, AsynchronousRealTimeRunCompensatesFarBetterThanNominal) {
   // asynchronous learner, so there its lag (and staleness) depends on the machine's load.
   const double duration_s = 8.0;
   const auto domain = tf::testing::test_domain_id(32);
-  const std::string duration = std::to_string(duration_s);
-  tf::dds::Participant participant({domain, {}});
-  StatusLog log(participant);
-  ChildProcess learner(service("learner", "1", domain, duration, "realtime"));
-  ChildProcess controller(service("controller", "1", domain, duration, "realtime", {"--controller", "esn"}));
-  ChildProcess disturbance(service("disturbance", "0", domain, duration, "realtime"));
-  ChildProcess plant(service("plant", "0", domain, duration, "realtime"));
-  const auto until = std::chrono::steady_clock::now() + 60s;
-  while (!plant.wait(0ms) && std::chrono::steady_clock::now() < until) log.pump_for(50ms);
-  ASSERT_EQ(plant.wait(60s), 0);
-  ASSERT_EQ(controller.wait(30s), 0);
-  ASSERT_EQ(learner.wait(30s), 0);
-  ASSERT_EQ(disturbance.wait(30s), 0);
-  log.pump_for(300ms);
+  Flight flight(domain, duration_s, "realtime", {{}, {"--controller", "esn"}, {}});
+  flight.pump_while_the_plant_runs(60s);
+  ASSERT_NO_FATAL_FAILURE(flight.expect_all_exit_cleanly(60s));
+  const StatusLog& log = flight.log;
 
   const auto spec = scenario(duration_s);
   ASSERT_GT(log.rows.size(), spec.step_count() * 9 / 10);
@@ -245,13 +256,9 @@ TEST(Learner, AsynchronousRealTimeRunCompensatesFarBetterThanNominal) {
 TEST(Learner, KilledLearnerMeansBaseLawWithinTwoControlPeriodsAndTheFlightCompletes) {
   const double duration_s = 6.0;
   const auto domain = tf::testing::test_domain_id(33);
-  const std::string duration = std::to_string(duration_s);
-  tf::dds::Participant participant({domain, {}});
-  StatusLog log(participant);
-  ChildProcess learner(service("learner", "1", domain, duration, "realtime"));
-  ChildProcess controller(service("controller", "1", domain, duration, "realtime", {"--controller", "esn"}));
-  ChildProcess disturbance(service("disturbance", "0", domain, duration, "realtime"));
-  ChildProcess plant(service("plant", "0", domain, duration, "realtime"));
+  Flight flight(domain, duration_s, "realtime", {{}, {"--controller", "esn"}, {}});
+  StatusLog& log = flight.log;
+  ChildProcess& learner = flight.learner;
 
   // Fly half the scenario with the learner, then kill it.
   const auto spec = scenario(duration_s);
@@ -264,9 +271,9 @@ TEST(Learner, KilledLearnerMeansBaseLawWithinTwoControlPeriodsAndTheFlightComple
   ASSERT_GE(log.rows.back().step, kill_at) << "the flight did not get half way";
   ::kill(learner.pid(), SIGKILL);
   EXPECT_EQ(learner.wait(10s), 128 + SIGKILL);
-  EXPECT_EQ(plant.wait(60s), 0);
-  EXPECT_EQ(controller.wait(30s), 0);
-  EXPECT_EQ(disturbance.wait(30s), 0);
+  EXPECT_EQ(flight.plant.wait(60s), 0);
+  EXPECT_EQ(flight.controller.wait(30s), 0);
+  EXPECT_EQ(flight.disturbance.wait(30s), 0);
   log.pump_for(300ms);
 
   ASSERT_GT(log.rows.size(), spec.step_count() * 9 / 10);
