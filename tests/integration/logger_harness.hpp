@@ -1,12 +1,14 @@
 #pragma once
-// Helpers for tests that run trustfly-logger as a child process: paths, waiting for a
-// service's heartbeat state, and reading the CDR stamp of recorded samples.
+// Helpers for tests that run trustfly-logger as a child process: paths, service command
+// lines, waiting for a service's heartbeat state, one recorded lockstep run, and reading
+// the CDR stamp of recorded samples.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -50,6 +52,48 @@ inline bool wait_for_services(const dds::Participant& participant, std::set<std:
     });
   }
   return names.empty();
+}
+
+/// A service executable flying `scenario` on `domain` for `duration` s, pinned to `core`.
+inline std::vector<std::string> service_command(const std::string& name, const std::string& core,
+                                                const std::string& scenario, std::uint32_t domain,
+                                                const std::string& duration, std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{"/usr/bin/taskset", "-c", core, binary_path("services/" + name + "/trustfly-" + name),
+                                "--scenario", scenario, "--domain", std::to_string(domain), "--duration", duration,
+                                "--log-level", "warn"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+/// The command lines of one recorded lockstep run.
+struct RecordedRunCommands {
+  std::vector<std::string> logger, controller, disturbance, plant;
+  std::vector<std::string> learner = {};  ///< empty: the run has no learner service
+};
+
+/// Records one lockstep run: starts the logger, the learner (if any), controller and
+/// disturbance, waits until the controller and disturbance are READY and the logger
+/// RUNNING (so the plant's first state finds their readers), then starts the plant; every
+/// process must exit with 0 (the plant within 120 s, each other one 30 s after), the
+/// logger on the plant's FINISHED heartbeat. The failures are fatal: call it inside
+/// ASSERT_NO_FATAL_FAILURE (a process still running when it returns is killed).
+inline void record_lockstep_run(const dds::Participant& watcher, const RecordedRunCommands& run) {
+  using namespace std::chrono_literals;
+  ChildProcess logger(run.logger);
+  std::optional<ChildProcess> learner;
+  if (!run.learner.empty()) learner.emplace(run.learner);
+  ChildProcess controller(run.controller);
+  ChildProcess disturbance(run.disturbance);
+  ASSERT_TRUE(wait_for_services(watcher, {"controller", "disturbance"}, trustfly_SERVICE_STATE_READY, 60s));
+  ASSERT_TRUE(wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
+  ChildProcess plant(run.plant);
+  ASSERT_EQ(plant.wait(120s), 0);
+  if (learner) {
+    ASSERT_EQ(learner->wait(30s), 0);
+  }
+  ASSERT_EQ(controller.wait(30s), 0);
+  ASSERT_EQ(disturbance.wait(30s), 0);
+  ASSERT_EQ(logger.wait(30s), 0) << "the logger did not stop after the plant's FINISHED heartbeat";
 }
 
 /// A field of a recorded XCDR1 little-endian sample at a payload offset (after the

@@ -24,16 +24,11 @@ using tf::testing::binary_path;
 using tf::testing::cdr_field;
 using tf::testing::ChildProcess;
 using tf::testing::logger_command;
+using tf::testing::service_command;
 using tf::testing::source_path;
 using tf::testing::temp_path;
 
 namespace {
-
-std::vector<std::string> service(const std::string& name, const std::string& core, const std::string& scenario,
-                                 std::uint32_t domain, const std::string& duration) {
-  return {"/usr/bin/taskset", "-c", core, binary_path("services/" + name + "/trustfly-" + name), "--scenario", scenario,
-          "--domain", std::to_string(domain), "--duration", duration, "--log-level", "warn"};
-}
 
 std::string run_capture(const std::string& command) {
   std::string out;
@@ -80,16 +75,11 @@ TEST(Logger, RecordsALockstepRunOfThreeServicesCompletely) {
   // one may be the logger, so the disturbance service would miss state 0 (the plant
   // needs to wait for its peers' readers by name; see the report). Everything the
   // peers publish depends on every state, so it checks the run as well.
-  ChildProcess logger(logger_command(file, domain, {"--stats", stats.string(), "--exclude", "trustfly/state/.*"}));
-  ChildProcess controller(service("controller", "1", scenario, domain, duration));
-  ChildProcess disturbance(service("disturbance", "0", scenario, domain, duration));
-  ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"controller", "disturbance"}, trustfly_SERVICE_STATE_READY, 60s));
-  ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
-  ChildProcess plant(service("plant", "0", scenario, domain, duration));
-  ASSERT_EQ(plant.wait(120s), 0);
-  ASSERT_EQ(controller.wait(30s), 0);
-  ASSERT_EQ(disturbance.wait(30s), 0);
-  ASSERT_EQ(logger.wait(30s), 0) << "the logger did not stop after the plant's FINISHED heartbeat";
+  ASSERT_NO_FATAL_FAILURE(tf::testing::record_lockstep_run(
+      watcher, {logger_command(file, domain, {"--stats", stats.string(), "--exclude", "trustfly/state/.*"}),
+                service_command("controller", "1", scenario, domain, duration),
+                service_command("disturbance", "0", scenario, domain, duration),
+                service_command("plant", "0", scenario, domain, duration)}));
 
   const tf::mcap::ValidationReport valid = tf::mcap::validate(file);
   tf::mcap::Reader reader(file);

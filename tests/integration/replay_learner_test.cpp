@@ -38,12 +38,9 @@ std::map<std::string, Messages> read_by_topic(const std::filesystem::path& file)
 
 std::vector<std::string> service(const std::string& name, const std::string& core, std::uint32_t domain,
                                  std::vector<std::string> extra = {}) {
-  std::vector<std::string> args{"/usr/bin/taskset", "-c", core,
-                                binary_path("services/" + name + "/trustfly-" + name), "--scenario",
-                                source_path("configs/scenarios/thesis-5.6.3.yaml"), "--domain", std::to_string(domain),
-                                "--duration", "2.0", "--mode", "lockstep", "--log-level", "warn"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return args;
+  extra.insert(extra.begin(), {"--mode", "lockstep"});
+  return tf::testing::service_command(name, core, source_path("configs/scenarios/thesis-5.6.3.yaml"), domain, "2.0",
+                                      std::move(extra));
 }
 
 int run(const std::string& command) {
@@ -68,18 +65,10 @@ TEST(ReplayLearner, RecordedStatesAndCommandsReproduceTheWeightSnapshots) {
   {
     const auto domain = tf::testing::test_domain_id(41);
     tf::dds::Participant watcher({domain, {}});
-    ChildProcess logger(logger_command(recorded, domain, {"--mode", "lockstep"}));
-    ChildProcess learner(service("learner", "1", domain));
-    ChildProcess controller(service("controller", "1", domain, {"--controller", "esn", "--learner", "sync"}));
-    ChildProcess disturbance(service("disturbance", "0", domain));
-    ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"controller", "disturbance"}, trustfly_SERVICE_STATE_READY, 60s));
-    ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
-    ChildProcess plant(service("plant", "0", domain));
-    ASSERT_EQ(plant.wait(120s), 0);
-    ASSERT_EQ(learner.wait(30s), 0);
-    ASSERT_EQ(controller.wait(30s), 0);
-    ASSERT_EQ(disturbance.wait(30s), 0);
-    ASSERT_EQ(logger.wait(30s), 0);
+    ASSERT_NO_FATAL_FAILURE(tf::testing::record_lockstep_run(
+        watcher, {logger_command(recorded, domain, {"--mode", "lockstep"}),
+                  service("controller", "1", domain, {"--controller", "esn", "--learner", "sync"}),
+                  service("disturbance", "0", domain), service("plant", "0", domain), service("learner", "1", domain)}));
   }
   {
     const auto domain = tf::testing::test_domain_id(42);

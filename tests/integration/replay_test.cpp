@@ -76,9 +76,7 @@ std::uint64_t json_number(const std::string& json, const std::string& key) {
 const char* kStreams = "trustfly/(state|actuator|disturbance|controller)/.*";
 
 std::vector<std::string> service(const std::string& name, const std::string& core, std::uint32_t domain) {
-  return {"/usr/bin/taskset", "-c", core, binary_path("services/" + name + "/trustfly-" + name), "--scenario",
-          source_path("configs/scenarios/hover.yaml"), "--domain", std::to_string(domain), "--duration", "1.0",
-          "--log-level", "warn"};
+  return tf::testing::service_command(name, core, source_path("configs/scenarios/hover.yaml"), domain, "1.0");
 }
 
 /// One lockstep run (hover, 1 s at 500 Hz), recorded once for every test of this file.
@@ -87,16 +85,10 @@ const std::filesystem::path& recording() {
     const auto path = temp_path("replay-source.mcap");
     const auto domain = tf::testing::test_domain_id(31);
     tf::dds::Participant watcher({domain, {}});
-    ChildProcess logger(logger_command(path, domain));
-    ChildProcess controller(service("controller", "1", domain));
-    ChildProcess disturbance(service("disturbance", "0", domain));
-    EXPECT_TRUE(tf::testing::wait_for_services(watcher, {"controller", "disturbance"}, trustfly_SERVICE_STATE_READY, 60s));
-    EXPECT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
-    ChildProcess plant(service("plant", "0", domain));
-    EXPECT_EQ(plant.wait(120s), 0);
-    EXPECT_EQ(controller.wait(30s), 0);
-    EXPECT_EQ(disturbance.wait(30s), 0);
-    EXPECT_EQ(logger.wait(30s), 0);
+    // A failure here fails the first test that asks for the recording (the later ones
+    // then fail on the file).
+    tf::testing::record_lockstep_run(watcher, {logger_command(path, domain), service("controller", "1", domain),
+                                               service("disturbance", "0", domain), service("plant", "0", domain)});
     return path;
   }();
   return file;

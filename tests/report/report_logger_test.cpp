@@ -17,18 +17,12 @@
 
 using namespace std::chrono_literals;
 using tf::testing::binary_path;
-using tf::testing::ChildProcess;
+using tf::testing::service_command;
 using tf::testing::Csv;
 using tf::testing::read_csv;
 using tf::testing::source_path;
 
 namespace {
-
-std::vector<std::string> service(const std::string& name, const std::string& core, const std::string& scenario,
-                                 std::uint32_t domain, const std::string& duration) {
-  return {"/usr/bin/taskset", "-c", core, binary_path("services/" + name + "/trustfly-" + name), "--scenario", scenario,
-          "--domain", std::to_string(domain), "--duration", duration, "--log-level", "warn"};
-}
 
 std::pair<int, std::string> run_command(const std::string& command) {
   std::string out;
@@ -72,18 +66,10 @@ TEST(ReportOfLoggerFile, DistributedRunGivesTheEmbeddedMetrics) {
   const auto file = tf::testing::temp_path("report-dist.mcap");
   const auto out = tf::testing::temp_path("report-dist");
   tf::dds::Participant watcher({domain, {}});
-  ChildProcess logger(tf::testing::logger_command(file, domain));
-  ChildProcess controller(service("controller", "1", scenario, domain, duration));
-  ChildProcess disturbance(service("disturbance", "0", scenario, domain, duration));
-  ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"controller", "disturbance"}, trustfly_SERVICE_STATE_READY, 60s));
-  ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
-  auto plant_command = service("plant", "0", scenario, domain, duration);
-  plant_command.insert(plant_command.end(), {"--wait-for-recorders", "logger"});
-  ChildProcess plant(plant_command);
-  ASSERT_EQ(plant.wait(120s), 0);
-  ASSERT_EQ(controller.wait(30s), 0);
-  ASSERT_EQ(disturbance.wait(30s), 0);
-  ASSERT_EQ(logger.wait(30s), 0);
+  ASSERT_NO_FATAL_FAILURE(tf::testing::record_lockstep_run(
+      watcher, {tf::testing::logger_command(file, domain), service_command("controller", "1", scenario, domain, duration),
+                service_command("disturbance", "0", scenario, domain, duration),
+                service_command("plant", "0", scenario, domain, duration, {"--wait-for-recorders", "logger"})}));
 
   const std::string tf_cli = binary_path("services/trustfly/trustfly") + " --log-level warn ";
   const auto embedded_dir = tf::testing::temp_path("report-embedded");
