@@ -26,6 +26,43 @@ std::uint64_t le64(std::span<const std::byte> b) {
   return v;
 }
 
+// The record an index entry points to (`length` bytes at `offset`, prefix included),
+// read into `bytes`, and a cursor over its content. A record of another opcode or length
+// there is a FormatError at `offset`: "<index> points to a <found> record, not <expected>
+// of <length> bytes". `bytes` must outlive the cursor.
+ByteCursor read_indexed_record(const FileSource& f, std::uint64_t offset, std::uint64_t length, Opcode opcode,
+                               const std::string& index, const std::string& expected, std::vector<std::byte>& bytes) {
+  const std::string name = opcode_name(static_cast<std::uint8_t>(opcode));
+  f.read(offset, length, bytes, name + " record");
+  if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(opcode) ||
+      le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != length)
+    throw FormatError(f.name(), offset,
+                      index + " points to a " + opcode_name(static_cast<std::uint8_t>(bytes[0])) + " record, not " +
+                          expected + " of " + std::to_string(length) + " bytes");
+  return ByteCursor(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes), offset + kRecordPrefixBytes,
+                    f.name(), name);
+}
+
+// The named records (Metadata, Attachment) of a summary's index entries, each checked to
+// carry the name its index gives.
+template <class Record, class Index>
+std::vector<Record> read_named_records(const FileSource& f, const std::vector<Index>& indexes, Opcode opcode,
+                                       const std::string& index_kind, const std::string& expected,
+                                       Record (*parse)(ByteCursor&)) {
+  std::vector<Record> out;
+  std::vector<std::byte> bytes;
+  for (const auto& ix : indexes) {
+    ByteCursor c = read_indexed_record(f, ix.offset, ix.length, opcode, index_kind + " '" + ix.name + "'", expected, bytes);
+    Record record = parse(c);
+    if (record.name != ix.name)
+      throw FormatError(f.name(), ix.offset,
+                        opcode_name(static_cast<std::uint8_t>(opcode)) + " record is named '" + record.name +
+                            "' but its index says '" + ix.name + "'");
+    out.push_back(std::move(record));
+  }
+  return out;
+}
+
 }  // namespace
 
 Reader::Reader(const std::filesystem::path& path) : file_(std::make_unique<FileSource>(path)) { read_summary(); }
@@ -171,14 +208,8 @@ void Reader::for_each_message(const MessageCallback& callback) const {
 void Reader::for_each_message_in_chunk(const ChunkIndex& ci, const MessageCallback& callback) const {
   const FileSource& f = *file_;
   std::vector<std::byte> bytes;
-  f.read(ci.chunk_start_offset, ci.chunk_length, bytes, "Chunk record");
-  if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(Opcode::kChunk) ||
-      le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != ci.chunk_length)
-    throw FormatError(f.name(), ci.chunk_start_offset,
-                      "ChunkIndex points to a " + opcode_name(static_cast<std::uint8_t>(bytes[0])) +
-                          " record, not a Chunk of " + std::to_string(ci.chunk_length) + " bytes");
-  ByteCursor c(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes), ci.chunk_start_offset + kRecordPrefixBytes,
-               f.name(), "Chunk");
+  ByteCursor c = read_indexed_record(f, ci.chunk_start_offset, ci.chunk_length, Opcode::kChunk, "ChunkIndex",
+                                     "a Chunk", bytes);
   const detail::ChunkHeader h = detail::parse_chunk(c);
   if (!h.compression.empty())
     throw FormatError(f.name(), ci.chunk_start_offset, "Chunk compression '" + h.compression + "' is not supported");
@@ -203,49 +234,13 @@ void Reader::for_each_message_in_chunk(const ChunkIndex& ci, const MessageCallba
 }
 
 std::vector<MetadataRecord> Reader::metadata() const {
-  const FileSource& f = *file_;
-  std::vector<MetadataRecord> out;
-  std::vector<std::byte> bytes;
-  for (const auto& mi : summary_.metadata_indexes) {
-    f.read(mi.offset, mi.length, bytes, "Metadata record");
-    if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(Opcode::kMetadata) ||
-        le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != mi.length)
-      throw FormatError(f.name(), mi.offset,
-                        "MetadataIndex '" + mi.name + "' points to a " +
-                            opcode_name(static_cast<std::uint8_t>(bytes[0])) + " record, not a Metadata record of " +
-                            std::to_string(mi.length) + " bytes");
-    ByteCursor c(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes), mi.offset + kRecordPrefixBytes,
-                 f.name(), "Metadata");
-    MetadataRecord record = detail::parse_metadata(c);
-    if (record.name != mi.name)
-      throw FormatError(f.name(), mi.offset,
-                        "Metadata record is named '" + record.name + "' but its index says '" + mi.name + "'");
-    out.push_back(std::move(record));
-  }
-  return out;
+  return read_named_records(*file_, summary_.metadata_indexes, Opcode::kMetadata, "MetadataIndex",
+                            "a Metadata record", &detail::parse_metadata);
 }
 
 std::vector<Attachment> Reader::attachments() const {
-  const FileSource& f = *file_;
-  std::vector<Attachment> out;
-  std::vector<std::byte> bytes;
-  for (const auto& ai : summary_.attachment_indexes) {
-    f.read(ai.offset, ai.length, bytes, "Attachment record");
-    if (static_cast<std::uint8_t>(bytes[0]) != static_cast<std::uint8_t>(Opcode::kAttachment) ||
-        le64(std::span<const std::byte>(bytes).subspan(1, 8)) + kRecordPrefixBytes != ai.length)
-      throw FormatError(f.name(), ai.offset,
-                        "AttachmentIndex '" + ai.name + "' points to a " +
-                            opcode_name(static_cast<std::uint8_t>(bytes[0])) + " record, not an Attachment record of " +
-                            std::to_string(ai.length) + " bytes");
-    ByteCursor c(std::span<const std::byte>(bytes).subspan(kRecordPrefixBytes), ai.offset + kRecordPrefixBytes,
-                 f.name(), "Attachment");
-    Attachment a = detail::parse_attachment(c);
-    if (a.name != ai.name)
-      throw FormatError(f.name(), ai.offset,
-                        "Attachment record is named '" + a.name + "' but its index says '" + ai.name + "'");
-    out.push_back(std::move(a));
-  }
-  return out;
+  return read_named_records(*file_, summary_.attachment_indexes, Opcode::kAttachment, "AttachmentIndex",
+                            "an Attachment record", &detail::parse_attachment);
 }
 
 ValidationReport validate(const std::filesystem::path& path) {

@@ -1,7 +1,9 @@
 #pragma once
 // Encoding (whole records, prefix included) and decoding (record content) of each MCAP
-// record type. Internal; the field order is the spec's.
+// record type. Internal; both directions follow the one field list per record in
+// record_fields.hpp (the spec's order).
 #include "byte_io.hpp"
+#include "record_fields.hpp"
 #include "tf/mcap/records.hpp"
 
 namespace tf::mcap::detail {
@@ -51,10 +53,6 @@ MetadataIndex parse_metadata_index(ByteCursor& c);
 Attachment parse_attachment(ByteCursor& c);
 AttachmentIndex parse_attachment_index(ByteCursor& c);
 std::uint32_t parse_data_end(ByteCursor& c);
-struct MessageIndexRecord {
-  std::uint16_t channel_id = 0;
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> entries;
-};
 MessageIndexRecord parse_message_index(ByteCursor& c);
 
 }  // namespace tf::mcap::detail
