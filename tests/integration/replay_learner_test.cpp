@@ -14,27 +14,17 @@
 #include <map>
 
 #include "logger_harness.hpp"
-#include "tf/mcap/reader.hpp"
+#include "recorded_messages.hpp"
 
 using namespace std::chrono_literals;
 using tf::testing::binary_path;
 using tf::testing::ChildProcess;
 using tf::testing::logger_command;
+using tf::testing::read_by_topic;
 using tf::testing::source_path;
 using tf::testing::temp_path;
 
 namespace {
-
-using Messages = std::vector<std::vector<std::byte>>;
-
-std::map<std::string, Messages> read_by_topic(const std::filesystem::path& file) {
-  std::map<std::string, Messages> out;
-  tf::mcap::Reader reader(file);
-  reader.for_each_message([&](const tf::mcap::Channel& c, const tf::mcap::MessageView& m) {
-    out[c.topic].emplace_back(m.data.begin(), m.data.end());
-  });
-  return out;
-}
 
 std::vector<std::string> service(const std::string& name, const std::string& core, std::uint32_t domain,
                                  std::vector<std::string> extra = {}) {
@@ -96,7 +86,7 @@ TEST(ReplayLearner, RecordedStatesAndCommandsReproduceTheWeightSnapshots) {
     EXPECT_GT(a.size(), 10u) << topic;
     ASSERT_EQ(b.size(), a.size()) << topic;
     for (std::size_t i = 0; i < a.size(); ++i)
-      EXPECT_TRUE(same_except_wall_clock(a[i], b[i], wall_tail)) << topic << " message " << i;
+      EXPECT_TRUE(same_except_wall_clock(a[i].cdr, b[i].cdr, wall_tail)) << topic << " message " << i;
   }
   std::filesystem::remove(recorded);
   std::filesystem::remove(replayed);

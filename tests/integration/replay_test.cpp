@@ -14,6 +14,7 @@
 #include <map>
 
 #include "logger_harness.hpp"
+#include "recorded_messages.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/qos_metadata.hpp"
 #include "tf/dds/raw.hpp"
@@ -22,28 +23,15 @@
 
 using namespace std::chrono_literals;
 using tf::testing::binary_path;
+using tf::testing::ByTopic;
 using tf::testing::ChildProcess;
 using tf::testing::logger_command;
+using tf::testing::read_by_topic;
+using tf::testing::Recorded;
 using tf::testing::source_path;
 using tf::testing::temp_path;
 
 namespace {
-
-struct Recorded {
-  std::uint64_t log_time_ns;
-  std::uint64_t publish_time_ns;
-  std::vector<std::byte> cdr;
-};
-using ByTopic = std::map<std::string, std::vector<Recorded>>;
-
-ByTopic read_by_topic(const std::filesystem::path& file) {
-  ByTopic out;
-  tf::mcap::Reader reader(file);
-  reader.for_each_message([&](const tf::mcap::Channel& c, const tf::mcap::MessageView& m) {
-    out[c.topic].push_back({m.log_time_ns, m.publish_time_ns, {m.data.begin(), m.data.end()}});
-  });
-  return out;
-}
 
 struct CommandResult {
   int exit_code = -1;
