@@ -14,16 +14,10 @@
 #include <vector>
 
 #include "../support/child_process.hpp"
+#include "../support/paths.hpp"
 #include "tf/dds/endpoint.hpp"
 
 namespace tf::testing {
-
-inline std::string source_path(const std::string& rel) {
-  return std::string(std::getenv("TRUSTFLY_SOURCE_DIR")) + "/" + rel;
-}
-inline std::string binary_path(const std::string& rel) {
-  return std::string(std::getenv("TRUSTFLY_BINARY_DIR")) + "/" + rel;
-}
 
 inline std::filesystem::path temp_path(const std::string& name) {
   return std::filesystem::temp_directory_path() / ("tf-logger-" + std::to_string(::getpid()) + "-" + name);

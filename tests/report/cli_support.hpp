@@ -13,16 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "../support/paths.hpp"
 #include "csv.hpp"
 
 namespace tf::testing {
-
-inline std::string source_path(const std::string& rel) {
-  return std::string(std::getenv("TRUSTFLY_SOURCE_DIR")) + "/" + rel;
-}
-inline std::string binary_path(const std::string& rel) {
-  return std::string(std::getenv("TRUSTFLY_BINARY_DIR")) + "/" + rel;
-}
 
 /// A fresh directory for this test, removed by the caller's TearDown if wanted.
 inline std::filesystem::path test_dir(const std::string& name) {

@@ -13,26 +13,17 @@
 #include <sstream>
 
 #include "../integration/logger_harness.hpp"
-#include "csv.hpp"
+#include "cli_support.hpp"
 
 using namespace std::chrono_literals;
 using tf::testing::binary_path;
 using tf::testing::service_command;
 using tf::testing::Csv;
 using tf::testing::read_csv;
+using tf::testing::run_command;
 using tf::testing::source_path;
 
 namespace {
-
-std::pair<int, std::string> run_command(const std::string& command) {
-  std::string out;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return {-1, out};
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 /// The first three numbers after `key` in a JSON text.
 std::vector<double> numbers_after(const std::string& json, const std::string& key) {
@@ -75,9 +66,9 @@ TEST(ReportOfLoggerFile, DistributedRunGivesTheEmbeddedMetrics) {
   const auto embedded_dir = tf::testing::temp_path("report-embedded");
   const auto sim = run_command(tf_cli + "sim " + scenario + " --seeds 1 --duration " + duration + " --json --out " +
                                embedded_dir.string());
-  ASSERT_EQ(sim.first, 0) << sim.second;
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
   const auto report = run_command(tf_cli + "report " + file.string() + " --json --out " + out.string());
-  ASSERT_EQ(report.first, 0) << report.second;
+  ASSERT_EQ(report.exit_code, 0) << report.output;
 
   // The plant waited for the logger to read both state topics (--wait-for-recorders):
   // every state is in the recording. (Without it a lockstep run outran the 64-state
@@ -99,12 +90,12 @@ TEST(ReportOfLoggerFile, DistributedRunGivesTheEmbeddedMetrics) {
       abs_sum[a] += std::abs(embedded.at(k, axes[a]));
     }
   }
-  const auto mae = numbers_after(report.second, "\"mae_m\": [");
-  ASSERT_EQ(mae.size(), 3u) << report.second;
+  const auto mae = numbers_after(report.output, "\"mae_m\": [");
+  ASSERT_EQ(mae.size(), 3u) << report.output;
   for (std::size_t a = 0; a < 3; ++a)
     EXPECT_NEAR(mae[a], abs_sum[a] / static_cast<double>(logged.rows.size()), 1e-8 * mae[a]) << "axis " << a;
   if (logged.rows.size() == embedded.rows.size()) {
-    EXPECT_EQ(metric_fields(report.second), metric_fields(sim.second));
+    EXPECT_EQ(metric_fields(report.output), metric_fields(sim.output));
   }
   std::filesystem::remove_all(embedded_dir);
 
