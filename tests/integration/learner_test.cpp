@@ -22,6 +22,8 @@
 #include "../../services/controller/snapshot_receiver.hpp"
 #include "../support/child_process.hpp"
 #include "../support/heap_counter.hpp"
+#include "../support/paths.hpp"
+#include "exact_trace.hpp"
 #include "tf/bridge/messages.hpp"
 #include "tf/dds/endpoint.hpp"
 #include "tf/esn/learner.hpp"
@@ -36,15 +38,8 @@ namespace {
 
 const char* kScenario = "configs/scenarios/thesis-5.6.3.yaml";
 
-std::string source(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_SOURCE_DIR")) + "/" + rel; }
-std::string binary(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_BINARY_DIR")) + "/" + rel; }
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string source(const std::string& rel) { return tf::testing::source_path(rel); }
+std::string binary(const std::string& rel) { return tf::testing::binary_path(rel); }
 
 std::vector<std::string> service(const std::string& name, const std::string& core, std::uint32_t domain,
                                  const std::string& duration, const std::string& mode,
@@ -158,16 +153,7 @@ TEST(Learner, SynchronousLockstepRunEqualsTheEmbeddedOneBitForBit) {
 
   const auto spec = scenario(duration_s);
   const auto embedded = tf::sim::run_embedded(spec, "esn", spec.seed);
-  std::ostringstream expected;
-  tf::sim::write_exact_trace(expected, embedded.rows);
-  const std::string distributed = read_file(trace);
-  std::filesystem::remove(trace);
-  ASSERT_EQ(std::count(distributed.begin(), distributed.end(), '\n'), static_cast<long>(spec.step_count() + 2));
-  std::istringstream a(expected.str()), b(distributed);
-  std::string la, lb;
-  for (int line = 0; std::getline(a, la) && std::getline(b, lb); ++line) {
-    ASSERT_EQ(la, lb) << "first difference at trace line " << line;
-  }
+  ASSERT_NO_FATAL_FAILURE(tf::testing::expect_trace_equals_embedded(trace, embedded.rows, spec.step_count()));
   // Every snapshot the learner trained was adopted, none refused, and the version in use
   // at each step is the embedded one.
   ASSERT_EQ(log.rows.size(), spec.step_count() + 1);

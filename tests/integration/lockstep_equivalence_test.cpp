@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "../support/child_process.hpp"
+#include "../support/paths.hpp"
+#include "exact_trace.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/sim/embedded_run.hpp"
 
@@ -16,8 +18,8 @@ using tf::testing::ChildProcess;
 
 namespace {
 
-std::string source(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_SOURCE_DIR")) + "/" + rel; }
-std::string binary(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_BINARY_DIR")) + "/" + rel; }
+std::string source(const std::string& rel) { return tf::testing::source_path(rel); }
+std::string binary(const std::string& rel) { return tf::testing::binary_path(rel); }
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
@@ -51,17 +53,7 @@ void expect_distributed_equals_embedded(const std::string& scenario_rel, double 
   auto spec = tf::scenario::load_scenario(scenario);
   spec.duration_s = duration_s;
   const auto embedded = tf::sim::run_embedded(spec, spec.controllers.default_controller, spec.seed);
-  std::ostringstream expected;
-  tf::sim::write_exact_trace(expected, embedded.rows);
-  const std::string distributed = read_file(trace);
-  std::filesystem::remove(trace);
-  ASSERT_EQ(std::count(distributed.begin(), distributed.end(), '\n'), static_cast<long>(spec.step_count() + 2));
-  // Compare line by line so a failure names the first differing step.
-  std::istringstream a(expected.str()), b(distributed);
-  std::string la, lb;
-  for (int line = 0; std::getline(a, la) && std::getline(b, lb); ++line) {
-    ASSERT_EQ(la, lb) << "first difference at trace line " << line;
-  }
+  ASSERT_NO_FATAL_FAILURE(tf::testing::expect_trace_equals_embedded(trace, embedded.rows, spec.step_count()));
 }
 
 }  // namespace
