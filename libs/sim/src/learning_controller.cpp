@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "envelope_clip.hpp"
+
 namespace tf::sim {
 
 namespace {
@@ -24,17 +26,6 @@ void require_envelope(const std::string& field, const Eigen::Vector3d& envelope)
       fail(field + "[" + std::to_string(i) + "]", "a finite value >= 0", envelope[i]);
     }
   }
-}
-
-// Clamps each component to [-limit, limit]; true if anything changed.
-bool clip_box(Eigen::Vector3d& v, const Eigen::Vector3d& limit) {
-  bool changed = false;
-  for (int i = 0; i < 3; ++i) {
-    const double c = std::clamp(v[i], -limit[i], limit[i]);
-    changed = changed || c != v[i];
-    v[i] = c;
-  }
-  return changed;
 }
 
 }  // namespace
@@ -141,8 +132,8 @@ control::DisturbanceCompensation LearningController::clipped(const esn::Compensa
   status_.estimate.torque_body_Nm = estimate.torque_body_Nm;
   c.force_ned_N = estimate.force_ned_N;
   c.torque_body_Nm = estimate.torque_body_Nm;
-  status_.force_clipped = clip_box(c.force_ned_N, params_.force_envelope_N);
-  status_.torque_clipped = clip_box(c.torque_body_Nm, params_.torque_envelope_Nm);
+  status_.force_clipped = detail::clip_box(c.force_ned_N, params_.force_envelope_N);
+  status_.torque_clipped = detail::clip_box(c.torque_body_Nm, params_.torque_envelope_Nm);
   return c;
 }
 

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "envelope_clip.hpp"
+
 #include "tf/fnn/quadrotor_signature.hpp"
 #include "tf/params/checks.hpp"
 #include "tf/sim/learning_controller.hpp"
@@ -33,16 +35,6 @@ const fnn::FnnModel& signed_model(const fnn::FnnModel& model, const std::string&
   return model;
 }
 
-bool clip_box(Eigen::Vector3d& v, const Eigen::Vector3d& limit) {
-  bool changed = false;
-  for (int i = 0; i < 3; ++i) {
-    const double c = std::clamp(v[i], -limit[i], limit[i]);
-    changed = changed || c != v[i];
-    v[i] = c;
-  }
-  return changed;
-}
-
 }  // namespace
 
 ResidualModelController::ResidualModelController(std::unique_ptr<control::Controller> base,
@@ -60,11 +52,8 @@ ResidualModelController::ResidualModelController(std::unique_ptr<control::Contro
 
 dynamics::ThrustTorque ResidualModelController::update(const dynamics::RigidBodyState& state,
                                                        const control::ReferencePoint& reference, double dt_s) {
-  esn::StateSample sample;
-  sample.position_ned_m = state.position_ned_m;
-  sample.velocity_ned_mps = state.velocity_ned_mps;
-  sample.R_ned_from_body = state.R_ned_from_body;
-  sample.angular_velocity_body_radps = state.angular_velocity_body_radps;
+  // No step: the model's input (5.12b) does not use it.
+  const esn::StateSample sample = esn_state_sample(0, state);
   status_ = ResidualModelStatus{};
   control::DisturbanceCompensation c;
   if (esn::all_finite(sample)) {
@@ -77,8 +66,8 @@ dynamics::ThrustTorque ResidualModelController::update(const dynamics::RigidBody
     status_.estimate.force_ned_N = output_.head<3>();
     status_.estimate.torque_body_Nm = output_.tail<3>();
     c = status_.estimate;
-    status_.force_clipped = clip_box(c.force_ned_N, params_.force_envelope_N);
-    status_.torque_clipped = clip_box(c.torque_body_Nm, params_.torque_envelope_Nm);
+    status_.force_clipped = detail::clip_box(c.force_ned_N, params_.force_envelope_N);
+    status_.torque_clipped = detail::clip_box(c.torque_body_Nm, params_.torque_envelope_Nm);
   }
   status_.compensation = c;
   c.force_ned_N += external_.force_ned_N;
