@@ -3,6 +3,7 @@
 #include <random>
 #include <string>
 
+#include "esp_runs.hpp"
 #include "validation.hpp"
 
 namespace tf::esn {
@@ -17,25 +18,12 @@ EspReport esp_index(const DeepReservoir& reservoir, const Eigen::MatrixXd& input
   options.validate();
   const int nl = reservoir.layer_count();
   const int nr = reservoir.units_per_layer();
-  const int washout = options.washout_steps >= 0 ? options.washout_steps : reservoir.config().washout_steps;
-  if (inputs.rows() != reservoir.input_count()) {
-    detail::fail_range("esp_index inputs.rows()", "input_count = " + std::to_string(reservoir.input_count()),
-                       inputs.rows());
-  }
-  if (inputs.cols() <= washout) {
-    detail::fail_range("esp_index inputs.cols()", "more than the washout (" + std::to_string(washout) + ")",
-                       inputs.cols());
-  }
+  const int washout = detail::checked_esp_washout(reservoir, inputs, options, "esp_index");
   const Eigen::Index steps = inputs.cols();
 
   // Reference trajectory from the zero state, all layers stacked: (N_l N_r) x N.
   DeepReservoir run = reservoir;
-  run.reset();
-  Eigen::MatrixXd reference(static_cast<Eigen::Index>(nl) * nr, steps);
-  for (Eigen::Index k = 0; k < steps; ++k) {
-    run.update(inputs.col(k));
-    reference.col(k) = run.features().head(reference.rows());
-  }
+  const Eigen::MatrixXd reference = detail::reference_trajectory(run, inputs, [](Eigen::Index) {});
 
   EspReport report;
   report.index_per_layer.assign(static_cast<std::size_t>(nl), 0.0);
@@ -50,14 +38,7 @@ EspReport esp_index(const DeepReservoir& reservoir, const Eigen::MatrixXd& input
   Eigen::VectorXd initial(nr);
   const double averaged = static_cast<double>(steps - washout);
   for (int j = 0; j < options.initial_conditions; ++j) {
-    run.reset();
-    for (int l = 0; l < nl; ++l) {
-      for (Eigen::Index i = 0; i < nr; ++i) {
-        const double unit = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-        initial(i) = options.initial_state_amplitude * (2.0 * unit - 1.0);
-      }
-      run.set_layer_state(l, initial);
-    }
+    detail::set_random_initial_state(run, rng, options.initial_state_amplitude, initial);
     std::vector<double> distance_sum(static_cast<std::size_t>(nl), 0.0);
     for (Eigen::Index k = 0; k < steps; ++k) {
       run.update(inputs.col(k));

@@ -3,6 +3,7 @@
 #include <random>
 #include <string>
 
+#include "esp_runs.hpp"
 #include "validation.hpp"
 
 namespace tf::esn {
@@ -12,16 +13,8 @@ EspTrajectories esp_trajectories(const DeepReservoir& reservoir, const Eigen::Ma
   options.validate();
   const int nl = reservoir.layer_count();
   const int nr = reservoir.units_per_layer();
-  const int washout = options.washout_steps >= 0 ? options.washout_steps : reservoir.config().washout_steps;
   detail::require_int("esp_trajectories unit", unit, 0, nr - 1);
-  if (inputs.rows() != reservoir.input_count()) {
-    detail::fail_range("esp_trajectories inputs.rows()", "input_count = " + std::to_string(reservoir.input_count()),
-                       inputs.rows());
-  }
-  if (inputs.cols() <= washout) {
-    detail::fail_range("esp_trajectories inputs.cols()", "more than the washout (" + std::to_string(washout) + ")",
-                       inputs.cols());
-  }
+  const int washout = detail::checked_esp_washout(reservoir, inputs, options, "esp_trajectories");
   const Eigen::Index steps = inputs.cols();
   const int nic = options.initial_conditions;
 
@@ -32,25 +25,14 @@ EspTrajectories esp_trajectories(const DeepReservoir& reservoir, const Eigen::Ma
     out.distance.emplace_back(steps, nic);
   }
   DeepReservoir run = reservoir;
-  run.reset();
-  Eigen::MatrixXd reference(static_cast<Eigen::Index>(nl) * nr, steps);
-  for (Eigen::Index k = 0; k < steps; ++k) {
-    run.update(inputs.col(k));
-    reference.col(k) = run.features().head(reference.rows());
+  const Eigen::MatrixXd reference = detail::reference_trajectory(run, inputs, [&](Eigen::Index k) {
     for (int l = 0; l < nl; ++l) out.unit_state[static_cast<std::size_t>(l)](k, 0) = run.layer_state(l)(unit);
-  }
-  // The same draws, in the same order, as esp_index().
+  });
+  // The same draws, in the same order, as esp_index() (detail::set_random_initial_state).
   std::mt19937_64 rng(options.seed);
   Eigen::VectorXd initial(nr);
   for (int j = 0; j < nic; ++j) {
-    run.reset();
-    for (int l = 0; l < nl; ++l) {
-      for (Eigen::Index i = 0; i < nr; ++i) {
-        const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-        initial(i) = options.initial_state_amplitude * (2.0 * u - 1.0);
-      }
-      run.set_layer_state(l, initial);
-    }
+    detail::set_random_initial_state(run, rng, options.initial_state_amplitude, initial);
     for (Eigen::Index k = 0; k < steps; ++k) {
       run.update(inputs.col(k));
       for (int l = 0; l < nl; ++l) {
