@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "../support/shell_command.hpp"
 #include "esn_flight_log.hpp"
 #include "tf/esn/esp_index.hpp"
 #include "tf/scenario/scenario_loader.hpp"
@@ -32,14 +33,8 @@ struct Output {
 
 Output run(const std::string& args) {
   const std::string command = binary("services/trustfly/trustfly") + " --log-level warn analyze " + args + " 2>&1";
-  Output out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return out;
-  char buffer[4096];
-  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.text.append(buffer, n);
-  const int status = pclose(pipe);
-  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
+  const auto r = tf::testing::run_shell(command);
+  return {r.exit_code, r.output};
 }
 
 std::string slurp(const fs::path& file) {

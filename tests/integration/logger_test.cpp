@@ -11,6 +11,7 @@
 #include <random>
 #include <thread>
 
+#include "../support/shell_command.hpp"
 #include "logger_harness.hpp"
 #include "tf/dds/endpoint.hpp"
 #include "tf/idl/idl_text.hpp"
@@ -30,15 +31,8 @@ using tf::testing::temp_path;
 
 namespace {
 
-std::string run_capture(const std::string& command) {
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
-  ::pclose(pipe);
-  return out;
-}
+// What `command` prints on stdout.
+std::string run_capture(const std::string& command) { return tf::testing::run_shell(command).output; }
 
 tf::dds::QosOverrides keep_all() {
   tf::dds::QosOverrides o;

@@ -14,6 +14,7 @@
 #include <map>
 
 #include "logger_harness.hpp"
+#include "../support/shell_command.hpp"
 #include "recorded_messages.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/qos_metadata.hpp"
@@ -27,27 +28,12 @@ using tf::testing::ByTopic;
 using tf::testing::ChildProcess;
 using tf::testing::logger_command;
 using tf::testing::read_by_topic;
+using tf::testing::run_shell;
 using tf::testing::Recorded;
 using tf::testing::source_path;
 using tf::testing::temp_path;
 
 namespace {
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout, then stderr when asked
-};
-
-CommandResult run(const std::string& command) {
-  CommandResult r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string trustfly() { return binary_path("services/trustfly/trustfly"); }
 
@@ -101,7 +87,7 @@ Replayed replay_into_logger(const std::string& args, std::uint32_t domain_offset
   tf::dds::Participant watcher({domain, {}});
   ChildProcess logger(logger_command(out, domain, {"--stop-on", "", "--exclude", "trustfly/service/heartbeat"}));
   EXPECT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
-  const auto r = run(trustfly() + " --log-level warn replay " + recording().string() + " --domain " +
+  const auto r = run_shell(trustfly() + " --log-level warn replay " + recording().string() + " --domain " +
                      std::to_string(domain) + " --wait-for-readers 1 --wait-timeout 60 --json " + args);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   ::kill(logger.pid(), SIGTERM);
@@ -215,7 +201,7 @@ TEST(Replay, StartOffsetSkipsTheFirstSeconds) {
 }
 
 TEST(Replay, AMissingFileIsNamed) {
-  const auto r = run(trustfly() + " replay /nonexistent/run.mcap --wait-for-readers 0 2>&1");
+  const auto r = run_shell(trustfly() + " replay /nonexistent/run.mcap --wait-for-readers 0 2>&1");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("/nonexistent/run.mcap: cannot open"), std::string::npos) << r.output;
 }
@@ -225,7 +211,7 @@ TEST(Replay, ATruncatedFileNamesTheOffset) {
   const auto size = std::filesystem::file_size(recording());
   std::filesystem::copy_file(recording(), cut, std::filesystem::copy_options::overwrite_existing);
   std::filesystem::resize_file(cut, size / 2);
-  const auto r = run(trustfly() + " replay " + cut.string() + " --wait-for-readers 0 2>&1");
+  const auto r = run_shell(trustfly() + " replay " + cut.string() + " --wait-for-readers 0 2>&1");
   EXPECT_NE(r.exit_code, 0);
   // The indexed reader looks for the closing magic in the file's last 8 bytes.
   EXPECT_NE(r.output.find(cut.string() + ": offset " + std::to_string(size / 2 - 8) + ": "), std::string::npos)
@@ -237,7 +223,7 @@ TEST(Replay, ATruncatedFileNamesTheOffset) {
 TEST(Replay, AnEmptyFileSaysSo) {
   const auto empty = temp_path("empty.mcap");
   { std::ofstream touch(empty); }
-  const auto r = run(trustfly() + " replay " + empty.string() + " --wait-for-readers 0 2>&1");
+  const auto r = run_shell(trustfly() + " replay " + empty.string() + " --wait-for-readers 0 2>&1");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find(empty.string() + ": offset 0: the file is empty"), std::string::npos) << r.output;
   std::filesystem::remove(empty);
@@ -246,12 +232,12 @@ TEST(Replay, AnEmptyFileSaysSo) {
 TEST(Replay, AnUnknownTopicIsRefusedUnlessFilteredOut) {
   const auto file = write_file("unknown.mcap", {{"demo/unknown", "demo::Thing"},
                                                 {"trustfly/actuator/command", "trustfly::ActuatorCommand"}});
-  const auto refused = run(trustfly() + " replay " + file.string() + " --wait-for-readers 0 2>&1");
+  const auto refused = run_shell(trustfly() + " replay " + file.string() + " --wait-for-readers 0 2>&1");
   EXPECT_NE(refused.exit_code, 0);
   EXPECT_NE(refused.output.find("channel 0 'demo/unknown' is not a trustfly topic"), std::string::npos)
       << refused.output;
 
-  const auto skipped = run(trustfly() + " replay " + file.string() +
+  const auto skipped = run_shell(trustfly() + " replay " + file.string() +
                            " --topics 'trustfly/.*' --fast --wait-for-readers 0 --json --domain " +
                            std::to_string(tf::testing::test_domain_id(35)) + " 2>&1");
   EXPECT_EQ(skipped.exit_code, 0) << skipped.output;
@@ -262,7 +248,7 @@ TEST(Replay, AnUnknownTopicIsRefusedUnlessFilteredOut) {
 
 TEST(Replay, AWrongTypeIsRefused) {
   const auto file = write_file("wrong-type.mcap", {{"trustfly/actuator/command", "trustfly::VehicleState"}});
-  const auto r = run(trustfly() + " replay " + file.string() + " --wait-for-readers 0 2>&1");
+  const auto r = run_shell(trustfly() + " replay " + file.string() + " --wait-for-readers 0 2>&1");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("has schema 'trustfly::VehicleState', but the topic's type is 'trustfly::ActuatorCommand'"),
             std::string::npos)
@@ -282,7 +268,7 @@ TEST(Replay, RecordedStatesIntoAFreshControllerReproduceItsCommands) {
   ChildProcess controller(service("controller", "1", domain));
   ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"logger"}, trustfly_SERVICE_STATE_RUNNING, 60s));
   ASSERT_TRUE(tf::testing::wait_for_services(watcher, {"controller"}, trustfly_SERVICE_STATE_READY, 60s));
-  const auto r = run(trustfly() + " --log-level warn replay " + recording().string() +
+  const auto r = run_shell(trustfly() + " --log-level warn replay " + recording().string() +
                      " --topics trustfly/state/measured --fast --wait-for-readers 1 --wait-timeout 60 --domain " +
                      std::to_string(domain));
   ASSERT_EQ(r.exit_code, 0) << r.output;

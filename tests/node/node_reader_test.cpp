@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../integration/logger_harness.hpp"
+#include "../support/shell_command.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/endpoint.hpp"
 #include "tf/mcap/reader.hpp"
@@ -153,13 +154,9 @@ TEST(NodeIndependentReader, DecodesEveryMessageWithTheStoredSchema) {
   ASSERT_EQ(logger.wait(30s), 0);
 
   const std::string command = "cd " + node_dir + " && node read_mcap.mjs " + file.string() + " 2>&1";
-  std::string output;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  char buffer[8192];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = ::pclose(pipe);
-  ASSERT_EQ(status, 0) << output;
+  const auto node = tf::testing::run_shell(command);
+  const std::string& output = node.output;
+  ASSERT_EQ(node.exit_code, 0) << output;
   std::string summary;
   const auto decoded = parse(output, summary);
   EXPECT_EQ(summary, "SUMMARY messages=" + std::to_string(3 * kSamples) + " channels=3") << output.substr(0, 2000);
@@ -234,12 +231,9 @@ TEST(NodeIndependentReader, ReadsASimOutLog) {
   for (const auto& [topic, messages] : ours) total += messages.size();
 
   const std::string command = "cd " + node_dir + " && node read_mcap.mjs " + file.string() + " 2>&1";
-  std::string output;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  char buffer[8192];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  ASSERT_EQ(::pclose(pipe), 0) << output.substr(0, 2000);
+  const auto node = tf::testing::run_shell(command);
+  const std::string& output = node.output;
+  ASSERT_EQ(node.exit_code, 0) << output.substr(0, 2000);
   std::string summary;
   const auto decoded = parse(output, summary);
   EXPECT_EQ(summary, "SUMMARY messages=" + std::to_string(total) + " channels=" + std::to_string(ours.size()));

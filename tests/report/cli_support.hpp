@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../support/paths.hpp"
+#include "../support/shell_command.hpp"
 #include "csv.hpp"
 
 namespace tf::testing {
@@ -28,22 +29,8 @@ inline std::filesystem::path test_dir(const std::string& name) {
   return dir;
 }
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr
-};
-
 /// Runs a shell command line, capturing stdout+stderr.
-inline CommandResult run_command(const std::string& command) {
-  CommandResult r;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
+inline CommandResult run_command(const std::string& command) { return run_shell(command + " 2>&1"); }
 
 inline std::string trustfly() { return binary_path("services/trustfly/trustfly") + " --log-level warn"; }
 
