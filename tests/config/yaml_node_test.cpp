@@ -2,20 +2,14 @@
 
 #include <string>
 
+#include "../support/config_error.hpp"
 #include "tf/config/yaml_node.hpp"
 
 using tf::config::ConfigError;
 using tf::config::Node;
+using tf::testing::config_error_of;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 const char* kText =
     "vehicle: quad\n"
     "duration_s: 20\n"
@@ -27,7 +21,7 @@ const char* kText =
 
 TEST(YamlNode, UnknownKeyNamesFileLineAndSuggests) {
   const Node root = Node::load_string(kText, "s.yaml");
-  const std::string e = error_of([&] { root.expect_keys({"vehicle", "duration_s", "wind", "controller"}); });
+  const std::string e = config_error_of([&] { root.expect_keys({"vehicle", "duration_s", "wind", "controller"}); });
   EXPECT_NE(e.find("s.yaml:6:1"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key 'contrlr'"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'controller'"), std::string::npos) << e;
@@ -35,7 +29,7 @@ TEST(YamlNode, UnknownKeyNamesFileLineAndSuggests) {
 
 TEST(YamlNode, WrongTypeNamesPathAndExpectation) {
   const Node root = Node::load_string(kText, "s.yaml");
-  const std::string e = error_of([&] { (void)root.child("wind").number("speed_mps", 0, 60); });
+  const std::string e = config_error_of([&] { (void)root.child("wind").number("speed_mps", 0, 60); });
   EXPECT_NE(e.find("s.yaml:4:14"), std::string::npos) << e;
   EXPECT_NE(e.find("'wind.speed_mps'"), std::string::npos) << e;
   EXPECT_NE(e.find("expected a number, got 'fast'"), std::string::npos) << e;
@@ -43,9 +37,10 @@ TEST(YamlNode, WrongTypeNamesPathAndExpectation) {
 
 TEST(YamlNode, OutOfRangeAndWrongLength) {
   const Node root = Node::load_string(kText, "s.yaml");
-  EXPECT_NE(error_of([&] { (void)root.number("duration_s", 0, 10); }).find("expected a number in [0, 10], got 20"),
+  EXPECT_NE(config_error_of([&] { (void)root.number("duration_s", 0, 10); })
+                .find("expected a number in [0, 10], got 20"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { (void)root.child("wind").numbers("gust", 3); }).find("expected 3 numbers, got 2"),
+  EXPECT_NE(config_error_of([&] { (void)root.child("wind").numbers("gust", 3); }).find("expected 3 numbers, got 2"),
             std::string::npos);
   EXPECT_EQ(root.number("duration_s", 0, 100), 20.0);
   EXPECT_EQ(root.child("wind").numbers("gust"), (std::vector<double>{1, 2}));
@@ -53,17 +48,18 @@ TEST(YamlNode, OutOfRangeAndWrongLength) {
 
 TEST(YamlNode, MissingKeyAndChoices) {
   const Node root = Node::load_string(kText, "s.yaml");
-  EXPECT_NE(error_of([&] { (void)root.get<std::string>("seed"); }).find("'seed': required key is missing"),
+  EXPECT_NE(config_error_of([&] { (void)root.get<std::string>("seed"); }).find("'seed': required key is missing"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { (void)root.choice("vehicle", {"airsim-quad", "parrot-mini"}); })
+  EXPECT_NE(config_error_of([&] { (void)root.choice("vehicle", {"airsim-quad", "parrot-mini"}); })
                 .find("expected one of airsim-quad, parrot-mini, got 'quad'"),
             std::string::npos);
   EXPECT_EQ(root.get_or<int>("seed", 7), 7);
 }
 
 TEST(YamlNode, SyntaxErrorsAndMissingFiles) {
-  EXPECT_NE(error_of([] { (void)Node::load_string("a: [1, 2\nb: 3\n", "bad.yaml"); }).find("bad.yaml:"),
+  EXPECT_NE(config_error_of([] { (void)Node::load_string("a: [1, 2\nb: 3\n", "bad.yaml"); }).find("bad.yaml:"),
             std::string::npos);
-  EXPECT_NE(error_of([] { (void)Node::load_file("/nonexistent/x.yaml"); }).find("/nonexistent/x.yaml: cannot open"),
+  EXPECT_NE(config_error_of([] { (void)Node::load_file("/nonexistent/x.yaml"); })
+                .find("/nonexistent/x.yaml: cannot open"),
             std::string::npos);
 }

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "../support/config_error.hpp"
 #include "tf/config/yaml_node.hpp"
 #include "tf/disturbance/constant_wrench.hpp"
 #include "tf/disturbance/dryden_turbulence.hpp"
@@ -18,6 +19,8 @@
 #include "tf/disturbance/sinusoidal_wrench.hpp"
 #include "tf/disturbance/thesis_scenarios.hpp"
 #include "tf/scenario/disturbance_loader.hpp"
+
+using tf::testing::config_error_of;
 
 namespace {
 
@@ -40,15 +43,6 @@ tf::scenario::GroundEffectConfig load_ge(const std::string& text, double radius_
                                          double spacing_m = 0.690) {
   const Node root = Node::load_string(text, "x.yaml");
   return load_ground_effect(root.child("ground_effect"), radius_m, spacing_m);
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 #define EXPECT_CONTAINS(haystack, needle) \
@@ -264,7 +258,7 @@ TEST(DisturbanceLoader, EmptyListIsNoDisturbance) {
 // ---------------------------------------------------------------- errors
 
 TEST(DisturbanceLoaderErrors, UnknownType) {
-  const std::string e = error_of([] {
+  const std::string e = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: a\n"
@@ -277,7 +271,7 @@ TEST(DisturbanceLoaderErrors, UnknownType) {
 }
 
 TEST(DisturbanceLoaderErrors, UnknownKeyNamesLineAndSuggests) {
-  const std::string e = error_of([] {
+  const std::string e = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: ok\n"
@@ -294,7 +288,7 @@ TEST(DisturbanceLoaderErrors, UnknownKeyNamesLineAndSuggests) {
 }
 
 TEST(DisturbanceLoaderErrors, KeyOfTheOtherDrydenModeIsUnknown) {
-  const std::string e = error_of([] {
+  const std::string e = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: t\n"
@@ -307,7 +301,7 @@ TEST(DisturbanceLoaderErrors, KeyOfTheOtherDrydenModeIsUnknown) {
 }
 
 TEST(DisturbanceLoaderErrors, OutOfRangeScalar) {
-  const std::string e = error_of([] {
+  const std::string e = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: w\n"
@@ -323,7 +317,7 @@ TEST(DisturbanceLoaderErrors, OutOfRangeScalar) {
 }
 
 TEST(DisturbanceLoaderErrors, OutOfRangeVectorEntryNamesTheEntry) {
-  const std::string e = error_of([] {
+  const std::string e = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: w\n"
@@ -336,7 +330,7 @@ TEST(DisturbanceLoaderErrors, OutOfRangeVectorEntryNamesTheEntry) {
 }
 
 TEST(DisturbanceLoaderErrors, PhaseInDegreesIsOutOfRange) {
-  const std::string e = error_of([] {
+  const std::string e = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: s\n"
@@ -351,7 +345,7 @@ TEST(DisturbanceLoaderErrors, PhaseInDegreesIsOutOfRange) {
 }
 
 TEST(DisturbanceLoaderErrors, WrongVectorLength) {
-  const std::string e = error_of([] {
+  const std::string e = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: f\n"
@@ -364,7 +358,7 @@ TEST(DisturbanceLoaderErrors, WrongVectorLength) {
 }
 
 TEST(DisturbanceLoaderErrors, DuplicateNameAtTheSecondElement) {
-  const std::string e = error_of([] {
+  const std::string e = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: force\n"
@@ -381,7 +375,7 @@ TEST(DisturbanceLoaderErrors, DuplicateNameAtTheSecondElement) {
 }
 
 TEST(DisturbanceLoaderErrors, MissingOrEmptyName) {
-  const std::string missing = error_of([] {
+  const std::string missing = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - type: constant_wind\n"
@@ -389,7 +383,7 @@ TEST(DisturbanceLoaderErrors, MissingOrEmptyName) {
   });
   EXPECT_CONTAINS(missing, "x.yaml:2:");
   EXPECT_CONTAINS(missing, "'disturbances[0].name': required key is missing");
-  const std::string empty = error_of([] {
+  const std::string empty = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - {name: '', type: constant_wind, wind_ned_mps: [1, 0, 0]}\n");
@@ -401,7 +395,7 @@ TEST(DisturbanceLoaderErrors, MissingOrEmptyName) {
 
 TEST(DisturbanceLoaderErrors, ValidateFailureIsReportedAtTheElement) {
   // Every entry is in range, but a zero direction has no meaning: PeriodicWindParams::validate.
-  const std::string e = error_of([] {
+  const std::string e = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: a\n"
@@ -420,14 +414,14 @@ TEST(DisturbanceLoaderErrors, ValidateFailureIsReportedAtTheElement) {
 }
 
 TEST(DisturbanceLoaderErrors, WrenchWithNeitherPartAndGaussianWithoutPulses) {
-  const std::string wrench = error_of([] {
+  const std::string wrench = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - {name: f, type: constant_wrench}\n");
   });
   EXPECT_CONTAINS(wrench, "x.yaml:2:");
   EXPECT_CONTAINS(wrench, "'force_ned_N' and/or 'torque_body_Nm'");
-  const std::string gaussian = error_of([] {
+  const std::string gaussian = config_error_of([] {
     (void)load(
         "disturbances:\n"
         "  - name: g\n"
@@ -441,7 +435,7 @@ TEST(DisturbanceLoaderErrors, WrenchWithNeitherPartAndGaussianWithoutPulses) {
 }
 
 TEST(DisturbanceLoaderErrors, NotASequence) {
-  const std::string e = error_of([] { (void)load("disturbances:\n  force: 1\n"); });
+  const std::string e = config_error_of([] { (void)load("disturbances:\n  force: 1\n"); });
   EXPECT_CONTAINS(e, "x.yaml:2:");
   EXPECT_CONTAINS(e, "'disturbances'");
   EXPECT_CONTAINS(e, "expected a sequence");
@@ -511,11 +505,11 @@ TEST(GroundEffectLoader, SwitchesParseInOrder) {
 }
 
 TEST(GroundEffectLoaderErrors, BadModel) {
-  const std::string e = error_of([] { (void)load_ge("ground_effect:\n  model: airsim\n"); });
+  const std::string e = config_error_of([] { (void)load_ge("ground_effect:\n  model: airsim\n"); });
   EXPECT_CONTAINS(e, "x.yaml:2:");
   EXPECT_CONTAINS(e, "'ground_effect.model'");
   EXPECT_CONTAINS(e, "cheeseman_bennett");
-  const std::string in_switch = error_of([] {
+  const std::string in_switch = config_error_of([] {
     (void)load_ge(
         "ground_effect:\n"
         "  model: none\n"
@@ -527,7 +521,7 @@ TEST(GroundEffectLoaderErrors, BadModel) {
 }
 
 TEST(GroundEffectLoaderErrors, SwitchTimesMustIncreaseStrictly) {
-  const std::string decreasing = error_of([] {
+  const std::string decreasing = config_error_of([] {
     (void)load_ge(
         "ground_effect:\n"
         "  model: none\n"
@@ -538,7 +532,7 @@ TEST(GroundEffectLoaderErrors, SwitchTimesMustIncreaseStrictly) {
   EXPECT_CONTAINS(decreasing, "x.yaml:5:");
   EXPECT_CONTAINS(decreasing, "'ground_effect.switches[1].time_s'");
   EXPECT_CONTAINS(decreasing, "increase strictly");
-  const std::string equal = error_of([] {
+  const std::string equal = config_error_of([] {
     (void)load_ge(
         "ground_effect:\n"
         "  model: none\n"
@@ -547,7 +541,7 @@ TEST(GroundEffectLoaderErrors, SwitchTimesMustIncreaseStrictly) {
         "    - {time_s: 5, model: none}\n");
   });
   EXPECT_CONTAINS(equal, "x.yaml:5:");
-  const std::string negative = error_of([] {
+  const std::string negative = config_error_of([] {
     (void)load_ge(
         "ground_effect:\n"
         "  model: none\n"
@@ -559,15 +553,17 @@ TEST(GroundEffectLoaderErrors, SwitchTimesMustIncreaseStrictly) {
 }
 
 TEST(GroundEffectLoaderErrors, UnknownKeyOutOfRangeAndBadVehicleGeometry) {
-  const std::string typo = error_of([] { (void)load_ge("ground_effect:\n  model: none\n  max_thrust_ratoi: 2\n"); });
+  const std::string typo =
+      config_error_of([] { (void)load_ge("ground_effect:\n  model: none\n  max_thrust_ratoi: 2\n"); });
   EXPECT_CONTAINS(typo, "x.yaml:3:");
   EXPECT_CONTAINS(typo, "'ground_effect'");
   EXPECT_CONTAINS(typo, "did you mean 'max_thrust_ratio'");
-  const std::string range = error_of([] { (void)load_ge("ground_effect:\n  model: none\n  max_thrust_ratio: 0.5\n"); });
+  const std::string range =
+      config_error_of([] { (void)load_ge("ground_effect:\n  model: none\n  max_thrust_ratio: 0.5\n"); });
   EXPECT_CONTAINS(range, "x.yaml:3:");
   EXPECT_CONTAINS(range, "'ground_effect.max_thrust_ratio'");
   // A bad radius from the vehicle is caught by GroundEffectParams::validate at the mapping.
-  const std::string geometry = error_of([] { (void)load_ge("ground_effect:\n  model: conyers\n", -0.1, 0.69); });
+  const std::string geometry = config_error_of([] { (void)load_ge("ground_effect:\n  model: conyers\n", -0.1, 0.69); });
   EXPECT_CONTAINS(geometry, "x.yaml:2:");
   EXPECT_CONTAINS(geometry, "'ground_effect'");
   EXPECT_CONTAINS(geometry, "GroundEffectParams.prop_radius_m");

@@ -5,20 +5,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/config_error.hpp"
 #include "tf/scenario/scenario_loader.hpp"
+
+using tf::testing::config_error_of;
 
 namespace {
 
 std::string source_dir() { return std::getenv("TRUSTFLY_SOURCE_DIR"); }
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const tf::config::ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 // Writes a scenario next to a copy of a vehicle file, in a fresh temp tree.
 std::string write_scenario(const std::string& name, const std::string& text) {
@@ -79,21 +73,21 @@ TEST(ScenarioLoader, ThesisScenarioAHasTheThesisValues) {
 
 TEST(ScenarioLoader, TypoInAKeyNamesFileLineAndSuggestion) {
   const auto path = write_scenario("typo.yaml", std::string(kMinimal) + "contol_period_s: 0.01\n");
-  const auto e = error_of([&] { tf::scenario::load_scenario(path); });
+  const auto e = config_error_of([&] { tf::scenario::load_scenario(path); });
   EXPECT_NE(e.find("typo.yaml:7:1"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'control_period_s'"), std::string::npos) << e;
 }
 
 TEST(ScenarioLoader, BadValuesAreErrorsAtTheirLine) {
   const auto path = write_scenario("range.yaml", std::string(kMinimal) + "physics_step_s: 0.01\n");
-  const auto e = error_of([&] { tf::scenario::load_scenario(path); });
+  const auto e = config_error_of([&] { tf::scenario::load_scenario(path); });
   EXPECT_NE(e.find("range.yaml:7"), std::string::npos) << e;
   EXPECT_NE(e.find("physics_step_s"), std::string::npos) << e;
 
   const auto traj = write_scenario("traj.yaml",
                                    "name: t\nvehicle: thesis-ch5\nduration_s: 2\ncontrol_period_s: 0.02\n"
                                    "trajectory:\n  - {type: hoover, position_ned_m: [0, 0, -5]}\n");
-  const auto e2 = error_of([&] { tf::scenario::load_scenario(traj); });
+  const auto e2 = config_error_of([&] { tf::scenario::load_scenario(traj); });
   EXPECT_NE(e2.find("traj.yaml:6"), std::string::npos) << e2;
   EXPECT_NE(e2.find("got 'hoover'"), std::string::npos) << e2;
 }
@@ -102,7 +96,7 @@ TEST(ScenarioLoader, MissingVehicleFileIsNamed) {
   const auto path = write_scenario("novehicle.yaml",
                                    "name: t\nvehicle: no-such-vehicle\nduration_s: 2\ncontrol_period_s: 0.02\n"
                                    "trajectory:\n  - {type: hover, position_ned_m: [0, 0, -5]}\n");
-  const auto e = error_of([&] { tf::scenario::load_scenario(path); });
+  const auto e = config_error_of([&] { tf::scenario::load_scenario(path); });
   EXPECT_NE(e.find("novehicle.yaml:2"), std::string::npos) << e;
   EXPECT_NE(e.find("no-such-vehicle.yaml: cannot open"), std::string::npos) << e;
 }

@@ -13,9 +13,12 @@
 #include <sstream>
 #include <string>
 
+#include "../support/config_error.hpp"
 #include "tf/config/yaml_node.hpp"
 #include "tf/dynamics/presets.hpp"
 #include "tf/scenario/loaders.hpp"
+
+using tf::testing::config_error_of;
 
 namespace {
 
@@ -28,15 +31,6 @@ std::string source_dir() {
 }
 
 std::string vehicles_dir() { return source_dir() + "/configs/vehicles"; }
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const tf::config::ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 // Field-by-field, bit-exact: the YAML text and the C++ literals must be the same numbers.
 void expect_identical(const VehicleParams& file, const VehicleParams& preset) {
@@ -139,7 +133,7 @@ TEST(VehicleLoader, Ch5VehicleHasAuthorityForScenarioA) {
 
 TEST(VehicleLoader, TypoKeyNamesFileLineAndSuggestion) {
   const auto path = write_variant("typo.yaml", "mass_kg: 0.063", "mas_kg: 0.063");
-  const auto e = error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
+  const auto e = config_error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
   const int line = line_of(path, "mas_kg:");
   ASSERT_GT(line, 0);
   EXPECT_NE(e.find("typo.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
@@ -148,7 +142,7 @@ TEST(VehicleLoader, TypoKeyNamesFileLineAndSuggestion) {
 
 TEST(VehicleLoader, TypoInANestedKeyIsAnError) {
   const auto path = write_variant("nested.yaml", "  max_speed_radps:", "  max_sped_radps:");
-  const auto e = error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
+  const auto e = config_error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
   const int line = line_of(path, "max_sped_radps:");
   ASSERT_GT(line, 0);
   EXPECT_NE(e.find("nested.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
@@ -157,7 +151,7 @@ TEST(VehicleLoader, TypoInANestedKeyIsAnError) {
 
 TEST(VehicleLoader, NegativeMassNamesFileLineAndKey) {
   const auto path = write_variant("negative.yaml", "mass_kg: 0.063", "mass_kg: -0.063");
-  const auto e = error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
+  const auto e = config_error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
   const int line = line_of(path, "mass_kg:");
   ASSERT_GT(line, 0);
   EXPECT_NE(e.find("negative.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
@@ -169,21 +163,21 @@ TEST(VehicleLoader, ValidateFailureIsReportedInTheFile) {
   // Each entry in range, but J violates the triangle inequality: caught by
   // VehicleParams::validate() and re-reported at the file.
   const auto path = write_variant("triangle.yaml", "[0.0, 0.0, 1.0e-4]", "[0.0, 0.0, 5.0e-4]");
-  const auto e = error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
+  const auto e = config_error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
   EXPECT_NE(e.find("triangle.yaml:"), std::string::npos) << e;
   EXPECT_NE(e.find("inertia"), std::string::npos) << e;
 }
 
 TEST(VehicleLoader, MaxSpeedBelowMinSpeedIsAnError) {
   const auto path = write_variant("limits.yaml", "max_speed_radps: 2630.665315", "max_speed_radps: 300.0");
-  const auto e = error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
+  const auto e = config_error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
   EXPECT_NE(e.find("limits.yaml:"), std::string::npos) << e;
   EXPECT_NE(e.find("max_speed_radps"), std::string::npos) << e;
 }
 
 TEST(VehicleLoader, MissingRequiredKeyIsNamed) {
   const auto path = write_variant("missing.yaml", "moment_arm_m: 0.04412346", "");
-  const auto e = error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
+  const auto e = config_error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
   EXPECT_NE(e.find("missing.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("moment_arm_m"), std::string::npos) << e;
 }
