@@ -27,6 +27,25 @@ trajectory::ReferencePoint hover_reference(const Vec3& p, double yaw = 0.0) {
   return r;
 }
 
+// A random case of the regressor checks: attitude and rate of the body, an attitude-mode
+// reference with rate and acceleration, drawn from `rv` (three components in [-1, 1]) in
+// this order.
+struct AttitudeCase {
+  dynamics::RigidBodyState x;
+  trajectory::ReferencePoint ref;
+};
+template <class Draw>
+AttitudeCase random_attitude_case(Draw& rv) {
+  AttitudeCase c;
+  c.x.R_ned_from_body = math::so3_exp(2.0 * rv());
+  c.x.angular_velocity_body_radps = 3.0 * rv();
+  c.ref.mode = trajectory::ReferenceMode::kAttitude;
+  c.ref.attitude.R_ned_from_desired = math::so3_exp(2.0 * rv());
+  c.ref.attitude.angular_velocity_desired_radps = 2.0 * rv();
+  c.ref.attitude.angular_acceleration_desired_radps2 = 5.0 * rv();
+  return c;
+}
+
 TEST(AdaptiveGeometric, HoverEquilibriumOutputs) {
   const AdaptiveGeometricParams params = AdaptiveGeometricParams::thesis_parrot_mini();
   AdaptiveGeometricController controller(params);
@@ -85,14 +104,7 @@ TEST(AdaptiveGeometric, InertiaLawCancelsTheTraceTermOfV5Derivative) {
   auto rv = [&] { return Vec3(u(rng), u(rng), u(rng)); };
   for (int k = 0; k < 50; ++k) {
     AdaptiveGeometricController controller(params);
-    dynamics::RigidBodyState x;
-    x.R_ned_from_body = math::so3_exp(2.0 * rv());
-    x.angular_velocity_body_radps = 3.0 * rv();
-    trajectory::ReferencePoint ref;
-    ref.mode = trajectory::ReferenceMode::kAttitude;
-    ref.attitude.R_ned_from_desired = math::so3_exp(2.0 * rv());
-    ref.attitude.angular_velocity_desired_radps = 2.0 * rv();
-    ref.attitude.angular_acceleration_desired_radps2 = 5.0 * rv();
+    const auto [x, ref] = random_attitude_case(rv);
     controller.update(x, ref, 0.0);
     const ControllerStatus& s = controller.status();
     const Mat3 R_db = x.R_ned_from_body.transpose() * ref.attitude.R_ned_from_desired;
@@ -121,14 +133,7 @@ TEST(AdaptiveGeometric, ScheduledGainsLawCancelsTheExtendedTraceTerm) {
   auto rv = [&] { return Vec3(u(rng), u(rng), u(rng)); };
   for (int k = 0; k < 50; ++k) {
     AdaptiveGeometricController controller(params);
-    dynamics::RigidBodyState x;
-    x.R_ned_from_body = math::so3_exp(2.0 * rv());
-    x.angular_velocity_body_radps = 3.0 * rv();
-    trajectory::ReferencePoint ref;
-    ref.mode = trajectory::ReferenceMode::kAttitude;
-    ref.attitude.R_ned_from_desired = math::so3_exp(2.0 * rv());
-    ref.attitude.angular_velocity_desired_radps = 2.0 * rv();
-    ref.attitude.angular_acceleration_desired_radps2 = 5.0 * rv();
+    const auto [x, ref] = random_attitude_case(rv);
     controller.update(x, ref, 0.0);  // dt 0: J_bar stays J_bar(0)
     EXPECT_LT((controller.last_Kr_Nm_per_rad() - params.Kr_Nm_per_rad).norm(), 1e-15);
     EXPECT_LT((controller.last_Kw_Nms_per_rad() - params.Kw_Nms_per_rad).norm(), 1e-15);
