@@ -53,6 +53,20 @@ trustfly_VehicleState seeded_state(std::uint64_t step, std::mt19937_64& rng) {
   return s;
 }
 
+// Once the logger's reader has matched `writer`: writes `count` seeded states (steps 0,
+// 1, ...; rng seeded with `seed`), appending each to `sent`, and waits until all are
+// acknowledged (then they are in the logger's reader). Fatal failures.
+void send_seeded_states(tf::dds::Writer<trustfly_VehicleState>& writer, std::uint64_t count, std::uint64_t seed,
+                        std::vector<trustfly_VehicleState>& sent) {
+  ASSERT_TRUE(writer.wait_for_readers(1, 30s));
+  std::mt19937_64 rng(seed);
+  for (std::uint64_t k = 0; k < count; ++k) {
+    sent.push_back(seeded_state(k, rng));
+    writer.write(sent.back());
+  }
+  ASSERT_EQ(dds_wait_for_acks(writer.handle(), DDS_SECS(30)), DDS_RETCODE_OK);
+}
+
 }  // namespace
 
 TEST(Logger, RecordsALockstepRunOfThreeServicesCompletely) {
@@ -139,14 +153,8 @@ TEST(Logger, SigtermFinalisesAValidFileWithEverySample) {
   tf::dds::Participant participant({domain, {}});
   ChildProcess logger(logger_command(file, domain, {"--stop-on", "", "--include", "trustfly/state/.*"}));
   tf::dds::Writer<trustfly_VehicleState> writer(participant, tf::dds::topic_spec("state_true"), keep_all());
-  ASSERT_TRUE(writer.wait_for_readers(1, 30s));
-  std::mt19937_64 rng(7);
   std::vector<trustfly_VehicleState> sent;
-  for (std::uint64_t k = 0; k < 3000; ++k) {
-    sent.push_back(seeded_state(k, rng));
-    writer.write(sent.back());
-  }
-  ASSERT_EQ(dds_wait_for_acks(writer.handle(), DDS_SECS(30)), DDS_RETCODE_OK);
+  ASSERT_NO_FATAL_FAILURE(send_seeded_states(writer, 3000, 7, sent));
   ::kill(logger.pid(), SIGTERM);
   ASSERT_EQ(logger.wait(30s), 0);
 
@@ -227,14 +235,8 @@ TEST(Logger, AKilledLoggerLeavesAFileThatRecoverRepairs) {
                                      {"--stop-on", "", "--include", "trustfly/state/true", "--chunk-size", "4096",
                                       "--flush-interval", "0.2", "--scenario", scenario, "--seed", "5"}));
   tf::dds::Writer<trustfly_VehicleState> writer(participant, tf::dds::topic_spec("state_true"), keep_all());
-  ASSERT_TRUE(writer.wait_for_readers(1, 30s));
-  std::mt19937_64 rng(11);
   std::vector<trustfly_VehicleState> sent;
-  for (std::uint64_t k = 0; k < 2000; ++k) {
-    sent.push_back(seeded_state(k, rng));
-    writer.write(sent.back());
-  }
-  ASSERT_EQ(dds_wait_for_acks(writer.handle(), DDS_SECS(30)), DDS_RETCODE_OK);
+  ASSERT_NO_FATAL_FAILURE(send_seeded_states(writer, 2000, 11, sent));
   // Acknowledged means in the logger's reader; the next flush (every 0.2 s) writes it.
   std::this_thread::sleep_for(1s);
   ::kill(logger.pid(), SIGKILL);
