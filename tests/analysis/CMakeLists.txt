@@ -5,7 +5,8 @@
 add_library(trustfly_test_esn_flight_log STATIC esn_flight_log.cpp)
 target_include_directories(trustfly_test_esn_flight_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trustfly_test_esn_flight_log PUBLIC trustfly::sim trustfly::dds trustfly::bridge
-                      trustfly::mcap trustfly::idl_text trustfly::esn)
+                      trustfly::mcap trustfly::idl_text trustfly::esn
+                      trustfly::recording)  # the logger's channels and the snapshot message
 trustfly_warnings(trustfly_test_esn_flight_log)
 
 # A log for manual runs and the docs: write_esn_flight_log SCENARIO OUT.mcap [RUN_SEED] [DURATION_S]

@@ -8,27 +8,22 @@
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/topic_table.hpp"
 #include "tf/esn/quadrotor_io.hpp"
-#include "tf/idl/idl_text.hpp"
 #include "tf/mcap/writer.hpp"
+#include "tf/service/mcap_channels.hpp"
+#include "tf/service/step_messages.hpp"
+#include "tf/sim/learning_controller.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace tf::testing {
 namespace {
 
+// The logger's channels and schemas (tf::service::TopicChannels), CDR at the sample's
+// simulation time.
 class LogWriter {
  public:
-  explicit LogWriter(const std::filesystem::path& file) : writer_(file) {}
+  explicit LogWriter(const std::filesystem::path& file) : writer_(file), channels_(writer_) {}
 
-  std::uint16_t channel(std::string_view topic_id) {
-    const dds::TopicSpec& spec = dds::topic_spec(topic_id);
-    const std::string_view idl = idl::trustfly_idl_text();
-    const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(idl.data()), idl.size());
-    auto [it, inserted] = schemas_.try_emplace(std::string(spec.type_name), 0);
-    if (inserted) it->second = writer_.add_schema(it->first, "omgidl", bytes);
-    const std::uint16_t schema = it->second;
-    return writer_.add_channel(schema, std::string(spec.name), "cdr",
-                               {{"topic_id", std::string(spec.id)}, {"type", std::string(spec.type_name)}});
-  }
+  std::uint16_t channel(std::string_view topic_id) { return channels_.channel(dds::topic_spec(topic_id)); }
   template <class Message>
   void write(std::uint16_t channel, double time_s, const Message& m) {
     const auto cdr = dds::encode(m);
@@ -39,7 +34,7 @@ class LogWriter {
 
  private:
   mcap::Writer writer_;
-  std::map<std::string, std::uint16_t> schemas_;  // one schema per type
+  service::TopicChannels channels_;
 };
 
 }  // namespace
@@ -63,6 +58,7 @@ EsnFlightLog write_esn_flight_log(const sim::ScenarioSpec& spec, std::uint64_t r
   out.inputs.resize(esn::kQuadrotorInputCount, static_cast<Eigen::Index>(steps + 1));
   std::uint64_t published_version = 0;
   std::vector<trustfly_WrenchComponent> component_storage;
+  std::vector<double> weight_storage;  // what the snapshot message points into
   std::vector<std::vector<double>> readouts;
   for (std::uint64_t k = 0; k <= steps; ++k) {
     const double t = plant.time_s();
@@ -75,34 +71,13 @@ EsnFlightLog write_esn_flight_log(const sim::ScenarioSpec& spec, std::uint64_t r
 
     const sim::LearningController& learning = *control.learning();
     out.features.push_back(learning.compensator().reservoir().features());
-    esn::StateSample sample;
-    sample.step = k;
-    sample.position_ned_m = plant.measured().position_ned_m;
-    sample.velocity_ned_mps = plant.measured().velocity_ned_mps;
-    sample.R_ned_from_body = plant.measured().R_ned_from_body;
-    sample.angular_velocity_body_radps = plant.measured().angular_velocity_body_radps;
-    esn::encode_input(sample, out.inputs.col(static_cast<Eigen::Index>(k)));
+    esn::encode_input(sim::esn_state_sample(k, plant.measured()), out.inputs.col(static_cast<Eigen::Index>(k)));
 
     const esn::Learner& learner = learning.learner();
     if (learner.version() != published_version && learner.has_readout()) {
       published_version = learner.version();
-      trustfly_EsnWeightSnapshot m{};
-      bridge::write_stamp(stamp, m);
-      m.version = learner.version();
-      m.trained_through_step = learner.trained_through_step();
-      m.reservoir_fingerprint = learner.fingerprint();
-      m.feature_count = static_cast<std::uint32_t>(learner.feature_count());
-      m.output_count = static_cast<std::uint32_t>(learner.output_count());
-      const auto weights = learner.weights_rowmajor();
-      m.readout_weights_rowmajor._buffer = const_cast<double*>(weights.data());
-      m.readout_weights_rowmajor._length = static_cast<std::uint32_t>(weights.size());
-      m.readout_weights_rowmajor._maximum = static_cast<std::uint32_t>(weights.size());
-      m.readout_weights_rowmajor._release = false;
-      m.window_samples = static_cast<std::uint32_t>(learner.last_train_report().samples);
-      m.train_residual_rms = learner.last_train_report().residual_rms;
-      m.condition_number = learner.last_train_report().condition_number;
-      log.write(weights_ch, t, m);
-      readouts.emplace_back(weights.begin(), weights.end());
+      log.write(weights_ch, t, service::esn_snapshot_message(stamp, learner, weight_storage));
+      readouts.push_back(weight_storage);
       ++out.snapshots;
     }
     ++out.steps;
