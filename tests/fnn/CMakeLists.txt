@@ -19,6 +19,7 @@ set(cli_dir ${PROJECT_SOURCE_DIR}/services/trustfly)
 trustfly_test(NAME fnn_train_test
   SOURCES model_train_test.cpp ${cli_dir}/flight_log.cpp ${cli_dir}/residual_dataset.cpp
   DEPS trustfly::fnn trustfly::scenario trustfly::sim trustfly::mcap trustfly::dds trustfly::bridge
+       trustfly::recording  # run_mcap.hpp: the logger's channels (tf::service::TopicChannels)
   LABELS unit
   TIMEOUT 600)
 target_include_directories(fnn_train_test PRIVATE ${cli_dir})

@@ -38,14 +38,27 @@ esn::NominalModel nominal_of(const sim::ScenarioSpec& spec) {
   return m;
 }
 
-TEST(ResidualDataset, LabelsAndInputsEqualTheOnlineLearners) {
-  auto spec = scenario::load_scenario(source_dir() + "/configs/scenarios/thesis-5.6.4.yaml");
-  spec.duration_s = 4.0;
-  const auto run = sim::run_embedded(spec, "esn", 3);
-  const auto path = temp("esn.mcap");
-  fnn::testing::write_run_mcap(path, run.rows, spec.vehicle_id);
-  const FlightLog log = read_flight_log(path);
+// An embedded flight of scenario B (thesis 5.6.4) for `duration_s`, logged as the logger
+// records it (run_mcap.hpp) and read back by the CLI's log reader.
+struct LoggedRun {
+  sim::ScenarioSpec spec;
+  sim::RunResult run;
+  FlightLog log;
+};
+LoggedRun logged_run(double duration_s, const std::string& controller, std::uint64_t seed, const std::string& file) {
+  LoggedRun r;
+  r.spec = scenario::load_scenario(source_dir() + "/configs/scenarios/thesis-5.6.4.yaml");
+  r.spec.duration_s = duration_s;
+  r.run = sim::run_embedded(r.spec, controller, seed);
+  const auto path = temp(file);
+  fnn::testing::write_run_mcap(path, r.run.rows, r.spec.vehicle_id);
+  r.log = read_flight_log(path);
   std::filesystem::remove(path);
+  return r;
+}
+
+TEST(ResidualDataset, LabelsAndInputsEqualTheOnlineLearners) {
+  const auto [spec, run, log] = logged_run(4.0, "esn", 3, "esn.mcap");
   EXPECT_EQ(log.samples.size(), run.rows.size());
   EXPECT_EQ(log.command_messages, run.rows.size() - 1);
 
@@ -69,13 +82,7 @@ TEST(ResidualDataset, LabelsAndInputsEqualTheOnlineLearners) {
 }
 
 TEST(ResidualDataset, SpanSelectsByTime) {
-  auto spec = scenario::load_scenario(source_dir() + "/configs/scenarios/thesis-5.6.4.yaml");
-  spec.duration_s = 2.0;
-  const auto run = sim::run_embedded(spec, "nominal", 1);
-  const auto path = temp("span.mcap");
-  fnn::testing::write_run_mcap(path, run.rows, spec.vehicle_id);
-  const FlightLog log = read_flight_log(path);
-  std::filesystem::remove(path);
+  const auto [spec, run, log] = logged_run(2.0, "nominal", 1, "span.mcap");
   const ResidualDataset d = make_residual_dataset(log, nominal_of(spec), spec.vehicle, 0.5, 1.0);
   ASSERT_EQ(d.inputs.cols(), 25);  // 0.50, 0.52, ..., 0.98 s
   EXPECT_NEAR(d.times_s.front(), 0.5, 1e-12);

@@ -1,8 +1,9 @@
 #pragma once
-// Writes an embedded run as the logger records it (raw CDR of trustfly/state/measured,
-// trustfly/state/true and trustfly/actuator/command, one sample per step), so the model
-// training tests read the same bytes a logged distributed run holds. Test support only:
-// `trustfly sim --out` is the product's way to log an embedded run.
+// Writes an embedded run as the logger records it (the logger's channels and schemas,
+// tf::service::TopicChannels; raw CDR of trustfly/state/measured, trustfly/state/true and
+// trustfly/actuator/command, one sample per step, no command after the last state), so
+// the model training tests read the same bytes a logged distributed run holds. Test
+// support only: `trustfly sim --out` is the product's way to log an embedded run.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "tf/bridge/messages.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/mcap/writer.hpp"
+#include "tf/service/mcap_channels.hpp"
 #include "tf/sim/run_record.hpp"
 
 namespace tf::fnn::testing {
@@ -17,12 +19,10 @@ namespace tf::fnn::testing {
 inline void write_run_mcap(const std::filesystem::path& path, const std::vector<sim::StepRecord>& rows,
                            std::uint32_t vehicle_id) {
   mcap::Writer writer(path);
-  const std::vector<std::byte> no_schema_text;
-  const auto state_schema = writer.add_schema("trustfly::VehicleState", "omgidl", no_schema_text);
-  const auto command_schema = writer.add_schema("trustfly::ActuatorCommand", "omgidl", no_schema_text);
-  const auto measured = writer.add_channel(state_schema, "trustfly/state/measured", "cdr", {});
-  const auto truth = writer.add_channel(state_schema, "trustfly/state/true", "cdr", {});
-  const auto command = writer.add_channel(command_schema, "trustfly/actuator/command", "cdr", {});
+  service::TopicChannels channels(writer);
+  const auto measured = channels.channel(dds::topic_spec("state_measured"));
+  const auto truth = channels.channel(dds::topic_spec("state_true"));
+  const auto command = channels.channel(dds::topic_spec("actuator_command"));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
     const bridge::Stamp stamp{vehicle_id, r.step, r.time_s, 0};
