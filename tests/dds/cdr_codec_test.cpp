@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "../support/keep_all_qos.hpp"
 #include "sample_fields.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/endpoint.hpp"
@@ -37,12 +38,7 @@ std::string first_mismatch(const T& a, const T& b) {
   return comparer.mismatch();
 }
 
-tfd::QosOverrides keep_all_no_deadline() {
-  tfd::QosOverrides o;
-  o.deadline = std::chrono::nanoseconds(0);
-  o.history_depth = 0;
-  return o;
-}
+using tf::testing::keep_all_no_deadline;
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "../support/child_process.hpp"
+#include "../support/keep_all_qos.hpp"
 #include "tf/dds/endpoint.hpp"
 #include "tf/dds/raw.hpp"
 
@@ -18,12 +19,7 @@ namespace {
 const std::string kPeer = TRUSTFLY_ROUNDTRIP_PEER;
 constexpr std::uint64_t kCount = 10;
 
-tfd::QosOverrides keep_all_no_deadline() {
-  tfd::QosOverrides o;
-  o.deadline = std::chrono::nanoseconds(0);
-  o.history_depth = 0;
-  return o;
-}
+using tf::testing::keep_all_no_deadline;
 }  // namespace
 
 TEST(DdsProcesses, EveryTopicTypeRoundTripsEveryFieldExactly) {

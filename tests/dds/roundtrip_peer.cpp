@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/keep_all_qos.hpp"
 #include "sample_fields.hpp"
 #include "tf/dds/endpoint.hpp"
 #include "tf/dds/type_dispatch.hpp"
@@ -39,14 +40,6 @@ T make_sample(std::uint64_t seed, std::size_t topic_index, std::uint64_t i) {
   return sample;
 }
 
-// Lockstep-style QoS (no deadline) and keep-all so the test sees every sample.
-tfd::QosOverrides test_overrides() {
-  tfd::QosOverrides o;
-  o.deadline = std::chrono::nanoseconds(0);
-  o.history_depth = 0;
-  return o;
-}
-
 int write_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
   tfd::Participant participant({domain, {}});
   const auto table = tfd::topic_table();
@@ -55,7 +48,7 @@ int write_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
   for (std::size_t t = 0; t < table.size(); ++t) {
     tfd::dispatch_by_type(table[t].type_name, [&](auto tag) {
       using T = typename decltype(tag)::type;
-      auto writer = std::make_shared<tfd::Writer<T>>(participant, table[t], test_overrides());
+      auto writer = std::make_shared<tfd::Writer<T>>(participant, table[t], tf::testing::keep_all_no_deadline());
       if (!writer->wait_for_readers(1, kMatchTimeout)) {
         std::fprintf(stderr, "no reader matched on %s\n", std::string(table[t].name).c_str());
         std::exit(3);
@@ -80,7 +73,7 @@ int read_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
   for (std::size_t t = 0; t < table.size(); ++t) {
     tfd::dispatch_by_type(table[t].type_name, [&](auto tag) {
       using T = typename decltype(tag)::type;
-      tfd::Reader<T> reader(participant, table[t], test_overrides());
+      tfd::Reader<T> reader(participant, table[t], tf::testing::keep_all_no_deadline());
       std::map<std::uint64_t, int> seen;
       const auto give_up = std::chrono::steady_clock::now() + kMatchTimeout;
       while (seen.size() < count && std::chrono::steady_clock::now() < give_up) {

@@ -22,6 +22,7 @@
 #include "../../services/controller/snapshot_receiver.hpp"
 #include "../support/child_process.hpp"
 #include "../support/heap_counter.hpp"
+#include "../support/keep_all_qos.hpp"
 #include "../support/paths.hpp"
 #include "exact_trace.hpp"
 #include "tf/bridge/messages.hpp"
@@ -60,14 +61,8 @@ tf::sim::ScenarioSpec scenario(double duration_s) {
 // Every controller status of one run, in order (a keep-all reader created before the run).
 struct StatusLog {
   explicit StatusLog(const tf::dds::Participant& participant)
-      : reader(participant, tf::dds::topic_spec("controller_status"), keep_all()),
-        reports(participant, tf::dds::topic_spec("residual_estimate"), keep_all()) {}
-  static tf::dds::QosOverrides keep_all() {
-    tf::dds::QosOverrides q;
-    q.deadline = std::chrono::nanoseconds(0);
-    q.history_depth = 0;
-    return q;
-  }
+      : reader(participant, tf::dds::topic_spec("controller_status"), tf::testing::keep_all_no_deadline()),
+        reports(participant, tf::dds::topic_spec("residual_estimate"), tf::testing::keep_all_no_deadline()) {}
   void drain() {
     reader.take_each([&](const trustfly_ControllerStatus& s, const dds_sample_info_t&) { rows.push_back(s); });
     reports.take_each([&](const trustfly_ResidualEstimate& r, const dds_sample_info_t&) {

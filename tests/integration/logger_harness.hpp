@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../support/child_process.hpp"
+#include "../support/keep_all_qos.hpp"
 #include "../support/paths.hpp"
 #include "tf/dds/endpoint.hpp"
 
@@ -34,10 +35,7 @@ inline std::vector<std::string> logger_command(const std::filesystem::path& out,
 /// Waits until every named service has published a heartbeat in `state`.
 inline bool wait_for_services(const dds::Participant& participant, std::set<std::string> names,
                               trustfly_ServiceState state, std::chrono::seconds timeout) {
-  dds::QosOverrides keep_all;
-  keep_all.history_depth = 0;
-  keep_all.deadline = std::chrono::nanoseconds(0);
-  dds::Reader<trustfly_ServiceHeartbeat> reader(participant, dds::topic_spec("heartbeat"), keep_all);
+  dds::Reader<trustfly_ServiceHeartbeat> reader(participant, dds::topic_spec("heartbeat"), keep_all_no_deadline());
   const auto give_up = std::chrono::steady_clock::now() + timeout;
   while (!names.empty() && std::chrono::steady_clock::now() < give_up) {
     reader.wait(std::chrono::milliseconds(100));

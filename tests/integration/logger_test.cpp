@@ -34,10 +34,9 @@ namespace {
 // What `command` prints on stdout.
 std::string run_capture(const std::string& command) { return tf::testing::run_shell(command).output; }
 
+// Keep-all writers that may block up to 10 s while the logger's reader catches up.
 tf::dds::QosOverrides keep_all() {
-  tf::dds::QosOverrides o;
-  o.history_depth = 0;
-  o.deadline = std::chrono::nanoseconds(0);
+  tf::dds::QosOverrides o = tf::testing::keep_all_no_deadline();
   o.max_blocking = std::chrono::seconds(10);
   return o;
 }

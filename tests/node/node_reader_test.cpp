@@ -12,12 +12,14 @@
 
 #include "../integration/logger_harness.hpp"
 #include "../support/shell_command.hpp"
+#include "../support/keep_all_qos.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/endpoint.hpp"
 #include "tf/mcap/reader.hpp"
 
 using namespace std::chrono_literals;
 using tf::testing::ChildProcess;
+using tf::testing::keep_all_no_deadline;
 using tf::testing::binary_path;
 using tf::testing::source_path;
 
@@ -71,13 +73,6 @@ std::string text(const Decoded& d, const std::string& path) {
 
 std::string idx(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
 
-tf::dds::QosOverrides keep_all() {
-  tf::dds::QosOverrides o;
-  o.history_depth = 0;
-  o.deadline = std::chrono::nanoseconds(0);
-  return o;
-}
-
 }  // namespace
 
 TEST(NodeIndependentReader, DecodesEveryMessageWithTheStoredSchema) {
@@ -93,10 +88,11 @@ TEST(NodeIndependentReader, DecodesEveryMessageWithTheStoredSchema) {
   ChildProcess logger(tf::testing::logger_command(
       file, domain,
       {"--stop-on", "", "--include", "trustfly/(state/true|actuator/command|disturbance/wrench)"}));
-  tf::dds::Writer<trustfly_VehicleState> states(participant, tf::dds::topic_spec("state_true"), keep_all());
-  tf::dds::Writer<trustfly_ActuatorCommand> commands(participant, tf::dds::topic_spec("actuator_command"), keep_all());
+  tf::dds::Writer<trustfly_VehicleState> states(participant, tf::dds::topic_spec("state_true"), keep_all_no_deadline());
+  tf::dds::Writer<trustfly_ActuatorCommand> commands(participant, tf::dds::topic_spec("actuator_command"),
+                                                    keep_all_no_deadline());
   tf::dds::Writer<trustfly_DisturbanceWrench> wrenches(participant, tf::dds::topic_spec("disturbance_wrench"),
-                                                      keep_all());
+                                                      keep_all_no_deadline());
   ASSERT_TRUE(states.wait_for_readers(1, 30s));
   ASSERT_TRUE(commands.wait_for_readers(1, 30s));
   ASSERT_TRUE(wrenches.wait_for_readers(1, 30s));
