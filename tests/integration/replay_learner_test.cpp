@@ -58,7 +58,8 @@ TEST(ReplayLearner, RecordedStatesAndCommandsReproduceTheWeightSnapshots) {
     ASSERT_NO_FATAL_FAILURE(tf::testing::record_lockstep_run(
         watcher, {logger_command(recorded, domain, {"--mode", "lockstep"}),
                   service("controller", "1", domain, {"--controller", "esn", "--learner", "sync"}),
-                  service("disturbance", "0", domain), service("plant", "0", domain), service("learner", "1", domain)}));
+                  service("disturbance", "0", domain), service("plant", "0", domain),
+                  service("learner", "1", domain)}));
   }
   {
     const auto domain = tf::testing::test_domain_id(42);

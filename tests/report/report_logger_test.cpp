@@ -58,7 +58,8 @@ TEST(ReportOfLoggerFile, DistributedRunGivesTheEmbeddedMetrics) {
   const auto out = tf::testing::temp_path("report-dist");
   tf::dds::Participant watcher({domain, {}});
   ASSERT_NO_FATAL_FAILURE(tf::testing::record_lockstep_run(
-      watcher, {tf::testing::logger_command(file, domain), service_command("controller", "1", scenario, domain, duration),
+      watcher, {tf::testing::logger_command(file, domain),
+                service_command("controller", "1", scenario, domain, duration),
                 service_command("disturbance", "0", scenario, domain, duration),
                 service_command("plant", "0", scenario, domain, duration, {"--wait-for-recorders", "logger"})}));
 

@@ -52,7 +52,8 @@ std::vector<Record> read_named_records(const FileSource& f, const std::vector<In
   std::vector<Record> out;
   std::vector<std::byte> bytes;
   for (const auto& ix : indexes) {
-    ByteCursor c = read_indexed_record(f, ix.offset, ix.length, opcode, index_kind + " '" + ix.name + "'", expected, bytes);
+    ByteCursor c =
+        read_indexed_record(f, ix.offset, ix.length, opcode, index_kind + " '" + ix.name + "'", expected, bytes);
     Record record = parse(c);
     if (record.name != ix.name)
       throw FormatError(f.name(), ix.offset,
