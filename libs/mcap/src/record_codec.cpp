@@ -51,9 +51,9 @@ class Encoder {
   }
   void rest(std::span<const std::byte> v, std::string_view) { w_.raw(v); }
   template <class Entries>
-  void entries(const Entries& entries, const EntryNames&) {
+  void entries(const Entries& items, const EntryNames&) {
     const auto at = w_.begin_length32();
-    for (const auto& [key, value] : entries) {
+    for (const auto& [key, value] : items) {
       put(key);
       put(value);
     }
@@ -88,20 +88,20 @@ class Decoder {
   void rest(std::span<const std::byte>& v, std::string_view) { v = c_.rest(); }
   // A map: a repeated key keeps its last value.
   template <class K, class V>
-  void entries(std::map<K, V>& entries, const EntryNames& names) {
+  void entries(std::map<K, V>& items, const EntryNames& names) {
     ByteCursor in = c_.nested(c_.bytes32(names.field), std::string(names.context));
     while (!in.at_end()) {
       K key = get<K>(in, names.key);  // the key is read before the value
-      entries[std::move(key)] = get<V>(in, names.value);
+      items[std::move(key)] = get<V>(in, names.value);
     }
   }
   // An array of pairs, in file order.
   template <class K, class V>
-  void entries(std::vector<std::pair<K, V>>& entries, const EntryNames& names) {
+  void entries(std::vector<std::pair<K, V>>& items, const EntryNames& names) {
     ByteCursor in = c_.nested(c_.bytes32(names.field), std::string(names.context));
     while (!in.at_end()) {
       K key = get<K>(in, names.key);
-      entries.emplace_back(std::move(key), get<V>(in, names.value));
+      items.emplace_back(std::move(key), get<V>(in, names.value));
     }
   }
 
