@@ -5,6 +5,11 @@
   benchmark and the default run; built into the binaries (libs/dds) and applied
   whenever CYCLONEDDS_URI is not set. Multicast on lo keeps discovery independent of
   participant indices, so any number of processes can join (Cyclone issues #1400, #1475).
+  Data goes by unicast only (AllowMulticast spdp): with multicast data every participant
+  on lo receives every sample of every topic, also of topics it does not read (its own
+  included), and wakes to drop it; by unicast each receives what it reads. Lockstep
+  services answer on the unicast receive thread; docs/topics.md says how their writes
+  avoid blocking it.
 -->
 <CycloneDDS>
   <Domain id="any">
@@ -12,7 +17,7 @@
       <Interfaces>
         <NetworkInterface name="lo" multicast="true"/>
       </Interfaces>
-      <AllowMulticast>true</AllowMulticast>
+      <AllowMulticast>spdp</AllowMulticast>
       <DontRoute>true</DontRoute>
     </General>
     <Discovery>

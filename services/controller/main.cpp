@@ -21,7 +21,7 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
-
+#include <optional>
 
 #include "learner_link.hpp"
 #include "snapshot_receiver.hpp"
@@ -31,9 +31,10 @@
 #include "tf/control/failsafe.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
-#include "tf/dds/receive_thread.hpp"
+#include "tf/dds/ordered_writes.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/service/step_messages.hpp"
+#include "tf/sim/latency_histogram.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace {
@@ -44,7 +45,7 @@ using Clock = std::chrono::steady_clock;
 struct LearnerOptions {
   std::string mode = "async";       ///< async | sync | embedded
   std::uint64_t silence_steps = 1;  ///< real time: reports may lag this many steps
-  bool answer_in_listener = true;   ///< lockstep without a synchronous learner: see run()
+  bool answer_in_listener = true;   ///< lockstep: answer on the receive thread, see run()
 };
 
 int run(const service::CommonOptions& common, const std::string& controller_name, const LearnerOptions& lopt) {
@@ -57,13 +58,18 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   const bool sync = external_learner && lopt.mode == "sync";
   if (sync && realtime) throw std::invalid_argument("--learner sync needs --mode lockstep (real time cannot wait)");
 
+  // Lockstep: answer each state in a data-available listener, on Cyclone's receive
+  // thread (see below); its writers must then never block (dds::OrderedWrites).
+  const bool in_listener = !realtime && lopt.answer_in_listener;
   dds::Participant participant({common.domain_id, common.dds_config});
   service::Heartbeat heartbeat(participant, "controller", spec.vehicle_id);
   const auto qos = service::stream_qos(common, spec);
+  auto command_qos = qos;
+  auto status_qos = service::lockstep_qos();
+  if (in_listener) command_qos.max_blocking = status_qos.max_blocking = dds::kNeverBlock;
   dds::Reader<trustfly_VehicleState> state_reader(participant, dds::topic_spec("state_measured"), qos);
-  dds::Writer<trustfly_ActuatorCommand> command_writer(participant, dds::topic_spec("actuator_command"), qos);
-  dds::Writer<trustfly_ControllerStatus> status_writer(participant, dds::topic_spec("controller_status"),
-                                                       service::lockstep_qos());
+  dds::Writer<trustfly_ActuatorCommand> command_writer(participant, dds::topic_spec("actuator_command"), command_qos);
+  dds::Writer<trustfly_ControllerStatus> status_writer(participant, dds::topic_spec("controller_status"), status_qos);
   dds::Reader<trustfly_ReferenceSetpoint> reference_reader(participant, dds::topic_spec("reference_setpoint"));
   sim::ControllerRole control(spec, name, seed,
                               external_learner ? sim::LearnerPlacement::kExternal : sim::LearnerPlacement::kInProcess);
@@ -174,6 +180,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   };
   // The step whose learner output was last waited for (each step waits at most once).
   std::optional<std::uint64_t> waited_for;
+  // Main-loop paths: settles the learner's input of `step`, waiting in synchronous mode.
   auto prepare_learning = [&](std::uint64_t step) {
     learning->set_step(step);
     if (sync) {
@@ -186,8 +193,6 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     } else {
       take_learner();
     }
-    const bool alive = link.alive(step, snapshots->alive_writers(), snapshots->ever_alive());
-    learning->set_learner_alive(alive);
   };
   auto report_fallback = [&] {
     const auto& ls = learning->learning_status();
@@ -205,8 +210,22 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     }
   };
 
+  // The controller's own loop latency: state taken -> its command written, in a fixed
+  // histogram (no allocation per step); its running p50/p99/max go into every status.
+  sim::LatencyHistogram loop_latency;
+  // Listener path: writes that would block wait for the main thread, in order.
+  dds::OrderedWrites out;
+  auto emit = [&](auto& writer, const auto& sample) {
+    if (in_listener) {
+      out.write(writer, sample);
+    } else {
+      writer.write(sample);
+    }
+  };
   auto now_s = [&] { return std::chrono::duration<double>(Clock::now() - run_start).count(); };
-  auto publish = [&](const trustfly_VehicleState& m, double sim_time_s) {
+  // Computes and writes the command for state `m` and the status; `received` (when the
+  // state was taken) is empty for a failsafe repeat, which has no state of its own.
+  auto publish = [&](const trustfly_VehicleState& m, double sim_time_s, std::optional<Clock::time_point> received) {
     const double t_wall = now_s();
     const trajectory::ReferencePoint* ref = external ? &*external : nullptr;
     trajectory::ReferencePoint failsafe_ref;
@@ -220,74 +239,113 @@ int run(const service::CommonOptions& common, const std::string& controller_name
                                                                                : trustfly_CONTROL_MODE_FAILSAFE_DESCENT;
     }
     const bridge::Stamp stamp{m.vehicle_id, m.step, sim_time_s, core::wall_time_ns()};
-    command_writer.write(bridge::to_message(stamp, command));
+    emit(command_writer, bridge::to_message(stamp, command));
+    if (received) loop_latency.add(std::chrono::duration<double>(Clock::now() - *received).count());
     auto status = service::controller_status_message(stamp, control, command, external.has_value());
     status.deadline_misses = deadline_misses;
-    status_writer.write(status);
+    const sim::LatencySummary latency = loop_latency.summary();  // stops at the p99 bin: cheap
+    status.loop_latency_p50_s = latency.p50_s;
+    status.loop_latency_p99_s = latency.p99_s;
+    status.loop_latency_max_s = latency.max_s;
+    emit(status_writer, status);
+  };
+  // The answer to one measured state once its learner input is settled (both paths).
+  auto answer_state = [&](const trustfly_VehicleState& m, Clock::time_point received) {
+    last_state = m;
+    if (external_learner) learning->set_learner_alive(link.alive(m.step, snapshots->alive_writers(), snapshots->ever_alive()));
+    publish(m, m.sim_time_s, received);
+    if (learning) report_fallback();
+    heartbeat.set_progress(m.step, m.sim_time_s);
+    if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
+    next_step = m.step + 1;
+  };
+  auto take_reference = [&] {
+    reference_reader.take_each([&](const trustfly_ReferenceSetpoint& r, const dds_sample_info_t&) {
+      if (!external) spdlog::info("external reference received: it takes over from the scenario trajectory");
+      external = bridge::reference_point(r);
+    });
   };
 
-  // Lockstep with nobody to wait for but the plant (no learner, or an asynchronous one):
-  // answer each state on Cyclone's receive thread, in a data-available listener, instead
-  // of waking this thread for it: one thread wake-up less per step on the critical path
-  // (bench_dds_roundtrip: a round trip costs 29 us in listener mode, 50 us with a
-  // waitset). This thread only watches for the end, a signal and the peer timeout.
-  // The callback's writes are reliable and may block while a reader lags by more than the
-  // writer keeps, until acknowledgements arrive: unicast, on the participant's unicast
-  // receive thread. So the listener answers only on the multicast receive thread (states
-  // with two or more readers, the default loopback configuration); a state that comes on
-  // the unicast one (a single reader, e.g. a replay) is answered by this thread, as a
-  // waitset loop would. --answer-in-listener=false: always this thread.
-  if (!realtime && !sync && lopt.answer_in_listener) {
+  // Lockstep: answer each state on Cyclone's receive thread, in data-available listeners,
+  // instead of waking this thread for it: one thread wake-up less per step on the
+  // critical path (bench_dds_roundtrip: a round trip costs 29 us in listener mode, 50 us
+  // with a waitset). A synchronous controller listens to the learner's reports and
+  // snapshots too and answers state k once the learner's answer to it is in. This thread
+  // watches for the end, a signal, the peer timeouts and a learner that stays silent,
+  // and sends the writes that would have blocked the receive thread (dds::OrderedWrites:
+  // the acknowledgements that release them arrive on that very thread). The listeners
+  // only try the mutex: its holder may be this thread waiting for those acknowledgements.
+  // --answer-in-listener=false: the waitset loop below.
+  if (in_listener) {
     std::mutex mutex;
-    std::condition_variable finished;
+    std::condition_variable wake;
     std::exception_ptr failure;
-    auto answer = [&] {  // with `mutex` held
+    std::atomic<bool> pending{false};  // a listener found the mutex taken: this thread steps
+    std::optional<trustfly_VehicleState> held;  // taken, waiting for the learner (sync)
+    Clock::time_point held_at;
+    auto step = [&](bool on_main) {  // with `mutex` held
       if (failure || next_step > last_step) return;
       try {
-        reference_reader.take_each([&](const trustfly_ReferenceSetpoint& r, const dds_sample_info_t&) {
-          if (!external) spdlog::info("external reference received: it takes over from the scenario trajectory");
-          external = bridge::reference_point(r);
-        });
-        state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
-          last_sample = Clock::now();
-          last_state = m;
-          if (external_learner) prepare_learning(m.step);
-          publish(m, m.sim_time_s);
-          if (learning) report_fallback();
-          heartbeat.set_progress(m.step, m.sim_time_s);
-          if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
-          next_step = m.step + 1;
-        });
+        if (out.pending()) {
+          if (!on_main) return;
+          out.flush(timeout);
+        }
+        take_reference();
+        while (next_step <= last_step) {
+          if (!held) {
+            if (state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { held = m; },
+                                       1) == 0)
+              break;
+            held_at = last_sample = Clock::now();
+          }
+          if (external_learner) {
+            learning->set_step(held->step);
+            take_learner();
+            if (sync && !link.caught_up_with(held->step)) {
+              const bool lost = snapshots->ever_alive() && snapshots->alive_writers() == 0;  // fly on
+              if (!lost) {
+                if (!on_main || Clock::now() - held_at <= timeout) break;  // its answer is not in yet
+                link.on_wait_timeout();
+              }
+            }
+          }
+          answer_state(*held, held_at);
+          held.reset();
+          if (out.pending()) break;  // the rest after this thread has sent it
+        }
       } catch (...) {
         failure = std::current_exception();
       }
-      if (failure || next_step > last_step) finished.notify_all();
+      if (!on_main && (failure || next_step > last_step || out.pending())) wake.notify_all();
     };
-    std::atomic<bool> pending{false};  // a state came on another thread: this one answers it
-    state_reader.on_data_available([&] {
-      if (dds::on_multicast_receive_thread()) {
-        std::lock_guard lock(mutex);
-        answer();
+    auto on_data = [&] {
+      std::unique_lock lock(mutex, std::try_to_lock);
+      if (lock.owns_lock()) {
+        step(false);
         return;
       }
-      // Not `mutex` here: its holder may be blocked in a write that waits for this very
-      // thread to process the acknowledgements. (A wake-up lost to the race between the
-      // predicate and the wait costs at most the 100 ms of the wait.)
+      // (A wake-up lost to the race between the predicate and the wait costs at most the
+      // 100 ms of the wait.)
       pending.store(true);
-      finished.notify_all();
-    });
+      wake.notify_all();
+    };
+    state_reader.on_data_available(on_data);
+    if (sync) {
+      residuals->on_data_available(on_data);
+      snapshots->reader().on_data_available(on_data);
+    }
     {
       std::unique_lock lock(mutex);
-      answer();  // states that came before the listener
+      step(true);  // what came before the listeners
       while (!failure && next_step <= last_step) {
-        finished.wait_for(lock, std::chrono::milliseconds(100),
-                          [&] { return pending.load() || failure || next_step > last_step; });
+        wake.wait_for(lock, std::chrono::milliseconds(100),
+                      [&] { return pending.load() || failure || next_step > last_step || out.pending(); });
         pending.store(false);
-        answer();  // what came on the unicast thread, or slipped between a take and a trigger
+        step(true);
         if (failure || next_step > last_step) break;
         if (service::stop_requested()) {
           failure = std::make_exception_ptr(std::runtime_error("stopped by signal"));
-        } else if (Clock::now() - last_sample > timeout) {
+        } else if (!held && Clock::now() - last_sample > timeout) {
           failure = std::make_exception_ptr(std::runtime_error(
               "no sample on topic 'trustfly/state/measured' (the plant) for " +
               std::to_string(spec.peer_timeout_s + 5.0) + " s"));
@@ -295,7 +353,12 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       }
     }
     state_reader.on_data_available({});  // waits for a running callback
+    if (sync) {
+      residuals->on_data_available({});
+      snapshots->reader().on_data_available({});
+    }
     if (failure) std::rethrow_exception(failure);
+    out.flush(timeout);
   }
 
   while (next_step <= last_step) {
@@ -328,7 +391,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       if (!got && failsafe.active()) {
         // No input: keep flying the failsafe from the last state, at the control rate.
         // Simulation time does not advance without states (dt = 0: no adaptation).
-        publish(*last_state, last_state->sim_time_s);
+        publish(*last_state, last_state->sim_time_s, std::nullopt);
         continue;
       }
     }
@@ -339,12 +402,9 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       continue;
     }
     last_sample = Clock::now();
-    reference_reader.take_each([&](const trustfly_ReferenceSetpoint& r, const dds_sample_info_t&) {
-      if (!external) spdlog::info("external reference received: it takes over from the scenario trajectory");
-      external = bridge::reference_point(r);
-    });
+    take_reference();
     state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
-      last_state = m;
+      const auto received = Clock::now();
       if (realtime) {
         const bool was_active = failsafe.active();
         failsafe.input_on_time(now_s());
@@ -354,16 +414,16 @@ int run(const service::CommonOptions& common, const std::string& controller_name
         }
       }
       if (external_learner) prepare_learning(m.step);
-      publish(m, m.sim_time_s);
-      if (learning) report_fallback();
-      heartbeat.set_progress(m.step, m.sim_time_s);
-      if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
-      next_step = m.step + 1;
+      answer_state(m, received);
     });
   }
   dds_wait_for_acks(command_writer.handle(), DDS_SECS(2));
   dds_wait_for_acks(status_writer.handle(), DDS_SECS(2));
   heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, "scenario ended");
+  const sim::LatencySummary latency = loop_latency.summary();
+  spdlog::info("loop latency state -> command p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us ({} states); {} writes "
+               "waited for the main thread",
+               latency.p50_s * 1e6, latency.p99_s * 1e6, latency.max_s * 1e6, latency.count, out.deferred());
   if (learning) {
     const auto& ls = learning->learning_status();
     spdlog::info("answered {} states; {} deadline misses; snapshots: {} applied, {} rejected, {} fallbacks; "

@@ -30,7 +30,7 @@
 #include "tf/bridge/snapshot.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
-#include "tf/dds/receive_thread.hpp"
+#include "tf/dds/ordered_writes.hpp"
 #include "tf/esn/learner.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/roles.hpp"
@@ -93,6 +93,10 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   } else {
     weights_qos.deadline = nanoseconds(0);
   }
+  // Lockstep: learn in data-available listeners, on Cyclone's receive thread (below),
+  // whose writes must never block (dds::OrderedWrites).
+  const bool in_listener = !realtime && answer_in_listener;
+  if (in_listener) weights_qos.max_blocking = residual_qos.max_blocking = dds::kNeverBlock;
   LearnerEndpoints io(participant, stream, weights_qos, residual_qos);
   spdlog::info("scenario '{}', seed {}, reservoir {} x {} ({} features, fingerprint {:016x}), window {}, {} mode, "
                "DDS domain {}",
@@ -116,6 +120,14 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   auto last_input = Clock::now();
   auto front_since = Clock::now();
   std::uint64_t front_step = ~std::uint64_t{0};
+  dds::OrderedWrites out;  // listener path: writes that would block wait for the main thread
+  auto emit = [&](auto& writer, const auto& sample) {
+    if (in_listener) {
+      out.write(writer, sample);
+    } else {
+      writer.write(sample);
+    }
+  };
 
   auto drain = [&] {
     io.commands.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
@@ -153,7 +165,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
       const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
                                         report.condition_number, last_step_time_s};
       // The snapshot before the residual report that announces it (see the file comment).
-      io.weights.write(bridge::to_message(stamp, snapshot, stats));
+      emit(io.weights, bridge::to_message(stamp, snapshot, stats));
       published_version = learner.version();
       ++published;
     }
@@ -162,7 +174,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
     report.label_valid = r.label.valid;
     report.label = r.label.label;
     report.snapshot_version = published_version;
-    io.residuals.write(bridge::to_message(stamp, report));
+    emit(io.residuals, bridge::to_message(stamp, report));
     ++processed;
     heartbeat.set_progress(pair.state.step, pair.sim_time_s);
     if (!running) {
@@ -176,18 +188,23 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   // Lockstep: learn on Cyclone's receive thread, in data-available listeners of the states
   // and the commands, instead of waking this thread for each (in synchronous mode the
   // learner is on the critical path: plant -> learner -> controller -> plant). This thread
-  // watches for the end, a signal and the peer timeouts. The listeners learn only on the
-  // multicast receive thread; data on the unicast one (where the acknowledgements that
-  // release a blocked write arrive) is left to this thread (see dds::on_multicast_receive_thread).
+  // watches for the end, a signal and the peer timeouts, and sends the writes that would
+  // have blocked the receive thread (the acknowledgements that release them arrive on
+  // that very thread: dds::OrderedWrites). The listeners only try the mutex: its holder
+  // may be this thread waiting for those acknowledgements.
   bool finished = false;
-  if (!realtime && answer_in_listener) {
+  if (in_listener) {
     std::mutex mutex;
     std::condition_variable done;
     std::exception_ptr failure;
-    auto on_data = [&] {  // with `mutex` held
+    auto on_data = [&](bool on_main) {  // with `mutex` held
       if (failure || finished) return;
       try {
-        while (!finished) {
+        if (out.pending()) {
+          if (!on_main) return;
+          out.flush(peer_timeout);
+        }
+        while (!finished && !out.pending()) {
           if (drain() > 0) last_input = Clock::now();
           if (!pairing.has_state()) break;
           if (pairing.front_step() != front_step) {
@@ -201,17 +218,16 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
       } catch (...) {
         failure = std::current_exception();
       }
-      if (failure || finished) done.notify_all();
+      if (!on_main && (failure || finished || out.pending())) done.notify_all();
     };
     std::atomic<bool> pending{false};  // data came on another thread: this one learns from it
     auto locked = [&] {
-      if (dds::on_multicast_receive_thread()) {
-        std::lock_guard lock(mutex);
-        on_data();
+      std::unique_lock lock(mutex, std::try_to_lock);
+      if (lock.owns_lock()) {
+        on_data(false);
         return;
       }
-      // Not `mutex` here: its holder may be blocked in a write that waits for this very
-      // thread to process the acknowledgements (a lost wake-up costs at most 20 ms).
+      // (A wake-up lost to the race between the predicate and the wait costs at most 20 ms.)
       pending.store(true);
       done.notify_all();
     };
@@ -219,11 +235,12 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
     io.commands.on_data_available(locked);
     {
       std::unique_lock lock(mutex);
-      on_data();  // what came before the listeners
+      on_data(true);  // what came before the listeners
       while (!failure && !finished) {
-        done.wait_for(lock, std::chrono::milliseconds(20), [&] { return pending.load() || failure || finished; });
+        done.wait_for(lock, std::chrono::milliseconds(20),
+                      [&] { return pending.load() || failure || finished || out.pending(); });
         pending.store(false);
-        on_data();  // what came on a unicast thread, or slipped between a take and a trigger
+        on_data(true);  // what a listener left: a busy mutex, pending writes, a missed trigger
         if (failure || finished) break;
         const auto now = Clock::now();
         if (service::stop_requested()) {
@@ -244,6 +261,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
     io.states.on_data_available({});  // wait for a running callback
     io.commands.on_data_available({});
     if (failure) std::rethrow_exception(failure);
+    out.flush(peer_timeout);
     finished = true;
   }
 
@@ -280,8 +298,8 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   dds_wait_for_acks(io.residuals.handle(), DDS_SECS(2));
   heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, service::stop_requested() ? "stopped" : "scenario ended");
   spdlog::info("learned from {} states ({} without their own command), {} retrains, {} snapshots published "
-               "(the others superseded before they were sent), last version {}",
-               processed, inexact, trained, published, learner.version());
+               "(the others superseded before they were sent), last version {}; {} writes waited for the main thread",
+               processed, inexact, trained, published, learner.version(), out.deferred());
   return 0;
 }
 

@@ -90,6 +90,16 @@ class Writer : public EndpointBase {
   void write(const T& sample, std::int64_t source_timestamp_ns) {
     check(dds_write_ts(handle(), &sample, source_timestamp_ns), what("writing"));
   }
+  /// Publishes unless the writer would have to wait for acknowledgements (more
+  /// unacknowledged data than Cyclone's WHC high-water mark, for longer than the QoS
+  /// max_blocking): then nothing is written and it returns false. Other errors throw.
+  /// With max_blocking 0 it never blocks (see tf/dds/receive_thread.hpp).
+  bool try_write(const T& sample) {
+    const dds_return_t rc = dds_write(handle(), &sample);
+    if (rc == DDS_RETCODE_TIMEOUT) return false;
+    check(rc, what("writing"));
+    return true;
+  }
 
   dds_publication_matched_status_t matched_status() const {
     dds_publication_matched_status_t s{};
