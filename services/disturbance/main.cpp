@@ -3,9 +3,15 @@
 // the same step number. Switches ground-effect model when told on the selection topic.
 #include <spdlog/spdlog.h>
 
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+
 #include "tf/bridge/messages.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
+#include "tf/dds/ordered_writes.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/roles.hpp"
 
@@ -13,14 +19,19 @@ namespace {
 
 using namespace tf;
 
-int run(const service::CommonOptions& common) {
+int run(const service::CommonOptions& common, bool answer_in_listener) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
   dds::Participant participant({common.domain_id, common.dds_config});
   service::Heartbeat heartbeat(participant, "disturbance", spec.vehicle_id);
+  // Lockstep: answer in a data-available listener on Cyclone's receive thread (below),
+  // whose writes must never block (dds::OrderedWrites).
+  const bool in_listener = common.mode != "realtime" && answer_in_listener;
   const auto qos = service::stream_qos(common, spec);
+  auto writer_qos = qos;
+  if (in_listener) writer_qos.max_blocking = dds::kNeverBlock;
   dds::Reader<trustfly_VehicleState> truth_reader(participant, dds::topic_spec("state_true"), qos);
-  dds::Writer<trustfly_DisturbanceWrench> wrench_writer(participant, dds::topic_spec("disturbance_wrench"), qos);
+  dds::Writer<trustfly_DisturbanceWrench> wrench_writer(participant, dds::topic_spec("disturbance_wrench"), writer_qos);
   dds::Reader<trustfly_GroundEffectSelection> selection_reader(participant, dds::topic_spec("ground_effect_selection"));
   sim::DisturbanceRole disturbance(spec, seed);
   spdlog::info("scenario '{}', seed {}, {} source(s), DDS domain {}", spec.name, seed, spec.disturbances.size(),
@@ -33,31 +44,102 @@ int run(const service::CommonOptions& common) {
   std::vector<trustfly_WrenchComponent> storage;
   std::uint64_t next_step = 0;
   auto last_sample = std::chrono::steady_clock::now();
-  while (next_step <= last_step) {
-    if (service::stop_requested()) throw std::runtime_error("stopped by signal");
+  dds::OrderedWrites out;  // listener path: writes that would block wait for the main thread
+  auto take_selection = [&] {
     if (auto selection = selection_reader.take_latest()) {
       const auto model = static_cast<disturbance::GroundEffectModel>(static_cast<int>(selection->model));
       disturbance.select_ground_effect(model);
       spdlog::info("ground-effect model set to {} from the selection topic", static_cast<int>(selection->model));
     }
+  };
+  auto answer = [&](const trustfly_VehicleState& m) {
+    if (m.step != next_step) {
+      spdlog::warn("state step {} arrived while expecting {}; answering it", m.step, next_step);
+    }
+    const auto& wrench = disturbance.compute(m.sim_time_s, bridge::rigid_body_state(m));
+    const bridge::Stamp stamp{m.vehicle_id, m.step, m.sim_time_s, core::wall_time_ns()};
+    if (in_listener) {
+      out.write(wrench_writer, bridge::to_message(stamp, wrench, storage));
+    } else {
+      wrench_writer.write(bridge::to_message(stamp, wrench, storage));
+    }
+    heartbeat.set_progress(m.step, m.sim_time_s);
+    if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);  // as the plant and the controller say
+    next_step = m.step + 1;
+  };
+  auto silent = [&] {
+    return std::runtime_error("no sample on topic 'trustfly/state/true' (the plant) for " +
+                              std::to_string(spec.peer_timeout_s + 5.0) + " s");
+  };
+
+  // Lockstep: answer each true state in a data-available listener, on Cyclone's receive
+  // thread, instead of waking this thread for it. This thread watches for the end, a
+  // signal and the peer timeout, and sends a write that would have blocked the receive
+  // thread (the acknowledgements that release it arrive there). The listener only tries
+  // the mutex: its holder may be this thread waiting for those acknowledgements.
+  if (in_listener) {
+    std::mutex mutex;
+    std::condition_variable wake;
+    std::exception_ptr failure;
+    std::atomic<bool> pending{false};
+    auto step = [&](bool on_main) {  // with `mutex` held
+      if (failure || next_step > last_step) return;
+      try {
+        if (out.pending()) {
+          if (!on_main) return;
+          out.flush(timeout);
+        }
+        take_selection();
+        // One state at a time: a queued write holds `storage` until it is sent.
+        while (next_step <= last_step && !out.pending() &&
+               truth_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { answer(m); },
+                                      1) > 0) {
+          last_sample = std::chrono::steady_clock::now();
+        }
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      if (!on_main && (failure || next_step > last_step || out.pending())) wake.notify_all();
+    };
+    truth_reader.on_data_available([&] {
+      std::unique_lock lock(mutex, std::try_to_lock);
+      if (lock.owns_lock()) {
+        step(false);
+        return;
+      }
+      pending.store(true);  // (a wake-up lost to the race costs at most the 100 ms wait)
+      wake.notify_all();
+    });
+    {
+      std::unique_lock lock(mutex);
+      step(true);  // what came before the listener
+      while (!failure && next_step <= last_step) {
+        wake.wait_for(lock, std::chrono::milliseconds(100),
+                      [&] { return pending.load() || failure || next_step > last_step || out.pending(); });
+        pending.store(false);
+        step(true);
+        if (failure || next_step > last_step) break;
+        if (service::stop_requested()) {
+          failure = std::make_exception_ptr(std::runtime_error("stopped by signal"));
+        } else if (std::chrono::steady_clock::now() - last_sample > timeout) {
+          failure = std::make_exception_ptr(silent());
+        }
+      }
+    }
+    truth_reader.on_data_available({});  // waits for a running callback
+    if (failure) std::rethrow_exception(failure);
+    out.flush(timeout);
+  }
+
+  while (next_step <= last_step) {
+    if (service::stop_requested()) throw std::runtime_error("stopped by signal");
+    take_selection();
     if (!truth_reader.wait(std::chrono::milliseconds(100))) {
-      if (std::chrono::steady_clock::now() - last_sample > timeout)
-        throw std::runtime_error("no sample on topic 'trustfly/state/true' (the plant) for " +
-                                 std::to_string(spec.peer_timeout_s + 5.0) + " s");
+      if (std::chrono::steady_clock::now() - last_sample > timeout) throw silent();
       continue;
     }
     last_sample = std::chrono::steady_clock::now();
-    truth_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
-      if (m.step != next_step) {
-        spdlog::warn("state step {} arrived while expecting {}; answering it", m.step, next_step);
-      }
-      const auto& wrench = disturbance.compute(m.sim_time_s, bridge::rigid_body_state(m));
-      const bridge::Stamp stamp{m.vehicle_id, m.step, m.sim_time_s, core::wall_time_ns()};
-      wrench_writer.write(bridge::to_message(stamp, wrench, storage));
-      heartbeat.set_progress(m.step, m.sim_time_s);
-      if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);  // as the plant and the controller say
-      next_step = m.step + 1;
-    });
+    truth_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { answer(m); });
   }
   dds_wait_for_acks(wrench_writer.handle(), DDS_SECS(2));
   heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, "scenario ended");
@@ -72,8 +154,13 @@ int main(int argc, char** argv) {
                "trustfly-disturbance"};
   tf::service::CommonOptions common;
   tf::service::add_common_options(app, common);
+  bool answer_in_listener = true;
+  app.add_option("--answer-in-listener", answer_in_listener,
+                 "lockstep: compute and publish each wrench on Cyclone's receive thread (one wake-up less per "
+                 "step); false: on the main thread")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   tf::core::init_logging("disturbance", common.log_level);
   tf::service::install_stop_handlers();
-  return tf::service::run_service("disturbance", [&] { return run(common); });
+  return tf::service::run_service("disturbance", [&] { return run(common, answer_in_listener); });
 }

@@ -9,8 +9,13 @@
 #include <cerrno>
 #include <cstring>
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
 #include <fstream>
 #include <map>
+#include <mutex>
+#include <optional>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -19,6 +24,7 @@
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/matched.hpp"
+#include "tf/dds/ordered_writes.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/latency_histogram.hpp"
@@ -36,9 +42,9 @@ void require(bool ok, const std::string& what) {
 }
 
 struct PlantEndpoints {
-  PlantEndpoints(const dds::Participant& p, const dds::QosOverrides& qos)
-      : truth(p, dds::topic_spec("state_true"), qos),
-        measured(p, dds::topic_spec("state_measured"), qos),
+  PlantEndpoints(const dds::Participant& p, const dds::QosOverrides& qos, const dds::QosOverrides& writer_qos)
+      : truth(p, dds::topic_spec("state_true"), writer_qos),
+        measured(p, dds::topic_spec("state_measured"), writer_qos),
         command(p, dds::topic_spec("actuator_command"), qos),
         wrench(p, dds::topic_spec("disturbance_wrench"), qos) {}
 
@@ -46,6 +52,12 @@ struct PlantEndpoints {
     const bridge::Stamp stamp{vehicle_id, plant.step(), plant.time_s(), core::wall_time_ns()};
     truth.write(bridge::to_message(stamp, plant.truth(), plant.truth_extras()));
     measured.write(bridge::to_message(stamp, plant.measured(), plant.measured_extras()));
+  }
+  /// The same through `out` (from a listener: never blocks).
+  void publish(const sim::PlantRole& plant, std::uint32_t vehicle_id, dds::OrderedWrites& out) {
+    const bridge::Stamp stamp{vehicle_id, plant.step(), plant.time_s(), core::wall_time_ns()};
+    out.write(truth, bridge::to_message(stamp, plant.truth(), plant.truth_extras()));
+    out.write(measured, bridge::to_message(stamp, plant.measured(), plant.measured_extras()));
   }
 
   // Volatile topics: state 0 must not go out before the peers listen. "Some reader is
@@ -172,6 +184,105 @@ void run_lockstep(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEnd
     plant.advance(row.command.rotor_speed_cmd_radps, row.disturbance);
     trace.write(row);
   }
+}
+
+// The same steps, driven by data-available listeners of the command and the wrench on
+// Cyclone's receive thread instead of waking this thread for each input: when both
+// inputs of step k are in, the listener integrates and publishes state k+1 itself. This
+// thread publishes state 0 and then only watches for the end, a signal and the peer
+// timeout, and sends the state writes that would have blocked the receive thread
+// (dds::OrderedWrites; the writers have max_blocking 0). The listeners only try the
+// mutex: its holder may be this thread waiting for acknowledgements that the receive
+// thread processes. Inputs of other steps are dropped, as wait_for_step does.
+void run_lockstep_in_listeners(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEndpoints& io,
+                               nanoseconds timeout, service::Heartbeat& heartbeat, TraceStream& trace) {
+  const std::uint64_t steps = spec.step_count();
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::exception_ptr failure;
+  std::atomic<bool> pending{false};
+  dds::OrderedWrites out;
+  bool done = false;
+  sim::StepRecord row;
+  std::optional<bridge::ActuatorCommand> command;
+  std::optional<dynamics::DisturbanceInput> wrench;
+  auto published_at = Clock::now();
+  auto publish = [&] {  // state plant.step()
+    io.publish(plant, spec.vehicle_id, out);
+    published_at = Clock::now();
+    heartbeat.set_progress(plant.step(), plant.time_s());
+    row = record_of(plant);
+    if (plant.step() == steps) {
+      trace.write(row);
+      done = true;
+    }
+  };
+  auto step = [&](bool on_main) {  // with `mutex` held
+    if (failure || done) return;
+    try {
+      if (out.pending()) {
+        if (!on_main) return;
+        out.flush(timeout);
+      }
+      while (!done && !out.pending()) {
+        const std::uint64_t k = plant.step();
+        io.command.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
+          if (m.step == k && !command) command = bridge::actuator_command(m);
+        });
+        io.wrench.take_each([&](const trustfly_DisturbanceWrench& m, const dds_sample_info_t&) {
+          if (m.step == k && !wrench) wrench = bridge::disturbance_total(m);
+        });
+        if (!command || !wrench) break;
+        row.command = *command;
+        row.disturbance = *wrench;
+        plant.advance(row.command.rotor_speed_cmd_radps, row.disturbance);
+        trace.write(row);
+        command.reset();
+        wrench.reset();
+        publish();
+      }
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    if (!on_main && (failure || done || out.pending())) wake.notify_all();
+  };
+  auto on_data = [&] {
+    std::unique_lock lock(mutex, std::try_to_lock);
+    if (lock.owns_lock()) {
+      step(false);
+      return;
+    }
+    pending.store(true);  // (a wake-up lost to the race costs at most the 100 ms wait)
+    wake.notify_all();
+  };
+  {
+    std::unique_lock lock(mutex);
+    publish();  // state 0, before the listeners: nothing can answer it earlier
+    io.command.on_data_available(on_data);
+    io.wrench.on_data_available(on_data);
+    step(true);
+    while (!failure && !done) {
+      wake.wait_for(lock, std::chrono::milliseconds(100),
+                    [&] { return pending.load() || failure || done || out.pending(); });
+      pending.store(false);
+      step(true);
+      if (failure || done) break;
+      if (service::stop_requested()) {
+        failure = std::make_exception_ptr(std::runtime_error("stopped while waiting for the inputs of step " +
+                                                             std::to_string(plant.step())));
+      } else if (Clock::now() - published_at > timeout) {
+        const std::string topic = !command ? "trustfly/actuator/command" : "trustfly/disturbance/wrench";
+        failure = std::make_exception_ptr(std::runtime_error(
+            "no sample for step " + std::to_string(plant.step()) + " on topic '" + topic + "' within " +
+            std::to_string(std::chrono::duration<double>(timeout).count()) + " s (is its publisher running?)"));
+      }
+    }
+  }
+  io.command.on_data_available({});  // waits for a running callback
+  io.wrench.on_data_available({});
+  if (failure) std::rethrow_exception(failure);
+  out.flush(timeout);
+  if (out.deferred() > 0) spdlog::info("{} state writes waited for the main thread", out.deferred());
 }
 
 struct RealtimeOptions {
@@ -317,7 +428,7 @@ void run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEnd
 }
 
 int run(const service::CommonOptions& common, const std::string& trace_path, const RealtimeOptions& options,
-        const std::vector<std::string>& recorders) {
+        const std::vector<std::string>& recorders, bool in_listeners) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
   dds::Participant participant({common.domain_id, common.dds_config});
@@ -325,7 +436,11 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
                common.scenario_path, seed, spec.step_count(), spec.control_period_s, common.mode, common.domain_id,
                dds::describe_config_choice({common.domain_id, common.dds_config}));
   service::Heartbeat heartbeat(participant, "plant", spec.vehicle_id);
-  PlantEndpoints io(participant, service::stream_qos(common, spec));
+  const bool listeners = common.mode != "realtime" && in_listeners;
+  const auto qos = service::stream_qos(common, spec);
+  auto writer_qos = qos;
+  if (listeners) writer_qos.max_blocking = dds::kNeverBlock;  // see run_lockstep_in_listeners
+  PlantEndpoints io(participant, qos, writer_qos);
   const auto timeout = duration_cast<nanoseconds>(std::chrono::duration<double>(spec.peer_timeout_s));
   io.wait_for_peers(timeout);
   io.wait_for_recorders(participant, recorders, timeout);
@@ -354,6 +469,8 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
                  us(publish.max_s));
     // The FINISHED heartbeat carries the figures to `trustfly up`'s summary.
     finished = realtime_detail(r);
+  } else if (listeners) {
+    run_lockstep_in_listeners(spec, plant, io, timeout, heartbeat, trace);
   } else {
     run_lockstep(spec, plant, io, timeout, heartbeat, trace);
   }
@@ -386,10 +503,15 @@ int main(int argc, char** argv) {
                  "service names (e.g. logger) whose participants must read both state topics before state 0, "
                  "so a recording holds the run from its first step")
       ->delimiter(',');
+  bool in_listeners = true;
+  app.add_option("--answer-in-listener", in_listeners,
+                 "lockstep: integrate and publish on Cyclone's receive thread when both inputs of a step are in "
+                 "(one wake-up less per step); false: on the main thread")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   RealtimeOptions options;
   options.busy_wait = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double, std::micro>(busy_wait_us));
   tf::core::init_logging("plant", common.log_level);
   tf::service::install_stop_handlers();
-  return tf::service::run_service("plant", [&] { return run(common, trace_path, options, recorders); });
+  return tf::service::run_service("plant", [&] { return run(common, trace_path, options, recorders, in_listeners); });
 }
