@@ -145,6 +145,21 @@ TEST(Learner, SynchronousLockstepRunEqualsTheEmbeddedOneBitForBit) {
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
     ASSERT_EQ(log.rows[k].snapshot_version_applied, embedded.rows[k].esn_version) << "step " << k;
   }
+  // The controller's own loop latency (state taken -> command written; here it includes
+  // the wait for the learner's answer): running percentiles of every answer so far, so
+  // positive from the first status on, ordered, the maximum never falling, and each
+  // status's maximum at least the latency the 1 us histogram puts its p99 in.
+  double previous_max_s = 0.0;
+  for (const auto& s : log.rows) {
+    ASSERT_GT(s.loop_latency_p50_s, 0.0) << "step " << s.step;
+    ASSERT_LE(s.loop_latency_p50_s, s.loop_latency_p99_s) << "step " << s.step;
+    ASSERT_LE(s.loop_latency_p99_s, s.loop_latency_max_s) << "step " << s.step;
+    ASSERT_GE(s.loop_latency_max_s, previous_max_s) << "step " << s.step;
+    ASSERT_LT(s.loop_latency_max_s, 10.0) << "step " << s.step;  // below the controller's write timeout
+    previous_max_s = s.loop_latency_max_s;
+  }
+  // The first answer is the only sample of its status: its p50 is its maximum (capped).
+  EXPECT_EQ(log.rows.front().loop_latency_p50_s, log.rows.front().loop_latency_max_s);
 }
 
 TEST(Learner, AsynchronousLockstepRunAppliesTheLearnersSnapshotsAndCompensates) {
