@@ -53,11 +53,14 @@ struct PlantEndpoints {
     truth.write(bridge::to_message(stamp, plant.truth(), plant.truth_extras()));
     measured.write(bridge::to_message(stamp, plant.measured(), plant.measured_extras()));
   }
-  /// The same through `out` (from a listener: never blocks).
+  /// The same through `out` (from a listener: never blocks). The measured state first:
+  /// its readers (controller, learner) run on the other core, while the disturbance
+  /// service, which reads the true state, shares the plant's core and would otherwise
+  /// preempt the plant before the controller's state is out.
   void publish(const sim::PlantRole& plant, std::uint32_t vehicle_id, dds::OrderedWrites& out) {
     const bridge::Stamp stamp{vehicle_id, plant.step(), plant.time_s(), core::wall_time_ns()};
-    out.write(truth, bridge::to_message(stamp, plant.truth(), plant.truth_extras()));
     out.write(measured, bridge::to_message(stamp, plant.measured(), plant.measured_extras()));
+    out.write(truth, bridge::to_message(stamp, plant.truth(), plant.truth_extras()));
   }
 
   // Volatile topics: state 0 must not go out before the peers listen. "Some reader is
