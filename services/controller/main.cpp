@@ -45,7 +45,8 @@ using Clock = std::chrono::steady_clock;
 struct LearnerOptions {
   std::string mode = "async";       ///< async | sync | embedded
   std::uint64_t silence_steps = 1;  ///< real time: reports may lag this many steps
-  bool answer_in_listener = true;   ///< lockstep: answer on the receive thread, see run()
+  /// Lockstep: answer on the receive thread (see run()); unset: with a learner process.
+  std::optional<bool> answer_in_listener;
 };
 
 int run(const service::CommonOptions& common, const std::string& controller_name, const LearnerOptions& lopt) {
@@ -60,7 +61,11 @@ int run(const service::CommonOptions& common, const std::string& controller_name
 
   // Lockstep: answer each state in a data-available listener, on Cyclone's receive
   // thread (see below); its writers must then never block (dds::OrderedWrites).
-  const bool in_listener = !realtime && lopt.answer_in_listener;
+  // Measured (bench/lockstep): with a learner process on the controller's core the
+  // listener is faster (ESN async 8,900-10,200 vs 7,000-7,300 steps/s, sync 6,100-6,400
+  // vs 5,400-5,500); a controller alone on its core is faster on its main thread (3
+  // processes: 14,500-15,100 vs 6,600-11,300 steps/s). Not explained; hence the default.
+  const bool in_listener = !realtime && lopt.answer_in_listener.value_or(external_learner);
   dds::Participant participant({common.domain_id, common.dds_config});
   service::Heartbeat heartbeat(participant, "controller", spec.vehicle_id);
   const auto qos = service::stream_qos(common, spec);
@@ -450,9 +455,8 @@ int main(int argc, char** argv) {
                  "snapshot trained through k-1; identical to the embedded run) or embedded (train in process)")
       ->check(CLI::IsMember({"async", "sync", "embedded"}));
   app.add_option("--answer-in-listener", learner.answer_in_listener,
-                 "lockstep without --learner sync: compute and publish each command on Cyclone's receive "
-                 "thread (one wake-up less per step); false: on the main thread")
-      ->capture_default_str();
+                 "lockstep: compute and publish each command on Cyclone's receive thread (one wake-up less per "
+                 "step); false: on the main thread (default: true with a learner process, else false)");
   app.add_option("--learner-silence-steps", learner.silence_steps,
                  "real time: the learner is lost when its reports lag the control step by more than this")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000}));
