@@ -5,11 +5,10 @@
   benchmark and the default run; built into the binaries (libs/dds) and applied
   whenever CYCLONEDDS_URI is not set. Multicast on lo keeps discovery independent of
   participant indices, so any number of processes can join (Cyclone issues #1400, #1475).
-  Data goes by unicast only (AllowMulticast spdp): with multicast data every participant
-  on lo receives every sample of every topic, also of topics it does not read (its own
-  included), and wakes to drop it; by unicast each receives what it reads. Lockstep
-  services answer on the unicast receive thread; docs/topics.md says how their writes
-  avoid blocking it.
+  The lockstep services use this configuration with data by unicast only (AllowMulticast
+  spdp, derived from this file in libs/dds/CMakeLists.txt): with multicast data every
+  participant on lo receives every sample of every topic, also of topics it does not
+  read (its own included), and wakes to drop it (docs/topics.md, lockstep throughput).
 -->
 <CycloneDDS>
   <Domain id="any">
@@ -17,7 +16,7 @@
       <Interfaces>
         <NetworkInterface name="lo" multicast="true"/>
       </Interfaces>
-      <AllowMulticast>spdp</AllowMulticast>
+      <AllowMulticast>true</AllowMulticast>
       <DontRoute>true</DontRoute>
     </General>
     <Discovery>

@@ -3,6 +3,13 @@ file(READ ${PROJECT_SOURCE_DIR}/configs/cyclonedds/loopback.xml TRUSTFLY_LOOPBAC
 # Cyclone takes XML fragments; drop the prolog.
 string(REGEX REPLACE "<\\?xml[^>]*\\?>" "" TRUSTFLY_LOOPBACK_XML "${TRUSTFLY_LOOPBACK_XML}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/cyclonedds/loopback.xml)
+# The lockstep services' variant: the same with data by unicast only (discovery stays multicast).
+string(REPLACE "<AllowMulticast>true</AllowMulticast>" "<AllowMulticast>spdp</AllowMulticast>"
+       TRUSTFLY_LOOPBACK_UNICAST_XML "${TRUSTFLY_LOOPBACK_XML}")
+if(TRUSTFLY_LOOPBACK_UNICAST_XML STREQUAL TRUSTFLY_LOOPBACK_XML)
+  message(FATAL_ERROR "configs/cyclonedds/loopback.xml: expected <AllowMulticast>true</AllowMulticast> to derive "
+                      "the unicast-data variant from")
+endif()
 configure_file(src/builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp @ONLY)
 
 trustfly_library(NAME dds

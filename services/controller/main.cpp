@@ -66,7 +66,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // vs 5,400-5,500); a controller alone on its core is faster on its main thread (3
   // processes: 14,500-15,100 vs 6,600-11,300 steps/s). Not explained; hence the default.
   const bool in_listener = !realtime && lopt.answer_in_listener.value_or(external_learner);
-  dds::Participant participant({common.domain_id, common.dds_config});
+  dds::Participant participant(service::participant_options(common));
   service::Heartbeat heartbeat(participant, "controller", spec.vehicle_id);
   const auto qos = service::stream_qos(common, spec);
   auto command_qos = qos;

@@ -22,7 +22,7 @@ using namespace tf;
 int run(const service::CommonOptions& common, bool answer_in_listener) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
-  dds::Participant participant({common.domain_id, common.dds_config});
+  dds::Participant participant(service::participant_options(common));
   service::Heartbeat heartbeat(participant, "disturbance", spec.vehicle_id);
   // Lockstep: answer in a data-available listener on Cyclone's receive thread (below),
   // whose writes must never block (dds::OrderedWrites).

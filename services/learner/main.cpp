@@ -80,7 +80,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   esn::Learner learner(esn::LearnerConfig{params.reservoir, params.readout, params.model});
   const dynamics::Mixer mixer(spec.vehicle);
 
-  dds::Participant participant({common.domain_id, common.dds_config});
+  dds::Participant participant(service::participant_options(common));
   service::Heartbeat heartbeat(participant, "learner", spec.vehicle_id);
   // Lockstep: keep every sample, no deadlines. Real time: the table (newest snapshot, 1 s
   // deadline; a residual stream without deadline), never blocking on a slow reader.

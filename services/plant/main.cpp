@@ -434,10 +434,10 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
         const std::vector<std::string>& recorders, bool in_listeners) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
-  dds::Participant participant({common.domain_id, common.dds_config});
+  dds::Participant participant(service::participant_options(common));
   spdlog::info("scenario '{}' ({}), seed {}, {} steps of {} s, {} mode, DDS domain {} ({})", spec.name,
                common.scenario_path, seed, spec.step_count(), spec.control_period_s, common.mode, common.domain_id,
-               dds::describe_config_choice({common.domain_id, common.dds_config}));
+               dds::describe_config_choice(service::participant_options(common)));
   service::Heartbeat heartbeat(participant, "plant", spec.vehicle_id);
   const bool listeners = common.mode != "realtime" && in_listeners;
   const auto qos = service::stream_qos(common, spec);

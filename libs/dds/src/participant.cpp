@@ -57,7 +57,7 @@ bool env_config_set() {
 std::string effective_config(const ParticipantOptions& options) {
   if (!options.config.empty()) return options.config;
   if (env_config_set()) return {};
-  return builtin_loopback_config();
+  return options.unicast_data ? builtin_loopback_unicast_data_config() : builtin_loopback_config();
 }
 
 }  // namespace
@@ -65,7 +65,8 @@ std::string effective_config(const ParticipantOptions& options) {
 std::string describe_config_choice(const ParticipantOptions& options) {
   if (!options.config.empty()) return "configuration given by the caller";
   if (env_config_set()) return std::string("CYCLONEDDS_URI=") + std::getenv("CYCLONEDDS_URI");
-  return "built-in loopback-only configuration";
+  return options.unicast_data ? "built-in loopback-only configuration, data by unicast"
+                              : "built-in loopback-only configuration";
 }
 
 Participant::Participant(const ParticipantOptions& options) : domain_id_(options.domain_id) {

@@ -57,6 +57,12 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+dds::ParticipantOptions participant_options(const CommonOptions& options) {
+  dds::ParticipantOptions p{options.domain_id, options.dds_config};
+  p.unicast_data = options.mode != "realtime";
+  return p;
+}
+
 dds::QosOverrides lockstep_qos() {
   dds::QosOverrides o;
   o.deadline = std::chrono::nanoseconds(0);

@@ -20,12 +20,19 @@ struct ParticipantOptions {
   /// Warn (spdlog) about remote endpoints on our topics that can never match ours:
   /// another type name or incompatible QoS (tf/dds/compatibility.hpp).
   bool watch_compatibility = true;
+  /// With `config` empty and $CYCLONEDDS_URI unset: the built-in configuration with data
+  /// by unicast (builtin_loopback_unicast_data_config) instead of builtin_loopback_config.
+  bool unicast_data = false;
 };
 
 class CompatibilityWatch;
 
 /// The loopback configuration built into this binary.
 const std::string& builtin_loopback_config();
+/// The same with data by unicast only (General/AllowMulticast spdp; discovery stays
+/// multicast): each participant receives only the samples of the topics it reads. The
+/// lockstep services use it (docs/topics.md, lockstep throughput).
+const std::string& builtin_loopback_unicast_data_config();
 
 /// Which configuration a participant with these options uses, and a word on why
 /// (for the services' start-up log line).

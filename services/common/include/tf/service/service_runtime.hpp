@@ -34,6 +34,10 @@ struct CommonOptions {
 /// Adds --scenario, --domain, --seed, --duration, --peer-timeout, --log-level, --dds-config.
 void add_common_options(CLI::App& app, CommonOptions& options);
 
+/// The service's DDS participant options: lockstep runs use the built-in configuration
+/// with data by unicast (docs/topics.md, lockstep throughput), real-time runs the default.
+dds::ParticipantOptions participant_options(const CommonOptions& options);
+
 /// The scenario with the command-line overrides applied.
 sim::ScenarioSpec load_scenario_for(const CommonOptions& options);
 std::uint64_t run_seed(const CommonOptions& options, const sim::ScenarioSpec& spec);
