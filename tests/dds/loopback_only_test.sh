@@ -31,6 +31,13 @@ v0_after=$(packets v0); lo_after=$(packets lo)
 echo "default config: v0 packets +$((v0_after - v0_before)), lo packets +$((lo_after - lo_before))"
 if (( v0_after != v0_before )); then echo "FAIL: DDS traffic left loopback"; exit 1; fi
 if (( lo_after - lo_before < 50 )); then echo "FAIL: no DDS traffic seen on lo"; exit 1; fi
+# The variant the lockstep services use (data by unicast) binds the same way.
+v0_before=$(packets v0); lo_before=$(packets lo)
+env -u CYCLONEDDS_URI TRUSTFLY_TEST_UNICAST_DATA=1 bash -c "$(declare -f in_ns exchange); ns=$ns; peer=$peer; exchange 13"
+v0_after=$(packets v0); lo_after=$(packets lo)
+echo "default config, data by unicast: v0 packets +$((v0_after - v0_before)), lo packets +$((lo_after - lo_before))"
+if (( v0_after != v0_before )); then echo "FAIL: DDS traffic left loopback (data by unicast)"; exit 1; fi
+if (( lo_after - lo_before < 50 )); then echo "FAIL: no DDS traffic seen on lo (data by unicast)"; exit 1; fi
 
 # Control: the same exchange told to use v0 must be visible on v0. (Unicast to our own
 # address is routed over lo by the kernel, so what shows on v0 is the multicast

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -39,6 +40,15 @@ T make_sample(std::uint64_t seed, std::size_t topic_index, std::uint64_t i) {
   return sample;
 }
 
+// The participant options: TRUSTFLY_TEST_UNICAST_DATA=1 selects the built-in variant with
+// data by unicast (the lockstep services'), for loopback_only_test.sh.
+tfd::ParticipantOptions participant_options(std::uint32_t domain) {
+  tfd::ParticipantOptions o{domain, {}};
+  const char* unicast = std::getenv("TRUSTFLY_TEST_UNICAST_DATA");
+  o.unicast_data = unicast != nullptr && std::string_view(unicast) == "1";
+  return o;
+}
+
 // Lockstep-style QoS (no deadline) and keep-all so the test sees every sample.
 tfd::QosOverrides test_overrides() {
   tfd::QosOverrides o;
@@ -48,7 +58,7 @@ tfd::QosOverrides test_overrides() {
 }
 
 int write_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
-  tfd::Participant participant({domain, {}});
+  tfd::Participant participant(participant_options(domain));
   const auto table = tfd::topic_table();
   std::vector<dds_entity_t> writers;
   std::vector<std::shared_ptr<void>> keep_alive;
@@ -74,7 +84,7 @@ int write_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
 }
 
 int read_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
-  tfd::Participant participant({domain, {}});
+  tfd::Participant participant(participant_options(domain));
   const auto table = tfd::topic_table();
   int failures = 0;
   for (std::size_t t = 0; t < table.size(); ++t) {
@@ -118,7 +128,7 @@ int read_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
 }
 
 int heartbeat_then_stop(std::uint32_t domain) {
-  tfd::Participant participant({domain, {}});
+  tfd::Participant participant(participant_options(domain));
   tfd::QosOverrides overrides;
   overrides.deadline = std::chrono::nanoseconds(50ms);
   tfd::Writer<trustfly_ServiceHeartbeat> writer(participant, tfd::topic_spec("heartbeat"), overrides);
