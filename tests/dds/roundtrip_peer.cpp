@@ -127,6 +127,31 @@ int read_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
   return failures == 0 ? 0 : 1;
 }
 
+// Reads `count` measured states (keep-all, reliable) and checks that they are steps
+// 0..count-1, in order, each once (ordered_writes_test).
+int read_steps(std::uint32_t domain, std::uint64_t count) {
+  tfd::Participant participant(participant_options(domain));
+  tfd::Reader<trustfly_VehicleState> reader(participant, tfd::topic_spec("state_measured"), test_overrides());
+  std::uint64_t next = 0;
+  const auto give_up = std::chrono::steady_clock::now() + kMatchTimeout;
+  while (next < count && std::chrono::steady_clock::now() < give_up) {
+    reader.wait(200ms);
+    bool in_order = true;
+    reader.take_each([&](const trustfly_VehicleState& s, const dds_sample_info_t&) {
+      if (s.step != next) {
+        std::fprintf(stderr, "state_measured: step %llu where %llu was due\n", static_cast<unsigned long long>(s.step),
+                     static_cast<unsigned long long>(next));
+        in_order = false;
+      }
+      next = s.step + 1;
+    });
+    if (!in_order) return 1;
+  }
+  std::printf("state_measured: %llu of %llu steps, in order\n", static_cast<unsigned long long>(next),
+              static_cast<unsigned long long>(count));
+  return next == count ? 0 : 1;
+}
+
 int heartbeat_then_stop(std::uint32_t domain) {
   tfd::Participant participant(participant_options(domain));
   tfd::QosOverrides overrides;
@@ -152,6 +177,7 @@ int main(int argc, char** argv) {
     const std::string role = argv[1];
     const auto domain = static_cast<std::uint32_t>(std::stoul(argv[2]));
     if (role == "heartbeat-then-stop") return heartbeat_then_stop(domain);
+    if (role == "read-steps" && argc == 4) return read_steps(domain, std::stoull(argv[3]));
     if (argc < 5) throw std::invalid_argument("write-all/read-all need SEED COUNT");
     const auto seed = std::stoull(argv[3]);
     const auto count = std::stoull(argv[4]);
