@@ -14,3 +14,8 @@ set_tests_properties(dds_loopback_only_test PROPERTIES TIMEOUT 120 SKIP_RETURN_C
 
 trustfly_test(NAME cdr_codec_test SOURCES cdr_codec_test.cpp DEPS trustfly::dds)
 trustfly_test(NAME qos_metadata_test SOURCES qos_metadata_test.cpp DEPS trustfly::dds)  # logger <-> replay QoS keys
+
+# Never-blocking writes from a receive thread (libs/dds ordered_writes.hpp) against a stopped peer.
+trustfly_test(NAME dds_ordered_writes_test SOURCES ordered_writes_test.cpp DEPS trustfly::dds LABELS integration)
+target_compile_definitions(dds_ordered_writes_test PRIVATE TRUSTFLY_ROUNDTRIP_PEER="$<TARGET_FILE:roundtrip_peer>")
+add_dependencies(dds_ordered_writes_test roundtrip_peer)

@@ -1,17 +1,13 @@
 // Two real processes over loopback: every topic type round-trips field by field, raw
-// CDR taken and re-published arrives intact, a silent writer trips the deadline, and
-// never-blocking writes queue what would block and deliver it in order.
+// CDR taken and re-published arrives intact, and a silent writer trips the deadline.
 #include <gtest/gtest.h>
-#include <signal.h>
 
 #include <chrono>
-#include <cstdio>
 #include <string>
 #include <thread>
 
 #include "../support/child_process.hpp"
 #include "tf/dds/endpoint.hpp"
-#include "tf/dds/ordered_writes.hpp"
 #include "tf/dds/raw.hpp"
 
 using namespace std::chrono_literals;
@@ -90,41 +86,4 @@ TEST(DdsProcesses, SilentWriterTripsRequestedDeadline) {
   EXPECT_GT(misses_after, misses_while_writing + 5)
       << "received " << received << " samples; misses before " << misses_while_writing;
   EXPECT_EQ(writer.wait(30s), 0);
-}
-
-// The lockstep services write from Cyclone's receive thread through never-blocking
-// writers (max_blocking 0) and dds::OrderedWrites. With the reading process stopped
-// nothing is acknowledged, so the writer's unacknowledged data passes its high-water
-// mark: the writes must then be queued, not block and not be lost, and once the reader
-// runs again flush() must deliver every one, in order.
-TEST(DdsProcesses, OrderedWritesQueueWhatWouldBlockAndDeliverItInOrder) {
-  const auto domain = tf::testing::test_domain_id(4);
-  constexpr std::uint64_t kSteps = 4000;  // ~2 MB of states: far above Cyclone's 500 kB WhcHigh
-  tfd::Participant participant({domain, {}});
-  auto qos = keep_all_no_deadline();
-  qos.max_blocking = tfd::kNeverBlock;
-  tfd::Writer<trustfly_VehicleState> writer(participant, tfd::topic_spec("state_measured"), qos);
-  ChildProcess reader({kPeer, "read-steps", std::to_string(domain), std::to_string(kSteps)});
-  ASSERT_TRUE(writer.wait_for_readers(1, 30s));
-  tfd::OrderedWrites out;
-  trustfly_VehicleState state{};
-  out.write(writer, state);  // step 0, acknowledged: both sides have matched
-  ASSERT_EQ(dds_wait_for_acks(writer.handle(), DDS_SECS(20)), DDS_RETCODE_OK);
-
-  ASSERT_EQ(::kill(reader.pid(), SIGSTOP), 0);
-  std::uint64_t first_queued = 0;
-  for (std::uint64_t k = 1; k < kSteps; ++k) {
-    state.step = k;
-    out.write(writer, state);
-    if (first_queued == 0 && out.pending()) first_queued = k;
-  }
-  EXPECT_GT(out.deferred(), 0u) << "no write would have blocked: the test did not exercise the queue";
-  EXPECT_GT(first_queued, 1u) << "the first writes should go out directly";
-  std::printf("with the reader stopped: step %llu was the first queued, %llu of %llu writes queued\n",
-              static_cast<unsigned long long>(first_queued), static_cast<unsigned long long>(out.deferred()),
-              static_cast<unsigned long long>(kSteps));
-  ASSERT_EQ(::kill(reader.pid(), SIGCONT), 0);
-  out.flush(30s);
-  EXPECT_FALSE(out.pending());
-  EXPECT_EQ(reader.wait(60s), 0) << "the reader did not get every step in order";
 }

@@ -4,6 +4,8 @@
 //   roundtrip_peer read-all DOMAIN SEED COUNT    receive them and compare every field
 //   roundtrip_peer heartbeat-then-stop DOMAIN    write heartbeats at 100 Hz for 1 s, then
 //                                                stay alive 3 s without writing
+//   roundtrip_peer read-steps DOMAIN COUNT       receive COUNT measured states, steps 0..COUNT-1
+//                                                in order (tests/dds/ordered_writes_test.cpp)
 // Exit code 0 on success; problems are printed to stderr.
 #include <chrono>
 #include <cstdio>
@@ -27,6 +29,15 @@ namespace {
 
 constexpr auto kMatchTimeout = 20s;
 
+// The participant options: TRUSTFLY_TEST_UNICAST_DATA=1 selects the built-in variant with
+// data by unicast (the lockstep services'), for loopback_only_test.sh.
+tfd::ParticipantOptions participant_options(std::uint32_t domain) {
+  tfd::ParticipantOptions o{domain, {}};
+  const char* unicast = std::getenv("TRUSTFLY_TEST_UNICAST_DATA");
+  o.unicast_data = unicast != nullptr && std::string_view(unicast) == "1";
+  return o;
+}
+
 std::uint64_t sample_seed(std::uint64_t seed, std::size_t topic_index, std::uint64_t i) {
   return seed * 1'000'003ULL + topic_index * 10'007ULL + i;
 }
@@ -38,15 +49,6 @@ T make_sample(std::uint64_t seed, std::size_t topic_index, std::uint64_t i) {
   tfd::testing::for_each_field(sample, sample, filler);
   sample.step = i;  // lets the reader know which sample to regenerate
   return sample;
-}
-
-// The participant options: TRUSTFLY_TEST_UNICAST_DATA=1 selects the built-in variant with
-// data by unicast (the lockstep services'), for loopback_only_test.sh.
-tfd::ParticipantOptions participant_options(std::uint32_t domain) {
-  tfd::ParticipantOptions o{domain, {}};
-  const char* unicast = std::getenv("TRUSTFLY_TEST_UNICAST_DATA");
-  o.unicast_data = unicast != nullptr && std::string_view(unicast) == "1";
-  return o;
 }
 
 // Lockstep-style QoS (no deadline) and keep-all so the test sees every sample.
@@ -131,7 +133,10 @@ int read_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
 // 0..count-1, in order, each once (ordered_writes_test).
 int read_steps(std::uint32_t domain, std::uint64_t count) {
   tfd::Participant participant(participant_options(domain));
-  tfd::Reader<trustfly_VehicleState> reader(participant, tfd::topic_spec("state_measured"), test_overrides());
+  tfd::QosOverrides keep_all;
+  keep_all.deadline = std::chrono::nanoseconds(0);
+  keep_all.history_depth = 0;
+  tfd::Reader<trustfly_VehicleState> reader(participant, tfd::topic_spec("state_measured"), keep_all);
   std::uint64_t next = 0;
   const auto give_up = std::chrono::steady_clock::now() + kMatchTimeout;
   while (next < count && std::chrono::steady_clock::now() < give_up) {
