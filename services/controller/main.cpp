@@ -257,7 +257,9 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // The answer to one measured state once its learner input is settled (both paths).
   auto answer_state = [&](const trustfly_VehicleState& m, Clock::time_point received) {
     last_state = m;
-    if (external_learner) learning->set_learner_alive(link.alive(m.step, snapshots->alive_writers(), snapshots->ever_alive()));
+    if (external_learner) {
+      learning->set_learner_alive(link.alive(m.step, snapshots->alive_writers(), snapshots->ever_alive()));
+    }
     publish(m, m.sim_time_s, received);
     if (learning) report_fallback();
     heartbeat.set_progress(m.step, m.sim_time_s);

@@ -64,7 +64,8 @@ int run(const service::CommonOptions& common, bool answer_in_listener) {
       wrench_writer.write(bridge::to_message(stamp, wrench, storage));
     }
     heartbeat.set_progress(m.step, m.sim_time_s);
-    if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);  // as the plant and the controller say
+    // RUNNING at the first state, as the plant and the controller say.
+    if (next_step == 0) heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
     next_step = m.step + 1;
   };
   auto silent = [&] {
