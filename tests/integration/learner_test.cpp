@@ -147,8 +147,7 @@ TEST(Learner, SynchronousLockstepRunEqualsTheEmbeddedOneBitForBit) {
   }
   // The controller's own loop latency (state taken -> command written; here it includes
   // the wait for the learner's answer): running percentiles of every answer so far, so
-  // positive from the first status on, ordered, the maximum never falling, and each
-  // status's maximum at least the latency the 1 us histogram puts its p99 in.
+  // positive from the first status on, p50 <= p99 <= max, and the maximum never falling.
   double previous_max_s = 0.0;
   for (const auto& s : log.rows) {
     ASSERT_GT(s.loop_latency_p50_s, 0.0) << "step " << s.step;
