@@ -4,6 +4,8 @@
 //   roundtrip_peer read-all DOMAIN SEED COUNT    receive them and compare every field
 //   roundtrip_peer heartbeat-then-stop DOMAIN    write heartbeats at 100 Hz for 1 s, then
 //                                                stay alive 3 s without writing
+//   roundtrip_peer read-steps DOMAIN COUNT       receive COUNT measured states, steps 0..COUNT-1
+//                                                in order (tests/dds/ordered_writes_test.cpp)
 // Exit code 0 on success; problems are printed to stderr.
 #include <chrono>
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -27,6 +30,15 @@ namespace {
 
 constexpr auto kMatchTimeout = 20s;
 
+// The participant options: TRUSTFLY_TEST_UNICAST_DATA=1 selects the built-in variant with
+// data by unicast (the lockstep services'), for loopback_only_test.sh.
+tfd::ParticipantOptions participant_options(std::uint32_t domain) {
+  tfd::ParticipantOptions o{domain, {}};
+  const char* unicast = std::getenv("TRUSTFLY_TEST_UNICAST_DATA");
+  o.unicast_data = unicast != nullptr && std::string_view(unicast) == "1";
+  return o;
+}
+
 std::uint64_t sample_seed(std::uint64_t seed, std::size_t topic_index, std::uint64_t i) {
   return seed * 1'000'003ULL + topic_index * 10'007ULL + i;
 }
@@ -41,7 +53,7 @@ T make_sample(std::uint64_t seed, std::size_t topic_index, std::uint64_t i) {
 }
 
 int write_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
-  tfd::Participant participant({domain, {}});
+  tfd::Participant participant(participant_options(domain));
   const auto table = tfd::topic_table();
   std::vector<dds_entity_t> writers;
   std::vector<std::shared_ptr<void>> keep_alive;
@@ -67,7 +79,7 @@ int write_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
 }
 
 int read_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
-  tfd::Participant participant({domain, {}});
+  tfd::Participant participant(participant_options(domain));
   const auto table = tfd::topic_table();
   int failures = 0;
   for (std::size_t t = 0; t < table.size(); ++t) {
@@ -110,8 +122,36 @@ int read_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
   return failures == 0 ? 0 : 1;
 }
 
+// Reads `count` measured states (keep-all, reliable) and checks that they are steps
+// 0..count-1, in order, each once (ordered_writes_test).
+int read_steps(std::uint32_t domain, std::uint64_t count) {
+  tfd::Participant participant(participant_options(domain));
+  tfd::QosOverrides keep_all;
+  keep_all.deadline = std::chrono::nanoseconds(0);
+  keep_all.history_depth = 0;
+  tfd::Reader<trustfly_VehicleState> reader(participant, tfd::topic_spec("state_measured"), keep_all);
+  std::uint64_t next = 0;
+  const auto give_up = std::chrono::steady_clock::now() + kMatchTimeout;
+  while (next < count && std::chrono::steady_clock::now() < give_up) {
+    reader.wait(200ms);
+    bool in_order = true;
+    reader.take_each([&](const trustfly_VehicleState& s, const dds_sample_info_t&) {
+      if (s.step != next) {
+        std::fprintf(stderr, "state_measured: step %llu where %llu was due\n", static_cast<unsigned long long>(s.step),
+                     static_cast<unsigned long long>(next));
+        in_order = false;
+      }
+      next = s.step + 1;
+    });
+    if (!in_order) return 1;
+  }
+  std::printf("state_measured: %llu of %llu steps, in order\n", static_cast<unsigned long long>(next),
+              static_cast<unsigned long long>(count));
+  return next == count ? 0 : 1;
+}
+
 int heartbeat_then_stop(std::uint32_t domain) {
-  tfd::Participant participant({domain, {}});
+  tfd::Participant participant(participant_options(domain));
   tfd::QosOverrides overrides;
   overrides.deadline = std::chrono::nanoseconds(50ms);
   tfd::Writer<trustfly_ServiceHeartbeat> writer(participant, tfd::topic_spec("heartbeat"), overrides);
@@ -135,6 +175,7 @@ int main(int argc, char** argv) {
     const std::string role = argv[1];
     const auto domain = static_cast<std::uint32_t>(std::stoul(argv[2]));
     if (role == "heartbeat-then-stop") return heartbeat_then_stop(domain);
+    if (role == "read-steps" && argc == 4) return read_steps(domain, std::stoull(argv[3]));
     if (argc < 5) throw std::invalid_argument("write-all/read-all need SEED COUNT");
     const auto seed = std::stoull(argv[3]);
     const auto count = std::stoull(argv[4]);
