@@ -358,11 +358,13 @@ class StepInputs {
 
 std::string us(double s) { return fmt::format("{:.1f}", s * 1e6); }
 
-// The heartbeat's detail holds 127 characters.
 std::string realtime_detail(const RealtimeReport& r) {
   const auto jitter = r.wakeup_jitter.summary();
-  return fmt::format("realtime: {} late, {} overruns; jitter p50/p99/max {}/{}/{} us", r.late_commands, r.overruns,
-                     us(jitter.p50_s), us(jitter.p99_s), us(jitter.max_s));
+  // "latency" is state -> command; the heartbeat's detail holds 127 characters, so it stays terse.
+  const auto latency = r.loop_latency.summary();
+  return fmt::format("realtime: {} late, {} overruns; jitter p50/p99/max {}/{}/{} us; latency p50/p99/max {}/{}/{} us",
+                     r.late_commands, r.overruns, us(jitter.p50_s), us(jitter.p99_s), us(jitter.max_s),
+                     us(latency.p50_s), us(latency.p99_s), us(latency.max_s));
 }
 
 void run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEndpoints& io, StepInputs& inputs,

@@ -477,8 +477,11 @@ class Launcher {
       // deadline misses in its status.
       const HeartbeatSeen* hb = monitor.heartbeat(services_[*plant_].pids.back());
       if (hb && hb->state == trustfly_SERVICE_STATE_FINISHED) notes.push_back("plant " + hb->detail);
-      notes.push_back("controller: " + std::to_string(monitor.deadline_misses()) +
-                      " deadline misses of the measured state");
+      const auto& latency = monitor.controller_loop_latency();
+      notes.push_back(fmt::format("controller: {} deadline misses of the measured state; loop latency state->command "
+                                  "p50/p99/max {:.1f}/{:.1f}/{:.1f} us",
+                                  monitor.deadline_misses(), 1e6 * latency.p50_s, 1e6 * latency.p99_s,
+                                  1e6 * latency.max_s));
     }
     if (monitor.plant_restarts() > 0)
       notes.push_back("the plant restarted the scenario " + std::to_string(monitor.plant_restarts()) +

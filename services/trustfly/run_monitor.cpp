@@ -70,6 +70,7 @@ void RunMonitor::poll() {
     if (controller_id_.empty()) controller_id_ = s.controller_id;
     external_reference_active_ = external_reference_active_ || s.external_reference_active;
     deadline_misses_ = std::max(deadline_misses_, s.deadline_misses);
+    controller_loop_latency_ = {s.loop_latency_p50_s, s.loop_latency_p99_s, s.loop_latency_max_s};
   });
   if (!truth_) return;
   truth_->take_each(

@@ -78,6 +78,12 @@ class RunMonitor {
   const std::string& controller_id() const { return controller_id_; }
   /// The controller's count of measured states that missed their deadline (real time).
   std::uint32_t deadline_misses() const { return deadline_misses_; }
+  /// The controller's own state -> command latency (running p50/p99/max, s) from its
+  /// newest status; all zero until one arrives.
+  struct LoopLatency {
+    double p50_s = 0.0, p99_s = 0.0, max_s = 0.0;
+  };
+  const LoopLatency& controller_loop_latency() const { return controller_loop_latency_; }
   /// Whether any controller status said an external reference was active.
   bool external_reference_active() const { return external_reference_active_; }
 
@@ -99,6 +105,7 @@ class RunMonitor {
   std::string controller_id_;
   bool external_reference_active_ = false;
   std::uint32_t deadline_misses_ = 0;
+  LoopLatency controller_loop_latency_;
 };
 
 /// Watches DDS discovery (the built-in DCPSPublication topic) for writers of the given

@@ -350,6 +350,18 @@ TEST(Up, KilledLearnerIsRestartedAndItsSnapshotsReadopted) {
   EXPECT_NE(err.find("reports from a new learner run", off), std::string::npos) << err;
   EXPECT_NE(err.find("ESN compensation back on", off), std::string::npos) << err;
   expect_gone(started_pids(err));
+  // The summary's notes carry the plant's and the controller's measured loop latency
+  // (state -> command, p50 <= p99 <= max, positive: zeros mean nobody measured).
+  for (const char* who : {"plant realtime: [^\"]*latency p50/p99/max ",
+                          "controller: [^\"]*loop latency state->command p50/p99/max "}) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(out, m, std::regex(std::string(who) + "([0-9.]+)/([0-9.]+)/([0-9.]+) us")))
+        << who << "\n" << out;
+    const double p50 = std::stod(m[1].str()), p99 = std::stod(m[2].str()), max = std::stod(m[3].str());
+    EXPECT_GT(p50, 0.0) << m[0];
+    EXPECT_LE(p50, p99) << m[0];
+    EXPECT_LE(p99, max) << m[0];
+  }
 
   // The flight stays within the nominal law's error.
   Scratch sim("learnerkill-sim");
