@@ -1,5 +1,5 @@
 # Shared by the service executables: options, heartbeat, stop handling, lockstep waits.
-add_library(trustfly_service STATIC src/service_runtime.cpp)
+add_library(trustfly_service STATIC src/service_runtime.cpp src/listener_steps.cpp)
 target_include_directories(trustfly_service PUBLIC include)
 target_link_libraries(trustfly_service PUBLIC trustfly::dds trustfly::bridge trustfly::scenario trustfly::core CLI11::CLI11)
 trustfly_warnings(trustfly_service)

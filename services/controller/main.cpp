@@ -17,10 +17,6 @@
 // (snapshot_version_applied 0) and so do the heartbeat and the log.
 #include <spdlog/spdlog.h>
 
-#include <atomic>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
 #include <optional>
 
 #include "learner_link.hpp"
@@ -32,6 +28,7 @@
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/ordered_writes.hpp"
+#include "tf/service/listener_steps.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/service/step_messages.hpp"
 #include "tf/sim/latency_histogram.hpp"
@@ -284,88 +281,58 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // only try the mutex: its holder may be this thread waiting for those acknowledgements.
   // --answer-in-listener=false: the waitset loop below.
   if (in_listener) {
-    std::mutex mutex;
-    std::condition_variable wake;
-    std::exception_ptr failure;
-    std::atomic<bool> pending{false};  // a listener found the mutex taken: this thread steps
     std::optional<trustfly_VehicleState> held;  // taken, waiting for the learner (sync)
     Clock::time_point held_at;
-    auto step = [&](bool on_main) {  // with `mutex` held
-      if (failure || next_step > last_step) return;
-      try {
-        if (out.pending()) {
-          if (!on_main) return;
-          out.flush(timeout);
+    service::ListenerSteps::Loop loop;
+    loop.step = [&](bool on_main) {
+      take_reference();
+      while (next_step <= last_step) {
+        if (!held) {
+          if (state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { held = m; },
+                                     1) == 0)
+            break;
+          held_at = last_sample = Clock::now();
         }
-        take_reference();
-        while (next_step <= last_step) {
-          if (!held) {
-            if (state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { held = m; },
-                                       1) == 0)
-              break;
-            held_at = last_sample = Clock::now();
-          }
-          if (external_learner) {
-            learning->set_step(held->step);
-            take_learner();
-            if (sync && !link.caught_up_with(held->step)) {
-              const bool lost = snapshots->ever_alive() && snapshots->alive_writers() == 0;  // fly on
-              if (!lost) {
-                if (!on_main || Clock::now() - held_at <= timeout) break;  // its answer is not in yet
-                link.on_wait_timeout();
-              }
+        if (external_learner) {
+          learning->set_step(held->step);
+          take_learner();
+          if (sync && !link.caught_up_with(held->step)) {
+            const bool lost = snapshots->ever_alive() && snapshots->alive_writers() == 0;  // fly on
+            if (!lost) {
+              if (!on_main || Clock::now() - held_at <= timeout) break;  // its answer is not in yet
+              link.on_wait_timeout();
             }
           }
-          answer_state(*held, held_at);
-          held.reset();
-          if (out.pending()) break;  // the rest after this thread has sent it
         }
-      } catch (...) {
-        failure = std::current_exception();
+        answer_state(*held, held_at);
+        held.reset();
+        if (out.pending()) break;  // the rest after this thread has sent it
       }
-      if (!on_main && (failure || next_step > last_step || out.pending())) wake.notify_all();
     };
-    auto on_data = [&] {
-      std::unique_lock lock(mutex, std::try_to_lock);
-      if (lock.owns_lock()) {
-        step(false);
-        return;
-      }
-      // (A wake-up lost to the race between the predicate and the wait costs at most the
-      // 100 ms of the wait.)
-      pending.store(true);
-      wake.notify_all();
+    loop.done = [&] { return next_step > last_step; };
+    loop.keep_going = [&] {
+      if (service::stop_requested()) throw std::runtime_error("stopped by signal");
+      if (!held && Clock::now() - last_sample > timeout)
+        throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
+                                 std::to_string(spec.peer_timeout_s + 5.0) + " s");
+      return true;
     };
-    state_reader.on_data_available(on_data);
-    if (sync) {
-      residuals->on_data_available(on_data);
-      snapshots->reader().on_data_available(on_data);
-    }
-    {
-      std::unique_lock lock(mutex);
-      step(true);  // what came before the listeners
-      while (!failure && next_step <= last_step) {
-        wake.wait_for(lock, std::chrono::milliseconds(100),
-                      [&] { return pending.load() || failure || next_step > last_step || out.pending(); });
-        pending.store(false);
-        step(true);
-        if (failure || next_step > last_step) break;
-        if (service::stop_requested()) {
-          failure = std::make_exception_ptr(std::runtime_error("stopped by signal"));
-        } else if (!held && Clock::now() - last_sample > timeout) {
-          failure = std::make_exception_ptr(std::runtime_error(
-              "no sample on topic 'trustfly/state/measured' (the plant) for " +
-              std::to_string(spec.peer_timeout_s + 5.0) + " s"));
-        }
+    service::ListenerSteps schedule(out, timeout, std::move(loop));
+    auto listen = [&](auto& reader, bool on) {
+      if (on) {
+        reader.on_data_available([&] { schedule.on_data(); });
+      } else {
+        reader.on_data_available({});  // waits for a running callback
       }
-    }
-    state_reader.on_data_available({});  // waits for a running callback
-    if (sync) {
-      residuals->on_data_available({});
-      snapshots->reader().on_data_available({});
-    }
-    if (failure) std::rethrow_exception(failure);
-    out.flush(timeout);
+    };
+    auto attach = [&](bool on) {
+      listen(state_reader, on);
+      if (sync) {
+        listen(*residuals, on);
+        listen(snapshots->reader(), on);
+      }
+    };
+    schedule.run([&] { attach(true); }, [&] { attach(false); });
   }
 
   while (next_step <= last_step) {

@@ -3,15 +3,12 @@
 // the same step number. Switches ground-effect model when told on the selection topic.
 #include <spdlog/spdlog.h>
 
-#include <atomic>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
 
 #include "tf/bridge/messages.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/ordered_writes.hpp"
+#include "tf/service/listener_steps.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/roles.hpp"
 
@@ -79,57 +76,25 @@ int run(const service::CommonOptions& common, bool answer_in_listener) {
   // thread (the acknowledgements that release it arrive there). The listener only tries
   // the mutex: its holder may be this thread waiting for those acknowledgements.
   if (in_listener) {
-    std::mutex mutex;
-    std::condition_variable wake;
-    std::exception_ptr failure;
-    std::atomic<bool> pending{false};
-    auto step = [&](bool on_main) {  // with `mutex` held
-      if (failure || next_step > last_step) return;
-      try {
-        if (out.pending()) {
-          if (!on_main) return;
-          out.flush(timeout);
-        }
-        take_selection();
-        // One state at a time: a queued write holds `storage` until it is sent.
-        while (next_step <= last_step && !out.pending() &&
-               truth_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { answer(m); },
-                                      1) > 0) {
-          last_sample = std::chrono::steady_clock::now();
-        }
-      } catch (...) {
-        failure = std::current_exception();
+    service::ListenerSteps::Loop loop;
+    loop.step = [&](bool) {
+      take_selection();
+      // One state at a time: a queued write holds `storage` until it is sent.
+      while (next_step <= last_step && !out.pending() &&
+             truth_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { answer(m); },
+                                    1) > 0) {
+        last_sample = std::chrono::steady_clock::now();
       }
-      if (!on_main && (failure || next_step > last_step || out.pending())) wake.notify_all();
     };
-    truth_reader.on_data_available([&] {
-      std::unique_lock lock(mutex, std::try_to_lock);
-      if (lock.owns_lock()) {
-        step(false);
-        return;
-      }
-      pending.store(true);  // (a wake-up lost to the race costs at most the 100 ms wait)
-      wake.notify_all();
-    });
-    {
-      std::unique_lock lock(mutex);
-      step(true);  // what came before the listener
-      while (!failure && next_step <= last_step) {
-        wake.wait_for(lock, std::chrono::milliseconds(100),
-                      [&] { return pending.load() || failure || next_step > last_step || out.pending(); });
-        pending.store(false);
-        step(true);
-        if (failure || next_step > last_step) break;
-        if (service::stop_requested()) {
-          failure = std::make_exception_ptr(std::runtime_error("stopped by signal"));
-        } else if (std::chrono::steady_clock::now() - last_sample > timeout) {
-          failure = std::make_exception_ptr(silent());
-        }
-      }
-    }
-    truth_reader.on_data_available({});  // waits for a running callback
-    if (failure) std::rethrow_exception(failure);
-    out.flush(timeout);
+    loop.done = [&] { return next_step > last_step; };
+    loop.keep_going = [&] {
+      if (service::stop_requested()) throw std::runtime_error("stopped by signal");
+      if (std::chrono::steady_clock::now() - last_sample > timeout) throw silent();
+      return true;
+    };
+    service::ListenerSteps schedule(out, timeout, std::move(loop));
+    schedule.run([&] { truth_reader.on_data_available([&] { schedule.on_data(); }); },
+              [&] { truth_reader.on_data_available({}); });  // waits for a running callback
   }
 
   while (next_step <= last_step) {

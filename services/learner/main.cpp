@@ -19,11 +19,7 @@
 // so the fingerprints agree. Ends after the scenario's last state, or on SIGTERM.
 #include <spdlog/spdlog.h>
 
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
 
 #include "pairing.hpp"
 #include "tf/bridge/messages.hpp"
@@ -32,6 +28,7 @@
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/ordered_writes.hpp"
 #include "tf/esn/learner.hpp"
+#include "tf/service/listener_steps.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/roles.hpp"
 
@@ -194,74 +191,49 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   // may be this thread waiting for those acknowledgements.
   bool finished = false;
   if (in_listener) {
-    std::mutex mutex;
-    std::condition_variable done;
-    std::exception_ptr failure;
-    auto on_data = [&](bool on_main) {  // with `mutex` held
-      if (failure || finished) return;
-      try {
-        if (out.pending()) {
-          if (!on_main) return;
-          out.flush(peer_timeout);
+    service::ListenerSteps::Loop loop;
+    loop.step = [&](bool) {
+      while (!finished && !out.pending()) {
+        if (drain() > 0) last_input = Clock::now();
+        if (!pairing.has_state()) break;
+        if (pairing.front_step() != front_step) {
+          front_step = pairing.front_step();
+          front_since = Clock::now();
         }
-        while (!finished && !out.pending()) {
-          if (drain() > 0) last_input = Clock::now();
-          if (!pairing.has_state()) break;
-          if (pairing.front_step() != front_step) {
-            front_step = pairing.front_step();
-            front_since = Clock::now();
-          }
-          const auto pair = pairing.next(false);
-          if (!pair) break;  // its command is not in yet
-          finished = learn(*pair);
-        }
-      } catch (...) {
-        failure = std::current_exception();
+        const auto pair = pairing.next(false);
+        if (!pair) break;  // its command is not in yet
+        finished = learn(*pair);
       }
-      if (!on_main && (failure || finished || out.pending())) done.notify_all();
     };
-    std::atomic<bool> pending{false};  // data came on another thread: this one learns from it
-    auto locked = [&] {
-      std::unique_lock lock(mutex, std::try_to_lock);
-      if (lock.owns_lock()) {
-        on_data(false);
-        return;
+    loop.done = [&] { return finished; };
+    loop.keep_going = [&] {
+      const auto now = Clock::now();
+      if (service::stop_requested()) {
+        spdlog::info("stopped by signal after {} states", processed);
+        return false;
       }
-      // (A wake-up lost to the race between the predicate and the wait costs at most 20 ms.)
-      pending.store(true);
-      done.notify_all();
+      if (!pairing.has_state() && now - last_input > silence_limit)
+        throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
+                                 std::to_string(spec.peer_timeout_s + 5.0) + " s, after " + std::to_string(processed) +
+                                 " states");
+      if (pairing.has_state() && pairing.front_step() == front_step && now - front_since > command_patience)
+        throw std::runtime_error("no command of step " + std::to_string(front_step - 1) +
+                                 " on topic 'trustfly/actuator/command' (the controller) within the peer timeout");
+      return true;
     };
-    io.states.on_data_available(locked);
-    io.commands.on_data_available(locked);
-    {
-      std::unique_lock lock(mutex);
-      on_data(true);  // what came before the listeners
-      while (!failure && !finished) {
-        done.wait_for(lock, std::chrono::milliseconds(20),
-                      [&] { return pending.load() || failure || finished || out.pending(); });
-        pending.store(false);
-        on_data(true);  // what a listener left: a busy mutex, pending writes, a missed trigger
-        if (failure || finished) break;
-        const auto now = Clock::now();
-        if (service::stop_requested()) {
-          spdlog::info("stopped by signal after {} states", processed);
-          break;
-        }
-        if (!pairing.has_state() && now - last_input > silence_limit) {
-          failure = std::make_exception_ptr(std::runtime_error(
-              "no sample on topic 'trustfly/state/measured' (the plant) for " +
-              std::to_string(spec.peer_timeout_s + 5.0) + " s, after " + std::to_string(processed) + " states"));
-        } else if (pairing.has_state() && pairing.front_step() == front_step && now - front_since > command_patience) {
-          failure = std::make_exception_ptr(std::runtime_error(
-              "no command of step " + std::to_string(front_step - 1) +
-              " on topic 'trustfly/actuator/command' (the controller) within the peer timeout"));
-        }
-      }
-    }
-    io.states.on_data_available({});  // wait for a running callback
-    io.commands.on_data_available({});
-    if (failure) std::rethrow_exception(failure);
-    out.flush(peer_timeout);
+    // The learner is on the synchronous critical path: a wake-up lost to the race costs
+    // at most 20 ms.
+    loop.wake_interval = std::chrono::milliseconds(20);
+    service::ListenerSteps schedule(out, peer_timeout, std::move(loop));
+    schedule.run(
+        [&] {
+          io.states.on_data_available([&] { schedule.on_data(); });
+          io.commands.on_data_available([&] { schedule.on_data(); });
+        },
+        [&] {
+          io.states.on_data_available({});  // waits for a running callback
+          io.commands.on_data_available({});
+        });
     finished = true;
   }
 

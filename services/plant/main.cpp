@@ -9,12 +9,8 @@
 #include <cerrno>
 #include <cstring>
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
-#include <exception>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -25,6 +21,7 @@
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/matched.hpp"
 #include "tf/dds/ordered_writes.hpp"
+#include "tf/service/listener_steps.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/latency_histogram.hpp"
@@ -200,10 +197,6 @@ void run_lockstep(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEnd
 void run_lockstep_in_listeners(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEndpoints& io,
                                nanoseconds timeout, service::Heartbeat& heartbeat, TraceStream& trace) {
   const std::uint64_t steps = spec.step_count();
-  std::mutex mutex;
-  std::condition_variable wake;
-  std::exception_ptr failure;
-  std::atomic<bool> pending{false};
   dds::OrderedWrites out;
   bool done = false;
   sim::StepRecord row;
@@ -220,71 +213,49 @@ void run_lockstep_in_listeners(const sim::ScenarioSpec& spec, sim::PlantRole& pl
       done = true;
     }
   };
-  auto step = [&](bool on_main) {  // with `mutex` held
-    if (failure || done) return;
-    try {
-      if (out.pending()) {
-        if (!on_main) return;
-        out.flush(timeout);
-      }
-      while (!done && !out.pending()) {
-        const std::uint64_t k = plant.step();
-        io.command.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
-          if (m.step == k && !command) command = bridge::actuator_command(m);
-        });
-        io.wrench.take_each([&](const trustfly_DisturbanceWrench& m, const dds_sample_info_t&) {
-          if (m.step == k && !wrench) wrench = bridge::disturbance_total(m);
-        });
-        if (!command || !wrench) break;
-        row.command = *command;
-        row.disturbance = *wrench;
-        plant.advance(row.command.rotor_speed_cmd_radps, row.disturbance);
-        trace.write(row);
-        command.reset();
-        wrench.reset();
-        publish();
-      }
-    } catch (...) {
-      failure = std::current_exception();
+  service::ListenerSteps::Loop loop;
+  loop.step = [&](bool) {
+    while (!done && !out.pending()) {
+      const std::uint64_t k = plant.step();
+      io.command.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
+        if (m.step == k && !command) command = bridge::actuator_command(m);
+      });
+      io.wrench.take_each([&](const trustfly_DisturbanceWrench& m, const dds_sample_info_t&) {
+        if (m.step == k && !wrench) wrench = bridge::disturbance_total(m);
+      });
+      if (!command || !wrench) break;
+      row.command = *command;
+      row.disturbance = *wrench;
+      plant.advance(row.command.rotor_speed_cmd_radps, row.disturbance);
+      trace.write(row);
+      command.reset();
+      wrench.reset();
+      publish();
     }
-    if (!on_main && (failure || done || out.pending())) wake.notify_all();
   };
-  auto on_data = [&] {
-    std::unique_lock lock(mutex, std::try_to_lock);
-    if (lock.owns_lock()) {
-      step(false);
-      return;
+  loop.done = [&] { return done; };
+  loop.keep_going = [&] {
+    if (service::stop_requested())
+      throw std::runtime_error("stopped while waiting for the inputs of step " + std::to_string(plant.step()));
+    if (Clock::now() - published_at > timeout) {
+      const std::string topic = !command ? "trustfly/actuator/command" : "trustfly/disturbance/wrench";
+      throw std::runtime_error("no sample for step " + std::to_string(plant.step()) + " on topic '" + topic +
+                               "' within " + std::to_string(std::chrono::duration<double>(timeout).count()) +
+                               " s (is its publisher running?)");
     }
-    pending.store(true);  // (a wake-up lost to the race costs at most the 100 ms wait)
-    wake.notify_all();
+    return true;
   };
-  {
-    std::unique_lock lock(mutex);
-    publish();  // state 0, before the listeners: nothing can answer it earlier
-    io.command.on_data_available(on_data);
-    io.wrench.on_data_available(on_data);
-    step(true);
-    while (!failure && !done) {
-      wake.wait_for(lock, std::chrono::milliseconds(100),
-                    [&] { return pending.load() || failure || done || out.pending(); });
-      pending.store(false);
-      step(true);
-      if (failure || done) break;
-      if (service::stop_requested()) {
-        failure = std::make_exception_ptr(std::runtime_error("stopped while waiting for the inputs of step " +
-                                                             std::to_string(plant.step())));
-      } else if (Clock::now() - published_at > timeout) {
-        const std::string topic = !command ? "trustfly/actuator/command" : "trustfly/disturbance/wrench";
-        failure = std::make_exception_ptr(std::runtime_error(
-            "no sample for step " + std::to_string(plant.step()) + " on topic '" + topic + "' within " +
-            std::to_string(std::chrono::duration<double>(timeout).count()) + " s (is its publisher running?)"));
-      }
-    }
-  }
-  io.command.on_data_available({});  // waits for a running callback
-  io.wrench.on_data_available({});
-  if (failure) std::rethrow_exception(failure);
-  out.flush(timeout);
+  service::ListenerSteps schedule(out, timeout, std::move(loop));
+  schedule.run(
+      [&] {
+        publish();  // state 0, before the listeners: nothing can answer it earlier
+        io.command.on_data_available([&] { schedule.on_data(); });
+        io.wrench.on_data_available([&] { schedule.on_data(); });
+      },
+      [&] {
+        io.command.on_data_available({});  // waits for a running callback
+        io.wrench.on_data_available({});
+      });
   if (out.deferred() > 0) spdlog::info("{} state writes waited for the main thread", out.deferred());
 }
 
