@@ -18,3 +18,4 @@ target_link_libraries(trustfly PRIVATE trustfly::dataset)
 # trustfly-pinn (services/pinn), so trustfly does not link libtorch
 target_sources(trustfly PRIVATE cmd_reproduce.cpp pinn_exec.cpp)
 target_link_libraries(trustfly PRIVATE trustfly::cli)  # main(): parse and run (services/common)
+target_link_libraries(trustfly PRIVATE trustfly::service)  # up: the lockstep streams' QoS for its state reader

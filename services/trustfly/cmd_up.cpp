@@ -136,6 +136,7 @@ class Launcher {
     if (options_.dry_run) return print_plan();
     dds::Participant participant({manifest_.domain_id, dds_config()});
     RunMonitor monitor(participant, spec_, seed_);
+    monitor.observe_states(manifest_.mode == deploy::RunMode::kLockstep);
     ForeignWriterWatch foreign(participant, manifest_.foreign_roles);
     Supervisor supervisor(options_.log_dir.empty() ? std::nullopt : std::optional<fs::path>(options_.log_dir));
     for (std::size_t i = 0; i < manifest_.services.size(); ++i) {
@@ -381,11 +382,12 @@ class Launcher {
       kill_silent_services(supervisor, monitor, now);
       if (plant_) {
         const Tracked& p = services_[*plant_];
-        // RUNNING: the plant has matched its peers (see RunMonitor::observe_states).
+        // RUNNING: the plant has matched its peers.
         const HeartbeatSeen* beat = supervisor.running(p.id) ? monitor.heartbeat(supervisor.pid(p.id)) : nullptr;
-        if (beat && (beat->state == trustfly_SERVICE_STATE_RUNNING || beat->state == trustfly_SERVICE_STATE_FINISHED)) {
-          if (!monitor.observing_states()) spdlog::info("{} is running: the scenario started", p.spec->name);
-          monitor.observe_states();
+        if (beat && (beat->state == trustfly_SERVICE_STATE_RUNNING || beat->state == trustfly_SERVICE_STATE_FINISHED) &&
+            !plant_started_logged_) {
+          spdlog::info("{} is running: the scenario started", p.spec->name);
+          plant_started_logged_ = true;
         }
         const HeartbeatSeen* hb = p.life == Life::kReady ? monitor.heartbeat(supervisor.pid(p.id)) : nullptr;
         if (hb && hb->state == trustfly_SERVICE_STATE_FINISHED && !plant_finished_at) plant_finished_at = now;
@@ -540,6 +542,7 @@ class Launcher {
   fs::path run_dir_;
   std::vector<Tracked> services_;
   std::optional<std::size_t> plant_;
+  bool plant_started_logged_ = false;  ///< "the scenario started" said once
   Outcome outcome_ = Outcome::kFailed;
   std::string failure_;
   int stop_signal_ = 0;

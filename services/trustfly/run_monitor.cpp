@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "tf/bridge/messages.hpp"
+#include "tf/service/service_runtime.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/roles.hpp"
 
@@ -50,8 +51,8 @@ RunMonitor::RunMonitor(const dds::Participant& participant, const sim::ScenarioS
       status_(participant, dds::topic_spec("controller_status"), newest_few()),
       heartbeats_(participant, dds::topic_spec("heartbeat")) {}
 
-void RunMonitor::observe_states() {
-  if (!truth_) truth_.emplace(participant_, dds::topic_spec("state_true"), keep_all());
+void RunMonitor::observe_states(bool lockstep) {
+  if (!truth_) truth_.emplace(participant_, dds::topic_spec("state_true"), lockstep ? service::lockstep_qos() : keep_all());
 }
 
 void RunMonitor::poll() {

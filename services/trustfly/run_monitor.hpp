@@ -35,14 +35,14 @@ class RunMonitor {
   /// `run_seed`: the plant's and the disturbance's (for complete_prefix).
   RunMonitor(const dds::Participant& participant, const sim::ScenarioSpec& spec, std::uint64_t run_seed);
 
-  /// Creates the reader of the true state; call it once the plant is RUNNING. Not
-  /// earlier: in lockstep the plant starts once it sees *a* reader of the true state,
-  /// taking it for the disturbance service's, so an earlier reader of ours could let it
-  /// publish state 0 before the disturbance listens (and then wait for its answer in
-  /// vain). The states published before this reader matched are filled in afterwards by
-  /// complete_prefix.
-  void observe_states();
-  bool observing_states() const { return truth_.has_value(); }
+  /// Creates the reader of the true state; call it before the plant starts. That is safe:
+  /// the plant's peer wait needs the disturbance's and the controller's own participants
+  /// among its readers, so a reader of ours cannot make it start early. In lockstep the
+  /// reader asks for the streams' late-joiner history (transient-local), so a plant that
+  /// outruns discovery (200 steps in 0.1 s) still hands over its newest states, and
+  /// complete_prefix fills in the ones before them; before this, a plant that finished
+  /// before a reader created at its RUNNING beat matched left the launcher no state at all.
+  void observe_states(bool lockstep);
 
   /// Takes everything that arrived.
   void poll();
