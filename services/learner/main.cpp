@@ -151,13 +151,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
     const bool due = learner.version() >= published_version + snapshot_interval ||
                      (learner.version() > published_version && pair.state.step >= last_step);
     if (due && !pairing.has_state()) {
-      esn::SnapshotView snapshot;
-      snapshot.version = learner.version();
-      snapshot.trained_through_step = learner.trained_through_step();
-      snapshot.reservoir_fingerprint = learner.fingerprint();
-      snapshot.feature_count = static_cast<std::uint32_t>(learner.feature_count());
-      snapshot.output_count = static_cast<std::uint32_t>(learner.output_count());
-      snapshot.weights_rowmajor = learner.weights_rowmajor();
+      const esn::SnapshotView snapshot = learner.snapshot_view();
       const auto& report = learner.last_train_report();
       const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
                                         report.condition_number, last_step_time_s};

@@ -11,17 +11,6 @@
 namespace tf::esn {
 namespace {
 
-SnapshotView snapshot_of(const Learner& learner) {
-  SnapshotView s;
-  s.version = learner.version();
-  s.trained_through_step = learner.trained_through_step();
-  s.reservoir_fingerprint = learner.fingerprint();
-  s.feature_count = static_cast<std::uint32_t>(learner.feature_count());
-  s.output_count = static_cast<std::uint32_t>(learner.output_count());
-  s.weights_rowmajor = learner.weights_rowmajor();
-  return s;
-}
-
 TEST(Compensator, MatchesTheLearnerWithTheSameWeights) {
   LearnerConfig config;
   config.model = test::thesis_vehicle();
@@ -37,7 +26,7 @@ TEST(Compensator, MatchesTheLearnerWithTheSameWeights) {
     if (learner.has_readout()) {
       SnapshotAge age;
       age.steps = k - learner.trained_through_step();
-      const SnapshotVerdict v = compensator.offer(snapshot_of(learner), SnapshotLimits{}, age);
+      const SnapshotVerdict v = compensator.offer(learner.snapshot_view(), SnapshotLimits{}, age);
       ASSERT_TRUE(v.accepted()) << v.reason();
       ++applied;
     }
@@ -50,7 +39,7 @@ TEST(Compensator, MatchesTheLearnerWithTheSameWeights) {
   EXPECT_EQ(applied, 200 - 25);
   EXPECT_EQ(compensator.applied_version(), learner.version());
   // Re-offering the same snapshot: not newer.
-  EXPECT_EQ(compensator.offer(snapshot_of(learner), SnapshotLimits{}, SnapshotAge{}).decision,
+  EXPECT_EQ(compensator.offer(learner.snapshot_view(), SnapshotLimits{}, SnapshotAge{}).decision,
             SnapshotDecision::kNotNewer);
 }
 

@@ -36,6 +36,17 @@ void Learner::reset() {
   result_ = LearnerStepResult{};
 }
 
+SnapshotView Learner::snapshot_view() const {
+  SnapshotView view;
+  view.version = version_;
+  view.trained_through_step = trained_through_step_;
+  view.reservoir_fingerprint = fingerprint();
+  view.feature_count = static_cast<std::uint32_t>(feature_count());
+  view.output_count = static_cast<std::uint32_t>(output_count());
+  view.weights_rowmajor = weights_rowmajor();
+  return view;
+}
+
 Wrench6 Learner::predict() const {
   if (!has_readout_) {
     return Wrench6::Zero();

@@ -150,16 +150,7 @@ void LearningController::learn(const esn::StateSample& sample) {
 
   // 2. Synchronous mode: the snapshot trained just now (through k-1) is offered for
   // use at step k.
-  if (learned.trained) {
-    esn::SnapshotView snapshot;
-    snapshot.version = learner_.version();
-    snapshot.trained_through_step = learner_.trained_through_step();
-    snapshot.reservoir_fingerprint = learner_.fingerprint();
-    snapshot.feature_count = static_cast<std::uint32_t>(learner_.feature_count());
-    snapshot.output_count = static_cast<std::uint32_t>(learner_.output_count());
-    snapshot.weights_rowmajor = learner_.weights_rowmajor();
-    offer_snapshot(snapshot);
-  }
+  if (learned.trained) offer_snapshot(learner_.snapshot_view());
 }
 
 void LearningController::update_fallback(bool weights_held) {

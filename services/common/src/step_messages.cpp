@@ -39,13 +39,8 @@ trustfly_EsnWeightSnapshot esn_snapshot_message(const bridge::Stamp& stamp, cons
                                                 std::vector<double>& weights) {
   const auto w = learner.weights_rowmajor();
   weights.assign(w.begin(), w.end());
-  esn::SnapshotView view;
-  view.version = learner.version();
-  view.trained_through_step = learner.trained_through_step();
-  view.reservoir_fingerprint = learner.fingerprint();
-  view.feature_count = static_cast<std::uint32_t>(learner.feature_count());
-  view.output_count = static_cast<std::uint32_t>(learner.output_count());
-  view.weights_rowmajor = weights;
+  esn::SnapshotView view = learner.snapshot_view();
+  view.weights_rowmajor = weights;  // the caller's copy outlives the learner's next retrain
   const esn::TrainReport& report = learner.last_train_report();
   // train_time_s 0: a wall time would make two logs of the same run differ.
   const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,

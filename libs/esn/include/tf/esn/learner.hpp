@@ -24,6 +24,7 @@
 #include "tf/esn/readout_config.hpp"
 #include "tf/esn/reservoir_config.hpp"
 #include "tf/esn/sliding_ridge.hpp"
+#include "tf/esn/snapshot_validation.hpp"
 #include "tf/esn/types.hpp"
 
 namespace tf::esn {
@@ -86,6 +87,9 @@ class Learner {
   std::uint64_t version() const { return version_; }
   /// Newest labelled step in the window of the current readout.
   std::uint64_t trained_through_step() const { return trained_through_step_; }
+  /// The current readout as a snapshot (version, window, fingerprint, sizes, weights);
+  /// the weights are a view of this learner's W_out, valid until its next retrain.
+  SnapshotView snapshot_view() const;
   /// Report of the latest retrain (solved == false before the first one).
   const TrainReport& last_train_report() const { return ridge_.last_report(); }
   const LearnerStepResult& last_result() const { return result_; }
