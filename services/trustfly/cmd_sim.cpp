@@ -48,7 +48,8 @@ using LogPathOf = std::function<std::filesystem::path(std::uint64_t seed)>;
 
 std::vector<sim::RunResult> run_seeds(const sim::ScenarioSpec& spec, const std::string& controller,
                                       std::uint64_t first_seed, std::uint32_t count, unsigned jobs,
-                                      const std::string& scenario_file, const LogPathOf& log_path_of) {
+                                      const std::string& scenario_file, const LogPathOf& log_path_of,
+                                      sim::KeepRows keep_rows) {
   std::vector<sim::RunResult> results(count);
   std::vector<std::string> errors(count);
   // Seeds are independent runs: spread them over the cores, each deterministic on its own.
@@ -61,10 +62,10 @@ std::vector<sim::RunResult> run_seeds(const sim::ScenarioSpec& spec, const std::
           const std::uint64_t seed = first_seed + i;
           const std::filesystem::path log_path = log_path_of ? log_path_of(seed) : std::filesystem::path();
           if (log_path.empty()) {
-            results[i] = sim::run_embedded(spec, controller, seed);
+            results[i] = sim::run_embedded(spec, controller, seed, nullptr, keep_rows);
           } else {
             service::RunLogWriter log(log_path, service::describe_run(scenario_file, spec, controller, seed));
-            results[i] = sim::run_embedded(spec, controller, seed, &log);
+            results[i] = sim::run_embedded(spec, controller, seed, &log, keep_rows);
             log.finish();
           }
         } catch (const std::exception& e) {
@@ -105,7 +106,10 @@ int run(const SimOptions& o) {
                (single ? std::string("run.mcap") : controller + "_seed" + std::to_string(seed) + ".mcap");
       };
     }
-    const auto results = run_seeds(spec, controller, first_seed, seeds, jobs, o.scenario, log_path_of);
+    // Rows only where something reads them: the CSV (--out), the trace, the span table.
+    const bool rows_needed = !o.out_dir.empty() || !o.trace_path.empty() || !spec.report_spans.empty();
+    const auto results = run_seeds(spec, controller, first_seed, seeds, jobs, o.scenario, log_path_of,
+                                   rows_needed ? sim::KeepRows::kAll : sim::KeepRows::kNone);
     if (!o.trace_path.empty()) {
       std::ofstream out(o.trace_path);
       sim::write_exact_trace(out, results.front().rows);

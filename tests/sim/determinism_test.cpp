@@ -1,8 +1,10 @@
 // One scenario seed fixes a run bit for bit; another seed changes it when sensors add
-// noise.
+// noise. A run that keeps no rows (KeepRows::kNone, trustfly sim without --out) has the
+// same metrics to the bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "sim_test_support.hpp"
 
@@ -44,6 +46,29 @@ TEST(Determinism, ShippedFigureEightWithTheThesisImuIsRepeatable) {
   const auto& row = a.rows[100];
   EXPECT_NEAR(row.measured.angular_velocity_body_radps.x() - row.truth.angular_velocity_body_radps.x(), -0.0095,
               1e-12);
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(Determinism, KeepingNoRowsGivesTheSameMetricsBitForBit) {
+  const auto spec = noisy_figure_eight();
+  // esn as well: its label bookkeeping writes into the previous row when rows are kept.
+  for (const char* controller : {"adaptive", "esn"}) {
+    const auto kept = tf::sim::run_embedded(spec, controller, 7, nullptr, tf::sim::KeepRows::kAll);
+    const auto none = tf::sim::run_embedded(spec, controller, 7, nullptr, tf::sim::KeepRows::kNone);
+    EXPECT_EQ(kept.rows.size(), spec.step_count() + 1);
+    EXPECT_TRUE(none.rows.empty());
+    ASSERT_TRUE(kept.metrics.finite);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_TRUE(same_bits(kept.metrics.mae_m[i], none.metrics.mae_m[i])) << controller << " axis " << i;
+      EXPECT_TRUE(same_bits(kept.metrics.rmse_m[i], none.metrics.rmse_m[i])) << controller << " axis " << i;
+    }
+    EXPECT_TRUE(same_bits(kept.metrics.max_error_m, none.metrics.max_error_m)) << controller;
+    EXPECT_TRUE(same_bits(kept.metrics.final_error_m, none.metrics.final_error_m)) << controller;
+    // And the same as the metrics computed afterwards from the kept rows.
+    const auto from_rows = tf::sim::tracking_metrics(kept.rows);
+    EXPECT_TRUE(same_bits(from_rows.mae_m[0], none.metrics.mae_m[0])) << controller;
+  }
 }
 
 }  // namespace

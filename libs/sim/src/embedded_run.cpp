@@ -4,6 +4,7 @@
 
 #include "tf/math/so3.hpp"
 #include "tf/sim/roles.hpp"
+#include "tf/sim/tracking_accumulator.hpp"
 
 namespace tf::sim {
 
@@ -20,7 +21,7 @@ StepRecord make_step_record(std::uint64_t step, double time_s, const dynamics::R
 }
 
 RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, std::uint64_t run_seed,
-                       StepObserver* observer) {
+                       StepObserver* observer, KeepRows keep_rows) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
   result.controller = controller;
@@ -31,7 +32,9 @@ RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, 
   ControllerRole control(spec, controller, run_seed);
 
   const std::uint64_t steps = spec.step_count();
-  result.rows.reserve(steps + 1);
+  const bool keep = keep_rows == KeepRows::kAll;
+  if (keep) result.rows.reserve(steps + 1);
+  TrackingAccumulator tracking;
   for (std::uint64_t k = 0; k <= steps; ++k) {
     const double t = plant.time_s();
     const auto& wrench = disturbance.compute(t, plant.truth());
@@ -53,7 +56,7 @@ RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, 
       row.esn_prediction_torque_body_Nm = ls.prediction.tail<3>();
       row.esn_version = ls.compensating ? ls.applied_version : 0;
       // The label of step k-1 arrives with the state of step k.
-      if (ls.label_valid && ls.label_step + 1 == k) {
+      if (keep && ls.label_valid && ls.label_step + 1 == k) {
         auto& previous = result.rows.back();
         previous.esn_label_valid = true;
         previous.esn_label_force_ned_N = ls.label.head<3>();
@@ -69,11 +72,12 @@ RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, 
       row.command = command;
       row.disturbance = wrench.total;
     }
-    result.rows.push_back(std::move(row));
+    tracking.add(row);
+    if (keep) result.rows.push_back(std::move(row));
     if (k == steps) break;
     plant.advance(command.rotor_speed_cmd_radps, wrench.total);
   }
-  result.metrics = tracking_metrics(result.rows);
+  result.metrics = tracking.metrics();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

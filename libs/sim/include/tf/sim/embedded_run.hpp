@@ -18,10 +18,17 @@ struct RunResult {
   double wall_time_s = 0.0;
 };
 
+/// Whether run_embedded keeps every step's row in RunResult::rows. A row is ~700 bytes:
+/// building and keeping them halves the throughput of a 500 Hz run (measured: 515 vs
+/// 1,070 simulated s per wall s), so callers that need only the metrics say kNone.
+enum class KeepRows { kAll, kNone };
+
 /// Flies the scenario once with the named controller and run seed. `observer`, when
-/// given, sees every step (see step_observer.hpp); it does not change the run.
+/// given, sees every step (see step_observer.hpp); it does not change the run. The
+/// metrics are accumulated step by step either way (exact sums: the same bits as
+/// tracking_metrics over the rows).
 RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, std::uint64_t run_seed,
-                       StepObserver* observer = nullptr);
+                       StepObserver* observer = nullptr, KeepRows keep_rows = KeepRows::kAll);
 
 /// Fills the per-step observables shared by the embedded runner and the services.
 StepRecord make_step_record(std::uint64_t step, double time_s, const dynamics::RigidBodyState& truth,
