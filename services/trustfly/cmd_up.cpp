@@ -135,8 +135,7 @@ class Launcher {
     load();
     if (options_.dry_run) return print_plan();
     dds::Participant participant({manifest_.domain_id, dds_config()});
-    RunMonitor monitor(participant, spec_, seed_);
-    monitor.observe_states(manifest_.mode == deploy::RunMode::kLockstep);
+    RunMonitor monitor(participant, spec_, seed_, manifest_.mode == deploy::RunMode::kLockstep);
     ForeignWriterWatch foreign(participant, manifest_.foreign_roles);
     Supervisor supervisor(options_.log_dir.empty() ? std::nullopt : std::optional<fs::path>(options_.log_dir));
     for (std::size_t i = 0; i < manifest_.services.size(); ++i) {

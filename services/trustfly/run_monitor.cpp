@@ -14,8 +14,9 @@
 namespace tf::cli {
 namespace {
 
-// Keep every state (the metrics need all of them) and request no deadline, so the reader
-// matches the plant's writer in both lockstep (no deadline) and real time (5 periods).
+// Real time: keep every state (the metrics need all of them) and request no deadline, so
+// the reader matches the plant's volatile writer whatever deadline it offers (5 periods).
+// Lockstep readers take the streams' own QoS (service::lockstep_qos).
 dds::QosOverrides keep_all() {
   dds::QosOverrides o;
   o.deadline = std::chrono::nanoseconds(0);
@@ -44,16 +45,13 @@ const char* to_string(trustfly_ServiceState state) {
   return "?";
 }
 
-RunMonitor::RunMonitor(const dds::Participant& participant, const sim::ScenarioSpec& spec, std::uint64_t run_seed)
+RunMonitor::RunMonitor(const dds::Participant& participant, const sim::ScenarioSpec& spec, std::uint64_t run_seed,
+                       bool lockstep)
     : spec_(spec),
       run_seed_(run_seed),
-      participant_(participant),
+      truth_(participant, dds::topic_spec("state_true"), lockstep ? service::lockstep_qos() : keep_all()),
       status_(participant, dds::topic_spec("controller_status"), newest_few()),
       heartbeats_(participant, dds::topic_spec("heartbeat")) {}
-
-void RunMonitor::observe_states(bool lockstep) {
-  if (!truth_) truth_.emplace(participant_, dds::topic_spec("state_true"), lockstep ? service::lockstep_qos() : keep_all());
-}
 
 void RunMonitor::poll() {
   heartbeats_.take_each([&](const trustfly_ServiceHeartbeat& b, const dds_sample_info_t&) {
@@ -73,8 +71,7 @@ void RunMonitor::poll() {
     deadline_misses_ = std::max(deadline_misses_, s.deadline_misses);
     controller_loop_latency_ = {s.loop_latency_p50_s, s.loop_latency_p99_s, s.loop_latency_max_s};
   });
-  if (!truth_) return;
-  truth_->take_each(
+  truth_.take_each(
       [&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
         if (m.vehicle_id != spec_.vehicle_id) return;
         const auto now = std::chrono::steady_clock::now();

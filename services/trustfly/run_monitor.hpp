@@ -32,17 +32,18 @@ const char* to_string(trustfly_ServiceState state);
 
 class RunMonitor {
  public:
-  /// `run_seed`: the plant's and the disturbance's (for complete_prefix).
-  RunMonitor(const dds::Participant& participant, const sim::ScenarioSpec& spec, std::uint64_t run_seed);
-
-  /// Creates the reader of the true state; call it before the plant starts. That is safe:
-  /// the plant's peer wait needs the disturbance's and the controller's own participants
-  /// among its readers, so a reader of ours cannot make it start early. In lockstep the
-  /// reader asks for the streams' late-joiner history (transient-local), so a plant that
-  /// outruns discovery (200 steps in 0.1 s) still hands over its newest states, and
-  /// complete_prefix fills in the ones before them; before this, a plant that finished
-  /// before a reader created at its RUNNING beat matched left the launcher no state at all.
-  void observe_states(bool lockstep);
+  /// `run_seed`: the plant's and the disturbance's (for complete_prefix). `lockstep`: the
+  /// run's mode, which the reader of the true state must match.
+  ///
+  /// Construct it before the plant starts: its reader of the true state then exists from
+  /// the start. That is safe: the plant's peer wait needs the disturbance's and the
+  /// controller's own participants among its readers, so a reader of ours cannot make it
+  /// start early. In lockstep the reader asks for the streams' late-joiner history
+  /// (transient-local), so a plant that outruns discovery (200 steps in 0.1 s) still hands
+  /// over its newest states, and complete_prefix fills in the ones before them; a reader
+  /// created only at the plant's RUNNING beat once left the launcher no state at all.
+  RunMonitor(const dds::Participant& participant, const sim::ScenarioSpec& spec, std::uint64_t run_seed,
+             bool lockstep);
 
   /// Takes everything that arrived.
   void poll();
@@ -90,8 +91,7 @@ class RunMonitor {
  private:
   const sim::ScenarioSpec& spec_;
   std::uint64_t run_seed_;
-  const dds::Participant& participant_;
-  std::optional<dds::Reader<trustfly_VehicleState>> truth_;
+  dds::Reader<trustfly_VehicleState> truth_;
   dds::Reader<trustfly_ControllerStatus> status_;
   dds::Reader<trustfly_ServiceHeartbeat> heartbeats_;
   std::map<pid_t, HeartbeatSeen> beats_;
