@@ -6,4 +6,5 @@ add_subdirectory(disturbance)
 add_subdirectory(controller)
 add_subdirectory(learner)
 add_subdirectory(logger)
+add_subdirectory(viewer)  # trustfly-viewer: live view (Foxglove WebSocket, browser page)
 add_subdirectory(pinn)  # trustfly-pinn: the torch-linked Ch. 3 commands

@@ -33,5 +33,7 @@ void register_analyze(CLI::App& app, Action& action);
 void register_dataset(CLI::App& app, Action& action);
 /// `trustfly reproduce table-3.3` (cmd_reproduce.cpp).
 void register_reproduce(CLI::App& app, Action& action);
+/// `trustfly view` (cmd_view.cpp): runs trustfly-viewer, the live view.
+void register_view(CLI::App& app, Action& action);
 
 }  // namespace tf::cli

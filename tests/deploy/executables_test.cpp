@@ -29,6 +29,7 @@ struct TempTree {
 TEST(Executables, KnownNamesIncludeTheLearner) {
   EXPECT_TRUE(tf::deploy::is_known_executable("trustfly-plant"));
   EXPECT_TRUE(tf::deploy::is_known_executable("trustfly-learner"));
+  EXPECT_TRUE(tf::deploy::is_known_executable("trustfly-viewer"));
   EXPECT_FALSE(tf::deploy::is_known_executable("trustfly"));
   EXPECT_FALSE(tf::deploy::is_known_executable("/bin/sh"));
 }

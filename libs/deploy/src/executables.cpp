@@ -9,7 +9,7 @@ namespace tf::deploy {
 
 const std::vector<std::string>& known_executables() {
   static const std::vector<std::string> names{"trustfly-plant", "trustfly-disturbance", "trustfly-controller",
-                                              "trustfly-learner", "trustfly-logger"};
+                                              "trustfly-learner", "trustfly-logger", "trustfly-viewer"};
   return names;
 }
 

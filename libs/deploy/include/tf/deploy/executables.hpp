@@ -11,12 +11,14 @@
 
 namespace tf::deploy {
 
-/// trustfly-plant, trustfly-disturbance, trustfly-controller, trustfly-learner.
+/// trustfly-plant, trustfly-disturbance, trustfly-controller, trustfly-learner, trustfly-logger,
+/// trustfly-viewer.
 const std::vector<std::string>& known_executables();
 bool is_known_executable(std::string_view name);
 /// The executable that owns simulation time (its end is the end of the run).
 inline constexpr std::string_view kPlantExecutable = "trustfly-plant";
 inline constexpr std::string_view kLoggerExecutable = "trustfly-logger";
+inline constexpr std::string_view kViewerExecutable = "trustfly-viewer";
 
 /// The paths tried for `executable`, in order, given the launcher's own path:
 ///   1. <launcher dir>/<executable>                        (installed)
