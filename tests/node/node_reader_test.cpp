@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../integration/logger_harness.hpp"
+#include "decoded_lines.hpp"
 #include "../support/shell_command.hpp"
 #include "../support/keep_all_qos.hpp"
 #include "tf/dds/cdr_codec.hpp"
@@ -19,6 +20,7 @@
 
 using namespace std::chrono_literals;
 using tf::testing::ChildProcess;
+using tf::testing::Decoded;
 using tf::testing::keep_all_no_deadline;
 using tf::testing::binary_path;
 using tf::testing::source_path;
@@ -26,36 +28,6 @@ using tf::testing::source_path;
 namespace {
 
 constexpr std::uint64_t kSamples = 25;
-
-/// One decoded message: topic, sequence and its flattened fields (path -> text).
-struct Decoded {
-  std::string topic;
-  std::uint64_t sequence = 0;
-  std::map<std::string, std::string> fields;
-};
-
-std::vector<Decoded> parse(const std::string& text, std::string& summary) {
-  std::vector<Decoded> out;
-  std::istringstream lines(text);
-  std::string line;
-  while (std::getline(lines, line)) {
-    if (line.rfind("SUMMARY ", 0) == 0) summary = line;
-    if (line.rfind("MSG ", 0) != 0) continue;
-    std::istringstream words(line.substr(4));
-    Decoded d;
-    std::string log_time, publish_time, fields;
-    words >> d.topic >> d.sequence >> log_time >> publish_time;
-    std::getline(words >> std::ws, fields);
-    std::istringstream parts(fields);
-    std::string part;
-    while (std::getline(parts, part, ';')) {
-      const auto eq = part.find('=');
-      if (eq != std::string::npos) d.fields[part.substr(0, eq)] = part.substr(eq + 1);
-    }
-    out.push_back(std::move(d));
-  }
-  return out;
-}
 
 double number(const Decoded& d, const std::string& path) {
   const auto it = d.fields.find(path);
@@ -154,7 +126,7 @@ TEST(NodeIndependentReader, DecodesEveryMessageWithTheStoredSchema) {
   const std::string& output = node.output;
   ASSERT_EQ(node.exit_code, 0) << output;
   std::string summary;
-  const auto decoded = parse(output, summary);
+  const auto decoded = tf::testing::parse_decoded_lines(output, summary);
   EXPECT_EQ(summary, "SUMMARY messages=" + std::to_string(3 * kSamples) + " channels=3") << output.substr(0, 2000);
 
   std::map<std::string, std::vector<const Decoded*>> by_topic;
@@ -231,7 +203,7 @@ TEST(NodeIndependentReader, ReadsASimOutLog) {
   const std::string& output = node.output;
   ASSERT_EQ(node.exit_code, 0) << output.substr(0, 2000);
   std::string summary;
-  const auto decoded = parse(output, summary);
+  const auto decoded = tf::testing::parse_decoded_lines(output, summary);
   EXPECT_EQ(summary, "SUMMARY messages=" + std::to_string(total) + " channels=" + std::to_string(ours.size()));
 
   std::map<std::string, std::vector<const Decoded*>> by_topic;

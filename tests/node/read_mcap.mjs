@@ -11,6 +11,7 @@ import fs from "node:fs/promises";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
+import { flatten } from "./flatten.mjs";
 
 class FileReadable {
   constructor(handle, size) {
@@ -25,17 +26,6 @@ class FileReadable {
     const { bytesRead } = await this.handle.read(buffer, 0, Number(length), Number(offset));
     if (bytesRead !== Number(length)) throw new Error(`short read at offset ${offset}`);
     return buffer;
-  }
-}
-
-function flatten(value, path, out) {
-  if (value instanceof Uint8Array || value instanceof Float64Array || Array.isArray(value) ||
-      ArrayBuffer.isView(value)) {
-    for (let i = 0; i < value.length; i++) flatten(value[i], `${path}[${i}]`, out);
-  } else if (value !== null && typeof value === "object") {
-    for (const [key, v] of Object.entries(value)) flatten(v, path ? `${path}.${key}` : key, out);
-  } else {
-    out.push(`${path}=${String(value)}`);
   }
 }
 

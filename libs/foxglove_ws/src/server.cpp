@@ -31,6 +31,8 @@ void ServerOptions::validate() const {
     throw std::invalid_argument("ServerOptions.drop_report_interval_s: expected (0, 3600] s");
   if (max_client_message_bytes < 1024) throw std::invalid_argument("ServerOptions.max_client_message_bytes: expected >= 1024");
   if (max_clients == 0) throw std::invalid_argument("ServerOptions.max_clients: expected at least 1");
+  if (socket_send_buffer_bytes < 4096)
+    throw std::invalid_argument("ServerOptions.socket_send_buffer_bytes: expected at least 4096");
 }
 
 namespace {
@@ -458,6 +460,7 @@ void Server::Impl::accept() {
     if (ec == asio::error::operation_aborted) return;
     if (!ec) {
       socket.set_option(tcp::no_delay(true), ec);
+      if (!ec) socket.set_option(asio::socket_base::send_buffer_size(self->options.socket_send_buffer_bytes), ec);
       std::make_shared<Session>(self, std::move(socket))->start();
     }
     self->accept();

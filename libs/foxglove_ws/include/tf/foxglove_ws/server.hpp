@@ -31,6 +31,11 @@ struct ServerOptions {
   std::size_t control_queue = 256;     ///< JSON messages waiting for one client
   double drop_report_interval_s = 1.0;
   std::size_t max_client_message_bytes = 64 * 1024;
+  /// Kernel send buffer of each client's socket (SO_SNDBUF). Fixed, not autotuned: what a
+  /// stalled client can hold in the kernel stays small (Linux autotunes up to
+  /// net.ipv4.tcp_wmem's maximum, 4 MiB, seconds of a flight), so its samples are dropped
+  /// by the per-channel queues, counted and reported, instead of piling up there.
+  int socket_send_buffer_bytes = 256 * 1024;
   std::size_t max_clients = 16;
   std::map<std::string, HttpFile> http_files;  ///< GET path -> file, e.g. "/"
   void validate() const;
