@@ -4,7 +4,10 @@
 # foreign_timeout_s), then starts the set; the controller follows the newest setpoint
 # instead of the scenario's trajectory, and the result says an external reference was
 # active (the tracking errors are still against the scenario's trajectory).
-# Manifest keys: deploy/README.md.
+# The viewer shows the flight on ws://127.0.0.1:8766 and http://127.0.0.1:8766/
+# (docs/viewer.md). The offboard publisher can itself be a viewer client: started
+# first, `trustfly view --domain 49 --allow-publish` is the writer this set waits for,
+# and Foxglove's Publish panel sends the setpoints. Manifest keys: deploy/README.md.
 #   trustfly up deploy/foreign-reference.yaml      # then start the setpoint publisher
 description: hover.yaml in real time, reference from an offboard publisher
 domain: 49
@@ -19,4 +22,5 @@ services:
   plant:
     executable: trustfly-plant
     cpu: [0]
-    after: [disturbance]   # the controller is READY only once it hears the plant
+    after: [disturbance, viewer]   # the controller is READY only once it hears the plant
+  viewer: {executable: trustfly-viewer, cpu: [1], args: [--port, "8766"]}

@@ -30,3 +30,9 @@ services:
     cpu: [0]
     priority: {fifo: 50}
     after: [disturbance]   # the controller is READY only once it hears the plant
+  # The live view (docs/viewer.md) on core 1, away from the loop: ws://127.0.0.1:8767 and
+  # http://127.0.0.1:8767/. bench/viewer measures what it and its clients cost the loop.
+  viewer:
+    executable: trustfly-viewer
+    cpu: [1]
+    args: [--port, "8767"]

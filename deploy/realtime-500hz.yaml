@@ -9,6 +9,9 @@
 # computes the wrench in parallel with the command; the learner and the logger, which
 # are not on the step's critical path, at the default policy on core 1. SCHED_FIFO where
 # permitted (else a warning and the default policy). Manifest keys: deploy/README.md.
+# The viewer serves the flight live on ws://127.0.0.1:8765 (Foxglove: open a Foxglove
+# WebSocket connection to it) and http://127.0.0.1:8765/ (the browser page); view only
+# (add --allow-publish to its args to steer). docs/viewer.md.
 #   trustfly up deploy/realtime-500hz.yaml
 description: hover.yaml in real time at 500 Hz, ESN controller with its learner, recorded
 domain: 45
@@ -30,7 +33,7 @@ services:
     args: [--busy-wait-us, "100"]   # sleep to 100 us before each tick, then spin
     cpu: [0]
     priority: {fifo: 50}
-    after: [disturbance, logger]   # the controller is READY only once it hears the plant
+    after: [disturbance, logger, viewer]   # the controller is READY only once it hears the plant
   learner:
     executable: trustfly-learner
     cpu: [1]
@@ -39,3 +42,7 @@ services:
     executable: trustfly-logger
     cpu: [1]
     args: [--controller, esn]   # recorded in the metadata with the scenario
+  viewer:
+    executable: trustfly-viewer
+    cpu: [1]
+    args: [--port, "8765"]
