@@ -12,10 +12,12 @@
 #include <map>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "tf/core/wall_clock.hpp"
 #include "recorder.hpp"
+#include "tf/core/json_text.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/service/run_log.hpp"
@@ -65,35 +67,31 @@ std::string output_path(const LoggerOptions& o) {
   return (std::filesystem::path(run_dir) / "run.mcap").string();
 }
 
-std::string json_escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
 std::string stats_json(const logger::Recorder& recorder, const std::string& stop_reason, double wall_s) {
   const auto memory = logger::memory_use();
-  std::ostringstream o;
-  o << "{\"file\": \"" << json_escape(recorder.writer().path().string()) << "\", \"stop_reason\": \""
-    << json_escape(stop_reason) << "\", \"wall_s\": " << wall_s << ", \"samples\": " << recorder.total_samples()
-    << ", \"file_bytes\": " << recorder.writer().bytes_written() << ", \"peak_rss_bytes\": " << memory.peak_rss_bytes
-    << ", \"rss_bytes\": " << memory.rss_bytes << ", \"rss_anon_bytes\": " << memory.rss_anon_bytes
-    << ", \"rss_file_bytes\": " << memory.rss_file_bytes << ", \"heap_in_use_bytes\": " << memory.heap_in_use_bytes
-    << ", \"heap_free_bytes\": " << memory.heap_free_bytes
-    << ", \"chunk_index_spill_bytes\": " << recorder.writer().chunk_index_bytes() << ", \"topics\": [";
-  bool first = true;
-  for (const auto& [spec, c] : recorder.counters()) {
-    o << (first ? "" : ", ") << "{\"topic\": \"" << spec->name << "\", \"samples\": " << c.samples
-      << ", \"bytes\": " << c.bytes << ", \"writers\": " << c.writers_seen << ", \"gaps\": " << c.gaps
-      << ", \"missing_steps\": " << c.missing_steps << ", \"lost_by_dds\": " << c.lost_by_dds
-      << ", \"writers_forgotten\": " << c.writers_forgotten << "}";
-    first = false;
-  }
-  o << "]}\n";
-  return o.str();
+  core::Json topics = core::Json::array();
+  for (const auto& [spec, c] : recorder.counters())
+    topics.push_back({{"topic", spec->name},
+                      {"samples", c.samples},
+                      {"bytes", c.bytes},
+                      {"writers", c.writers_seen},
+                      {"gaps", c.gaps},
+                      {"missing_steps", c.missing_steps},
+                      {"lost_by_dds", c.lost_by_dds},
+                      {"writers_forgotten", c.writers_forgotten}});
+  return core::json_text({{"file", recorder.writer().path().string()},
+                          {"stop_reason", stop_reason},
+                          {"wall_s", wall_s},
+                          {"samples", recorder.total_samples()},
+                          {"file_bytes", recorder.writer().bytes_written()},
+                          {"peak_rss_bytes", memory.peak_rss_bytes},
+                          {"rss_bytes", memory.rss_bytes},
+                          {"rss_anon_bytes", memory.rss_anon_bytes},
+                          {"rss_file_bytes", memory.rss_file_bytes},
+                          {"heap_in_use_bytes", memory.heap_in_use_bytes},
+                          {"heap_free_bytes", memory.heap_free_bytes},
+                          {"chunk_index_spill_bytes", recorder.writer().chunk_index_bytes()},
+                          {"topics", std::move(topics)}});
 }
 
 int run(LoggerOptions o) {

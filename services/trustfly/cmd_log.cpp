@@ -7,7 +7,10 @@
 #include <memory>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
+#include "tf/core/json_text.hpp"
 #include "tf/mcap/reader.hpp"
 #include "tf/mcap/recover.hpp"
 
@@ -19,21 +22,6 @@ struct LogOptions {
   bool json = false;
   std::string out;
 };
-
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char esc[8];
-      std::snprintf(esc, sizeof esc, "\\u%04x", static_cast<unsigned>(c));
-      out += esc;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
 int info(const LogOptions& o) {
   mcap::Reader reader(o.file);
@@ -53,21 +41,25 @@ int info(const LogOptions& o) {
 
   std::ostringstream out;
   if (o.json) {
-    out << "{\"file\": " << json_string(o.file) << ", \"library\": " << json_string(s.header.library)
-        << ", \"bytes\": " << s.file_size << ", \"messages\": " << st.message_count << ", \"chunks\": "
-        << s.chunk_indexes.size() << ", \"start_ns\": " << st.message_start_time_ns << ", \"end_ns\": "
-        << st.message_end_time_ns << ", \"duration_s\": " << duration_s << ", \"topics\": [";
-    bool first = true;
-    for (const auto& [id, c] : s.channels) {
-      out << (first ? "" : ", ") << "{\"topic\": " << json_string(c.topic) << ", \"type\": " << json_string(type_of(c))
-          << ", \"encoding\": " << json_string(c.message_encoding) << ", \"messages\": " << count_of(id)
-          << ", \"rate_hz\": " << rate_of(count_of(id)) << "}";
-      first = false;
-    }
-    out << "], \"metadata\": [";
-    for (std::size_t i = 0; i < s.metadata_indexes.size(); ++i)
-      out << (i ? ", " : "") << json_string(s.metadata_indexes[i].name);
-    out << "]}\n";
+    core::Json topics = core::Json::array();
+    for (const auto& [id, c] : s.channels)
+      topics.push_back({{"topic", c.topic},
+                        {"type", type_of(c)},
+                        {"encoding", c.message_encoding},
+                        {"messages", count_of(id)},
+                        {"rate_hz", rate_of(count_of(id))}});
+    core::Json metadata = core::Json::array();
+    for (const auto& m : s.metadata_indexes) metadata.push_back(m.name);
+    out << core::json_text({{"file", o.file},
+                            {"library", s.header.library},
+                            {"bytes", s.file_size},
+                            {"messages", st.message_count},
+                            {"chunks", s.chunk_indexes.size()},
+                            {"start_ns", st.message_start_time_ns},
+                            {"end_ns", st.message_end_time_ns},
+                            {"duration_s", duration_s},
+                            {"topics", std::move(topics)},
+                            {"metadata", std::move(metadata)}});
   } else {
     char line[512];
     std::snprintf(line, sizeof line, "file:      %s (%llu bytes, written by %s)\n", o.file.c_str(),

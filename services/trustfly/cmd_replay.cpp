@@ -9,11 +9,13 @@
 #include <memory>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
 #include "replay_plan.hpp"
 #include "replay_player.hpp"
+#include "tf/core/json_text.hpp"
 #include "tf/dds/participant.hpp"
 #include "tf/dds/topic_table.hpp"
 #include "tf/mcap/reader.hpp"
@@ -42,15 +44,6 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string mode_text(const PlayerOptions& o) {
   if (o.fast) return "fast";
   char text[32];
@@ -64,19 +57,22 @@ void print_summary(const ReplayOptions& o, const ReplayResult& r, const std::vec
   const double speed = r.wall_s > 0 ? r.log_span_s / r.wall_s : 0.0;
   std::ostringstream out;
   if (o.json) {
-    out << "{\"file\": " << json_string(o.file) << ", \"mode\": " << json_string(mode_text(o.player))
-        << ", \"messages\": " << r.messages << ", \"bytes\": " << r.bytes << ", \"wall_s\": " << r.wall_s
-        << ", \"log_span_s\": " << r.log_span_s << ", \"loops\": " << r.loops << ", \"messages_per_s\": " << per_s
-        << ", \"mb_per_s\": " << mb_per_s << ", \"speed\": " << speed
-        << ", \"stopped_by_signal\": " << (r.stopped ? "true" : "false") << ", \"topics\": [";
-    for (std::size_t i = 0; i < r.topics.size(); ++i) {
-      const auto& t = r.topics[i];
-      out << (i ? ", " : "") << "{\"topic\": " << json_string(t.topic) << ", \"messages\": " << t.messages
-          << ", \"bytes\": " << t.bytes << ", \"readers\": " << t.readers << "}";
-    }
-    out << "], \"without_readers\": [";
-    for (std::size_t i = 0; i < without_readers.size(); ++i) out << (i ? ", " : "") << json_string(without_readers[i]);
-    out << "]}\n";
+    core::Json topics = core::Json::array();
+    for (const auto& t : r.topics)
+      topics.push_back({{"topic", t.topic}, {"messages", t.messages}, {"bytes", t.bytes}, {"readers", t.readers}});
+    out << core::json_text({{"file", o.file},
+                            {"mode", mode_text(o.player)},
+                            {"messages", r.messages},
+                            {"bytes", r.bytes},
+                            {"wall_s", r.wall_s},
+                            {"log_span_s", r.log_span_s},
+                            {"loops", r.loops},
+                            {"messages_per_s", per_s},
+                            {"mb_per_s", mb_per_s},
+                            {"speed", speed},
+                            {"stopped_by_signal", r.stopped},
+                            {"topics", std::move(topics)},
+                            {"without_readers", without_readers}});
   } else {
     char line[512];
     std::snprintf(line, sizeof line, "%-46s %10s %12s %8s\n", "TOPIC", "MESSAGES", "BYTES", "READERS");

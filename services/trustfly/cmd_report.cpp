@@ -70,12 +70,11 @@ int run(const ReportOptions& o) {
   const std::vector<sim::ControllerSummary> summaries{sim::summarize(spec, controller, {result})};
   // The scenario's spans (5.6.4: in and out of the FNN's training distribution) as
   // `trustfly sim` prints them, below the table; the plots shade the same spans.
+  std::vector<sim::SpanMae> spans;
+  if (!spec.report_spans.empty()) spans.push_back(sim::span_mae(spec.report_spans, controller, {result}));
   const std::string table =
-      sim::format_table(spec, summaries) +
-      (spec.report_spans.empty()
-           ? ""
-           : sim::format_span_table(spec.report_spans, {sim::span_mae(spec.report_spans, controller, {result})}));
-  const std::string json = sim::format_json(summaries);
+      sim::format_table(spec, summaries) + (spans.empty() ? "" : sim::format_span_table(spec.report_spans, spans));
+  const std::string json = sim::format_json(spec, summaries, spans);
   write_text(out_dir / "summary.txt", table);
   write_text(out_dir / "summary.json", json);
 

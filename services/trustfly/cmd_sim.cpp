@@ -130,12 +130,11 @@ int run(const SimOptions& o) {
       spdlog::info("wrote {} CSV file(s) and MCAP log(s) to {}", results.size(), o.out_dir);
     }
   }
-  std::string text = o.json ? format_json(summaries) : format_table(spec, summaries);
+  const std::string json = format_json(spec, summaries, spans);
   const std::string span_text = spans.empty() ? "" : sim::format_span_table(spec.report_spans, spans);
-  if (!o.json) text += span_text;
-  std::fputs(text.c_str(), stdout);
+  std::fputs((o.json ? json : format_table(spec, summaries) + span_text).c_str(), stdout);
   if (!o.out_dir.empty()) {
-    std::ofstream(std::filesystem::path(o.out_dir) / "summary.json") << format_json(summaries);
+    std::ofstream(std::filesystem::path(o.out_dir) / "summary.json") << json;
     std::ofstream(std::filesystem::path(o.out_dir) / "summary.txt") << format_table(spec, summaries) << span_text;
   }
   for (const auto& s : summaries)
@@ -155,7 +154,7 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
       ->delimiter(',');
   cmd->add_option("--seeds", options->seeds, "number of seeds (default: the scenario's 'seeds')");
   cmd->add_option("--seed", options->seed, "first seed (default: the scenario's 'seed')");
-  cmd->add_flag("--json", options->json, "print a JSON list, one object per controller");
+  cmd->add_flag("--json", options->json, "print a JSON list, one object per controller (with its report_spans MAE and published results)");
   cmd->add_option("--out", options->out_dir, "write per-run CSV time series, MCAP logs (run.mcap for one run) and the summary to this directory");
   cmd->add_option("--trace", options->trace_path,
                   "write the exact (hex-float) trace of the run, as trustfly-plant --trace does (one controller, one seed)");

@@ -6,8 +6,11 @@
 #include <memory>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "run_monitor.hpp"
+#include "tf/core/json_text.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/endpoint.hpp"
 
@@ -31,15 +34,6 @@ struct Row {
   std::string detail;
 };
 
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-  }
-  return out;
-}
-
 int run(const StatusOptions& o) {
   dds::Participant participant({o.domain, o.dds_config});
   dds::Reader<trustfly_ServiceHeartbeat> reader(participant, dds::topic_spec("heartbeat"));
@@ -56,16 +50,18 @@ int run(const StatusOptions& o) {
     });
   }
   if (o.json) {
-    std::printf("[");
-    bool first = true;
-    for (const auto& [key, r] : rows) {
-      std::printf("%s\n  {\"name\": \"%s\", \"pid\": %d, \"vehicle_id\": %u, \"state\": \"%s\", \"step\": %llu, "
-                  "\"sim_time_s\": %.6g, \"uptime_s\": %.3f, \"age_s\": %.3f, \"detail\": \"%s\"}",
-                  first ? "" : ",", escaped(r.name).c_str(), r.pid, r.vehicle_id, to_string(r.state),
-                  static_cast<unsigned long long>(r.step), r.sim_time_s, r.uptime_s, r.age_s, escaped(r.detail).c_str());
-      first = false;
-    }
-    std::printf("%s]\n", rows.empty() ? "" : "\n");
+    core::Json list = core::Json::array();
+    for (const auto& [key, r] : rows)
+      list.push_back({{"name", r.name},
+                      {"pid", r.pid},
+                      {"vehicle_id", r.vehicle_id},
+                      {"state", to_string(r.state)},
+                      {"step", r.step},
+                      {"sim_time_s", r.sim_time_s},
+                      {"uptime_s", r.uptime_s},
+                      {"age_s", r.age_s},
+                      {"detail", r.detail}});
+    std::fputs(core::json_text(list).c_str(), stdout);
     return 0;
   }
   if (rows.empty()) {

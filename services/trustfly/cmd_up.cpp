@@ -12,15 +12,16 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
-#include <sstream>
 #include <thread>
 #include <utility>
 
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
 #include "run_monitor.hpp"
 #include "supervisor.hpp"
+#include "tf/core/json_text.hpp"
 #include "tf/dds/participant.hpp"
 #include "tf/deploy/executables.hpp"
 #include "tf/deploy/manifest_loader.hpp"
@@ -88,23 +89,6 @@ std::string seconds(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f s", s);
   return buf;
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::string command_line(const ChildSpec& c) {
@@ -489,31 +473,34 @@ class Launcher {
                       " time(s); the metrics are of its last run");
 
     if (options_.json) {
-      std::ostringstream out;
-      out << "{\"manifest\": " << json_string(manifest_.source_file) << ", \"result\": " << json_string(outcome_name(outcome_))
-          << ", \"exit_code\": " << exit_code << ", \"failure\": " << json_string(failure_)
-          << ", \"domain\": " << manifest_.domain_id << ", \"mode\": " << json_string(deploy::to_string(manifest_.mode))
-          << ", \"seed\": " << seed_ << ", \"states\": " << states
-          << ", \"missing_states\": " << monitor.missing_states()
-          << ", \"reconstructed_states\": " << monitor.reconstructed_states()
-          << ", \"external_reference_active\": " << (monitor.external_reference_active() ? "true" : "false")
-          << ", \"services\": [";
-      for (std::size_t n = 0; n < order_.size(); ++n) {
-        const auto& t = services_[order_[n]];
-        out << (n ? ", " : "") << "{\"name\": " << json_string(t.spec->name)
-            << ", \"executable\": " << json_string(t.spec->executable) << ", \"pids\": [";
-        for (std::size_t k = 0; k < t.pids.size(); ++k) out << (k ? ", " : "") << t.pids[k];
-        out << "], \"restarts\": " << t.restarts
-            << ", \"exit\": " << json_string(t.last_exit ? t.last_exit->describe() : "not started")
-            << ", \"peak_rss_mb\": " << t.peak_rss_mb << ", \"rss_settled_mb\": " << t.rss.settled_mb
-            << ", \"rss_1min_mb\": " << t.rss.minute_mb << ", \"rss_end_mb\": " << t.rss.newest_mb << "}";
+      core::Json services = core::Json::array();
+      for (const std::size_t n : order_) {
+        const auto& t = services_[n];
+        services.push_back({{"name", t.spec->name},
+                            {"executable", t.spec->executable},
+                            {"pids", t.pids},
+                            {"restarts", t.restarts},
+                            {"exit", t.last_exit ? t.last_exit->describe() : "not started"},
+                            {"peak_rss_mb", t.peak_rss_mb},
+                            {"rss_settled_mb", t.rss.settled_mb},
+                            {"rss_1min_mb", t.rss.minute_mb},
+                            {"rss_end_mb", t.rss.newest_mb}});
       }
-      std::string summary = sim::format_json(summaries);
-      while (!summary.empty() && summary.back() == '\n') summary.pop_back();
-      out << "], \"notes\": [";
-      for (std::size_t n = 0; n < notes.size(); ++n) out << (n ? ", " : "") << json_string(notes[n]);
-      out << "], \"summary\": " << summary << "}\n";
-      std::fputs(out.str().c_str(), stdout);
+      const core::Json out = {{"manifest", manifest_.source_file},
+                              {"result", outcome_name(outcome_)},
+                              {"exit_code", exit_code},
+                              {"failure", failure_},
+                              {"domain", manifest_.domain_id},
+                              {"mode", deploy::to_string(manifest_.mode)},
+                              {"seed", seed_},
+                              {"states", states},
+                              {"missing_states", monitor.missing_states()},
+                              {"reconstructed_states", monitor.reconstructed_states()},
+                              {"external_reference_active", monitor.external_reference_active()},
+                              {"services", std::move(services)},
+                              {"notes", notes},
+                              {"summary", sim::summary_json(spec_, summaries)}};
+      std::fputs(core::json_text(out).c_str(), stdout);
     } else {
       std::printf("trustfly up %s: %s%s\n", manifest_.source_file.c_str(), outcome_name(outcome_),
                   failure_.empty() ? "" : (" (" + failure_ + ")").c_str());

@@ -1,1 +1,2 @@
-# placeholder: tests for core
+# The shared --json writer (libs/core json_text.hpp).
+trustfly_test(NAME core_json_test SOURCES json_text_test.cpp DEPS trustfly::core LABELS unit)

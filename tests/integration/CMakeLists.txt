@@ -17,7 +17,7 @@ trustfly_test(NAME realtime_failsafe_test SOURCES realtime_failsafe_test.cpp DEP
               LABELS integration TIMEOUT 120)
 add_dependencies(realtime_failsafe_test trustfly-plant trustfly-disturbance trustfly-controller)
 set_tests_properties(realtime_failsafe_test PROPERTIES RUN_SERIAL TRUE)  # wall-clock paced
-trustfly_test(NAME up_test SOURCES up_test.cpp LABELS integration TIMEOUT 300)
+trustfly_test(NAME up_test SOURCES up_test.cpp DEPS nlohmann_json::nlohmann_json LABELS integration TIMEOUT 300)
 add_dependencies(up_test trustfly trustfly-plant trustfly-disturbance trustfly-controller trustfly-learner)
 set_tests_properties(up_test PROPERTIES RUN_SERIAL TRUE)  # one flight is wall-clock paced
 

@@ -8,12 +8,15 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "../support/child_process.hpp"
 
@@ -89,13 +92,6 @@ void expect_gone(const std::map<std::string, pid_t>& pids) {
   }
 }
 
-// The numbers of a JSON array or number field, as printed.
-std::string json_field(const std::string& text, const std::string& key) {
-  const std::regex field("\"" + key + "\": (\\[[^\\]]*\\]|[-0-9.e]+)");
-  std::smatch m;
-  return std::regex_search(text, m, field) ? m[1].str() : "<no " + key + ">";
-}
-
 // The metric columns of the controller's table row (everything but the "x real" column).
 std::string table_row(const std::string& text, const std::string& controller) {
   const std::regex row("\n" + controller + R"( +1 +((?:-?[0-9.]+ +){10}-?[0-9.]+) +[0-9]+\n)");
@@ -144,7 +140,7 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
   ASSERT_EQ(embedded->wait(60s), 0);
   EXPECT_EQ(table_row(up_table, "esn"), table_row(read_file(sim.dir / "out"), "esn")) << up_table << up_log;
 
-  // The JSON forms agree to all nine printed digits.
+  // The JSON forms hold the same metrics (the same doubles) and published results.
   Scratch json("json");
   auto up_json = run_to_files({trustfly(), "up", source("deploy/default.yaml"), "--domain", domain, "--duration", "10",
                                "--json", "--run-dir", (json.dir / "run").string()},
@@ -154,25 +150,23 @@ TEST(Up, DefaultManifestFinishesWithTheMetricsOfTrustflySim) {
       {trustfly(), "sim", source(kScenario), "--controller", "esn", "--seeds", "1", "--duration", "10", "--json"}, sim);
   ASSERT_EQ(sim_json->wait(60s), 0);
   const std::string a = read_file(json.dir / "out"), b = read_file(sim.dir / "out");
-  EXPECT_NE(a.find("\"result\": \"finished\""), std::string::npos) << a;
-  EXPECT_NE(a.find("\"states\": 501"), std::string::npos) << a;
-  EXPECT_NE(a.find("\"missing_states\": 0"), std::string::npos) << a;
-  for (const std::string key : {"mae_m", "rmse_m", "max_error_m", "steps"}) {
-    EXPECT_EQ(json_field(a, key), json_field(b, key)) << key << "\n" << a;
+  const auto up_result = nlohmann::json::parse(a), sim_result = nlohmann::json::parse(b);
+  EXPECT_EQ(up_result.at("result"), "finished") << a;
+  EXPECT_EQ(up_result.at("states"), 501) << a;
+  EXPECT_EQ(up_result.at("missing_states"), 0) << a;
+  for (const std::string key : {"mae_m", "rmse_m", "max_error_m", "steps", "published"}) {
+    EXPECT_EQ(up_result.at("summary").at(0).at(key), sim_result.at(0).at(key)) << key << "\n" << a;
   }
   // Issue #6's memory goal for the per-step services: at most 32 MB peak each.
-  const std::regex service_memory(R"re(\{"name": "([a-z]+)"[^}]*"peak_rss_mb": ([0-9.]+))re");
-  int services_seen = 0;
-  for (auto it = std::sregex_iterator(a.begin(), a.end(), service_memory); it != std::sregex_iterator(); ++it) {
-    const std::string name = (*it)[1];
-    const double peak_mb = std::stod((*it)[2]);
-    ++services_seen;
+  ASSERT_EQ(up_result.at("services").size(), 5u) << a;
+  for (const auto& service : up_result.at("services")) {
+    const std::string name = service.at("name");
+    const double peak_mb = service.at("peak_rss_mb");
     EXPECT_GT(peak_mb, 1.0) << name;
     if (name == "plant" || name == "disturbance" || name == "controller") {
       EXPECT_LE(peak_mb, 32.0) << name;
     }
   }
-  EXPECT_EQ(services_seen, 5) << a;
 }
 
 TEST(Up, SigtermMidRunStopsEveryService) {
@@ -342,8 +336,11 @@ TEST(Up, KilledLearnerIsRestartedAndItsSnapshotsReadopted) {
   ASSERT_TRUE(code.has_value()) << "the launcher did not stop";
   const std::string out = read_file(s.dir / "out"), err = read_file(s.dir / "err");
   EXPECT_EQ(*code, 0) << out << err;
-  EXPECT_NE(out.find("\"name\": \"learner\""), std::string::npos) << out;
-  EXPECT_NE(out.find("\"restarts\": 1"), std::string::npos) << out;
+  const auto result = nlohmann::json::parse(out);
+  const auto& services = result.at("services");
+  const auto learner = std::find_if(services.begin(), services.end(), [](const auto& t) { return t.at("name") == "learner"; });
+  ASSERT_NE(learner, services.end()) << out;
+  EXPECT_EQ(learner->at("restarts"), 1) << out;
   // Off when the learner went silent, back on with the new run's snapshots.
   const auto off = err.find("[controller]", err.find("ESN compensation off, flying the base law (learner"));
   ASSERT_NE(off, std::string::npos) << err;
@@ -352,10 +349,12 @@ TEST(Up, KilledLearnerIsRestartedAndItsSnapshotsReadopted) {
   expect_gone(started_pids(err));
   // The summary's notes carry the plant's and the controller's measured loop latency
   // (state -> command, p50 <= p99 <= max, positive: zeros mean nobody measured).
-  for (const char* who : {"plant realtime: [^\"]*latency p50/p99/max ",
-                          "controller: [^\"]*loop latency state->command p50/p99/max "}) {
+  std::string notes;
+  for (const auto& note : result.at("notes")) notes += note.get<std::string>() + "\n";
+  for (const char* who : {"plant realtime: [^\n]*latency p50/p99/max ",
+                          "controller: [^\n]*loop latency state->command p50/p99/max "}) {
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(out, m, std::regex(std::string(who) + "([0-9.]+)/([0-9.]+)/([0-9.]+) us")))
+    ASSERT_TRUE(std::regex_search(notes, m, std::regex(std::string(who) + "([0-9.]+)/([0-9.]+)/([0-9.]+) us")))
         << who << "\n" << out;
     const double p50 = std::stod(m[1].str()), p99 = std::stod(m[2].str()), max = std::stod(m[3].str());
     EXPECT_GT(p50, 0.0) << m[0];
@@ -370,14 +369,8 @@ TEST(Up, KilledLearnerIsRestartedAndItsSnapshotsReadopted) {
                               sim);
   ASSERT_EQ(nominal->wait(60s), 0);
   const std::string nominal_json = read_file(sim.dir / "out");
-  auto axes = [](const std::string& field) {
-    std::vector<double> v;
-    const std::regex number("-?[0-9.]+(e-?[0-9]+)?");
-    for (auto it = std::sregex_iterator(field.begin(), field.end(), number); it != std::sregex_iterator(); ++it)
-      v.push_back(std::stod(it->str()));
-    return v;
-  };
-  const auto flown = axes(json_field(out, "mae_m")), bound = axes(json_field(nominal_json, "mae_m"));
+  const auto flown = result.at("summary").at(0).at("mae_m").get<std::vector<double>>();
+  const auto bound = nlohmann::json::parse(nominal_json).at(0).at("mae_m").get<std::vector<double>>();
   ASSERT_EQ(flown.size(), 3u) << out;
   ASSERT_EQ(bound.size(), 3u) << nominal_json;
   for (std::size_t i = 0; i < 2; ++i) EXPECT_LT(flown[i], bound[i]) << "axis " << i << "\n" << out;

@@ -7,6 +7,8 @@
 
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_support.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/topic_table.hpp"
@@ -152,9 +154,17 @@ TEST(SimOut, TheLogHoldsTheRunAsTheCsvRecordsIt) {
   EXPECT_EQ(info.exit_code, 0) << info.output;
   EXPECT_NE(info.output.find("trustfly/learner/residual"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("metadata:  trustfly_run"), std::string::npos) << info.output;
-  const auto info_json = run_command(trustfly() + " log info --json " + file.string());
+  // --json parses, even for a file whose name holds quotes and control characters.
+  std::string odd_name = "run \"odd\" \\ name";
+  for (char c = 1; c < 0x20; ++c) odd_name += c;
+  const auto odd_file = dir / (odd_name + ".mcap");
+  std::filesystem::copy_file(file, odd_file);
+  const auto info_json = run_shell(trustfly() + " log info --json '" + odd_file.string() + "'");
   EXPECT_EQ(info_json.exit_code, 0) << info_json.output;
-  EXPECT_NE(info_json.output.find("\"metadata\": [\"trustfly_run\"]"), std::string::npos) << info_json.output;
+  const auto info_parsed = nlohmann::json::parse(info_json.output);
+  EXPECT_EQ(info_parsed.at("file").get<std::string>(), odd_file.string());
+  EXPECT_EQ(info_parsed.at("metadata"), nlohmann::json::array({"trustfly_run"}));
+  EXPECT_EQ(info_parsed.at("messages").get<std::uint64_t>(), report.message_count);
   std::filesystem::remove_all(dir);
 }
 

@@ -14,3 +14,8 @@ trustfly_test(NAME plant_step_alloc_test
   SOURCES plant_step_allocation_test.cpp sim_test_support.cpp
   DEPS trustfly::scenario
   LABELS unit)
+# The JSON form of the summary (trustfly sim / report / up --json).
+trustfly_test(NAME summary_json_test
+  SOURCES summary_json_test.cpp
+  DEPS trustfly::sim
+  LABELS unit)

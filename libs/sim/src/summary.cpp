@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 namespace tf::sim {
 
 ControllerSummary summarize(const ScenarioSpec& spec, const std::string& controller,
@@ -64,46 +66,46 @@ std::string format_table(const ScenarioSpec& spec, const std::vector<ControllerS
   return out.str();
 }
 
-namespace {
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-      continue;
+core::Json summary_json(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries,
+                        const std::vector<SpanMae>& spans) {
+  using core::Json;
+  Json list = Json::array();
+  for (const auto& s : summaries) {
+    Json o = {{"scenario", s.scenario},
+              {"controller", s.controller},
+              {"seeds", s.seeds},
+              {"duration_s", s.duration_s},
+              {"mae_m", s.mae_m},
+              {"mae_std_m", s.mae_std_m},
+              {"rmse_m", s.rmse_m},
+              {"max_error_m", s.max_error_m},
+              {"steps", s.steps},
+              {"wall_s", s.wall_s},
+              {"final_error_m", s.final_error_m},
+              {"realtime_factor", s.realtime_factor},
+              {"all_finite", s.all_finite}};
+    Json span_list = Json::array();
+    for (const auto& row : spans) {
+      if (row.controller != s.controller) continue;
+      for (std::size_t i = 0; i < spec.report_spans.size() && i < row.mae_m.size(); ++i) {
+        const auto& span = spec.report_spans[i];
+        span_list.push_back({{"from_s", span.from_s}, {"to_s", span.to_s}, {"label", span.label},
+                             {"mae_m", row.mae_m[i]}});
+      }
     }
-    out += c;
+    o["spans"] = std::move(span_list);
+    Json published = Json::array();
+    for (const auto& p : spec.published_results)
+      if (p.controller == s.controller) published.push_back({{"mae_m", p.mae_m}, {"source", p.source}});
+    o["published"] = std::move(published);
+    list.push_back(std::move(o));
   }
-  return out + "\"";
+  return list;
 }
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-std::string json_array(const std::array<double, 3>& a) {
-  return "[" + json_number(a[0]) + ", " + json_number(a[1]) + ", " + json_number(a[2]) + "]";
-}
-}  // namespace
 
-std::string format_json(const std::vector<ControllerSummary>& summaries) {
-  std::ostringstream out;
-  out << "[\n";
-  for (std::size_t i = 0; i < summaries.size(); ++i) {
-    const auto& s = summaries[i];
-    out << "  {\"scenario\": " << json_string(s.scenario) << ", \"controller\": " << json_string(s.controller)
-        << ", \"seeds\": " << s.seeds << ", \"duration_s\": " << json_number(s.duration_s)
-        << ", \"mae_m\": " << json_array(s.mae_m) << ", \"mae_std_m\": " << json_array(s.mae_std_m)
-        << ", \"rmse_m\": " << json_array(s.rmse_m) << ", \"max_error_m\": " << json_number(s.max_error_m)
-        << ", \"steps\": " << s.steps << ", \"wall_s\": " << json_number(s.wall_s) << "}"
-        << (i + 1 < summaries.size() ? "," : "") << "\n";
-  }
-  out << "]\n";
-  return out.str();
+std::string format_json(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries,
+                        const std::vector<SpanMae>& spans) {
+  return core::json_text(summary_json(spec, summaries, spans));
 }
 
 }  // namespace tf::sim

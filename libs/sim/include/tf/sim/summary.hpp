@@ -5,8 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "tf/core/json_text.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/scenario.hpp"
+#include "tf/sim/span_metrics.hpp"
 
 namespace tf::sim {
 
@@ -32,8 +34,16 @@ ControllerSummary summarize(const ScenarioSpec& spec, const std::string& control
 /// Aligned table, one row per controller, with the scenario's published results beside.
 std::string format_table(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries);
 
-/// JSON list: {"scenario","controller","seeds","duration_s","mae_m","mae_std_m","rmse_m",
-/// "max_error_m","steps","wall_s"} per controller.
-std::string format_json(const std::vector<ControllerSummary>& summaries);
+/// JSON list, one object per controller: "scenario", "controller", "seeds", "duration_s",
+/// "mae_m", "mae_std_m", "rmse_m", "max_error_m", "steps", "wall_s", "final_error_m",
+/// "realtime_factor", "all_finite" (false: a run diverged), "spans" (the scenario's
+/// report_spans with this controller's MAE, from `spans`; [] without) and "published"
+/// (the scenario's published results for this controller: "mae_m", "source").
+core::Json summary_json(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries,
+                        const std::vector<SpanMae>& spans = {});
+
+/// summary_json as text (core::json_text).
+std::string format_json(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries,
+                        const std::vector<SpanMae>& spans = {});
 
 }  // namespace tf::sim
