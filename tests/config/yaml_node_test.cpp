@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "../support/config_error.hpp"
+#include "../support/paths.hpp"
 #include "tf/config/yaml_node.hpp"
 
 using tf::config::ConfigError;
@@ -62,4 +64,33 @@ TEST(YamlNode, SyntaxErrorsAndMissingFiles) {
   EXPECT_NE(config_error_of([] { (void)Node::load_file("/nonexistent/x.yaml"); })
                 .find("/nonexistent/x.yaml: cannot open"),
             std::string::npos);
+}
+
+TEST(YamlNode, ADuplicatedKeyIsAnErrorNamingBothLines) {
+  const std::string e = config_error_of([] {
+    (void)Node::load_string("vehicle: quad\nwind:\n  speed_mps: 3\n  gust: [1, 2]\n  speed_mps: 5\n", "d.yaml");
+  });
+  EXPECT_NE(e.find("d.yaml:5:3: duplicate key 'speed_mps' in 'wind'"), std::string::npos) << e;
+  EXPECT_NE(e.find("first at line 3, again at line 5"), std::string::npos) << e;
+  // At the top level and inside a sequence's mappings too; the same key in two sibling
+  // mappings is fine.
+  EXPECT_NE(config_error_of([] { (void)Node::load_string("a: 1\nb: 2\na: 3\n", "t.yaml"); })
+                .find("t.yaml:3:1: duplicate key 'a' in '(top level)': first at line 1"),
+            std::string::npos);
+  EXPECT_NE(config_error_of([] { (void)Node::load_string("s:\n  - {x: 1, x: 2}\n", "q.yaml"); })
+                .find("duplicate key 'x' in 's[0]'"),
+            std::string::npos);
+  EXPECT_NO_THROW((void)Node::load_string("s:\n  - {x: 1}\n  - {x: 2}\nt: {x: 3}\n", "ok.yaml"));
+}
+
+TEST(YamlNode, EveryShippedYamlFileHasUniqueKeys) {
+  std::size_t files = 0;
+  for (const char* dir : {"configs", "deploy"}) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(tf::testing::source_path(dir))) {
+      if (entry.path().extension() != ".yaml" && entry.path().extension() != ".yml") continue;
+      EXPECT_NO_THROW((void)Node::load_file(entry.path().string())) << entry.path();
+      ++files;
+    }
+  }
+  EXPECT_GT(files, 10u);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace tf::config {
@@ -39,6 +40,34 @@ template <> const char* type_name<std::uint64_t>() { return "a non-negative inte
 template <> const char* type_name<bool>() { return "true or false"; }
 template <> const char* type_name<std::string>() { return "a string"; }
 
+/// Throws when a mapping at or below `node` holds a key twice. yaml-cpp keeps both
+/// entries and a lookup finds only the first, so the second would be ignored silently.
+void expect_unique_keys(const YAML::Node& node, const std::string& file, const std::string& path, int depth) {
+  // Aliases may share subtrees; any real configuration is far shallower than this.
+  constexpr int kMaxDepth = 64;
+  if (depth > kMaxDepth) return;
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      expect_unique_keys(node[i], file, path + "[" + std::to_string(i) + "]", depth + 1);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) continue;
+    const std::string key = entry.first.Scalar();
+    const YAML::Mark mark = entry.first.Mark();
+    const auto [first, inserted] = seen.emplace(key, mark);
+    if (!inserted) {
+      throw ConfigError(file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) +
+                        ": duplicate key '" + key + "' in '" + (path.empty() ? "(top level)" : path) +
+                        "': first at line " + std::to_string(first->second.line + 1) + ", again at line " +
+                        std::to_string(mark.line + 1));
+    }
+    expect_unique_keys(entry.second, file, path.empty() ? key : path + "." + key, depth + 1);
+  }
+}
+
 }  // namespace
 
 Node::Node(YAML::Node node, std::shared_ptr<const std::string> file, std::string path, YAML::Mark parent_mark)
@@ -47,7 +76,9 @@ Node::Node(YAML::Node node, std::shared_ptr<const std::string> file, std::string
 
 Node Node::load_string(const std::string& text, const std::string& name) {
   try {
-    return Node(YAML::Load(text), std::make_shared<const std::string>(name), "", YAML::Mark());
+    YAML::Node root = YAML::Load(text);
+    expect_unique_keys(root, name, "", 0);
+    return Node(std::move(root), std::make_shared<const std::string>(name), "", YAML::Mark());
   } catch (const YAML::Exception& e) {
     throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": YAML syntax error: " + e.msg);

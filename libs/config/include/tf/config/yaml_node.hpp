@@ -3,7 +3,8 @@
 // the key path, and what was expected, e.g.
 //   configs/scenarios/x.yaml:12:5: 'disturbance.wind.speed_mps': expected a number in
 //   [0, 60], got 'fast'
-// Mappings declare the keys they accept, so a typo is an error with a suggestion.
+// Mappings declare the keys they accept, so a typo is an error with a suggestion; a key
+// given twice in one mapping is an error naming both lines.
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
@@ -23,7 +24,8 @@ class ConfigError : public std::runtime_error {
 
 class Node {
  public:
-  /// Parses a file; syntax errors and unreadable files throw ConfigError naming it.
+  /// Parses a file; syntax errors, duplicated keys and unreadable files throw ConfigError
+  /// naming it.
   static Node load_file(const std::string& path);
   /// Parses text (tests, embedded defaults); `name` stands in for the file name.
   static Node load_string(const std::string& text, const std::string& name);
