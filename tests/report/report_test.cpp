@@ -102,6 +102,28 @@ TEST(Report, EsnRunGivesTheSimMetricsAndEveryPlot) {
   std::filesystem::remove_all(r.report_dir);
 }
 
+TEST(Report, AScenarioNamingItsVehicleByAnAbsolutePathIsReported) {
+  // The scenario, copied out of the tree, names its vehicle by an absolute path: the run
+  // records the vehicle's text, and the report rebuilds the scenario from the log alone.
+  const auto dir = test_dir("absolute");
+  std::string yaml = read_file(source_path(kScenario));
+  const std::string line = "\nvehicle: thesis-ch5\n";
+  ASSERT_NE(yaml.find(line), std::string::npos);
+  yaml.replace(yaml.find(line), line.size(), "\nvehicle: " + source_path("configs/vehicles/thesis-ch5.yaml") + "\n");
+  const auto scenario = dir / "elsewhere.yaml";
+  std::ofstream(scenario) << yaml;
+  const auto sim = run_command(trustfly() + " sim " + scenario.string() +
+                               " --controller nominal --seeds 1 --duration 1 --json --out " + (dir / "run").string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const auto report = run_command(trustfly() + " report " + (dir / "run" / "run.mcap").string() + " --json --out " +
+                                  (dir / "report").string());
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  EXPECT_EQ(metric_fields(report.output), metric_fields(sim.output));
+  EXPECT_EQ(read_file(dir / "report" / "scenario" / "recorded-vehicle.yaml"),
+            read_file(source_path("configs/vehicles/thesis-ch5.yaml")));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Report, ANominalRunSkipsTheEsnPlotsWithANote) {
   const auto r = sim_and_report("nominal", "nominal", "1");
   ASSERT_EQ(r.sim.exit_code, 0) << r.sim.output;

@@ -211,13 +211,21 @@ TEST(SimOut, BadRunMetadataIsRefusedNamingTheFileAndKey) {
   auto metadata = tf::service::to_metadata(run);
   const auto back = tf::service::run_description(metadata, "f.mcap");
   EXPECT_EQ(back.vehicle_ref, run.vehicle_ref);
-  const auto dir = tf::testing::test_dir("meta");
+  // A vehicle path leading out of the scratch tree is written inside it, never where it points.
+  const auto top = tf::testing::test_dir("meta");
+  const auto dir = top / "a" / "b" / "c";  // the vehicle path leads to top/outside.yaml
+  std::filesystem::create_directories(dir);
+  const auto outside = (dir / "configs" / "scenarios" / run.vehicle_ref).lexically_normal();
+  ASSERT_FALSE(std::filesystem::exists(outside)) << outside;
   try {
     tf::service::rebuild_scenario(run, dir, "f.mcap");
-    FAIL() << "a vehicle path outside the scratch tree was accepted";
+    FAIL() << "a scenario without its required keys was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("f.mcap: the recorded vehicle"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("f.mcap: the recorded scenario does not load"), std::string::npos)
+        << e.what();
   }
+  EXPECT_FALSE(std::filesystem::exists(outside)) << outside;
+  EXPECT_TRUE(std::filesystem::exists(dir / "recorded-vehicle.yaml"));
   metadata.erase("seed");
   try {
     tf::service::run_description(metadata, "f.mcap");
@@ -231,7 +239,7 @@ TEST(SimOut, BadRunMetadataIsRefusedNamingTheFileAndKey) {
   metadata["seed"] = "3";
   metadata["duration_s"] = "2 s";
   EXPECT_THROW(tf::service::run_description(metadata, "f.mcap"), std::runtime_error);
-  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(top);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ std::string resolve_vehicle_path(const std::string& scenario_path, const std::st
   return (dir / ".." / "vehicles" / (vehicle + ".yaml")).lexically_normal();
 }
 
-sim::ScenarioSpec load_scenario(const std::string& path) {
+sim::ScenarioSpec load_scenario(const std::string& path, const std::optional<std::string>& vehicle_file) {
   const config::Node root = config::Node::load_file(path);
   root.expect_keys({"name", "description", "vehicle", "vehicle_id", "seed", "seeds", "duration_s", "control_period_s",
                     "physics_step_s", "initial_state", "sensors", "mass_schedule", "disturbances", "ground_effect",
@@ -29,7 +29,7 @@ sim::ScenarioSpec load_scenario(const std::string& path) {
   spec.plant.physics_step_max_s = root.number_or("physics_step_s", 1e-3, 1e-6, 1e-3);
 
   spec.vehicle_name = root.get<std::string>("vehicle");
-  const std::string vehicle_path = resolve_vehicle_path(path, spec.vehicle_name);
+  const std::string vehicle_path = vehicle_file.value_or(resolve_vehicle_path(path, spec.vehicle_name));
   try {
     spec.vehicle = load_vehicle_file(vehicle_path);
   } catch (const config::ConfigError& e) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -115,18 +116,23 @@ RunDescription describe_run(const std::string& scenario_file, const sim::Scenari
 sim::ScenarioSpec rebuild_scenario(const RunDescription& run, const std::filesystem::path& scratch_dir,
                                    const std::string& log_file) {
   // configs/scenarios/ and configs/vehicles/ side by side, as in the repository, so a
-  // vehicle named by name or by a relative path inside the tree resolves as it did.
+  // vehicle named by name or by a relative path inside the tree resolves as it did and
+  // the copy loads on its own. A vehicle the scenario named by an absolute path, or by a
+  // relative one leading out of the tree, is written inside the tree and loaded from
+  // there: nothing a log says is written outside scratch_dir.
   const auto root = std::filesystem::absolute(scratch_dir).lexically_normal();
   const auto scenario_path = root / "configs" / "scenarios" / "scenario.yaml";
-  const auto vehicle_path = std::filesystem::path(scenario::resolve_vehicle_path(scenario_path, run.vehicle_ref));
+  auto vehicle_path = std::filesystem::path(scenario::resolve_vehicle_path(scenario_path, run.vehicle_ref));
   const auto relative = vehicle_path.lexically_relative(root);
-  if (relative.empty() || *relative.begin() == "..")
-    throw std::runtime_error(log_file + ": the recorded vehicle '" + run.vehicle_ref +
-                             "' points outside the scenario's tree; cannot rebuild the scenario");
+  std::optional<std::string> vehicle_file;
+  if (relative.empty() || *relative.begin() == ".." || vehicle_path == scenario_path) {
+    vehicle_path = root / "recorded-vehicle.yaml";
+    vehicle_file = vehicle_path.string();
+  }
   write_text(scenario_path, run.scenario_yaml);
   write_text(vehicle_path, run.vehicle_yaml);
   try {
-    sim::ScenarioSpec spec = scenario::load_scenario(scenario_path.string());
+    sim::ScenarioSpec spec = scenario::load_scenario(scenario_path.string(), vehicle_file);
     spec.duration_s = run.duration_s;
     spec.source_file = run.scenario_file;
     return spec;

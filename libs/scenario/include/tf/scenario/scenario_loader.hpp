@@ -10,9 +10,11 @@
 namespace tf::scenario {
 
 /// Loads and validates a scenario. `vehicle:` names a file in the vehicles/ directory
-/// next to the scenario's directory (configs/vehicles/<name>.yaml) or a path relative to
-/// the scenario file. Any problem throws config::ConfigError naming file:line and key.
-sim::ScenarioSpec load_scenario(const std::string& path);
+/// next to the scenario's directory (configs/vehicles/<name>.yaml), a path relative to
+/// the scenario file or an absolute path; `vehicle_file`, when given, is loaded instead
+/// (a recorded run's copy of its vehicle). Any problem throws config::ConfigError
+/// naming file:line and key.
+sim::ScenarioSpec load_scenario(const std::string& path, const std::optional<std::string>& vehicle_file = {});
 
 /// The controllers: section (absent: defaults derived from the vehicle and the rate).
 sim::ControllerSettings load_controllers(const std::optional<config::Node>& node,

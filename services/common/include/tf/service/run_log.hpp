@@ -50,8 +50,9 @@ RunDescription run_description(const mcap::Metadata& metadata, const std::string
 RunDescription describe_run(const std::string& scenario_file, const sim::ScenarioSpec& spec,
                             const std::string& controller, std::uint64_t seed);
 
-/// Writes the description's scenario and vehicle under `scratch_dir` and loads it, with
-/// the recorded duration; errors name the log file.
+/// Writes the description's scenario and vehicle under `scratch_dir` (and nowhere else,
+/// whatever path the scenario names its vehicle by) and loads it, with the recorded
+/// duration; errors name the log file.
 sim::ScenarioSpec rebuild_scenario(const RunDescription& run, const std::filesystem::path& scratch_dir,
                                    const std::string& log_file);
 
