@@ -6,9 +6,15 @@ if(VIEWER_INDEX_HTML MATCHES "\\)tfweb\"")
 endif()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS web/index.html)
 configure_file(web_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/web_page.cpp @ONLY)
-add_executable(trustfly-viewer main.cpp topic_streams.cpp steering.cpp ${CMAKE_CURRENT_BINARY_DIR}/web_page.cpp)
+# JSON from clients -> our IDL types, with every field checked (tests/foxglove_ws/steering_test.cpp).
+add_library(trustfly_viewer_steering STATIC steering.cpp)
+target_include_directories(trustfly_viewer_steering PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trustfly_viewer_steering PUBLIC trustfly::idl PRIVATE nlohmann_json::nlohmann_json)
+trustfly_warnings(trustfly_viewer_steering)
+add_library(trustfly::viewer_steering ALIAS trustfly_viewer_steering)
+add_executable(trustfly-viewer main.cpp topic_streams.cpp ${CMAKE_CURRENT_BINARY_DIR}/web_page.cpp)
 target_include_directories(trustfly-viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trustfly-viewer PRIVATE trustfly::service trustfly::foxglove_ws trustfly::idl_text
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(trustfly-viewer PRIVATE trustfly::service trustfly::foxglove_ws trustfly::viewer_steering
+                      trustfly::idl_text)
 trustfly_warnings(trustfly-viewer)
 install(TARGETS trustfly-viewer RUNTIME DESTINATION bin)

@@ -126,7 +126,7 @@ SteeringMessage parse_steering_json(std::string_view topic, std::string_view tex
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
     refuse(std::string("not JSON: ") + e.what());
   }
   if (!j.is_object()) refuse("expected a JSON object of the topic's fields");

@@ -83,6 +83,7 @@ void expect_error(const std::string& text, const std::string& names) {
 
 TEST(FoxgloveProtocol, MalformedClientRequestsNameTheField) {
   expect_error("not json", "not JSON");
+  expect_error(R"({"op":"subscribe","subscriptions":[{"id":1e999,"channelId":1}]})", "not JSON");
   expect_error("[1]", "'op'");
   expect_error(R"({"op":"subscribe"})", "subscriptions");
   expect_error(R"({"op":"subscribe","subscriptions":[{"id":0}]})", "subscribe.subscriptions[0]: missing field 'channelId'");

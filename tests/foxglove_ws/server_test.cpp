@@ -167,6 +167,7 @@ TEST(FoxgloveServer, ClientPublishOnlyWithTheCapability) {
   cb.on_client_message = [&](const ClientPublication& p) -> std::optional<std::string> {
     std::string text(reinterpret_cast<const char*>(p.payload.data()), p.payload.size());
     if (text == "bad") return "bad payload";
+    if (text == "throw") throw std::runtime_error("handler failed");
     received.push_back(text);
     return std::nullopt;
   };
@@ -191,6 +192,8 @@ TEST(FoxgloveServer, ClientPublishOnlyWithTheCapability) {
   c.send_binary(std::string("\x01\x01\x00\x00\x00", 5) + "good");
   c.send_binary(std::string("\x01\x01\x00\x00\x00", 5) + "bad");
   EXPECT_NE(c.read_op("status")["message"].get<std::string>().find("bad payload"), std::string::npos);
+  c.send_binary(std::string("\x01\x01\x00\x00\x00", 5) + "throw");  // refused; the server lives on
+  EXPECT_NE(c.read_op("status")["message"].get<std::string>().find("internal error: handler failed"), std::string::npos);
   c.send_binary(std::string("\x01\x02\x00\x00\x00", 5) + "on the refused channel");
   EXPECT_NE(c.read_op("status")["message"].get<std::string>().find("not advertised"), std::string::npos);
   c.send_text("{\"op\":\"subscribe\"}");
@@ -199,7 +202,7 @@ TEST(FoxgloveServer, ClientPublishOnlyWithTheCapability) {
   ASSERT_EQ(received, std::vector<std::string>{"good"});
   const ServerStats s = on.stats();
   EXPECT_EQ(s.client_messages, 1u);
-  EXPECT_EQ(s.client_refused, 3u);  // advertise "no", "bad", channel 2
+  EXPECT_EQ(s.client_refused, 4u);  // advertise "no", "bad", "throw", channel 2
   EXPECT_EQ(s.protocol_errors, 1u);
 }
 

@@ -97,7 +97,7 @@ ClientRequest parse_client_text(std::string_view text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
     throw ProtocolError(std::string("client message: not JSON (") + e.what() + ")");
   }
   if (!j.is_object()) throw ProtocolError("client message: expected a JSON object with an 'op' field");

@@ -329,7 +329,11 @@ class Session : public std::enable_shared_from_this<Session> {
         continue;
       }
       std::optional<std::string> error;
-      if (server_->callbacks.on_client_advertise) error = server_->callbacks.on_client_advertise(c);
+      try {
+        if (server_->callbacks.on_client_advertise) error = server_->callbacks.on_client_advertise(c);
+      } catch (const std::exception& e) {  // a handler's failure refuses the message, never ends the server
+        error = std::string("internal error: ") + e.what();
+      }
       if (error) {
         refused("advertise of '" + c.topic + "': " + *error);
         continue;
@@ -345,10 +349,14 @@ class Session : public std::enable_shared_from_this<Session> {
       return;
     }
     std::optional<std::string> error;
-    if (server_->callbacks.on_client_message) {
-      error = server_->callbacks.on_client_message(ClientPublication{id_, &it->second, d.payload});
-    } else {
-      error = "no handler for client messages";
+    try {
+      if (server_->callbacks.on_client_message) {
+        error = server_->callbacks.on_client_message(ClientPublication{id_, &it->second, d.payload});
+      } else {
+        error = "no handler for client messages";
+      }
+    } catch (const std::exception& e) {  // a handler's failure refuses the message, never ends the server
+      error = std::string("internal error: ") + e.what();
     }
     if (error) {
       refused("message on '" + it->second.topic + "': " + *error);
