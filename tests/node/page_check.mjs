@@ -33,7 +33,13 @@ async function main() {
   const browser = spawn("chromium", ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
     "--no-first-run", `--user-data-dir=${profile}`, "--remote-debugging-port=0", "about:blank"],
     { stdio: ["ignore", "ignore", "pipe"] });
-  const cleanup = () => { browser.kill("SIGKILL"); fs.rmSync(profile, { recursive: true, force: true }); };
+  const exited = new Promise((resolve) => browser.on("exit", resolve));
+  // The profile goes once the browser has exited (it writes there until then).
+  const cleanup = async () => {
+    browser.kill("SIGKILL");
+    await exited;
+    fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+  };
   try {
     const endpoint = await new Promise((resolve, reject) => {
       let text = "";
@@ -89,7 +95,7 @@ async function main() {
     }
     ws.close();
   } finally {
-    cleanup();
+    await cleanup();
   }
 }
 

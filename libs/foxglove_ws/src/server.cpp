@@ -263,7 +263,7 @@ class Session : public std::enable_shared_from_this<Session> {
       } else {
         handle(parse_client_binary(bytes));
       }
-    } catch (const ProtocolError& e) {
+    } catch (const std::exception& e) {  // ProtocolError, or anything else a client's bytes provoked
       {
         std::lock_guard lock(server_->mutex);
         ++server_->totals.protocol_errors;
