@@ -32,13 +32,18 @@ async function main() {
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), "tf-chromium-"));
   const browser = spawn("chromium", ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
     "--no-first-run", `--user-data-dir=${profile}`, "--remote-debugging-port=0", "about:blank"],
-    { stdio: ["ignore", "ignore", "pipe"] });
+    { stdio: ["ignore", "ignore", "pipe"], detached: true });  // its own process group: all of it ends below
   const exited = new Promise((resolve) => browser.on("exit", resolve));
   // The profile goes once the browser has exited (it writes there until then).
   const cleanup = async () => {
-    browser.kill("SIGKILL");
+    try { process.kill(-browser.pid, "SIGKILL"); } catch { /* already gone */ }
     await exited;
-    fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+    await sleep(0.2);  // its helper processes were in the group too; let the kernel reap them
+    try {
+      fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
+    } catch (e) {
+      process.stderr.write(`page_check: warning: could not remove ${profile}: ${e.message}\n`);
+    }
   };
   try {
     const endpoint = await new Promise((resolve, reject) => {
