@@ -17,4 +17,5 @@ trustfly_library(NAME esn
     src/esp_index.cpp
     src/readout_history.cpp
     src/esp_trajectories.cpp
+    src/frozen_readout.cpp
   DEPS trustfly::math trustfly::params Eigen3::Eigen)

@@ -10,7 +10,7 @@ target_sources(trustfly PRIVATE cmd_report.cpp report_esp.cpp report_figures.cpp
 target_link_libraries(trustfly PRIVATE trustfly::plot)
 target_sources(trustfly PRIVATE cmd_analyze.cpp analyze_log.cpp analyze_outputs.cpp analyze_plot.cpp)  # trustfly analyze
 target_link_libraries(trustfly PRIVATE trustfly::analysis trustfly::tsne)
-target_sources(trustfly PRIVATE cmd_model.cpp model_train_fnn.cpp flight_log.cpp residual_dataset.cpp)  # trustfly model train
+target_sources(trustfly PRIVATE cmd_model.cpp model_train_fnn.cpp model_train_esn.cpp flight_log.cpp residual_dataset.cpp)  # trustfly model train
 target_link_libraries(trustfly PRIVATE trustfly::fnn)
 target_sources(trustfly PRIVATE cmd_dataset.cpp dataset_log.cpp)  # trustfly dataset (Ch. 3 data sets)
 target_link_libraries(trustfly PRIVATE trustfly::dataset)

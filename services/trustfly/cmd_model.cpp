@@ -3,6 +3,8 @@
 // `trustfly model train --kind pinn --help` shows that kind's options:
 //   fnn        the thesis's 5.6.4 cascade-forward residual-force network (below, and
 //              model_train_fnn.cpp)
+//   esn-offline  the ESN's reservoir with a readout fitted once and frozen
+//              (model_train_esn.cpp)
 //   dnn, pinn  the Ch. 3 inverse-dynamics networks, trained in trustfly-pinn (the
 //              executable that links libtorch, services/pinn), which this execs
 #include <memory>
@@ -57,6 +59,38 @@ int run_model_train_fnn(const std::vector<std::string>& args) {
   return train_fnn(*o);
 }
 
+int run_model_train_esn_offline(const std::vector<std::string>& args) {
+  CLI::App app{"trustfly model train --kind esn-offline: the scenario's ESN (controllers.esn) with its readout "
+               "fitted once by ridge regression over [0, --train-until-s) of a log and frozen",
+               "trustfly model train --kind esn-offline"};
+  auto o = std::make_shared<ModelTrainOptions>();
+  o->kind = "esn-offline";
+  app.add_option("--log", o->log_path, "MCAP recording (trustfly-logger, trustfly sim --out)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--out", o->out_path, "readout file to write")->required();
+  app.add_option("--scenario", o->scenario_path,
+                 "scenario the log was flown with (its ESN, vehicle and T_s make the reservoir and the labels)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--train-from-s", o->train_from_s,
+                 "start of the training span: must be 0 (the reservoir runs from the start of the log)")
+      ->capture_default_str();
+  app.add_option("--train-until-s", o->train_until_s, "end of the training span [0, t) (exclusive), s")
+      ->capture_default_str();
+  app.add_option("--seed", o->seed, "run seed whose reservoir is used (the online esn's of that seed)")
+      ->capture_default_str();
+  app.add_option("--ridge-lambda", o->ridge_lambda, "lambda_r of the ridge solve (default: controllers.esn's)")
+      ->check(CLI::PositiveNumber);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return train_esn_offline(*o);
+}
+
 struct ModelOptions {
   std::string kind;
 };
@@ -70,15 +104,17 @@ void register_model(CLI::App& app, Action& action) {
   auto* train = cmd->add_subcommand("train", "train a model; the options after --kind depend on the kind "
                                              "(trustfly model train --kind fnn --help)");
   train->add_option("--kind", options->kind,
-                    "fnn (thesis 5.6.4 residual-force network) | dnn | pinn (thesis Ch. 3 inverse dynamics)")
+                    "fnn (thesis 5.6.4 residual-force network) | esn-offline (the ESN with a frozen readout) | dnn | "
+                    "pinn (thesis Ch. 3 inverse dynamics)")
       ->required()
-      ->check(CLI::IsMember({"fnn", "dnn", "pinn"}));
+      ->check(CLI::IsMember({"fnn", "esn-offline", "dnn", "pinn"}));
   train->allow_extras();
   train->set_help_flag();  // --help goes to the kind's own parser
   train->callback([&action, options, train] {
     auto extras = train->remaining();
     action = [options, extras] {
       if (options->kind == "fnn") return run_model_train_fnn(extras);
+      if (options->kind == "esn-offline") return run_model_train_esn_offline(extras);
       std::vector<std::string> args{"model", "train", "--kind", options->kind};
       args.insert(args.end(), extras.begin(), extras.end());
       return exec_pinn(args);

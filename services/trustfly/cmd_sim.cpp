@@ -41,6 +41,7 @@ struct SimOptions {
   std::optional<double> duration_s;
   unsigned jobs = 0;
   std::string model_path;  ///< --model: the `fnn` controller's model file
+  std::string readout_model_path;  ///< --readout-model: the `esn-offline` controller's frozen readout
 };
 
 /// Where the MCAP log of one run goes (empty: none).
@@ -84,6 +85,7 @@ int run(const SimOptions& o) {
   sim::ScenarioSpec spec = scenario::load_scenario(o.scenario);
   if (o.duration_s) spec.duration_s = *o.duration_s;
   if (!o.model_path.empty()) spec.controllers.residual_model_path = o.model_path;
+  if (!o.readout_model_path.empty()) spec.controllers.offline_readout_path = o.readout_model_path;
   const std::uint32_t seeds = o.seeds.value_or(spec.seed_count);
   const std::uint64_t first_seed = o.seed.value_or(spec.seed);
   std::vector<std::string> controllers = o.controllers;
@@ -150,7 +152,7 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
   auto* cmd = app.add_subcommand("sim", "fly a scenario in one process (no DDS) and print tracking metrics");
   cmd->add_option("scenario", options->scenario, "scenario file (configs/scenarios/*.yaml)")->required();
   cmd->add_option("--controller", options->controllers,
-                  "controller(s) to fly, comma separated: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn "
+                  "controller(s) to fly, comma separated: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn, esn-offline "
                   "(default: the scenario's)")
       ->delimiter(',');
   cmd->add_option("--seeds", options->seeds, "number of seeds (default: the scenario's 'seeds')");
@@ -163,6 +165,9 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--model", options->model_path,
                   "model file of the fnn controller (trustfly model train; default: controllers.fnn.model)");
+  cmd->add_option("--readout-model", options->readout_model_path,
+                  "frozen readout of the esn-offline controller (trustfly model train --kind esn-offline; default: "
+                  "controllers.esn_offline.model)");
   cmd->add_option("--jobs", options->jobs, "worker threads for independent seeds (default: all cores)");
   cmd->callback([&action, options] { action = [options] { return run(*options); }; });
 }

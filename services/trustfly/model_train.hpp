@@ -1,13 +1,14 @@
 #pragma once
 // `trustfly model train`: options shared by every model kind; each kind lives in its
-// own model_train_<kind>.cpp (fnn: the thesis's 5.6.4 offline baseline).
+// own model_train_<kind>.cpp (fnn and esn: the offline baselines of thesis 5.6.4).
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace tf::cli {
 
 struct ModelTrainOptions {
-  std::string kind;           ///< fnn
+  std::string kind;           ///< fnn | esn-offline
   std::string log_path;       ///< MCAP with trustfly/state/measured and trustfly/actuator/command
   std::string out_path;       ///< model file to write
   std::string scenario_path;  ///< the scenario the log was flown with: vehicle (m, J, mixer) and T_s
@@ -20,8 +21,11 @@ struct ModelTrainOptions {
   std::string step_solver = "exact";  ///< exact | cg (fnn::TrainingOptions::StepSolver)
   double initial_mu = 1e-3;
   bool verbose = false;
+  /// esn-offline: lambda_r of the one ridge solve (default: the scenario's controllers.esn).
+  std::optional<double> ridge_lambda;
 };
 
 int train_fnn(const ModelTrainOptions& options);
+int train_esn_offline(const ModelTrainOptions& options);
 
 }  // namespace tf::cli

@@ -1,5 +1,8 @@
 #include "residual_dataset.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "tf/dynamics/mixer.hpp"
 #include "tf/sim/roles.hpp"
 
@@ -49,6 +52,31 @@ ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalMo
     out.labels.col(static_cast<Eigen::Index>(i)) = targets[i];
   }
   return out;
+}
+
+std::vector<esn::RecordedStep> recorded_steps(const FlightLog& log, const dynamics::VehicleParams& vehicle,
+                                              double until_s) {
+  const dynamics::Mixer mixer(vehicle);
+  std::vector<esn::RecordedStep> steps;
+  const FlightSample* previous = nullptr;
+  for (const FlightSample& sample : log.samples) {
+    esn::RecordedStep s;
+    s.state = sample.state;
+    if (previous != nullptr) {
+      if (!previous->has_command) {
+        throw std::runtime_error(log.path + ": step " + std::to_string(previous->step) +
+                                 " has no actuator command logged; the frozen readout needs every step's wrench");
+      }
+      const dynamics::ThrustTorque w = sim::applied_wrench(mixer, previous->rotor_speed_cmd_radps);
+      s.applied_over_previous_interval.thrust_N = w.thrust_N;
+      s.applied_over_previous_interval.torque_body_Nm = w.torque_body_Nm;
+    }
+    steps.push_back(s);
+    constexpr double kSlack_s = 1e-9;  // stamps are sums of T_s (residual_dataset.hpp)
+    if (sample.time_s >= until_s - kSlack_s) break;
+    previous = &sample;
+  }
+  return steps;
 }
 
 }  // namespace tf::cli

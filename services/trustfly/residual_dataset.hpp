@@ -11,6 +11,7 @@
 
 #include "flight_log.hpp"
 #include "tf/dynamics/vehicle_params.hpp"
+#include "tf/esn/frozen_readout.hpp"
 #include "tf/esn/label_maker.hpp"
 
 namespace tf::cli {
@@ -30,5 +31,13 @@ struct ResidualDataset {
 /// function the online learner's labels use.
 ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalModel& model,
                                       const dynamics::VehicleParams& vehicle, double from_s, double until_s);
+
+/// The online learner's inputs from the log, for esn::fit_frozen_readout: sample k with
+/// the wrench commanded at k-1 (sim::applied_wrench, as above), from the first sample
+/// up to the first one at or after `until_s`, whose label is that of the last step
+/// before it (Algorithm 2 labels k-1 from sample k). Throws std::runtime_error naming
+/// the log and step when a command is missing.
+std::vector<esn::RecordedStep> recorded_steps(const FlightLog& log, const dynamics::VehicleParams& vehicle,
+                                              double until_s);
 
 }  // namespace tf::cli

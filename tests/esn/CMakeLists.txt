@@ -18,3 +18,7 @@ trustfly_test(NAME esn_test
 trustfly_test(NAME esn_alloc_test
   SOURCES allocation_test.cpp
   DEPS trustfly::esn trustfly::math)
+# The frozen (offline) readout: one fit, determinism, its model file.
+trustfly_test(NAME esn_frozen_readout_test
+  SOURCES frozen_readout_test.cpp
+  DEPS trustfly::esn trustfly::math)

@@ -27,3 +27,7 @@ target_include_directories(fnn_train_test PRIVATE ${cli_dir})
 add_test(NAME fnn_model_cli_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/model_cli_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(fnn_model_cli_test PROPERTIES TIMEOUT 600 LABELS unit)
+# The frozen-readout ESN (`esn-offline`) through the CLI: train, fly, refuse a foreign file.
+add_test(NAME esn_offline_cli_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/esn_offline_cli_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(esn_offline_cli_test PROPERTIES TIMEOUT 600 LABELS unit)

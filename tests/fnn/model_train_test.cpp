@@ -10,11 +10,14 @@
 #include "flight_log.hpp"
 #include "residual_dataset.hpp"
 #include "run_mcap.hpp"
+#include "tf/esn/compensator.hpp"
+#include "tf/esn/frozen_readout.hpp"
 #include "tf/fnn/lm_training.hpp"
 #include "tf/fnn/model_file.hpp"
 #include "tf/fnn/quadrotor_signature.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/sim/embedded_run.hpp"
+#include "tf/sim/learning_controller.hpp"
 #include "tf/sim/span_metrics.hpp"
 
 namespace tf::cli {
@@ -177,6 +180,68 @@ TEST(FnnController, RefusesAModelWithOtherInputs) {
   std::filesystem::remove(path);
   // No model at all: a clear error too.
   EXPECT_THROW(spec.controllers.make_for_run("fnn", sim::ControllerContext{1, 0.02}), std::invalid_argument);
+}
+
+TEST(EsnOfflineController, FliesTheReadoutFittedOnceOnALoggedFlight) {
+  // Fit on 0-2 s of a logged flight, then fly: the compensation at every step is the
+  // frozen weights times the features of a reservoir driven by this flight's measured
+  // states from zero (an independent Compensator replay), and reset() starts it afresh.
+  const auto [spec, run, log] = logged_run(3.0, "esn", 2, "esn-offline.mcap");
+  const auto steps = recorded_steps(log, spec.vehicle, 2.0);
+  ASSERT_EQ(steps.size(), 101u);  // 0.00 .. 2.00 s: labels of 0.00 .. 1.98 s
+  sim::LearningControllerParams p =
+      sim::learning_params_for_run(spec.controllers, sim::ControllerContext{5, spec.control_period_s});
+  const esn::FrozenReadoutFit fit = esn::fit_frozen_readout({p.reservoir, p.readout, p.model}, steps, 20);
+  EXPECT_EQ(fit.model.trained_samples, 100u - static_cast<unsigned>(p.reservoir.washout_steps));
+  const auto path = temp("fitted.readout");
+  esn::write_frozen_readout_file(path, fit.model);
+  sim::ScenarioSpec flown = spec;
+  flown.duration_s = 1.0;
+  flown.controllers.offline_readout_path = path.string();
+  const auto a = sim::run_embedded(flown, "esn-offline", 1);
+  const auto b = sim::run_embedded(flown, "esn-offline", 9);  // the model, not the seed, fixes the reservoir
+  esn::Compensator replay(fit.model.reservoir);
+  replay.load_weights({fit.model.weights.data(), static_cast<std::size_t>(fit.model.weights.size())}, 1, 0);
+  const Eigen::Vector3d envelope = p.force_envelope_N;
+  for (std::size_t k = 0; k + 1 < a.rows.size(); ++k) {
+    const auto& y = replay.step(sim::esn_state_sample(k, a.rows[k].measured));
+    const Eigen::Vector3d clipped = y.force_ned_N.cwiseMax(-envelope).cwiseMin(envelope);
+    ASSERT_EQ(a.rows[k].compensation_force_ned_N, clipped) << "step " << k;
+    ASSERT_EQ(a.rows[k].compensation_force_ned_N, b.rows[k].compensation_force_ned_N) << "step " << k;
+  }
+  // The wind at t = 0 is ~45.6 N north; a readout fitted on it says so from the start.
+  EXPECT_GT(a.rows[2].compensation_force_ned_N.x(), 20.0);
+
+  auto controller = flown.controllers.make_for_run("esn-offline", sim::ControllerContext{1, 0.02, false, "", path.string()});
+  const control::ReferencePoint reference;
+  const auto first = controller->update(a.rows[0].measured, reference, 0.02);
+  controller->update(a.rows[1].measured, reference, 0.02);
+  controller->reset();
+  const auto again = controller->update(a.rows[0].measured, reference, 0.02);
+  EXPECT_EQ(first.thrust_N, again.thrust_N);
+  EXPECT_EQ(first.torque_body_Nm, again.torque_body_Nm);
+  std::filesystem::remove(path);
+}
+
+TEST(EsnOfflineController, RefusesAFileThatIsNotAReadout) {
+  auto spec = scenario::load_scenario(source_dir() + "/configs/scenarios/thesis-5.6.3.yaml");
+  const auto path = temp("an-fnn.readout");
+  fnn::write_model_file(path, constant_model(esn::Wrench6::Zero()));
+  try {
+    spec.controllers.make_for_run("esn-offline", sim::ControllerContext{1, 0.02, false, "", path.string()});
+    FAIL();
+  } catch (const esn::FrozenReadoutError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string() + ": offset 0: magic: not a trustfly frozen ESN readout"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
+  try {
+    spec.controllers.make_for_run("esn-offline", sim::ControllerContext{1, 0.02});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--readout-model"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SpanMae, AveragesEachSpanAndEachSeed) {

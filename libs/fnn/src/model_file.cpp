@@ -1,17 +1,11 @@
 #include "tf/fnn/model_file.hpp"
 
-#include <bit>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <iterator>
-#include <sstream>
 
+#include "tf/params/byte_codec.hpp"
 #include "tf/params/checks.hpp"
 
 namespace tf::fnn {
-
-static_assert(std::endian::native == std::endian::little, "the model codec assumes a little-endian host");
 
 void FnnModel::validate() const {
   topology.validate();
@@ -42,81 +36,8 @@ void FnnModel::validate() const {
 }
 
 namespace {
-
-std::uint64_t fnv1a(const std::byte* data, std::size_t size) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= static_cast<std::uint64_t>(data[i]);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-class Out {
- public:
-  template <class T>
-  void put(T value) {
-    const auto* p = reinterpret_cast<const std::byte*>(&value);
-    bytes.insert(bytes.end(), p, p + sizeof(T));
-  }
-  void put_string(const std::string& s) {
-    put(static_cast<std::uint32_t>(s.size()));
-    const auto* p = reinterpret_cast<const std::byte*>(s.data());
-    bytes.insert(bytes.end(), p, p + s.size());
-  }
-  std::vector<std::byte> bytes;
-};
-
-class In {
- public:
-  In(const std::vector<std::byte>& bytes, const std::string& source) : bytes_(bytes), source_(source) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what, std::size_t at) const {
-    std::ostringstream s;
-    s << source_ << ": offset " << at << ": " << field << ": " << what;
-    throw ModelFileError(s.str());
-  }
-  template <class T>
-  T get(const std::string& field) {
-    if (bytes_.size() - pos_ < sizeof(T)) {
-      fail(field, "file ends (" + std::to_string(bytes_.size()) + " bytes) before this field", pos_);
-    }
-    T value;
-    std::memcpy(&value, bytes_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return value;
-  }
-  std::uint32_t get_count(const std::string& field, std::uint32_t lo, std::uint32_t hi) {
-    const std::size_t at = pos_;
-    const auto v = get<std::uint32_t>(field);
-    if (v < lo || v > hi) {
-      fail(field, "expected " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + std::to_string(v), at);
-    }
-    return v;
-  }
-  double get_finite(const std::string& field) {
-    const std::size_t at = pos_;
-    const auto v = get<double>(field);
-    if (!std::isfinite(v)) fail(field, "expected a finite value, got " + std::to_string(v), at);
-    return v;
-  }
-  std::string get_string(const std::string& field, std::uint32_t max_length) {
-    const std::uint32_t n = get_count(field + " length", 0, max_length);
-    if (bytes_.size() - pos_ < n) fail(field, "file ends inside the text", pos_);
-    std::string s(reinterpret_cast<const char*>(bytes_.data() + pos_), n);
-    pos_ += n;
-    return s;
-  }
-  std::size_t pos() const { return pos_; }
-  std::size_t size() const { return bytes_.size(); }
-  const std::byte* data() const { return bytes_.data(); }
-
- private:
-  const std::vector<std::byte>& bytes_;
-  const std::string& source_;
-  std::size_t pos_ = 0;
-};
-
+using Out = params::ByteWriter;
+using In = params::ByteReader<ModelFileError>;
 }  // namespace
 
 std::vector<std::byte> encode_model(const FnnModel& model) {
@@ -138,17 +59,13 @@ std::vector<std::byte> encode_model(const FnnModel& model) {
   o.put(static_cast<std::uint64_t>(model.parameters.size()));
   for (const double v : model.parameters) o.put(v);
   o.put_string(model.provenance);
-  o.put(fnv1a(o.bytes.data(), o.bytes.size()));
+  o.put_checksum();
   return o.bytes;
 }
 
 FnnModel decode_model(const std::vector<std::byte>& bytes, const std::string& source) {
   In in(bytes, source);
-  char magic[8];
-  for (char& c : magic) c = in.get<char>("magic");
-  if (std::memcmp(magic, kModelMagic, 8) != 0) {
-    in.fail("magic", "not a trustfly FNN model (expected \"TFFNNMDL\")", 0);
-  }
+  in.expect_magic(kModelMagic, "a trustfly FNN model");
   const std::size_t version_at = in.pos();
   const auto version = in.get<std::uint32_t>("format version");
   if (version != kModelFormatVersion) {
@@ -191,31 +108,16 @@ FnnModel decode_model(const std::vector<std::byte>& bytes, const std::string& so
   m.parameters.resize(count);
   for (std::size_t i = 0; i < count; ++i) m.parameters[i] = in.get_finite("parameters[" + std::to_string(i) + "]");
   m.provenance = in.get_string("provenance", 1u << 20);
-  const std::size_t checksum_at = in.pos();
-  const std::uint64_t expected = fnv1a(in.data(), checksum_at);
-  const auto stored = in.get<std::uint64_t>("checksum");
-  if (stored != expected) in.fail("checksum", "does not match the contents (file damaged)", checksum_at);
-  if (in.pos() != in.size()) {
-    in.fail("end of file", std::to_string(in.size() - in.pos()) + " unexpected trailing bytes", in.pos());
-  }
+  in.expect_checksum_and_end();
   return m;
 }
 
 void write_model_file(const std::filesystem::path& path, const FnnModel& model) {
-  const auto bytes = encode_model(model);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw ModelFileError(path.string() + ": cannot write the model file");
+  params::write_file_bytes<ModelFileError>(path.string(), encode_model(model), "the model file");
 }
 
 FnnModel read_model_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelFileError(path.string() + ": cannot open the model file");
-  std::vector<char> raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::vector<std::byte> bytes(raw.size());
-  std::memcpy(bytes.data(), raw.data(), raw.size());
-  return decode_model(bytes, path.string());
+  return decode_model(params::read_file_bytes<ModelFileError>(path.string(), "the model file"), path.string());
 }
 
 void require_signature(const FnnModel& model, const std::vector<std::string>& input_names,

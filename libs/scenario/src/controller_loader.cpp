@@ -6,6 +6,7 @@
 #include "tf/control/adaptive_geometric_controller.hpp"
 #include "tf/control/nominal_geometric_controller.hpp"
 #include "tf/dynamics/mixer.hpp"
+#include "tf/esn/frozen_readout.hpp"
 #include "tf/fnn/model_file.hpp"
 #include "tf/scenario/esn_loader.hpp"
 #include "tf/scenario/fnn_loader.hpp"
@@ -126,16 +127,17 @@ control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>
 sim::ControllerSettings load_controllers(const std::optional<config::Node>& node,
                                          const dynamics::VehicleParams& vehicle, double control_period_s) {
   sim::ControllerSettings settings;
-  std::optional<config::Node> nominal_node, adaptive_node, esn_node, fnn_node;
+  std::optional<config::Node> nominal_node, adaptive_node, esn_node, fnn_node, esn_offline_node;
   settings.open_loop_rotor_speed_radps = dynamics::hover_rotor_speeds(vehicle, vehicle.mass_kg);
   if (node) {
-    node->expect_keys({"default", "nominal", "adaptive", "esn", "fnn", "none"});
+    node->expect_keys({"default", "nominal", "adaptive", "esn", "fnn", "esn_offline", "none"});
     settings.default_controller = node->choice_or("default", "nominal",
-                                                  {"none", "nominal", "adaptive", "logmap", "esn", "adaptive+esn", "fnn"});
+                                                  {"none", "nominal", "adaptive", "logmap", "esn", "adaptive+esn", "fnn", "esn-offline"});
     nominal_node = node->optional_child("nominal");
     adaptive_node = node->optional_child("adaptive");
     esn_node = node->optional_child("esn");
     fnn_node = node->optional_child("fnn");
+    esn_offline_node = node->optional_child("esn_offline");
     if (const auto none = node->optional_child("none")) {
       none->expect_keys({"rotor_speed_radps"});
       const auto w = none->numbers("rotor_speed_radps", 4);
@@ -155,18 +157,22 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
   fnn_defaults.torque_envelope_Nm = esn.torque_envelope_Nm;
   const FnnSettings fnn = load_fnn(fnn_node, fnn_defaults);
   settings.residual_model_path = fnn.model_path;
+  // Same keys (model, limits) for the frozen-readout ESN; same default envelope.
+  const FnnSettings esn_offline = load_fnn(esn_offline_node, fnn_defaults);
+  settings.offline_readout_path = esn_offline.model_path;
   settings.make = [nominal, adaptive](const std::string& name) -> std::unique_ptr<control::Controller> {
     if (name == "nominal") return std::make_unique<control::NominalGeometricController>(nominal);
     if (name == "adaptive") return std::make_unique<control::AdaptiveGeometricController>(adaptive);
     if (name == "logmap") return std::make_unique<control::AdaptiveGeometricController>(adaptive.without_adaptation());
-    if (name == "esn" || name == "adaptive+esn" || name == "fnn")
+    if (name == "esn" || name == "adaptive+esn" || name == "fnn" || name == "esn-offline")
       throw std::invalid_argument("controller '" + name + "' needs the run context: use make_for_run");
     throw std::invalid_argument("unknown controller '" + name +
-                                "'; expected one of: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn");
+                                "'; expected one of: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn, esn-offline");
   };
   // (5.10)-(5.12) around the nominal law (`esn`, the thesis) or the adaptive one; the
   // run seed draws the reservoir, the run's period is the labels' T_s.
-  settings.make_for_run = [make = settings.make, nominal, adaptive, esn_settings = settings, fnn_params = fnn.params](
+  settings.make_for_run = [make = settings.make, nominal, adaptive, esn_settings = settings, fnn_params = fnn.params,
+                            esn_offline_params = esn_offline.params](
                               const std::string& name,
                               const sim::ControllerContext& context) -> std::unique_ptr<control::Controller> {
     if (name == "fnn") {
@@ -177,6 +183,18 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
       return std::make_unique<sim::ResidualModelController>(
           std::make_unique<control::NominalGeometricController>(nominal),
           fnn::read_model_file(context.residual_model_path), fnn_params, context.residual_model_path);
+    }
+    if (name == "esn-offline") {
+      // (5.10)-(5.12) around the nominal law with the ESN's reservoir and a readout
+      // fitted once offline (trustfly model train --kind esn-offline).
+      if (context.offline_readout_path.empty()) {
+        throw std::invalid_argument(
+            "controller 'esn-offline' needs a readout file: controllers.esn_offline.model or --readout-model FILE");
+      }
+      return std::make_unique<sim::ResidualModelController>(
+          std::make_unique<control::NominalGeometricController>(nominal),
+          esn::read_frozen_readout_file(context.offline_readout_path), esn_offline_params,
+          context.offline_readout_path);
     }
     if (name != "esn" && name != "adaptive+esn") return make(name);
     const sim::LearningControllerParams p = sim::learning_params_for_run(esn_settings, context);

@@ -99,7 +99,7 @@ ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& cont
     if (!spec.controllers.make) throw std::invalid_argument("scenario '" + spec.name + "' defines no controllers");
     if (spec.controllers.make_for_run) {
       const ControllerContext context{run_seed, spec.control_period_s, learner == LearnerPlacement::kExternal,
-                                      spec.controllers.residual_model_path};
+                                      spec.controllers.residual_model_path, spec.controllers.offline_readout_path};
       controller_ = spec.controllers.make_for_run(name_, context);
     } else {
       controller_ = spec.controllers.make(name_);

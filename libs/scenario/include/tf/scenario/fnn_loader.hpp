@@ -8,7 +8,9 @@
 //     limits: {force_envelope_N: x | [x, y, z], torque_envelope_Nm: x | [x, y, z]}
 //
 // Absent limits are the esn section's envelopes, so both learning controllers are
-// clipped alike.
+// clipped alike. controllers.esn_offline (the `esn-offline` controller: the ESN's
+// reservoir with a frozen readout, `trustfly model train --kind esn-offline`) has the
+// same keys; its `model` is the readout file (`trustfly sim --readout-model` overrides it).
 #include <optional>
 #include <string>
 

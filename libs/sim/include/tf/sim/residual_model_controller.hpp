@@ -1,10 +1,15 @@
 #pragma once
-// Learning-based control with an offline-trained residual model (the FNN baseline of
+// Learning-based control with an offline-trained residual model (the baselines of
 // thesis 5.6.4): the same compensation (5.10)-(5.12) as the ESN controller
 // (LearningController), with the disturbance estimate coming from a fixed model instead
-// of an online-trained readout:
+// of an online-trained readout. Two model classes:
 //
-//   y[k] = [f_a_hat; tau_a_hat][k] = model(u[k]),  u[k] = encode_input(x[k])  (5.12b)
+//   fnn:          y[k] = net(u[k]),  u[k] = encode_input(x[k])            (5.12b)
+//   esn-offline:  y[k] = W_out features(u[0..k]): the ESN's reservoir driven by the
+//                 state stream from a zero state, the readout fitted once offline and
+//                 frozen (esn::FrozenReadout); reset() zeroes the reservoir
+//
+// then, for both:
 //   clip to the envelope (per NED / body axis, as LearningController), then
 //   base.set_compensation(y) and base.update(x[k], ref[k])                    (5.10-5.11)
 //
@@ -15,11 +20,24 @@
 
 #include "tf/control/controller.hpp"
 #include "tf/dynamics/vehicle_params.hpp"
+#include "tf/esn/frozen_readout.hpp"
 #include "tf/esn/quadrotor_io.hpp"
 #include "tf/fnn/model_file.hpp"
-#include "tf/fnn/predictor.hpp"
 
 namespace tf::sim {
+
+namespace detail {
+/// The model behind a ResidualModelController: one estimate per control step.
+class ResidualEstimator {
+ public:
+  virtual ~ResidualEstimator() = default;
+  /// [f_a_hat; tau_a_hat] for this (finite) sample into `output` (size 6); false if the
+  /// model produced a non-finite value. Allocation-free.
+  virtual bool estimate(const esn::StateSample& sample, Eigen::Ref<Eigen::VectorXd> output) = 0;
+  /// Back to the state before the first estimate (a stateful model's memory).
+  virtual void reset() = 0;
+};
+}  // namespace detail
 
 struct ResidualModelControllerParams {
   /// |f_a_hat_i| <= force_envelope_N[i] per NED axis, N; |tau_a_hat_i| <= ... per body axis.
@@ -49,6 +67,11 @@ class ResidualModelController final : public control::Controller {
   /// model in that message. Validates params.
   ResidualModelController(std::unique_ptr<control::Controller> base, const fnn::FnnModel& model,
                           const ResidualModelControllerParams& params, const std::string& source);
+  /// The frozen-readout ESN (`esn-offline`). Refuses (esn::FrozenReadoutError, naming
+  /// `source`) a model that does not validate (sizes, finiteness, reservoir fingerprint).
+  ResidualModelController(std::unique_ptr<control::Controller> base, const esn::FrozenReadout& model,
+                          const ResidualModelControllerParams& params, const std::string& source);
+  ~ResidualModelController() override;
 
   dynamics::ThrustTorque update(const dynamics::RigidBodyState& state, const control::ReferencePoint& reference,
                                 double dt_s) override;
@@ -61,11 +84,13 @@ class ResidualModelController final : public control::Controller {
   const control::Controller& base() const { return *base_; }
 
  private:
+  ResidualModelController(std::unique_ptr<control::Controller> base, std::unique_ptr<detail::ResidualEstimator> model,
+                          const ResidualModelControllerParams& params);
+
   std::unique_ptr<control::Controller> base_;
-  fnn::Predictor predictor_;
+  std::unique_ptr<detail::ResidualEstimator> model_;
   ResidualModelControllerParams params_;
   control::DisturbanceCompensation external_;
-  Eigen::VectorXd input_;
   Eigen::VectorXd output_;
   ResidualModelStatus status_;
 };

@@ -46,6 +46,8 @@ struct ControllerContext {
   bool external_learner = false;
   /// Model file of the `fnn` controller (ControllerSettings::residual_model_path).
   std::string residual_model_path{};
+  /// Frozen readout of the `esn-offline` controller (ControllerSettings::offline_readout_path).
+  std::string offline_readout_path{};
 };
 
 /// The gains of every controller the scenario may be flown with; `trustfly sim
@@ -64,6 +66,9 @@ struct ControllerSettings {
   /// The offline residual model the `fnn` controller loads (controllers.fnn.model, or
   /// `trustfly sim --model`); empty: none given.
   std::string residual_model_path;
+  /// The frozen ESN readout the `esn-offline` controller loads (controllers.esn_offline.model,
+  /// or `trustfly sim --readout-model`); empty: none given.
+  std::string offline_readout_path;
   /// Rotor speeds for `controller: none` (open loop), rad/s.
   dynamics::RotorSpeeds open_loop_rotor_speed_radps{};
   /// controllers.esn as loaded (reservoir seed and T_s not yet set for a run): what
