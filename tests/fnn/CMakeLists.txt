@@ -11,7 +11,7 @@ trustfly_test(NAME fnn_test
 # Separate binary: it replaces the global allocation functions to count heap use.
 trustfly_test(NAME fnn_alloc_test
   SOURCES allocation_test.cpp
-  DEPS trustfly::fnn
+  DEPS trustfly::fnn trustfly::sim
   LABELS unit)
 # Offline training from a log: dataset (labels identical to the ESN's), errors, and the
 # fnn controller loading a model. Uses the CLI's log reader sources directly.
