@@ -67,6 +67,10 @@ controllers:
   # (trustfly model train --kind fnn); its model file comes from `--model FILE` (the
   # reproduction script trains it). Clipped by the same envelope as the ESN.
   fnn: {}
+  # The second offline baseline: the esn section's reservoir with its readout fitted once
+  # over 0-28 s and frozen (trustfly model train --kind esn-offline); its file comes from
+  # `--readout-model FILE`. Same envelope. Why neither baseline works here: docs/scenarios.md.
+  esn_offline: {}
 report_spans:                  # Fig. 5.6: the FNN's training span and its test spans
   - {from_s: 0, to_s: 28, label: "FNN training span"}
   - {from_s: 28, to_s: 31, label: "test, in-distribution"}
