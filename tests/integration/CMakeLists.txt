@@ -25,7 +25,7 @@ trustfly_test(NAME learner_test SOURCES learner_test.cpp ../../services/controll
               DEPS trustfly::scenario trustfly::dds trustfly::bridge trustfly::service LABELS integration TIMEOUT 400)
 add_dependencies(learner_test trustfly-plant trustfly-disturbance trustfly-controller trustfly-learner)
 set_tests_properties(learner_test PROPERTIES RUN_SERIAL TRUE)  # one flight is wall-clock paced
-trustfly_test(NAME logger_test SOURCES logger_test.cpp DEPS trustfly::mcap trustfly::dds trustfly::idl_text trustfly::scenario LABELS integration TIMEOUT 300)
+trustfly_test(NAME logger_test SOURCES logger_test.cpp DEPS trustfly::mcap trustfly::dds trustfly::idl_text trustfly::scenario nlohmann_json::nlohmann_json LABELS integration TIMEOUT 300)
 add_dependencies(logger_test trustfly-logger trustfly trustfly-plant trustfly-disturbance trustfly-controller)
 
 # The learner on another "host" (two network namespaces joined by a veth pair).

@@ -4,12 +4,15 @@
 // metadata, which the recovered file's report uses).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <random>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "../support/shell_command.hpp"
 #include "logger_harness.hpp"
@@ -134,14 +137,18 @@ TEST(Logger, RecordsALockstepRunOfThreeServicesCompletely) {
   EXPECT_GE(valid.message_count, 3 * steps);
 
   const std::string stats_text = run_capture("cat " + stats.string());
-  EXPECT_NE(stats_text.find("\"gaps\": 0"), std::string::npos) << stats_text;
-  EXPECT_EQ(stats_text.find("\"gaps\": 1"), std::string::npos) << stats_text;
+  const auto stats_json = nlohmann::json::parse(stats_text);
+  ASSERT_FALSE(stats_json.at("topics").empty()) << stats_text;
+  for (const auto& t : stats_json.at("topics")) EXPECT_EQ(t.at("gaps"), 0) << stats_text;
   const std::string info =
       run_capture(binary_path("services/trustfly/trustfly") + " log info --json " + file.string());
-  EXPECT_NE(info.find("{\"topic\": \"trustfly/actuator/command\", \"type\": \"trustfly::ActuatorCommand\""),
-            std::string::npos)
-      << info;
-  EXPECT_NE(info.find("\"messages\": " + std::to_string(valid.message_count)), std::string::npos) << info;
+  const auto info_json = nlohmann::json::parse(info);
+  const auto& topics = info_json.at("topics");
+  const auto command = std::find_if(topics.begin(), topics.end(),
+                                    [](const auto& t) { return t.at("topic") == "trustfly/actuator/command"; });
+  ASSERT_NE(command, topics.end()) << info;
+  EXPECT_EQ(command->at("type"), "trustfly::ActuatorCommand") << info;
+  EXPECT_EQ(info_json.at("messages"), valid.message_count) << info;
   std::filesystem::remove(file);
   std::filesystem::remove(stats);
 }
@@ -202,20 +209,18 @@ TEST(Logger, StepTrackingForgetsTheWritersHeardLeastRecently) {
   ::kill(logger.pid(), SIGTERM);
   ASSERT_EQ(logger.wait(30s), 0);
   const std::string text = run_capture("cat " + stats.string());
-  const auto topic = text.find("{\"topic\": \"trustfly/state/true\"");
-  ASSERT_NE(topic, std::string::npos) << text;
-  const std::string entry = text.substr(topic, text.find('}', topic) - topic);
+  const auto topics = nlohmann::json::parse(text).at("topics");
+  const auto truth = std::find_if(topics.begin(), topics.end(),
+                                  [](const auto& t) { return t.at("topic") == "trustfly/state/true"; });
+  ASSERT_NE(truth, topics.end()) << text;
+  const auto& entry = *truth;
   // Every sample is recorded or counted lost (churning 260 writers under load, DDS may
   // report a few lost to the logger's reader): none goes missing silently.
-  auto count_of = [&](const std::string& key) {
-    const auto at = entry.find("\"" + key + "\": ");
-    return at == std::string::npos ? -1L : std::stol(entry.substr(at + key.size() + 4));
-  };
-  EXPECT_EQ(count_of("samples") + count_of("lost_by_dds"), 1 + 260 * 3 + 1) << entry;
-  EXPECT_NE(entry.find("\"writers\": 261"), std::string::npos) << entry;
-  EXPECT_NE(entry.find("\"writers_forgotten\": 5"), std::string::npos) << entry;
-  EXPECT_NE(entry.find("\"gaps\": 1,"), std::string::npos) << entry;
-  EXPECT_NE(entry.find("\"missing_steps\": 1,"), std::string::npos) << entry;
+  EXPECT_EQ(entry.at("samples").get<long>() + entry.at("lost_by_dds").get<long>(), 1 + 260 * 3 + 1) << text;
+  EXPECT_EQ(entry.at("writers"), 261) << text;
+  EXPECT_EQ(entry.at("writers_forgotten"), 5) << text;
+  EXPECT_EQ(entry.at("gaps"), 1) << text;
+  EXPECT_EQ(entry.at("missing_steps"), 1) << text;
   std::filesystem::remove(file);
   std::filesystem::remove(stats);
 }
