@@ -13,7 +13,7 @@
 #include "tf/dynamics/presets.hpp"
 #include "tf/math/so3.hpp"
 #include "collective_thrust.hpp"
-#include "validation.hpp"
+#include "tf/params/checks.hpp"
 
 namespace tf::control {
 namespace {
@@ -48,20 +48,17 @@ double AdaptiveGeometricController::thrust_axis_error_scale(double theta_rad, do
 
 void AdaptiveGeometricParams::validate() const {
   const std::string p = "AdaptiveGeometricParams.";
-  detail::require_in_range(gravity_mps2, 0.0, 100.0, p + "gravity_mps2");
-  detail::require_positive(initial_mass_kg, p + "initial_mass_kg");
-  detail::require_spd(initial_inertia_kgm2, p + "initial_inertia_kgm2");
-  detail::require_spd(Kp_per_s, p + "Kp_per_s");
-  detail::require_spd(Kv_per_s, p + "Kv_per_s");
-  detail::require_spd(Kr_Nm_per_rad, p + "Kr_Nm_per_rad");
-  detail::require_spd(Kw_Nms_per_rad, p + "Kw_Nms_per_rad");
-  detail::require_positive(gamma_mass, p + "gamma_mass");
-  detail::require_positive(gamma_inertia, p + "gamma_inertia");
-  if (!(c_per_s > 0.0) || !std::isfinite(c_per_s)) {
-    throw std::invalid_argument(p + "c_per_s: expected finite > 0 (gain condition 4.19), got " +
-                                std::to_string(c_per_s));
-  }
-  detail::require_positive(mass_projection_center_kg, p + "mass_projection_center_kg");
+  params::require_closed(p + "gravity_mps2", gravity_mps2, 0.0, 100.0);
+  params::require_positive(p + "initial_mass_kg", initial_mass_kg);
+  params::require_spd(p + "initial_inertia_kgm2", initial_inertia_kgm2);
+  params::require_spd(p + "Kp_per_s", Kp_per_s);
+  params::require_spd(p + "Kv_per_s", Kv_per_s);
+  params::require_spd(p + "Kr_Nm_per_rad", Kr_Nm_per_rad);
+  params::require_spd(p + "Kw_Nms_per_rad", Kw_Nms_per_rad);
+  params::require_positive(p + "gamma_mass", gamma_mass);
+  params::require_positive(p + "gamma_inertia", gamma_inertia);
+  params::require_positive(p + "c_per_s (gain condition 4.19)", c_per_s);
+  params::require_positive(p + "mass_projection_center_kg", mass_projection_center_kg);
   mass_projection.validate((p + "mass_projection").c_str());
   const double mass_lower = mass_projection_center_kg - mass_projection.radius - mass_projection.epsilon;
   if (!(mass_lower > 0.0)) {
@@ -94,13 +91,13 @@ void AdaptiveGeometricParams::validate() const {
                                   " must lie within " + name + ".radius of the centre (Prop. 4.5.2)");
     }
   }
-  detail::require_positive(gain_check_inertia_min_eigenvalue_kgm2, p + "gain_check_inertia_min_eigenvalue_kgm2");
-  detail::require_positive(gain_check_inertia_max_eigenvalue_kgm2, p + "gain_check_inertia_max_eigenvalue_kgm2");
+  params::require_positive(p + "gain_check_inertia_min_eigenvalue_kgm2", gain_check_inertia_min_eigenvalue_kgm2);
+  params::require_positive(p + "gain_check_inertia_max_eigenvalue_kgm2", gain_check_inertia_max_eigenvalue_kgm2);
   if (gain_check_inertia_max_eigenvalue_kgm2 < gain_check_inertia_min_eigenvalue_kgm2) {
     throw std::invalid_argument(p + "gain_check_inertia_max_eigenvalue_kgm2: expected >= the minimum");
   }
   detail::require_thrust_limits(min_thrust_N, max_thrust_N, p);
-  detail::require_positive(min_force_N, p + "min_force_N");
+  params::require_positive(p + "min_force_N", min_force_N);
   if (!(thrust_axis_error_blend_start_rad > 0.0) ||
       !(thrust_axis_error_blend_end_rad > thrust_axis_error_blend_start_rad) ||
       !(thrust_axis_error_blend_end_rad <= std::numbers::pi)) {
@@ -284,7 +281,7 @@ void AdaptiveGeometricController::reset() {
 
 dynamics::ThrustTorque AdaptiveGeometricController::update(const dynamics::RigidBodyState& state,
                                                            const ReferencePoint& ref, double dt_s) {
-  detail::require_dt(dt_s, "AdaptiveGeometricController::update");
+  params::require_non_negative("AdaptiveGeometricController::update dt_s", dt_s);
   const AdaptiveGeometricParams& P = params_;
   const Vec3& p = state.position_ned_m;
   const Vec3& v = state.velocity_ned_mps;

@@ -7,6 +7,7 @@
 
 #include "tf/control/controller.hpp"
 #include "tf/control/desired_attitude.hpp"
+#include "tf/params/checks.hpp"
 #include "tf/trajectory/reference_point.hpp"
 
 namespace tf::control::detail {
@@ -44,12 +45,9 @@ inline double clamp_collective_thrust_N(double thrust_N, double min_thrust_N, do
 /// min_thrust_N finite >= 0, max_thrust_N above it (+infinity allowed), else
 /// std::invalid_argument naming the field under `prefix`.
 inline void require_thrust_limits(double min_thrust_N, double max_thrust_N, const std::string& prefix) {
-  if (!(min_thrust_N >= 0.0) || !std::isfinite(min_thrust_N)) {
-    throw std::invalid_argument(prefix + "min_thrust_N: expected finite >= 0");
-  }
-  if (!(max_thrust_N > min_thrust_N)) {
-    throw std::invalid_argument(prefix + "max_thrust_N: expected > min_thrust_N (may be +infinity)");
-  }
+  params::require_non_negative(prefix + "min_thrust_N", min_thrust_N);
+  if (!(max_thrust_N > min_thrust_N))
+    params::fail_range(prefix + "max_thrust_N", "> min_thrust_N (may be +infinity)", max_thrust_N);
 }
 
 }  // namespace tf::control::detail

@@ -7,7 +7,7 @@
 #include "tf/control/desired_attitude.hpp"
 #include "tf/math/so3.hpp"
 #include "collective_thrust.hpp"
-#include "validation.hpp"
+#include "tf/params/checks.hpp"
 
 namespace tf::control {
 namespace {
@@ -17,15 +17,15 @@ using Mat3 = Eigen::Matrix3d;
 
 void NominalGeometricParams::validate() const {
   const std::string p = "NominalGeometricParams.";
-  detail::require_in_range(gravity_mps2, 0.0, 100.0, p + "gravity_mps2");
-  detail::require_positive(mass_kg, p + "mass_kg");
-  detail::require_spd(inertia_kgm2, p + "inertia_kgm2");
-  detail::require_spd(Kp_N_per_m, p + "Kp_N_per_m");
-  detail::require_spd(Kv_N_per_mps, p + "Kv_N_per_mps");
-  detail::require_spd(Kr_Nm_per_rad, p + "Kr_Nm_per_rad");
-  detail::require_spd(Kw_Nms_per_rad, p + "Kw_Nms_per_rad");
+  params::require_closed(p + "gravity_mps2", gravity_mps2, 0.0, 100.0);
+  params::require_positive(p + "mass_kg", mass_kg);
+  params::require_spd(p + "inertia_kgm2", inertia_kgm2);
+  params::require_spd(p + "Kp_N_per_m", Kp_N_per_m);
+  params::require_spd(p + "Kv_N_per_mps", Kv_N_per_mps);
+  params::require_spd(p + "Kr_Nm_per_rad", Kr_Nm_per_rad);
+  params::require_spd(p + "Kw_Nms_per_rad", Kw_Nms_per_rad);
   detail::require_thrust_limits(min_thrust_N, max_thrust_N, p);
-  detail::require_positive(min_force_N, p + "min_force_N");
+  params::require_positive(p + "min_force_N", min_force_N);
   if (!(compensation_rate_filter_s >= 0.0) || !std::isfinite(compensation_rate_filter_s)) {
     throw std::invalid_argument(p + "compensation_rate_filter_s: expected finite >= 0 s");
   }
@@ -77,7 +77,7 @@ void NominalGeometricController::reset() {
 
 dynamics::ThrustTorque NominalGeometricController::update(const dynamics::RigidBodyState& state,
                                                           const ReferencePoint& ref, double dt_s) {
-  detail::require_dt(dt_s, "NominalGeometricController::update");
+  params::require_non_negative("NominalGeometricController::update dt_s", dt_s);
   const NominalGeometricParams& P = params_;
   const Mat3& R = state.R_ned_from_body;
   const Vec3& w = state.angular_velocity_body_radps;

@@ -1,20 +1,14 @@
 #include "tf/control/projection.hpp"
 
-#include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "tf/params/checks.hpp"
 
 namespace tf::control {
 
 void BallProjectionParams::validate(const char* name) const {
-  if (!(radius > 0.0) || !std::isfinite(radius)) {
-    throw std::invalid_argument(std::string(name) + ".radius: expected finite > 0, got " +
-                                std::to_string(radius));
-  }
-  if (!(epsilon > 0.0) || !std::isfinite(epsilon)) {
-    throw std::invalid_argument(std::string(name) + ".epsilon: expected finite > 0, got " +
-                                std::to_string(epsilon));
-  }
+  params::require_positive(std::string(name) + ".radius", radius);
+  params::require_positive(std::string(name) + ".epsilon", epsilon);
 }
 
 }  // namespace tf::control

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 namespace tf::params {
 
@@ -86,6 +87,18 @@ inline void require_positive(std::string_view field, const Eigen::Vector3d& v) {
 }
 inline void require_non_negative(std::string_view field, const Eigen::Vector3d& v) {
   detail::for_each_axis(field, v, [](std::string_view f, double x) { require_non_negative(f, x); });
+}
+
+/// Finite, symmetric (to 1e-12 relative) and positive definite: gain matrices and
+/// inertia estimates.
+inline void require_spd(std::string_view field, const Eigen::Matrix3d& m) {
+  if (!m.allFinite()) fail_range(field, "a finite matrix", m.norm());
+  const double asymmetry = (m - m.transpose()).norm();
+  if (asymmetry > 1e-12 * (1.0 + m.norm()))
+    fail_range(std::string(field) + " (|M - M^T|)", "a symmetric matrix (<= 1e-12 (1 + |M|))", asymmetry);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m, Eigen::EigenvaluesOnly);
+  const double smallest = eig.eigenvalues().minCoeff();
+  if (!(smallest > 0.0)) fail_range(std::string(field) + " (smallest eigenvalue)", "> 0 (positive definite)", smallest);
 }
 
 /// Calls p.validate() and passes p on, so constructors can validate in their
