@@ -4,10 +4,10 @@
 # default policy). Manifest keys: deploy/README.md; what was measured: docs/realtime.md.
 #   trustfly up deploy/realtime-1khz.yaml
 # Why all on core 0: the step is a chain (state -> command and wrench -> plant) of about
-# 100 us; on one core its wake-ups are local, and splitting it over two cores (the
-# disturbance on core 1) measured a longer loop (p50 168 vs 109 us, cross-core wake-ups
-# are expensive in this VM) with no fewer misses. The plant outranks its peers: it
-# publishes the state, then sleeps in its waitset while they answer.
+# 100 us; on one core its wake-ups are local, while a wake-up across cores costs more
+# than the step (on a virtual machine it is an exit to the host): the disturbance on
+# core 1 gave a longer loop and no fewer misses (docs/realtime.md). The plant outranks
+# its peers: it publishes the state, then sleeps in its waitset while they answer.
 description: 60 s hover in real time at 1 kHz, all services on core 0
 domain: 46
 mode: realtime
@@ -25,7 +25,8 @@ services:
   plant:
     executable: trustfly-plant
     # Sleep until 100 us before each tick, then spin: the kernel's wake-up latency
-    # (p50 ~40 us here) lands before the tick (10 % of core 0 at 1 kHz).
+    # (cyclictest in bench/realtime/bench-realtime) lands before the tick instead of
+    # after it (10 % of core 0 at 1 kHz).
     args: [--busy-wait-us, "100"]
     cpu: [0]
     priority: {fifo: 50}

@@ -1,7 +1,9 @@
 #pragma once
 // Writes an embedded run as an MCAP log in the logger's format (omgidl schemas, CDR
-// messages as tf::dds::encode produces them, channel per topic). Kept in one file so it
-// can be replaced by the shared `trustfly sim --out` writer once that lands on main.
+// messages as tf::dds::encode produces them, channel per topic): the three topics a
+// model trains on (`trustfly model train`), from the run's rows after the flight. The
+// writer of `trustfly sim --out` (services/common run_log.hpp) records every topic as a
+// step observer during the flight; the two are yet to become one run-log writer.
 #include <string>
 
 #include "tf/sim/embedded_run.hpp"

@@ -55,7 +55,7 @@ void CascadeEvaluator::forward(std::span<const double> params, const Eigen::Ref<
     auto h = z_.segment(fan_in, nh);
     h.noalias() = W * z_.head(fan_in);
     // tanh(a) = 1 - 2 / (e^{2a} + 1): Eigen vectorises exp for doubles but not tanh;
-    // within 4e-16 of std::tanh over the whole line, ~1.7x faster for these 20 units.
+    // within 4e-16 of std::tanh over the whole line, and faster for these 20 units.
     h = (1.0 - 2.0 / ((2.0 * (h + b).array()).exp() + 1.0)).matrix();
   }
   const int fan_in = topology_.output_fan_in();

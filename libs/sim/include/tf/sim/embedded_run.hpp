@@ -19,8 +19,8 @@ struct RunResult {
 };
 
 /// Whether run_embedded keeps every step's row in RunResult::rows. A row is ~700 bytes:
-/// building and keeping them halves the throughput of a 500 Hz run (measured: 515 vs
-/// 1,070 simulated s per wall s), so callers that need only the metrics say kNone.
+/// building and keeping them costs about as much as flying the step (compare `trustfly
+/// sim` with and without `--out`), so callers that need only the metrics say kNone.
 enum class KeepRows { kAll, kNone };
 
 /// Flies the scenario once with the named controller and run seed. `observer`, when
