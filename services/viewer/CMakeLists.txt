@@ -1,0 +1,20 @@
+# trustfly-viewer: live view over the Foxglove WebSocket protocol, and a browser page.
+find_package(nlohmann_json 3.11 REQUIRED)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/index.html VIEWER_INDEX_HTML)
+if(VIEWER_INDEX_HTML MATCHES "\\)tfweb\"")
+  message(FATAL_ERROR "services/viewer/web/index.html must not contain the raw-string delimiter )tfweb\"")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS web/index.html)
+configure_file(web_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/web_page.cpp @ONLY)
+# JSON from clients -> our IDL types, with every field checked (tests/foxglove_ws/steering_test.cpp).
+add_library(trustfly_viewer_steering STATIC steering.cpp)
+target_include_directories(trustfly_viewer_steering PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trustfly_viewer_steering PUBLIC trustfly::idl PRIVATE nlohmann_json::nlohmann_json)
+trustfly_warnings(trustfly_viewer_steering)
+add_library(trustfly::viewer_steering ALIAS trustfly_viewer_steering)
+add_executable(trustfly-viewer main.cpp topic_streams.cpp ${CMAKE_CURRENT_BINARY_DIR}/web_page.cpp)
+target_include_directories(trustfly-viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trustfly-viewer PRIVATE trustfly::service trustfly::foxglove_ws trustfly::viewer_steering
+                      trustfly::idl_text)
+trustfly_warnings(trustfly-viewer)
+install(TARGETS trustfly-viewer RUNTIME DESTINATION bin)
