@@ -39,3 +39,21 @@ drag:
   body_drag_coefficients_N_per_mps2: [0.016, 0.016, 0.04]
   # Choice: weak rotational damping (roll time constant J_xx / k ~ 7 s).
   angular_drag_coefficient_Nm_per_radps: 2.0e-3
+
+# Operating limits (choices, not in the thesis): the defaults of every scenario that
+# flies this airframe; a scenario's own reference_envelope overrides any of them.
+# External setpoints outside this envelope are refused (docs/scenarios.md).
+reference_envelope:
+  speed_max_mps: 5.0
+  acceleration_max_mps2: 8.0             # ~0.8 g: tilt about 40 deg at full acceleration
+  jerk_max_mps3: 60.0
+  snap_max_mps4: 600.0
+  yaw_rate_max_radps: 3.0
+  yaw_acceleration_max_radps2: 30.0
+  tilt_max_rad: 0.8                      # 46 deg
+  angular_rate_max_radps: 6.0
+  angular_acceleration_max_radps2: 60.0
+  thrust_max_N: 29.0                     # 4 c_T w_max^2 = 29.5 N (2 x the weight)
+crash:
+  touchdown_speed_max_mps: 2.0           # faster ground contact breaks legs or props
+  ground_tilt_max_rad: 0.8               # touching down tilted more than this tips over

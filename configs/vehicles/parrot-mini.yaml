@@ -33,3 +33,21 @@ drag:
   rotor_drag_coefficient_N_per_mps_per_radps: 0.0
   body_drag_coefficients_N_per_mps2: [0.0, 0.0, 0.0]
   angular_drag_coefficient_Nm_per_radps: 0.0
+
+# Operating limits (choices, not in the thesis): the defaults of every scenario that
+# flies this airframe; a scenario's own reference_envelope overrides any of them.
+# External setpoints outside this envelope are refused (docs/scenarios.md).
+reference_envelope:
+  speed_max_mps: 3.0
+  acceleration_max_mps2: 6.0
+  jerk_max_mps3: 60.0
+  snap_max_mps4: 600.0
+  yaw_rate_max_radps: 3.0
+  yaw_acceleration_max_radps2: 30.0
+  tilt_max_rad: 0.8                      # 46 deg
+  angular_rate_max_radps: 8.0            # a light frame turns faster
+  angular_acceleration_max_radps2: 100.0
+  thrust_max_N: 1.3                      # 4 c_T w_max^2 = 1.31 N (2.1 x the weight)
+crash:
+  touchdown_speed_max_mps: 1.5           # a 63 g frame with plastic legs
+  ground_tilt_max_rad: 0.8

@@ -35,3 +35,21 @@ drag:
   rotor_drag_coefficient_N_per_mps_per_radps: 0.0
   body_drag_coefficients_N_per_mps2: [0.0, 0.0, 0.0]
   angular_drag_coefficient_Nm_per_radps: 0.0
+
+# Operating limits (choices, not in the thesis): the defaults of every scenario that
+# flies this airframe; a scenario's own reference_envelope overrides any of them.
+# External setpoints outside this envelope are refused (docs/scenarios.md).
+reference_envelope:
+  speed_max_mps: 5.0
+  acceleration_max_mps2: 8.0
+  jerk_max_mps3: 60.0
+  snap_max_mps4: 600.0
+  yaw_rate_max_radps: 2.0
+  yaw_acceleration_max_radps2: 20.0
+  tilt_max_rad: 0.8
+  angular_rate_max_radps: 5.0
+  angular_acceleration_max_radps2: 40.0
+  thrust_max_N: 60.0                     # 2 x the weight (the rotors could give 362 N)
+crash:
+  touchdown_speed_max_mps: 2.0
+  ground_tilt_max_rad: 0.8

@@ -10,4 +10,6 @@ trustfly_library(NAME control
     src/nominal_geometric_controller.cpp
     src/allocation.cpp
     src/failsafe.cpp
-  DEPS Eigen3::Eigen trustfly::math trustfly::trajectory trustfly::dynamics)
+    src/reference_envelope.cpp
+    src/reference_shaper.cpp
+  DEPS Eigen3::Eigen trustfly::params trustfly::math trustfly::trajectory trustfly::dynamics)

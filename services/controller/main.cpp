@@ -15,6 +15,13 @@
 // When the learner is lost (liveliness of its snapshots, silence in real time, a vain
 // synchronous wait) or its weights go stale, the base law flies alone; the status says so
 // (snapshot_version_applied 0) and so do the heartbeat and the log.
+//
+// Nothing from the wire is trusted: an external setpoint goes through the scenario's
+// reference envelope (sim::ExternalReference: refused ones are counted with their reason
+// in the status and logged, the last valid reference is kept, a stream of them ends in
+// the failsafe), a measured state with a non-finite field is answered with the previous
+// command, and no command of the law that is not finite and within the rotor limits is
+// sent (sim::ControllerRole).
 #include <spdlog/spdlog.h>
 
 #include <optional>
@@ -31,6 +38,7 @@
 #include "tf/service/listener_steps.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "tf/service/step_messages.hpp"
+#include "tf/sim/external_reference.hpp"
 #include "tf/sim/latency_histogram.hpp"
 #include "tf/sim/roles.hpp"
 
@@ -72,11 +80,17 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   dds::Reader<trustfly_VehicleState> state_reader(participant, dds::topic_spec("state_measured"), qos);
   dds::Writer<trustfly_ActuatorCommand> command_writer(participant, dds::topic_spec("actuator_command"), command_qos);
   dds::Writer<trustfly_ControllerStatus> status_writer(participant, dds::topic_spec("controller_status"), status_qos);
-  dds::Reader<trustfly_ReferenceSetpoint> reference_reader(participant, dds::topic_spec("reference_setpoint"));
+  // Deeper than the table's 4: every setpoint of a burst is checked and counted (memory
+  // stays bounded: 64 samples of 300 bytes).
+  dds::QosOverrides reference_qos;
+  reference_qos.history_depth = 64;
+  dds::Reader<trustfly_ReferenceSetpoint> reference_reader(participant, dds::topic_spec("reference_setpoint"),
+                                                           reference_qos);
   sim::ControllerRole control(spec, name, seed,
                               external_learner ? sim::LearnerPlacement::kExternal : sim::LearnerPlacement::kInProcess);
   sim::LearningController* learning = control.learning();
   control::Failsafe failsafe(control::FailsafeParams{});
+  sim::ExternalReference external(spec.reference_envelope, spec.vehicle_id, spec.control_period_s);
 
   // The learner's streams, with the QoS its writers use (trustfly-learner).
   std::optional<controller::SnapshotReceiver> snapshots;
@@ -130,9 +144,9 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // state topic reports the same; whichever is seen first triggers the failsafe).
   const auto state_deadline = qos.deadline.value_or(std::chrono::nanoseconds(0));
   const std::uint64_t last_step = spec.step_count();
-  std::optional<trajectory::ReferencePoint> external;
   std::uint64_t next_step = 0;
   std::uint32_t deadline_misses = 0;
+  std::uint32_t states_rejected = 0;
   std::optional<trustfly_VehicleState> last_state;
   auto last_sample = Clock::now();
   const auto run_start = last_sample;
@@ -212,6 +226,12 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     }
   };
 
+  // Refusals are logged when their count reaches a power of two: every attack shows up
+  // in the log without a flood of lines filling it.
+  struct RateLimit {
+    bool due(std::uint64_t count) const { return (count & (count - 1)) == 0; }
+  } rejections;
+
   // The controller's own loop latency: state taken -> its command written, in a fixed
   // histogram (no allocation per step); its running p50/p99/max go into every status.
   sim::LatencyHistogram loop_latency;
@@ -227,23 +247,45 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   auto now_s = [&] { return std::chrono::duration<double>(Clock::now() - run_start).count(); };
   // Computes and writes the command for state `m` and the status; `received` (when the
   // state was taken) is empty for a failsafe repeat, which has no state of its own.
+  auto failsafe_mode = [](control::FailsafePhase phase) {
+    return phase == control::FailsafePhase::kLevel ? trustfly_CONTROL_MODE_FAILSAFE_LEVEL
+                                                   : trustfly_CONTROL_MODE_FAILSAFE_DESCENT;
+  };
+  bool reference_failsafe = false;
+  // `m` is a state whose fields are all finite (answer_state checks).
   auto publish = [&](const trustfly_VehicleState& m, double sim_time_s, std::optional<Clock::time_point> received) {
     const double t_wall = now_s();
-    const trajectory::ReferencePoint* ref = external ? &*external : nullptr;
+    const dynamics::RigidBodyState measured = bridge::rigid_body_state(m);
+    const trajectory::ReferencePoint* ref = external.reference(sim_time_s, measured);
+    if (external.failsafe_active() != reference_failsafe) {
+      reference_failsafe = external.failsafe_active();
+      if (reference_failsafe) {
+        spdlog::warn("step {}: only refused setpoints for {} s: failsafe (level, hover thrust, then descent)", m.step,
+                     spec.reference_envelope.reject_failsafe_s);
+        heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, "failsafe: external setpoints refused");
+      } else {
+        spdlog::info("step {}: valid setpoints again: failsafe ended", m.step);
+        heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
+      }
+    }
     trajectory::ReferencePoint failsafe_ref;
     if (failsafe.active()) {
       failsafe_ref = failsafe.reference(t_wall);
       ref = &failsafe_ref;
     }
-    bridge::ActuatorCommand command = control.compute(sim_time_s, bridge::rigid_body_state(m), ref);
+    bridge::ActuatorCommand command = control.compute(sim_time_s, measured, ref);
     if (failsafe.active()) {
-      command.mode = failsafe.phase(t_wall) == control::FailsafePhase::kLevel ? trustfly_CONTROL_MODE_FAILSAFE_LEVEL
-                                                                               : trustfly_CONTROL_MODE_FAILSAFE_DESCENT;
+      command.mode = failsafe_mode(failsafe.phase(t_wall));
+    } else if (external.failsafe_active()) {
+      command.mode = failsafe_mode(external.failsafe_phase(sim_time_s));
     }
     const bridge::Stamp stamp{m.vehicle_id, m.step, sim_time_s, core::wall_time_ns()};
     emit(command_writer, bridge::to_message(stamp, command));
     if (received) loop_latency.add(std::chrono::duration<double>(Clock::now() - *received).count());
-    auto status = service::controller_status_message(stamp, control, command, external.has_value());
+    auto status = service::controller_status_message(stamp, control, command, external.active());
+    service::fill_setpoint_status(status, external.counters(), external.failsafe_active());
+    status.commands_replaced = static_cast<std::uint32_t>(control.commands_replaced());
+    status.states_rejected = states_rejected;
     status.deadline_misses = deadline_misses;
     const sim::LatencySummary latency = loop_latency.summary();  // stops at the p99 bin: cheap
     status.loop_latency_p50_s = latency.p50_s;
@@ -253,6 +295,15 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   };
   // The answer to one measured state once its learner input is settled (both paths).
   auto answer_state = [&](const trustfly_VehicleState& m, Clock::time_point received) {
+    if (!bridge::all_finite(m)) {
+      // Never into the law, and not answered: the plant's states are finite (it checks
+      // its inputs), so this one was forged, and the genuine state of the step is
+      // answered as usual.
+      ++states_rejected;
+      if (rejections.due(states_rejected))
+        spdlog::warn("step {}: measured state with a non-finite field refused ({} so far)", m.step, states_rejected);
+      return;
+    }
     last_state = m;
     if (external_learner) {
       learning->set_learner_alive(link.alive(m.step, snapshots->alive_writers(), snapshots->ever_alive()));
@@ -265,8 +316,19 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   };
   auto take_reference = [&] {
     reference_reader.take_each([&](const trustfly_ReferenceSetpoint& r, const dds_sample_info_t&) {
-      if (!external) spdlog::info("external reference received: it takes over from the scenario trajectory");
-      external = bridge::reference_point(r);
+      const bool was_active = external.active();
+      const std::uint64_t step = last_state ? last_state->step : 0;
+      const double time_s = last_state ? last_state->sim_time_s : 0.0;
+      const control::SetpointVerdict verdict = external.offer(r, step, time_s, control.reference());
+      const auto& counts = external.counters();
+      if (!verdict.accepted() && rejections.due(counts.rejected)) {
+        spdlog::warn("step {}: setpoint refused: {} ({} refused, {} accepted so far)", step, counts.last_reason.data(),
+                     counts.rejected, counts.accepted);
+      }
+      if (!was_active && external.active()) {
+        spdlog::info(verdict.accepted() ? "external reference received: it takes over from the scenario trajectory"
+                                        : "external reference refused before any valid one: holding position");
+      }
     });
   };
 

@@ -1,6 +1,8 @@
 // trustfly-disturbance: computes the disturbance wrench (wind, gusts, turbulence,
 // lumped forces/torques, ground-effect ratio) from each true state and publishes it with
 // the same step number. Switches ground-effect model when told on the selection topic.
+// A received state with a non-finite field, or a selection of an unknown model, is
+// refused (counted in the heartbeat's detail and the log), never used.
 #include <spdlog/spdlog.h>
 
 
@@ -42,14 +44,34 @@ int run(const service::CommonOptions& common, bool answer_in_listener) {
   std::uint64_t next_step = 0;
   auto last_sample = std::chrono::steady_clock::now();
   dds::OrderedWrites out;  // listener path: writes that would block wait for the main thread
+  std::uint64_t states_refused = 0, selections_refused = 0;
+  auto refused = [&](std::uint64_t& count, const char* what, std::uint64_t step) {
+    ++count;
+    if ((count & (count - 1)) != 0) return;  // logged at powers of two: visible, never a flood
+    spdlog::warn("step {}: {} refused ({} so far)", step, what, count);
+    heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING,
+                        fmt::format("{}; refused: {} states, {} selections", common.mode, states_refused,
+                                    selections_refused));
+  };
   auto take_selection = [&] {
     if (auto selection = selection_reader.take_latest()) {
+      if (selection->model != trustfly_GROUND_EFFECT_NONE && selection->model != trustfly_GROUND_EFFECT_CHEESEMAN_BENNETT &&
+          selection->model != trustfly_GROUND_EFFECT_CONYERS) {
+        refused(selections_refused, "ground-effect selection of an unknown model", selection->step);
+        return;
+      }
       const auto model = static_cast<disturbance::GroundEffectModel>(static_cast<int>(selection->model));
       disturbance.select_ground_effect(model);
       spdlog::info("ground-effect model set to {} from the selection topic", static_cast<int>(selection->model));
     }
   };
   auto answer = [&](const trustfly_VehicleState& m) {
+    if (!bridge::all_finite(m)) {
+      // Not the plant's (it publishes finite states only): the genuine state of this step
+      // is answered as usual.
+      refused(states_refused, "true state with a non-finite field", m.step);
+      return;
+    }
     if (m.step != next_step) {
       spdlog::warn("state step {} arrived while expecting {}; answering it", m.step, next_step);
     }
@@ -109,7 +131,8 @@ int run(const service::CommonOptions& common, bool answer_in_listener) {
   }
   dds_wait_for_acks(wrench_writer.handle(), DDS_SECS(2));
   heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, "scenario ended");
-  spdlog::info("answered {} states; scenario ended", next_step);
+  spdlog::info("answered {} states; refused {} states and {} ground-effect selections; scenario ended", next_step,
+               states_refused, selections_refused);
   return 0;
 }
 

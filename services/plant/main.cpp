@@ -3,6 +3,9 @@
 //            (matched by sequence number), integrate one period, publish state k+1.
 //  realtime: advance on the wall clock at the control rate, holding the newest command
 //            and disturbance; count late commands, measure loop latency and wake-up jitter.
+// A command or disturbance the plant cannot use (sim::PlantInputs) is refused, counted
+// (log and heartbeat detail) and treated as lost; a crash (a touch-down too fast or too
+// tilted) is logged when it happens and reported in the FINISHED heartbeat.
 #include <sys/mman.h>
 #include <time.h>
 
@@ -25,6 +28,8 @@
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/latency_histogram.hpp"
+#include "tf/sim/plant_inputs.hpp"
+#include "tf/sim/summary.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace {
@@ -166,8 +171,45 @@ sim::StepRecord record_of(const sim::PlantRole& plant) {
   return row;
 }
 
+// The plant's inputs as refused, and its crash, as they happen: a log line when a count
+// reaches a power of two (every attack is visible, none floods the log) and the counts in
+// the heartbeat's detail.
+class InputWatch {
+ public:
+  InputWatch(const dynamics::RotorParams& rotor, service::Heartbeat& heartbeat, std::string mode)
+      : inputs_(rotor), heartbeat_(heartbeat), mode_(std::move(mode)) {}
+
+  bool accept(const trustfly_ActuatorCommand& m) { return seen(inputs_.accept(m), inputs_.commands_refused(), m.step, "command"); }
+  bool accept(const trustfly_DisturbanceWrench& m) {
+    return seen(inputs_.accept(m), inputs_.wrenches_refused(), m.step, "disturbance");
+  }
+  /// After each step: logs the crash once.
+  void after_step(const sim::PlantRole& plant) {
+    if (crash_logged_ || !plant.plant().crash()) return;
+    crash_logged_ = true;
+    spdlog::warn("{}", sim::crash_text(*plant.plant().crash()));
+  }
+  /// "; refused ..." when something was refused, else "".
+  std::string refusals() const {
+    if (inputs_.commands_refused() + inputs_.wrenches_refused() == 0) return "";
+    return fmt::format("; refused {} commands, {} disturbances", inputs_.commands_refused(), inputs_.wrenches_refused());
+  }
+
+ private:
+  bool seen(bool accepted, std::uint64_t count, std::uint64_t step, const char* what) {
+    if (accepted || (count & (count - 1)) != 0) return accepted;
+    spdlog::warn("step {}: {} refused (not finite or out of range), treated as lost; {} so far", step, what, count);
+    heartbeat_.set_state(trustfly_SERVICE_STATE_RUNNING, mode_ + refusals());
+    return false;
+  }
+  sim::PlantInputs inputs_;
+  service::Heartbeat& heartbeat_;
+  std::string mode_;
+  bool crash_logged_ = false;
+};
+
 void run_lockstep(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEndpoints& io, nanoseconds timeout,
-                  service::Heartbeat& heartbeat, TraceStream& trace) {
+                  service::Heartbeat& heartbeat, TraceStream& trace, InputWatch& watch) {
   const std::uint64_t steps = spec.step_count();
   for (std::uint64_t k = 0; k <= steps; ++k) {
     io.publish(plant, spec.vehicle_id);
@@ -177,11 +219,14 @@ void run_lockstep(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEnd
       trace.write(row);
       break;
     }
-    row.command = service::wait_for_step(io.command, k, timeout,
-                                         [](const trustfly_ActuatorCommand& m) { return bridge::actuator_command(m); });
-    row.disturbance = service::wait_for_step(io.wrench, k, timeout,
-                                             [](const trustfly_DisturbanceWrench& m) { return bridge::disturbance_total(m); });
+    row.command = service::wait_for_step_if(
+        io.command, k, timeout, [&](const trustfly_ActuatorCommand& m) { return watch.accept(m); },
+        [](const trustfly_ActuatorCommand& m) { return bridge::actuator_command(m); });
+    row.disturbance = service::wait_for_step_if(
+        io.wrench, k, timeout, [&](const trustfly_DisturbanceWrench& m) { return watch.accept(m); },
+        [](const trustfly_DisturbanceWrench& m) { return bridge::disturbance_total(m); });
     plant.advance(row.command.rotor_speed_cmd_radps, row.disturbance);
+    watch.after_step(plant);
     trace.write(row);
   }
 }
@@ -195,7 +240,8 @@ void run_lockstep(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEnd
 // mutex: its holder may be this thread waiting for acknowledgements that the receive
 // thread processes. Inputs of other steps are dropped, as wait_for_step does.
 void run_lockstep_in_listeners(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEndpoints& io,
-                               nanoseconds timeout, service::Heartbeat& heartbeat, TraceStream& trace) {
+                               nanoseconds timeout, service::Heartbeat& heartbeat, TraceStream& trace,
+                               InputWatch& watch) {
   const std::uint64_t steps = spec.step_count();
   dds::OrderedWrites out;
   bool done = false;
@@ -218,15 +264,16 @@ void run_lockstep_in_listeners(const sim::ScenarioSpec& spec, sim::PlantRole& pl
     while (!done && !out.pending()) {
       const std::uint64_t k = plant.step();
       io.command.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
-        if (m.step == k && !command) command = bridge::actuator_command(m);
+        if (m.step == k && !command && watch.accept(m)) command = bridge::actuator_command(m);
       });
       io.wrench.take_each([&](const trustfly_DisturbanceWrench& m, const dds_sample_info_t&) {
-        if (m.step == k && !wrench) wrench = bridge::disturbance_total(m);
+        if (m.step == k && !wrench && watch.accept(m)) wrench = bridge::disturbance_total(m);
       });
       if (!command || !wrench) break;
       row.command = *command;
       row.disturbance = *wrench;
       plant.advance(row.command.rotor_speed_cmd_radps, row.disturbance);
+      watch.after_step(plant);
       trace.write(row);
       command.reset();
       wrench.reset();
@@ -340,7 +387,7 @@ std::string realtime_detail(const RealtimeReport& r) {
 
 void run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEndpoints& io, StepInputs& inputs,
                   const RealtimeOptions& options, service::Heartbeat& heartbeat, TraceStream& trace,
-                  RealtimeReport& report) {
+                  RealtimeReport& report, InputWatch& watch) {
   const auto period = duration_cast<nanoseconds>(std::chrono::duration<double>(spec.control_period_s));
   const std::uint64_t steps = spec.step_count();
   const auto status_every_steps = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(1.0 / spec.control_period_s));
@@ -364,6 +411,7 @@ void run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEnd
     bool command_on_time = false, wrench_on_time = false;
     while (true) {
       io.command.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
+        if (!watch.accept(m)) return;  // lost: the last valid command stays held
         held_command = bridge::actuator_command(m);  // controller ids fit the string's inline buffer
         if (m.step == k && !command_on_time) {
           command_on_time = true;
@@ -371,6 +419,7 @@ void run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEnd
         }
       });
       io.wrench.take_each([&](const trustfly_DisturbanceWrench& m, const dds_sample_info_t&) {
+        if (!watch.accept(m)) return;
         held_wrench = bridge::disturbance_total(m);
         wrench_on_time = wrench_on_time || m.step == k;
       });
@@ -383,11 +432,12 @@ void run_realtime(const sim::ScenarioSpec& spec, sim::PlantRole& plant, PlantEnd
     row.command = held_command;
     row.disturbance = held_wrench;
     plant.advance(held_command.rotor_speed_cmd_radps, held_wrench);
+    watch.after_step(plant);
     trace.write(row);
 
     if ((k + 1) % status_every_steps == 0) {
       // Once a second, the figures so far in the heartbeat's detail (`trustfly status`).
-      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, realtime_detail(report));
+      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, realtime_detail(report) + watch.refusals());
     }
     sleep_until(next_tick, options.busy_wait);
     const auto woke = Clock::now();
@@ -423,6 +473,7 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
   heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
 
   sim::PlantRole plant(spec, seed);
+  InputWatch watch(spec.vehicle.rotor, heartbeat, common.mode);
   TraceStream trace(trace_path);
   const auto wall_start = Clock::now();
   const std::uint64_t steps = spec.step_count();
@@ -431,7 +482,7 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
     lock_memory();
     StepInputs inputs(participant, io);
     RealtimeReport r;
-    run_realtime(spec, plant, io, inputs, options, heartbeat, trace, r);
+    run_realtime(spec, plant, io, inputs, options, heartbeat, trace, r, watch);
     const auto latency = r.loop_latency.summary();
     const auto jitter = r.wakeup_jitter.summary();
     const auto publish = r.publish_time.summary();
@@ -446,10 +497,13 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
     // The FINISHED heartbeat carries the figures to `trustfly up`'s summary.
     finished = realtime_detail(r);
   } else if (listeners) {
-    run_lockstep_in_listeners(spec, plant, io, timeout, heartbeat, trace);
+    run_lockstep_in_listeners(spec, plant, io, timeout, heartbeat, trace, watch);
   } else {
-    run_lockstep(spec, plant, io, timeout, heartbeat, trace);
+    run_lockstep(spec, plant, io, timeout, heartbeat, trace, watch);
   }
+  // The FINISHED heartbeat says how the run ended for the vehicle (`trustfly up` prints it).
+  if (const auto& crash = plant.plant().crash()) finished = sim::crash_text(*crash) + "; " + finished;
+  finished += watch.refusals();
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   spdlog::info("scenario finished: {} steps in {:.3f} s wall ({:.0f} steps/s, {:.1f}x real time)", steps, wall_s,
                static_cast<double>(steps) / wall_s, spec.duration_s / wall_s);

@@ -470,6 +470,16 @@ class Launcher {
     } else if (plant_) {  // a set without the plant (e.g. a learner host) has no states of its own to show
       notes.push_back("no state was received from the plant");
     }
+    if (plant_ && !services_[*plant_].pids.empty()) {
+      // A crash travels in the plant's FINISHED heartbeat (its detail starts with it).
+      const HeartbeatSeen* hb = monitor.heartbeat(services_[*plant_].pids.back());
+      if (hb && hb->state == trustfly_SERVICE_STATE_FINISHED && hb->detail.starts_with("crashed at"))
+        notes.push_back("the vehicle " + hb->detail.substr(0, hb->detail.find(';')));
+    }
+    if (const auto& s = monitor.setpoints(); s.accepted + s.rejected > 0)
+      notes.push_back(fmt::format("external setpoints: {} accepted, {} refused{}{}", s.accepted, s.rejected,
+                                  s.rejected ? " (last: " + s.last_reason + ")" : std::string(),
+                                  s.failsafe ? "; the failsafe flew after a stream of refused setpoints" : ""));
     if (monitor.external_reference_active())
       notes.push_back("an external reference (trustfly/reference/setpoint) was active: the controller followed it, "
                       "the errors are against the scenario's trajectory");

@@ -70,6 +70,12 @@ void RunMonitor::poll() {
     external_reference_active_ = external_reference_active_ || s.external_reference_active;
     deadline_misses_ = std::max(deadline_misses_, s.deadline_misses);
     controller_loop_latency_ = {s.loop_latency_p50_s, s.loop_latency_p99_s, s.loop_latency_max_s};
+    setpoints_.accepted = std::max(setpoints_.accepted, s.setpoints_accepted);
+    if (s.setpoints_rejected > setpoints_.rejected) {
+      setpoints_.rejected = s.setpoints_rejected;
+      setpoints_.last_reason = s.last_setpoint_reject_reason;
+    }
+    setpoints_.failsafe = setpoints_.failsafe || s.reference_failsafe_active;
   });
   truth_.take_each(
       [&](const trustfly_VehicleState& m, const dds_sample_info_t&) {

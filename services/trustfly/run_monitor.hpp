@@ -87,6 +87,13 @@ class RunMonitor {
   const LoopLatency& controller_loop_latency() const { return controller_loop_latency_; }
   /// Whether any controller status said an external reference was active.
   bool external_reference_active() const { return external_reference_active_; }
+  /// The controller's setpoint counters from its newest status.
+  struct Setpoints {
+    std::uint32_t accepted = 0, rejected = 0;
+    std::string last_reason;
+    bool failsafe = false;  ///< any status said the reference failsafe flew
+  };
+  const Setpoints& setpoints() const { return setpoints_; }
 
  private:
   const sim::ScenarioSpec& spec_;
@@ -106,6 +113,7 @@ class RunMonitor {
   bool external_reference_active_ = false;
   std::uint32_t deadline_misses_ = 0;
   LoopLatency controller_loop_latency_;
+  Setpoints setpoints_;
 };
 
 /// Watches DDS discovery (the built-in DCPSPublication topic) for writers of the given

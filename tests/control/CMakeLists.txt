@@ -9,4 +9,5 @@ trustfly_test(NAME control_test
     allocation_test.cpp
     allocation_free_test.cpp
     slow_loop_disturbance_test.cpp
+    reference_envelope_test.cpp
   DEPS trustfly::control trustfly::dynamics trustfly::trajectory trustfly::math)

@@ -122,6 +122,14 @@ void for_each_field(trustfly_ControllerStatus& a, trustfly_ControllerStatus& b, 
   TF_FIELD(loop_latency_p50_s);
   TF_FIELD(loop_latency_p99_s);
   TF_FIELD(loop_latency_max_s);
+  TF_FIELD(setpoints_accepted);
+  TF_FIELD(setpoints_rejected);
+  TF_FIELD(setpoints_shaped);
+  TF_FIELD(setpoints_rejected_by_reason);
+  TF_FIELD(last_setpoint_reject_reason);
+  TF_FIELD(reference_failsafe_active);
+  TF_FIELD(commands_replaced);
+  TF_FIELD(states_rejected);
 }
 template <class F>
 void for_each_field(trustfly_ServiceHeartbeat& a, trustfly_ServiceHeartbeat& b, F&& f) {

@@ -129,6 +129,80 @@ TEST(GroundContact, DownwardDisturbanceKeepsVehicleDown) {
   EXPECT_FALSE(plant.on_ground());
 }
 
+TEST(GroundContact, FallFasterThanTheTouchdownSpeedIsACrash) {
+  const VehicleParams v = test::bare_vehicle();
+  PlantOptions options;
+  options.initial_rotor_speed_radps = RotorSpeeds{0, 0, 0, 0};
+  Plant plant(v, test::at_altitude(2.0), options);  // free fall from 2 m: 6.3 m/s at impact
+  EXPECT_FALSE(plant.crash());
+  for (int k = 0; k < 300; ++k) plant.step(0.005, RotorSpeeds{0, 0, 0, 0}, DisturbanceInput{});
+  ASSERT_TRUE(plant.crash());
+  const double fall_time_s = std::sqrt(2.0 * 2.0 / v.gravity_mps2);
+  EXPECT_GE(plant.crash()->time_s, fall_time_s);
+  EXPECT_LE(plant.crash()->time_s, fall_time_s + 1e-3);
+  EXPECT_NEAR(plant.crash()->impact_speed_mps, v.gravity_mps2 * plant.crash()->time_s, 1e-9);
+  EXPECT_EQ(plant.crash()->tilt_rad, 0.0);
+  EXPECT_EQ(plant.state().position_ned_m.z(), 0.0) << "it still rests on the ground";
+}
+
+TEST(GroundContact, HardButSlowTouchdownIsNoCrash) {
+  // 0.5 m of free fall: 3.1 m/s, above the landing speed (1 m/s); below a raised crash speed.
+  const VehicleParams v = test::bare_vehicle();
+  PlantOptions options;
+  options.initial_rotor_speed_radps = RotorSpeeds{0, 0, 0, 0};
+  options.ground_contact.touchdown_speed_max_mps = 4.0;
+  Plant plant(v, test::at_altitude(0.5), options);
+  for (int k = 0; k < 100; ++k) plant.step(0.005, RotorSpeeds{0, 0, 0, 0}, DisturbanceInput{});
+  EXPECT_TRUE(plant.on_ground());
+  EXPECT_FALSE(plant.landed());
+  EXPECT_FALSE(plant.crash());
+}
+
+TEST(GroundContact, TouchingDownTiltedIsACrash) {
+  // A slow sink (0.98 m g) with the body rolled 60 deg: the speed is fine, the attitude is not.
+  const VehicleParams v = test::bare_vehicle();
+  RigidBodyState x0 = test::at_altitude(0.05);
+  x0.R_ned_from_body = tf::math::rotation_from_euler_zyx(Eigen::Vector3d(1.047, 0.0, 0.0));
+  PlantOptions options;
+  options.initial_rotor_speed_radps = RotorSpeeds{0, 0, 0, 0};
+  Plant plant(v, x0, options);
+  for (int k = 0; k < 100 && !plant.on_ground(); ++k) plant.step(0.005, RotorSpeeds{0, 0, 0, 0}, DisturbanceInput{});
+  ASSERT_TRUE(plant.on_ground());
+  ASSERT_TRUE(plant.crash());
+  EXPECT_LT(plant.crash()->impact_speed_mps, 2.0);
+  EXPECT_NEAR(plant.crash()->tilt_rad, 1.047, 0.02);
+}
+
+TEST(GroundContact, WithoutAGroundPlaneNothingTouchesDown) {
+  const VehicleParams v = test::bare_vehicle();
+  PlantOptions options;
+  options.ground_contact.plane = false;
+  options.initial_rotor_speed_radps = RotorSpeeds{0, 0, 0, 0};
+  Plant plant(v, test::at_altitude(0.0), options);
+  EXPECT_FALSE(plant.on_ground()) << "z = 0 is not the ground without a plane";
+  for (int k = 0; k < 100; ++k) {
+    plant.step(0.01, RotorSpeeds{0, 0, 0, 0}, DisturbanceInput{});
+    ASSERT_TRUE(plant.contact_events().empty());
+  }
+  // Free fall for 1 s: z = g / 2.
+  EXPECT_NEAR(plant.state().position_ned_m.z(), 0.5 * v.gravity_mps2, 1e-9);
+  EXPECT_FALSE(plant.crash());
+}
+
+TEST(GroundContact, InvalidCrashParamsAreNamed) {
+  GroundContactParams p;
+  p.touchdown_speed_max_mps = 0.5;  // below the landing speed
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ground_contact.touchdown_speed_max_mps"), std::string::npos);
+  }
+  p = GroundContactParams{};
+  p.ground_tilt_max_rad = 0.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
 TEST(GroundContact, InvalidParamsAreNamed) {
   GroundContactParams p;
   p.landing_speed_max_mps = 0.0;

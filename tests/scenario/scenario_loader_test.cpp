@@ -108,3 +108,48 @@ TEST(ScenarioLoader, UnknownControllerNameIsRefused) {
   EXPECT_TRUE(spec.controllers.make("adaptive"));
   EXPECT_TRUE(spec.controllers.make("logmap"));
 }
+
+TEST(ScenarioLoader, TheReferenceEnvelopeComesFromTheVehicleAndTheScenarioOverridesIt) {
+  const auto plain = tf::scenario::load_scenario(write_scenario("envelope0.yaml", kMinimal));
+  // thesis-ch5.yaml declares its own limits.
+  EXPECT_EQ(plain.reference_envelope.thrust_max_N, 60.0);
+  EXPECT_EQ(plain.reference_envelope.yaw_rate_max_radps, 2.0);
+  EXPECT_EQ(plain.plant.ground_contact.touchdown_speed_max_mps, 2.0);
+  EXPECT_EQ(plain.plant.ground_contact.ground_tilt_max_rad, 0.8);
+  EXPECT_TRUE(plain.plant.ground_contact.plane);
+  EXPECT_FALSE(plain.plant.initial_rotor_speed_radps);
+
+  const auto spec = tf::scenario::load_scenario(write_scenario(
+      "envelope1.yaml", std::string(kMinimal) +
+                            "reference_envelope:\n"
+                            "  flight_volume_min_ned_m: [-5, -5, -10]\n"
+                            "  flight_volume_max_ned_m: [5, 5, 0]\n"
+                            "  speed_max_mps: 2.5\n"
+                            "ground: none\n"
+                            "initial_rotor_speed_radps: [700, 701, 702, 703]\n"));
+  EXPECT_EQ(spec.reference_envelope.flight_volume_min_ned_m, Eigen::Vector3d(-5, -5, -10));
+  EXPECT_EQ(spec.reference_envelope.speed_max_mps, 2.5);
+  EXPECT_EQ(spec.reference_envelope.thrust_max_N, 60.0) << "the vehicle's value where the scenario says nothing";
+  EXPECT_FALSE(spec.plant.ground_contact.plane);
+  ASSERT_TRUE(spec.plant.initial_rotor_speed_radps);
+  EXPECT_EQ((*spec.plant.initial_rotor_speed_radps)[3], 703.0);
+}
+
+TEST(ScenarioLoader, BadEnvelopeAndGroundKeysAreNamed) {
+  auto error = [](const std::string& name, const std::string& extra) {
+    return config_error_of([&] { tf::scenario::load_scenario(write_scenario(name, std::string(kMinimal) + extra)); });
+  };
+  std::string e = error("env-typo.yaml", "reference_envelope: {speed_max_mp: 3}\n");
+  EXPECT_NE(e.find("env-typo.yaml:7"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'speed_max_mps'"), std::string::npos) << e;
+  e = error("env-range.yaml", "reference_envelope: {speed_max_mps: -1}\n");
+  EXPECT_NE(e.find("reference_envelope.speed_max_mps"), std::string::npos) << e;
+  e = error("env-volume.yaml", "reference_envelope: {flight_volume_max_ned_m: [1, 1, -40]}\n");
+  EXPECT_NE(e.find("flight_volume_max_ned_m[2]"), std::string::npos) << e;
+  e = error("ground.yaml", "ground: water\n");
+  EXPECT_NE(e.find("ground.yaml:7"), std::string::npos) << e;
+  e = error("ground-effect.yaml", "ground: none\nground_effect: {model: conyers}\n");
+  EXPECT_NE(e.find("needs the ground plane"), std::string::npos) << e;
+  e = error("rotors.yaml", "initial_rotor_speed_radps: [1, 2, 3]\n");
+  EXPECT_NE(e.find("initial_rotor_speed_radps"), std::string::npos) << e;
+}

@@ -9,6 +9,12 @@ trustfly_test(NAME sim_metrics_test
   SOURCES running_metrics_test.cpp
   DEPS trustfly::sim
   LABELS unit)
+# The controller's checks of what arrives from the wire: external setpoints (envelope,
+# hold, failsafe, shaping), the last line of defence on commands, the plant's inputs.
+trustfly_test(NAME wire_input_test
+  SOURCES external_reference_test.cpp command_guard_test.cpp sim_test_support.cpp
+  DEPS trustfly::scenario
+  LABELS unit)
 # Separate binary: it replaces the global allocation functions to count heap use.
 trustfly_test(NAME plant_step_alloc_test
   SOURCES plant_step_allocation_test.cpp sim_test_support.cpp

@@ -1,5 +1,7 @@
 #include "tf/bridge/messages.hpp"
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 namespace tf::bridge {
@@ -125,6 +127,32 @@ DisturbanceWrench disturbance_wrench(const trustfly_DisturbanceWrench& m) {
     w.components.push_back({c.source, get(c.force_ned_N), get(c.torque_body_Nm)});
   }
   return w;
+}
+
+namespace {
+template <std::size_t N>
+bool finite(const double (&v)[N]) {
+  for (const double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+}  // namespace
+
+bool all_finite(const trustfly_VehicleState& m) {
+  return std::isfinite(m.sim_time_s) && finite(m.position_ned_m) && finite(m.velocity_ned_mps) &&
+         finite(m.q_ned_from_body_wxyz) && finite(m.R_ned_from_body_rowmajor) &&
+         finite(m.angular_velocity_body_radps) && finite(m.acceleration_ned_mps2) && finite(m.rotor_speed_radps) &&
+         std::isfinite(m.mass_kg);
+}
+
+bool all_finite(const trustfly_ActuatorCommand& m) {
+  return std::isfinite(m.sim_time_s) && std::isfinite(m.thrust_N) && finite(m.torque_body_Nm) &&
+         finite(m.rotor_speed_cmd_radps);
+}
+
+bool all_finite(const trustfly_DisturbanceWrench& m) {
+  return std::isfinite(m.sim_time_s) && finite(m.force_ned_N) && finite(m.torque_body_Nm) &&
+         std::isfinite(m.thrust_ratio) && finite(m.wind_velocity_ned_mps);
 }
 
 }  // namespace tf::bridge

@@ -1,6 +1,8 @@
 #include "tf/dynamics/ground_contact.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "validation.hpp"
 
@@ -9,6 +11,14 @@ namespace tf::dynamics {
 void GroundContactParams::validate() const {
   detail::require_closed("ground_contact.contact_tolerance_m", contact_tolerance_m, 0.0, 1.0);
   detail::require_open_closed("ground_contact.landing_speed_max_mps", landing_speed_max_mps, 0.0, 100.0);
+  detail::require_closed("ground_contact.touchdown_speed_max_mps", touchdown_speed_max_mps, landing_speed_max_mps,
+                         100.0);
+  detail::require_open_closed("ground_contact.ground_tilt_max_rad", ground_tilt_max_rad, 0.0, std::numbers::pi);
+}
+
+double tilt_from_vertical_rad(const Eigen::Matrix3d& R) {
+  // e3 . (R e3) = R(2, 2).
+  return std::acos(std::clamp(R(2, 2), -1.0, 1.0));
 }
 
 RigidBodyState resting_state(const RigidBodyState& x) {

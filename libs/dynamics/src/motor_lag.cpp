@@ -19,4 +19,13 @@ RotorSpeeds clamp_rotor_speed_command(const RotorParams& rotor, const RotorSpeed
   return out;
 }
 
+bool rotor_command_in_range(const RotorParams& rotor, const RotorSpeeds& commanded_radps) {
+  const double slack_radps = 1e-9 * rotor.max_speed_radps;
+  for (const double w : commanded_radps) {
+    if (!std::isfinite(w) || w < rotor.min_speed_radps - slack_radps || w > rotor.max_speed_radps + slack_radps)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace tf::dynamics

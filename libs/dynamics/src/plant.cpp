@@ -46,6 +46,11 @@ void validate_disturbance(const DisturbanceInput& d) {
 
 }  // namespace
 
+bool disturbance_in_range(const DisturbanceInput& d) {
+  return d.force_ned_N.allFinite() && d.torque_body_Nm.allFinite() && d.wind_velocity_ned_mps.allFinite() &&
+         d.thrust_ratio >= 0.0 && d.thrust_ratio <= 100.0;
+}
+
 void PlantOptions::validate() const {
   detail::require_open_closed("physics_step_max_s", physics_step_max_s, 0.0, 1e-3);
   ground_contact.validate();
@@ -68,7 +73,8 @@ Plant::Plant(const VehicleParams& vehicle, const RigidBodyState& initial_state, 
   contact_events_.reserve(8);  // step() then never allocates in practice
   apply_due_mass_changes(0.0);
 
-  on_ground_ = state_.position_ned_m.z() >= -options_.ground_contact.contact_tolerance_m;
+  on_ground_ = options_.ground_contact.plane &&
+               state_.position_ned_m.z() >= -options_.ground_contact.contact_tolerance_m;
   if (on_ground_) state_ = resting_state(state_);
 
   RotorSpeeds initial_speed{};
@@ -167,12 +173,17 @@ void Plant::integrate(double step_s, const DisturbanceInput& disturbance) {
   });
   rotor_speed_radps_ = nodes.end_radps;
 
-  if (state_.position_ned_m.z() > 0.0) touch_down(time_s_ + step_s);
+  if (options_.ground_contact.plane && state_.position_ned_m.z() > 0.0) touch_down(time_s_ + step_s);
 }
 
 void Plant::touch_down(double time_s) {
   const double speed_mps = state_.velocity_ned_mps.norm();
-  const bool soft = speed_mps <= options_.ground_contact.landing_speed_max_mps;
+  const GroundContactParams& ground = options_.ground_contact;
+  const bool soft = speed_mps <= ground.landing_speed_max_mps;
+  const double tilt_rad = tilt_from_vertical_rad(state_.R_ned_from_body);
+  if (!crash_ && (speed_mps > ground.touchdown_speed_max_mps || tilt_rad > ground.ground_tilt_max_rad)) {
+    crash_ = Crash{time_s, speed_mps, tilt_rad};
+  }
   contact_events_.push_back(
       {soft ? ContactEventKind::kLanding : ContactEventKind::kHardTouchdown, time_s, speed_mps});
   state_ = resting_state(state_);

@@ -17,7 +17,8 @@ sim::ScenarioSpec load_scenario(const std::string& path) {
   const config::Node root = config::Node::load_file(path);
   root.expect_keys({"name", "description", "vehicle", "vehicle_id", "seed", "seeds", "duration_s", "control_period_s",
                     "physics_step_s", "initial_state", "sensors", "mass_schedule", "disturbances", "ground_effect",
-                    "trajectory", "controllers", "lockstep", "published_results", "report_spans"});
+                    "trajectory", "controllers", "lockstep", "published_results", "report_spans", "reference_envelope",
+                    "ground", "initial_rotor_speed_radps"});
   sim::ScenarioSpec spec;
   spec.source_file = path;
   spec.name = root.get<std::string>("name");
@@ -31,9 +32,19 @@ sim::ScenarioSpec load_scenario(const std::string& path) {
   spec.vehicle_name = root.get<std::string>("vehicle");
   const std::string vehicle_path = resolve_vehicle_path(path, spec.vehicle_name);
   try {
-    spec.vehicle = load_vehicle_file(vehicle_path);
+    const config::Node vehicle = config::Node::load_file(vehicle_path);
+    spec.vehicle = load_vehicle(vehicle);
+    const VehicleLimits limits = load_vehicle_limits(vehicle);
+    spec.reference_envelope = limits.reference_envelope;
+    spec.plant.ground_contact = limits.ground_contact;
   } catch (const config::ConfigError& e) {
     root.child("vehicle").fail(std::string("cannot load the vehicle: ") + e.what());
+  }
+  if (const auto n = root.optional_child("reference_envelope")) load_reference_envelope(*n, spec.reference_envelope);
+  spec.plant.ground_contact.plane = root.choice_or("ground", "plane", {"plane", "none"}) == "plane";
+  if (root.has("initial_rotor_speed_radps")) {
+    const auto w = root.numbers("initial_rotor_speed_radps", 4);
+    spec.plant.initial_rotor_speed_radps = dynamics::RotorSpeeds{w[0], w[1], w[2], w[3]};
   }
 
   if (const auto n = root.optional_child("initial_state")) spec.initial_state = load_initial_state(*n);
@@ -44,6 +55,10 @@ sim::ScenarioSpec load_scenario(const std::string& path) {
   if (const auto n = root.optional_child("disturbances")) spec.disturbances = load_disturbances(*n);
   if (const auto n = root.optional_child("ground_effect")) {
     auto ge = load_ground_effect(*n, spec.vehicle.rotor.prop_radius_m, 2.0 * spec.vehicle.moment_arm_m);
+    bool uses_ground = ge.params.model != disturbance::GroundEffectModel::kNone;
+    for (const auto& sw : ge.switches) uses_ground = uses_ground || sw.model != disturbance::GroundEffectModel::kNone;
+    if (uses_ground && !spec.plant.ground_contact.plane)
+      n->fail("a ground-effect model needs the ground plane: this scenario has 'ground: none'");
     spec.ground_effect = ge.params;
     spec.ground_effect_switches = ge.switches;
   }

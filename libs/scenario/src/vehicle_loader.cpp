@@ -30,7 +30,8 @@ Eigen::Matrix3d matrix3(const config::Node& node) {
 }  // namespace
 
 dynamics::VehicleParams load_vehicle(const config::Node& root) {
-  root.expect_keys({"name", "mass_kg", "inertia_kgm2", "gravity_mps2", "moment_arm_m", "rotor", "drag"});
+  root.expect_keys({"name", "mass_kg", "inertia_kgm2", "gravity_mps2", "moment_arm_m", "rotor", "drag",
+                    "reference_envelope", "crash"});  // the last two: load_vehicle_limits
   dynamics::VehicleParams v;
   v.mass_kg = root.number("mass_kg", 1e-3, 1000);
   v.inertia_kgm2 = matrix3(root.child("inertia_kgm2"));

@@ -78,6 +78,7 @@ RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, 
     plant.advance(command.rotor_speed_cmd_radps, wrench.total);
   }
   result.metrics = tracking.metrics();
+  result.crash = plant.plant().crash();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

@@ -1,6 +1,9 @@
 #include "tf/sim/roles.hpp"
 
+#include <cmath>
 #include <stdexcept>
+
+#include "tf/dynamics/motor_lag.hpp"
 
 #include "tf/trajectory/hover.hpp"
 
@@ -92,6 +95,7 @@ dynamics::ThrustTorque applied_wrench(const dynamics::Mixer& mixer, const dynami
 ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& controller_name, std::uint64_t run_seed,
                                LearnerPlacement learner)
     : name_(controller_name), trajectory_(spec.trajectory), mixer_(spec.vehicle),
+      rotor_(spec.vehicle.rotor),
       allocator_(mixer_, spec.vehicle.rotor.min_speed_radps, spec.vehicle.rotor.max_speed_radps),
       open_loop_radps_(spec.controllers.open_loop_rotor_speed_radps) {
   if (!trajectory_) throw std::invalid_argument("scenario '" + spec.name + "' has no trajectory");
@@ -108,6 +112,14 @@ ControllerRole::ControllerRole(const ScenarioSpec& spec, const std::string& cont
     residual_model_ = dynamic_cast<const ResidualModelController*>(controller_.get());
   }
   command_.controller_id = name_;
+  last_valid_.rotor_speed_radps = dynamics::hover_rotor_speeds(spec.vehicle, spec.vehicle.mass_kg);
+  last_valid_.thrust_torque = mixer_.thrust_torque(last_valid_.rotor_speed_radps);
+}
+
+bool ControllerRole::command_in_range(const dynamics::ThrustTorque& wanted,
+                                      const dynamics::RotorSpeeds& rotor_speed_radps) const {
+  return std::isfinite(wanted.thrust_N) && wanted.torque_body_Nm.allFinite() &&
+         dynamics::rotor_command_in_range(rotor_, rotor_speed_radps);
 }
 
 const control::ControllerStatus* ControllerRole::status() const {
@@ -125,11 +137,22 @@ const bridge::ActuatorCommand& ControllerRole::compute(double time_s, const dyna
   }
   const double dt_s = last_time_s_ ? time_s - *last_time_s_ : 0.0;
   last_time_s_ = time_s;
-  command_.thrust_torque = controller_->update(measured, reference_, dt_s);
-  allocation_ = allocator_.allocate(command_.thrust_torque);
+  const dynamics::ThrustTorque wanted = controller_->update(measured, reference_, dt_s);
+  allocation_ = allocator_.allocate(wanted);
+  // The last line of defence, whatever the law: a command that is not finite or not
+  // within the rotor limits is never sent; the last valid one (hover before the first)
+  // goes out instead, and the count says so.
+  if (command_in_range(wanted, allocation_.rotor_speed_radps)) {
+    command_.thrust_torque = wanted;
+    command_.rotor_speed_cmd_radps = allocation_.rotor_speed_radps;
+    last_valid_ = {wanted, allocation_.rotor_speed_radps};
+  } else {
+    ++commands_replaced_;
+    command_.thrust_torque = last_valid_.thrust_torque;
+    command_.rotor_speed_cmd_radps = last_valid_.rotor_speed_radps;
+  }
   // The learner labels the next interval with what the rotors were told to produce.
-  if (learning_) learning_->record_applied(applied_wrench(mixer_, allocation_.rotor_speed_radps));
-  command_.rotor_speed_cmd_radps = allocation_.rotor_speed_radps;
+  if (learning_) learning_->record_applied(applied_wrench(mixer_, command_.rotor_speed_cmd_radps));
   command_.mode = reference_.mode == trajectory::ReferenceMode::kAttitude ? trustfly_CONTROL_MODE_ATTITUDE
                                                                            : trustfly_CONTROL_MODE_POSITION;
   return command_;

@@ -25,6 +25,10 @@ ControllerSummary summarize(const ScenarioSpec& spec, const std::string& control
     s.max_error_m = std::max(s.max_error_m, r.metrics.max_error_m);
     s.final_error_m += r.metrics.final_error_m / n;
     s.wall_s += r.wall_time_s;
+    if (r.crash) {
+      ++s.crashes;
+      if (!s.first_crash) s.first_crash = r.crash;
+    }
   }
   if (runs.size() > 1) {
     for (std::size_t i = 0; i < 3; ++i) {
@@ -35,6 +39,13 @@ ControllerSummary summarize(const ScenarioSpec& spec, const std::string& control
   }
   s.realtime_factor = s.wall_s > 0 ? spec.duration_s * n / s.wall_s : 0.0;
   return s;
+}
+
+std::string crash_text(const dynamics::Crash& crash) {
+  char text[128];
+  std::snprintf(text, sizeof text, "crashed at t = %.3f s, impact %.2f m/s (tilt %.0f deg)", crash.time_s,
+                crash.impact_speed_mps, crash.tilt_rad * 180.0 / 3.141592653589793);
+  return text;
 }
 
 std::string format_table(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries) {
@@ -52,6 +63,11 @@ std::string format_table(const ScenarioSpec& spec, const std::vector<ControllerS
                   s.mae_std_m[2], s.rmse_m[0], s.rmse_m[1], s.rmse_m[2], s.max_error_m, s.final_error_m,
                   s.realtime_factor, s.all_finite ? "" : "  DIVERGED");
     out << line;
+    if (s.first_crash) {
+      out << "  " << s.controller << ": " << crash_text(*s.first_crash);
+      if (s.seeds > 1) out << " (" << s.crashes << " of " << s.seeds << " seeds crashed)";
+      out << "\n";
+    }
   }
   if (!spec.published_results.empty()) {
     out << "published results for comparison:\n";
@@ -99,7 +115,16 @@ std::string format_json(const std::vector<ControllerSummary>& summaries) {
         << ", \"seeds\": " << s.seeds << ", \"duration_s\": " << json_number(s.duration_s)
         << ", \"mae_m\": " << json_array(s.mae_m) << ", \"mae_std_m\": " << json_array(s.mae_std_m)
         << ", \"rmse_m\": " << json_array(s.rmse_m) << ", \"max_error_m\": " << json_number(s.max_error_m)
-        << ", \"steps\": " << s.steps << ", \"wall_s\": " << json_number(s.wall_s) << "}"
+        << ", \"steps\": " << s.steps << ", \"wall_s\": " << json_number(s.wall_s)
+        << ", \"crashes\": " << s.crashes << ", \"crash\": ";
+    if (s.first_crash) {
+      out << "{\"time_s\": " << json_number(s.first_crash->time_s)
+          << ", \"impact_speed_mps\": " << json_number(s.first_crash->impact_speed_mps)
+          << ", \"tilt_rad\": " << json_number(s.first_crash->tilt_rad) << "}";
+    } else {
+      out << "null";
+    }
+    out << "}"
         << (i + 1 < summaries.size() ? "," : "") << "\n";
   }
   out << "]\n";

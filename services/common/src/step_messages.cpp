@@ -1,5 +1,8 @@
 #include "tf/service/step_messages.hpp"
 
+#include <cstring>
+#include <type_traits>
+
 #include "tf/bridge/snapshot.hpp"
 
 namespace tf::service {
@@ -33,6 +36,19 @@ trustfly_ControllerStatus controller_status_message(const bridge::Stamp& stamp, 
       bridge::copy_bounded(ls.last_reject_reason(), m.last_reject_reason, "ControllerStatus.last_reject_reason");
   }
   return m;
+}
+
+void fill_setpoint_status(trustfly_ControllerStatus& m, const sim::SetpointCounters& c, bool reference_failsafe) {
+  static_assert(control::kSetpointRejectCount <= std::extent_v<decltype(m.setpoints_rejected_by_reason)>,
+                "ControllerStatus.setpoints_rejected_by_reason has a slot per reason");
+  m.setpoints_accepted = c.accepted;
+  m.setpoints_rejected = c.rejected;
+  m.setpoints_shaped = c.shaped;
+  for (std::size_t i = 0; i < c.by_reason.size(); ++i) m.setpoints_rejected_by_reason[i] = c.by_reason[i];
+  // The reason text is built to fit (describe() truncates to the 64-byte buffer).
+  static_assert(sizeof m.last_setpoint_reject_reason == std::tuple_size_v<decltype(c.last_reason)>);
+  std::memcpy(m.last_setpoint_reject_reason, c.last_reason.data(), c.last_reason.size());
+  m.reference_failsafe_active = reference_failsafe;
 }
 
 trustfly_EsnWeightSnapshot esn_snapshot_message(const bridge::Stamp& stamp, const esn::Learner& learner,

@@ -58,6 +58,14 @@ trustfly_DisturbanceWrench to_message(const Stamp& stamp, const DisturbanceWrenc
 dynamics::DisturbanceInput disturbance_total(const trustfly_DisturbanceWrench& m);
 DisturbanceWrench disturbance_wrench(const trustfly_DisturbanceWrench& m);
 
+// --- received samples ----------------------------------------------------------------
+/// Every double a service would use is finite: what it checks before it trusts a sample
+/// from the wire (a refused sample is counted by the caller, never propagated).
+bool all_finite(const trustfly_VehicleState& m);
+bool all_finite(const trustfly_ActuatorCommand& m);
+/// The total, thrust ratio and wind (the components are only logged).
+bool all_finite(const trustfly_DisturbanceWrench& m);
+
 // --- helpers -------------------------------------------------------------------------
 /// Copies into a bounded IDL string; throws std::invalid_argument naming the field if it
 /// does not fit.

@@ -18,6 +18,11 @@ namespace tf::dynamics {
 /// std::invalid_argument if a command is not finite.
 RotorSpeeds clamp_rotor_speed_command(const RotorParams& rotor, const RotorSpeeds& commanded_radps);
 
+/// True when every command is finite and inside [min_speed_radps, max_speed_radps] (with
+/// a relative 1e-9 of slack for an allocator's rounding). A command that is not is no
+/// command at all: the controller does not send it and the plant counts it as lost.
+bool rotor_command_in_range(const RotorParams& rotor, const RotorSpeeds& commanded_radps);
+
 /// tau for one rotor (0 means "no lag": the speed jumps to the command).
 inline double motor_time_constant_s(const RotorParams& rotor, double speed_radps, double commanded_radps) {
   return commanded_radps > speed_radps ? rotor.time_constant_up_s : rotor.time_constant_down_s;

@@ -32,6 +32,10 @@ struct PlantOptions {
   void validate() const;
 };
 
+/// True when the disturbance is one Plant::step() accepts (finite; thrust ratio in
+/// [0, 100]). A service that receives one that is not refuses it instead of dying.
+bool disturbance_in_range(const DisturbanceInput& disturbance);
+
 class Plant {
  public:
   /// Validates vehicle and options (std::invalid_argument). Time starts at 0 s; schedule
@@ -59,6 +63,8 @@ class Plant {
   /// On the ground after a soft landing (true from the landing until the next take-off).
   bool landed() const { return landed_; }
   std::uint64_t landing_count() const { return landing_count_; }
+  /// The first crash (a touch-down too fast or too tilted, GroundContactParams), if any.
+  const std::optional<Crash>& crash() const { return crash_; }
   /// Contact events that happened during the last step() call, in time order.
   const std::vector<ContactEvent>& contact_events() const { return contact_events_; }
 
@@ -96,6 +102,7 @@ class Plant {
   bool on_ground_ = false;
   bool landed_ = false;
   std::uint64_t landing_count_ = 0;
+  std::optional<Crash> crash_;
   std::vector<ContactEvent> contact_events_;
   Eigen::Vector3d specific_force_body_mps2_ = Eigen::Vector3d::Zero();
 };

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "tf/config/yaml_node.hpp"
+#include "tf/control/reference_envelope.hpp"
+#include "tf/dynamics/ground_contact.hpp"
 #include "tf/dynamics/mass_schedule.hpp"
 #include "tf/dynamics/sensors.hpp"
 #include "tf/dynamics/types.hpp"
@@ -18,6 +20,19 @@ namespace tf::scenario {
 /// A vehicle file (configs/vehicles/*.yaml; keys in configs/vehicles/README.md).
 dynamics::VehicleParams load_vehicle(const config::Node& root);
 dynamics::VehicleParams load_vehicle_file(const std::string& path);
+
+/// The operating limits a vehicle file may declare beside its physics: the envelope of
+/// external setpoints (`reference_envelope`) and what counts as a crash (`crash`).
+/// Absent sections keep the structs' defaults.
+struct VehicleLimits {
+  control::ReferenceEnvelopeParams reference_envelope;
+  dynamics::GroundContactParams ground_contact;
+};
+VehicleLimits load_vehicle_limits(const config::Node& root);
+
+/// reference_envelope: {<any ReferenceEnvelopeParams field by its name>}; the keys present
+/// replace the values in `envelope`, which is then validated.
+void load_reference_envelope(const config::Node& node, control::ReferenceEnvelopeParams& envelope);
 
 /// initial_state: {position_ned_m, velocity_ned_mps, euler_zyx_rad, angular_velocity_body_radps}
 dynamics::RigidBodyState load_initial_state(const config::Node& node);

@@ -1,9 +1,11 @@
 #pragma once
 // One process, no DDS: the batch runner behind `trustfly sim`.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "tf/dynamics/ground_contact.hpp"
 #include "tf/sim/run_record.hpp"
 #include "tf/sim/scenario.hpp"
 #include "tf/sim/step_observer.hpp"
@@ -16,6 +18,8 @@ struct RunResult {
   std::vector<StepRecord> rows;  ///< steps 0..N (the last row has no command)
   TrackingMetrics metrics;
   double wall_time_s = 0.0;
+  /// The plant's first crash (a touch-down too fast or too tilted), if any.
+  std::optional<dynamics::Crash> crash;
 };
 
 /// Whether run_embedded keeps every step's row in RunResult::rows. A row is ~700 bytes:

@@ -107,20 +107,32 @@ class ControllerRole {
   LearningController* learning() { return learning_; }
   /// The offline residual-model controller (`fnn`), or nullptr for other laws.
   const ResidualModelController* residual_model() const { return residual_model_; }
+  /// Commands of the law that were not finite or not within the rotor limits, and were
+  /// replaced by the last valid command (hover speeds before the first).
+  std::uint64_t commands_replaced() const { return commands_replaced_; }
 
  private:
+  struct ValidCommand {
+    dynamics::ThrustTorque thrust_torque;
+    dynamics::RotorSpeeds rotor_speed_radps{};
+  };
+  bool command_in_range(const dynamics::ThrustTorque& wanted, const dynamics::RotorSpeeds& rotor_speed_radps) const;
+
   std::string name_;
   std::shared_ptr<const trajectory::Trajectory> trajectory_;
   std::unique_ptr<control::Controller> controller_;
   LearningController* learning_ = nullptr;  ///< controller_ if it learns (gets the applied wrench)
   const ResidualModelController* residual_model_ = nullptr;  ///< controller_ if it is `fnn`
   dynamics::Mixer mixer_;
+  dynamics::RotorParams rotor_;
   control::PriorityAllocator allocator_;
   dynamics::RotorSpeeds open_loop_radps_;
   control::AllocationResult allocation_;
   std::optional<double> last_time_s_;
   trajectory::ReferencePoint reference_;
   bridge::ActuatorCommand command_;
+  ValidCommand last_valid_;
+  std::uint64_t commands_replaced_ = 0;
 };
 
 }  // namespace tf::sim

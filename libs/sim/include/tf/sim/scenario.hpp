@@ -12,6 +12,7 @@
 
 #include "tf/control/adaptive_geometric_controller.hpp"
 #include "tf/control/controller.hpp"
+#include "tf/control/reference_envelope.hpp"
 #include "tf/disturbance/disturbance_set.hpp"
 #include "tf/disturbance/source.hpp"
 #include "tf/dynamics/plant.hpp"
@@ -106,6 +107,9 @@ struct ScenarioSpec {
   dynamics::VehicleParams vehicle;
   dynamics::PlantOptions plant;
   dynamics::RigidBodyState initial_state;
+  /// The envelope of external setpoints (the vehicle's `reference_envelope`, then the
+  /// scenario's): the controller service refuses setpoints outside it.
+  control::ReferenceEnvelopeParams reference_envelope;
   /// Unset: the controller sees the true state.
   std::optional<dynamics::SensorParams> sensors;
 

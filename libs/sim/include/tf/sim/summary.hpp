@@ -2,6 +2,7 @@
 // Metrics of one controller over several seeds, and their text and JSON forms (shared by
 // `trustfly sim` and the distributed launcher so both print the same table).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,13 @@ struct ControllerSummary {
   double wall_s = 0.0;                ///< summed over seeds
   double realtime_factor = 0.0;       ///< simulated seconds per wall second
   bool all_finite = true;
+  /// Runs (seeds) that crashed, and the first of those crashes.
+  std::uint32_t crashes = 0;
+  std::optional<dynamics::Crash> first_crash;
 };
+
+/// "crashed at t = <s> s, impact <m/s> m/s" (the wording `trustfly sim` and up use).
+std::string crash_text(const dynamics::Crash& crash);
 
 ControllerSummary summarize(const ScenarioSpec& spec, const std::string& controller,
                             const std::vector<RunResult>& runs);
@@ -33,7 +40,8 @@ ControllerSummary summarize(const ScenarioSpec& spec, const std::string& control
 std::string format_table(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries);
 
 /// JSON list: {"scenario","controller","seeds","duration_s","mae_m","mae_std_m","rmse_m",
-/// "max_error_m","steps","wall_s"} per controller.
+/// "max_error_m","steps","wall_s","crashes","crash"} per controller; "crash" is
+/// {"time_s","impact_speed_mps","tilt_rad"} of the first crash or null.
 std::string format_json(const std::vector<ControllerSummary>& summaries);
 
 }  // namespace tf::sim

@@ -98,6 +98,12 @@ template <class T, class Convert>
 auto wait_for_step(dds::Reader<T>& reader, std::uint64_t step, std::chrono::nanoseconds timeout, Convert&& convert)
     -> std::decay_t<decltype(convert(std::declval<const T&>()))>;
 
+/// The same, skipping samples of `step` for which accept(sample) is false (refused
+/// inputs: the caller counts them).
+template <class T, class Accept, class Convert>
+auto wait_for_step_if(dds::Reader<T>& reader, std::uint64_t step, std::chrono::nanoseconds timeout, Accept&& accept,
+                      Convert&& convert) -> std::decay_t<decltype(convert(std::declval<const T&>()))>;
+
 /// Runs `body` and turns exceptions into a logged error and exit code 1, after marking
 /// the heartbeat FAILED.
 int run_service(const std::string& name, const std::function<int()>& body);

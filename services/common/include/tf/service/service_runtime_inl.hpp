@@ -1,18 +1,25 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace tf::service {
 
 template <class T, class Convert>
 auto wait_for_step(dds::Reader<T>& reader, std::uint64_t step, std::chrono::nanoseconds timeout, Convert&& convert)
     -> std::decay_t<decltype(convert(std::declval<const T&>()))> {
+  return wait_for_step_if(reader, step, timeout, [](const T&) { return true; }, std::forward<Convert>(convert));
+}
+
+template <class T, class Accept, class Convert>
+auto wait_for_step_if(dds::Reader<T>& reader, std::uint64_t step, std::chrono::nanoseconds timeout, Accept&& accept,
+                      Convert&& convert) -> std::decay_t<decltype(convert(std::declval<const T&>()))> {
   using Result = std::decay_t<decltype(convert(std::declval<const T&>()))>;
   const auto give_up = std::chrono::steady_clock::now() + timeout;
   while (true) {
     std::optional<Result> found;
     reader.take_each([&](const T& s, const dds_sample_info_t&) {
-      if (s.step == step && !found) found = convert(s);
+      if (s.step == step && !found && accept(s)) found = convert(s);
     });
     if (found) return std::move(*found);
     if (stop_requested()) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tf/bridge/messages.hpp"
+#include "tf/sim/external_reference.hpp"
 #include "tf/sim/roles.hpp"
 #include "trustfly.h"
 
@@ -18,6 +19,10 @@ namespace tf::service {
 /// caller fills them if it measures them).
 trustfly_ControllerStatus controller_status_message(const bridge::Stamp& stamp, const sim::ControllerRole& role,
                                                     const bridge::ActuatorCommand& command, bool external_reference);
+
+/// The setpoint counters of the controller's reference envelope into its status.
+void fill_setpoint_status(trustfly_ControllerStatus& status, const sim::SetpointCounters& counters,
+                          bool reference_failsafe);
 
 /// trustfly/learner/esn_weights for the learner's current readout (W_out of (5.3),
 /// 6 x feature_count row-major). `weights` receives the values the message points into
