@@ -3,6 +3,7 @@
 // otherwise), counted; and the plant refuses commands and disturbances it cannot use.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <memory>
 
@@ -11,6 +12,7 @@
 #include "tf/dynamics/motor_lag.hpp"
 #include "tf/sim/plant_inputs.hpp"
 #include "tf/sim/roles.hpp"
+#include "tf/sim/summary.hpp"
 
 namespace tf::sim {
 namespace {
@@ -99,6 +101,31 @@ TEST(PlantInputs, RefusesCommandsAndDisturbancesItCannotUse) {
   w.wind_velocity_ned_mps[0] = kNaN;
   EXPECT_FALSE(inputs.accept(w));
   EXPECT_EQ(inputs.wrenches_refused(), 3u);
+}
+
+TEST(Crash, ADroppedVehicleIsReportedByTheRunAndTheSummary) {
+  ScenarioSpec spec = test::load_shipped_scenario("hover");
+  spec.duration_s = 2.0;
+  spec.initial_state.position_ned_m = Eigen::Vector3d(0, 0, -3);
+  spec.plant.initial_rotor_speed_radps = dynamics::RotorSpeeds{0, 0, 0, 0};
+  spec.controllers.open_loop_rotor_speed_radps = dynamics::RotorSpeeds{0, 0, 0, 0};
+  const RunResult run = run_embedded(spec, "none", spec.seed, nullptr, KeepRows::kNone);
+  ASSERT_TRUE(run.crash);
+  EXPECT_NEAR(run.crash->time_s, std::sqrt(2 * 3 / spec.vehicle.gravity_mps2), 0.05);  // drag slows it a little
+  EXPECT_GT(run.crash->impact_speed_mps, 7.0);
+  const ControllerSummary summary = summarize(spec, "none", {run});
+  EXPECT_EQ(summary.crashes, 1u);
+  const std::string table = format_table(spec, {summary});
+  EXPECT_NE(table.find("none: crashed at t = "), std::string::npos) << table;
+  EXPECT_NE(table.find(" s, impact "), std::string::npos) << table;
+  const std::string json = format_json({summary});
+  EXPECT_NE(json.find("\"crashes\": 1, \"crash\": {\"time_s\": "), std::string::npos) << json;
+
+  spec.initial_state.position_ned_m = Eigen::Vector3d(0, 0, 0);  // resting, rotors off: no crash
+  const RunResult resting = run_embedded(spec, "none", spec.seed, nullptr, KeepRows::kNone);
+  EXPECT_FALSE(resting.crash);
+  EXPECT_NE(format_json({summarize(spec, "none", {resting})}).find("\"crashes\": 0, \"crash\": null"),
+            std::string::npos);
 }
 
 }  // namespace
