@@ -9,7 +9,8 @@
 //   attacks  the same stream with bursts of every attack in between: no service dies,
 //            the run finishes, the error stays within kErrorFactor of the clean run,
 //            and every bad sample written is counted under its reason in the
-//            controller's status;
+//            controller's status (except a mode outside the enum, which Cyclone's
+//            reader drops while deserialising: it never reaches the controller);
 //   stream   only NaN setpoints from 5 s to 8 s: the controller flies the failsafe
 //            (level, then descent), never a non-finite command, the vehicle does not
 //            crash, and every NaN sample is counted.
@@ -159,7 +160,9 @@ TEST(HostileSetpoints, AttacksAreRefusedCountedAndDoNotSteerTheVehicle) {
   EXPECT_LE(attacked.mae_norm_m, kErrorFactor * clean.mae_norm_m + kErrorSlack_m)
       << "clean MAE " << clean.mae_norm_m << " m, attacked " << attacked.mae_norm_m << " m";
   const trustfly_ControllerStatus& s = newest(attacked);
-  ASSERT_EQ(attacked.sent.size(), 9u) << attacked.attacker_out;  // the 11 attacks provoke 9 reasons
+  ASSERT_EQ(attacked.sent.size(), 9u) << attacked.attacker_out;  // the 12 attacks provoke 9 reasons
+  // A mode outside the enum is dropped by DDS before the controller could see it.
+  EXPECT_TRUE(std::regex_search(attacked.attacker_out, std::regex("undeliverable [1-9]"))) << attacked.attacker_out;
   std::uint64_t total = 0;
   for (const auto& [reason, count] : attacked.sent) {
     EXPECT_EQ(s.setpoints_rejected_by_reason[reason], count) << "reason " << reason << "\n" << attacked.attacker_out;

@@ -5,18 +5,21 @@
 //     state's time, stamped with its step (so a clean run flies the scenario);
 //   - with --attacks all, from --start-s to --stop-s, every 0.1 s of simulation time a burst of
 //     --burst samples of one attack, in turn: NaN and Inf fields, a point 10^6 m away,
-//     another vehicle's id, an out-of-range mode enum, stale and replayed steps, speed,
+//     another vehicle's id, a mode that is no reference mode and one outside the enum,
+//     stale and replayed steps, speed,
 //     tilt and thrust above the envelope;
 //   - with --attacks stream, from --start-s to --stop-s, only NaN setpoints (no valid one).
 // Stale steps are older than the scenario's reference_envelope.max_age_s.
 // At the end (no state for 2 s, or --timeout-s) it prints one line per refusal reason
-// it provoked, "sent <reason number> <name> <samples written>", and "sent valid <n>".
+// it provoked, "sent <reason number> <name> <samples written>", "sent valid <n>" and
+// "undeliverable <n>" (samples DDS itself refuses to hand to a reader).
 #include <CLI/CLI.hpp>
 
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -50,6 +53,13 @@ const Attack kAttacks[] = {
     {"wrong-vehicle", SetpointReject::kWrongVehicle, [](auto& m, auto, auto) { m.vehicle_id += 1; }},
     {"bad-mode", SetpointReject::kUnknownMode,
      [](auto& m, auto, auto) { m.mode = trustfly_CONTROL_MODE_OPEN_LOOP; }},  // in the enum, not a reference mode
+    // Cyclone's reader drops a sample whose enum is outside the type while deserialising
+    // it: it never reaches the controller (expected kNone: counted as "undeliverable").
+    {"enum-out-of-range", SetpointReject::kNone,
+     [](auto& m, auto, auto) {
+       const std::int32_t out_of_range = 99;  // no ControlMode has it
+       std::memcpy(&m.mode, &out_of_range, sizeof m.mode);
+     }},
     {"stale-step", SetpointReject::kStale,
      [](auto& m, auto k, auto Ts) { m.step = k - static_cast<std::uint64_t>(g_stale_age_s / Ts); }},
     {"replayed-step", SetpointReject::kOutOfOrder, [](auto& m, auto k, auto) { m.step = k - 3; }},
@@ -83,7 +93,7 @@ int run(std::uint32_t domain, const std::string& scenario_path, const std::strin
   dds::Writer<trustfly_ReferenceSetpoint> writer(participant, dds::topic_spec("reference_setpoint"), keep_all);
 
   std::array<std::uint64_t, control::kSetpointRejectCount> sent{};
-  std::uint64_t valid = 0;
+  std::uint64_t valid = 0, undeliverable = 0;
   auto write = [&](const trustfly_ReferenceSetpoint& m) { return dds_write(writer.handle(), &m) == DDS_RETCODE_OK; };
   const auto started = Clock::now();
   auto last_state_at = started;
@@ -113,7 +123,12 @@ int run(std::uint32_t domain, const std::string& scenario_path, const std::strin
         for (int i = 0; i < burst; ++i) {
           trustfly_ReferenceSetpoint bad = good;
           a.spoil(bad, s.step, spec.control_period_s);
-          if (write(bad)) ++sent[static_cast<std::size_t>(a.expected)];
+          if (!write(bad)) continue;
+          if (a.expected == SetpointReject::kNone) {
+            ++undeliverable;
+          } else {
+            ++sent[static_cast<std::size_t>(a.expected)];
+          }
         }
         next_attack_s += 0.1;
       }
@@ -125,6 +140,7 @@ int run(std::uint32_t domain, const std::string& scenario_path, const std::strin
       std::printf("sent %zu %s %llu\n", r, control::to_string(static_cast<SetpointReject>(r)),
                   static_cast<unsigned long long>(sent[r]));
   std::printf("sent valid %llu\n", static_cast<unsigned long long>(valid));
+  std::printf("undeliverable %llu\n", static_cast<unsigned long long>(undeliverable));
   std::fflush(stdout);
   return any_state ? 0 : 1;
 }
