@@ -2,6 +2,7 @@
 // Metrics of one controller over several seeds, and their text and JSON forms (shared by
 // `trustfly sim` and the distributed launcher so both print the same table).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,13 @@ struct ControllerSummary {
   double wall_s = 0.0;                ///< summed over seeds
   double realtime_factor = 0.0;       ///< simulated seconds per wall second
   bool all_finite = true;
+  /// Runs (seeds) that crashed, and the first of those crashes.
+  std::uint32_t crashes = 0;
+  std::optional<dynamics::Crash> first_crash;
 };
+
+/// "crashed at t = <s> s, impact <m/s> m/s" (the wording `trustfly sim` and up use).
+std::string crash_text(const dynamics::Crash& crash);
 
 ControllerSummary summarize(const ScenarioSpec& spec, const std::string& controller,
                             const std::vector<RunResult>& runs);
@@ -38,7 +45,8 @@ std::string format_table(const ScenarioSpec& spec, const std::vector<ControllerS
 /// "mae_m", "mae_std_m", "rmse_m", "max_error_m", "steps", "wall_s", "final_error_m",
 /// "realtime_factor", "all_finite" (false: a run diverged), "spans" (the scenario's
 /// report_spans with this controller's MAE, from `spans`; [] without) and "published"
-/// (the scenario's published results for this controller: "mae_m", "source").
+/// (the scenario's published results for this controller: "mae_m", "source"), "crashes" and
+/// "crash" ({"time_s","impact_speed_mps","tilt_rad"} of the first crash, or null).
 core::Json summary_json(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries,
                         const std::vector<SpanMae>& spans = {});
 
