@@ -414,7 +414,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
 int main(int argc, char** argv) {
   CLI::App app{"trustfly-controller: flight controller service", "trustfly-controller"};
   tf::service::CommonOptions common;
-  tf::service::add_common_options(app, common);
+  tf::service::add_common_options(app, common, "controller");
   std::string controller;
   LearnerOptions learner;
   app.add_option("--controller", controller,

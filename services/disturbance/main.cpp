@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
   CLI::App app{"trustfly-disturbance: wind, turbulence, lumped wrench and ground-effect service",
                "trustfly-disturbance"};
   tf::service::CommonOptions common;
-  tf::service::add_common_options(app, common);
+  tf::service::add_common_options(app, common, "disturbance");
   bool answer_in_listener = true;
   app.add_option("--answer-in-listener", answer_in_listener,
                  "lockstep: compute and publish each wrench on Cyclone's receive thread (one wake-up less per "

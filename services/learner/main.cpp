@@ -274,7 +274,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
 int main(int argc, char** argv) {
   CLI::App app{"trustfly-learner: online ESN residual learner (thesis Ch. 5)", "trustfly-learner"};
   tf::service::CommonOptions common;
-  tf::service::add_common_options(app, common);
+  tf::service::add_common_options(app, common, "learner");
   std::uint64_t snapshot_interval = 1;
   app.add_option("--snapshot-interval", snapshot_interval,
                  "publish a readout only when it is this many retrains newer than the last one published "

@@ -21,6 +21,7 @@
 #include "tf/service/run_log.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "topic_filter.hpp"
+#include "tf/service/security_options.hpp"
 
 namespace {
 
@@ -31,6 +32,7 @@ struct LoggerOptions {
   std::string out;
   std::uint32_t domain_id = 0;
   std::string dds_config;
+  service::SecurityOptions security;
   std::string log_level = "info";
   std::string include;
   std::string exclude;
@@ -130,11 +132,13 @@ int run(LoggerOptions o) {
     }
   };
 
-  dds::Participant participant({o.domain_id, o.dds_config});
+  dds::ParticipantOptions participant_options{o.domain_id, o.dds_config};
+  participant_options.security = service::security_files(o.security, o.domain_id);
+  dds::Participant participant(participant_options);
   service::Heartbeat heartbeat(participant, "logger", o.vehicle_id);
   logger::Recorder recorder(participant, ro);
   spdlog::info("recording {} topic(s) to {} (DDS domain {}, {}; chunks of {} bytes)", ro.topics.size(), o.out,
-               o.domain_id, dds::describe_config_choice({o.domain_id, o.dds_config}), o.chunk_size_bytes);
+               o.domain_id, dds::describe_config_choice(participant_options), o.chunk_size_bytes);
   heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, "recording to " + o.out);
 
   const auto started = Clock::now();
@@ -206,6 +210,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
   app.add_option("--dds-config", o.dds_config,
                  "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
+  tf::service::add_security_options(app, o.security, "logger");
   app.add_option("--log-level", o.log_level, "log level: " + tf::core::log_level_names())->capture_default_str();
   app.add_option("--include", o.include, "record only topics whose name matches this regex (default: all)");
   app.add_option("--exclude", o.exclude, "skip topics whose name matches this regex");

@@ -466,7 +466,7 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
 int main(int argc, char** argv) {
   CLI::App app{"trustfly-plant: 6-DoF quadrotor plant service (owns simulation time)", "trustfly-plant"};
   tf::service::CommonOptions common;
-  tf::service::add_common_options(app, common);
+  tf::service::add_common_options(app, common, "plant");
   std::string trace_path;
   app.add_option("--trace", trace_path, "write the exact (hex-float) trace of the run to this file");
   double busy_wait_us = 0.0;

@@ -19,3 +19,5 @@ target_link_libraries(trustfly PRIVATE trustfly::dataset)
 target_sources(trustfly PRIVATE cmd_reproduce.cpp pinn_exec.cpp)
 target_link_libraries(trustfly PRIVATE trustfly::cli)  # main(): parse and run (services/common)
 target_link_libraries(trustfly PRIVATE trustfly::service)  # up: the lockstep streams' QoS for its state reader
+target_sources(trustfly PRIVATE cmd_security.cpp)  # trustfly security init|check (DDS Security material)
+target_link_libraries(trustfly PRIVATE trustfly::security)

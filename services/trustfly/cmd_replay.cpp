@@ -17,6 +17,7 @@
 #include "tf/dds/participant.hpp"
 #include "tf/dds/topic_table.hpp"
 #include "tf/mcap/reader.hpp"
+#include "tf/service/security_options.hpp"
 
 namespace tf::cli {
 namespace {
@@ -27,6 +28,7 @@ struct ReplayOptions {
   PlayerOptions player;
   std::uint32_t domain_id = 0;
   std::string dds_config;
+  service::SecurityOptions security;
   bool json = false;
 };
 
@@ -116,7 +118,9 @@ int replay(const ReplayOptions& o) {
     throw std::invalid_argument("--start-offset " + std::to_string(o.player.start_offset_s) + " s is past the end of " +
                                 o.file + " (" + std::to_string(span_s) + " s of log time)");
 
-  dds::Participant participant({o.domain_id, o.dds_config});
+  dds::ParticipantOptions participant_options{o.domain_id, o.dds_config};
+  participant_options.security = service::security_files(o.security, o.domain_id);
+  dds::Participant participant(participant_options);
   Player player(participant, plan, o.player);
   const auto without_readers = player.wait_for_readers(stop_requested);
   for (const auto& topic : without_readers)
@@ -160,6 +164,7 @@ void register_replay(CLI::App& app, Action& action) {
   cmd->add_option("--domain", o->domain_id, "DDS domain id")->capture_default_str();
   cmd->add_option("--dds-config", o->dds_config,
                   "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
+  service::add_security_options(*cmd, o->security, "replay");
   cmd->add_flag("--json", o->json, "print the summary as one JSON object");
   cmd->callback([&action, o] { action = [o] { return replay(*o); }; });
 }

@@ -10,6 +10,7 @@
 #include "run_monitor.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/endpoint.hpp"
+#include "tf/service/security_options.hpp"
 
 namespace tf::cli {
 namespace {
@@ -18,6 +19,7 @@ struct StatusOptions {
   std::uint32_t domain = 0;
   double wait_s = 1.0;
   std::string dds_config;
+  service::SecurityOptions security;
   bool json = false;
 };
 
@@ -41,7 +43,9 @@ std::string escaped(const std::string& s) {
 }
 
 int run(const StatusOptions& o) {
-  dds::Participant participant({o.domain, o.dds_config});
+  dds::ParticipantOptions participant_options{o.domain, o.dds_config};
+  participant_options.security = service::security_files(o.security, o.domain);
+  dds::Participant participant(participant_options);
   dds::Reader<trustfly_ServiceHeartbeat> reader(participant, dds::topic_spec("heartbeat"));
   // Keyed by (name, pid): a restarted service shows once, with its new pid.
   std::map<std::pair<std::string, std::int32_t>, Row> rows;
@@ -96,6 +100,7 @@ void register_status(CLI::App& app, const GlobalOptions&, Action& action) {
       ->capture_default_str();
   cmd->add_option("--dds-config", options->dds_config,
                   "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
+  service::add_security_options(*cmd, options->security, "tools");
   cmd->add_flag("--json", options->json, "print a JSON list");
   cmd->callback([&action, options] { action = [options] { return run(*options); }; });
 }

@@ -16,6 +16,7 @@
 #include "tf/dds/participant.hpp"
 #include "tf/dds/topic_table.hpp"
 #include "tf/idl/idl_text.hpp"
+#include "tf/service/security_options.hpp"
 
 namespace tf::cli {
 namespace {
@@ -26,6 +27,7 @@ struct TopicsOptions {
   std::uint32_t domain_id = 0;
   double wait_s = 2.0;
   std::string dds_config;
+  service::SecurityOptions security;
 };
 
 std::string participant_label(const dds::Guid& participant, const std::map<dds::Guid, std::string>& names) {
@@ -40,6 +42,7 @@ std::string participant_label(const dds::Guid& participant, const std::map<dds::
 int discover(const TopicsOptions& o) {
   dds::ParticipantOptions options{o.domain_id, o.dds_config};
   options.watch_compatibility = false;  // this command reports mismatches itself
+  options.security = service::security_files(o.security, o.domain_id);
   dds::Participant participant(options);
   dds::BuiltinTopics builtin(participant);
   dds_guid_t own{};
@@ -145,6 +148,7 @@ void register_topics(CLI::App& app, Action& action) {
   cmd->add_option("--dds-config", o->dds_config,
                   "with --discover: Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or "
                   "built-in loopback");
+  service::add_security_options(*cmd, o->security, "tools");
   cmd->callback([&action, o] {
     action = [o] {
       if (o->discover) return discover(*o);

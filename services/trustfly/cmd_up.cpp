@@ -26,6 +26,7 @@
 #include "tf/deploy/manifest_loader.hpp"
 #include "tf/deploy/start_order.hpp"
 #include "tf/scenario/scenario_loader.hpp"
+#include "tf/service/security_options.hpp"
 #include "tf/sim/summary.hpp"
 
 namespace tf::cli {
@@ -44,6 +45,7 @@ struct UpOptions {
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
   bool dry_run = false;
+  std::string security_dir;  // overrides the manifest's `security:`
 };
 
 enum class Outcome { kFinished, kFailed, kStopped };
@@ -134,7 +136,7 @@ class Launcher {
   int run() {
     load();
     if (options_.dry_run) return print_plan();
-    dds::Participant participant({manifest_.domain_id, dds_config()});
+    dds::Participant participant(participant_options());
     RunMonitor monitor(participant, spec_, seed_, manifest_.mode == deploy::RunMode::kLockstep);
     ForeignWriterWatch foreign(participant, manifest_.foreign_roles);
     Supervisor supervisor(options_.log_dir.empty() ? std::nullopt : std::optional<fs::path>(options_.log_dir));
@@ -143,7 +145,7 @@ class Launcher {
     }
     spdlog::info("{}: {} service(s) on DDS domain {} ({}), {} mode, scenario '{}' ({} steps), seed {}",
                  manifest_.source_file, manifest_.services.size(), manifest_.domain_id,
-                 dds::describe_config_choice({manifest_.domain_id, dds_config()}), deploy::to_string(manifest_.mode),
+                 dds::describe_config_choice(participant_options()), deploy::to_string(manifest_.mode),
                  spec_.name, spec_.step_count(), seed_);
 
     if (wait_for_foreign_roles(supervisor, foreign)) supervise(supervisor, monitor);
@@ -160,6 +162,9 @@ class Launcher {
     if (options_.domain) manifest_.domain_id = *options_.domain;
     if (options_.duration_s) manifest_.duration_s = *options_.duration_s;
     if (options_.seed) manifest_.seed = *options_.seed;
+    if (!options_.security_dir.empty())
+      manifest_.security_dir = fs::absolute(options_.security_dir).lexically_normal().string();
+    check_security_files();
     // The launcher loads the scenario too: a bad scenario fails here, before any process
     // starts, and its trajectory is the reference of the metrics.
     spec_ = scenario::load_scenario(manifest_.scenario_path);
@@ -212,6 +217,20 @@ class Launcher {
 
   std::string dds_config() const {
     return manifest_.cyclonedds_config.empty() ? std::string() : "file://" + manifest_.cyclonedds_config;
+  }
+
+  dds::ParticipantOptions participant_options() const {
+    dds::ParticipantOptions p{manifest_.domain_id, dds_config()};
+    p.security = launcher_security_;
+    return p;
+  }
+
+  // A secured set: every identity is checked before anything starts (the plugins' own
+  // error at a service's start is far less clear).
+  void check_security_files() {
+    if (manifest_.security_dir.empty()) return;
+    for (const auto& s : manifest_.services) service::security_files({manifest_.security_dir, s.name}, manifest_.domain_id);
+    launcher_security_ = service::security_files({manifest_.security_dir, "launcher"}, manifest_.domain_id);
   }
 
   int print_plan() const {
@@ -538,6 +557,7 @@ class Launcher {
   std::uint64_t seed_ = 0;
   std::vector<std::size_t> order_;
   std::vector<ChildSpec> children_;
+  dds::SecurityFiles launcher_security_;
   fs::path run_dir_;
   std::vector<Tracked> services_;
   std::optional<std::size_t> plant_;
@@ -562,6 +582,8 @@ void register_up(CLI::App& app, const GlobalOptions&, Action& action) {
   cmd->add_option("--domain", options->domain, "override the manifest's DDS domain");
   cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", options->seed, "override the run seed");
+  cmd->add_option("--security", options->security_dir,
+                  "DDS Security directory (`trustfly security init`) for every service; overrides the manifest's");
   cmd->add_flag("--dry-run", options->dry_run, "check the manifest and print the start plan; start nothing");
   cmd->callback([&action, options] { action = [options] { return Launcher(*options).run(); }; });
 }

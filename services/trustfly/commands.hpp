@@ -33,5 +33,7 @@ void register_analyze(CLI::App& app, Action& action);
 void register_dataset(CLI::App& app, Action& action);
 /// `trustfly reproduce table-3.3` (cmd_reproduce.cpp).
 void register_reproduce(CLI::App& app, Action& action);
+/// `trustfly security init|check` (cmd_security.cpp): DDS Security material.
+void register_security(CLI::App& app, Action& action);
 
 }  // namespace tf::cli

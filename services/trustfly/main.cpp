@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   tf::cli::register_model(app, action);
   tf::cli::register_dataset(app, action);
   tf::cli::register_reproduce(app, action);
+  tf::cli::register_security(app, action);
 
   return tf::service::run_cli(app, argc, argv, action,
                               [&] { tf::core::init_logging("trustfly", global.log_level); });

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <map>
+#include <utility>
 #include <mutex>
 #include <string>
 
@@ -60,21 +61,61 @@ std::string effective_config(const ParticipantOptions& options) {
   return options.unicast_data ? builtin_loopback_unicast_data_config() : builtin_loopback_config();
 }
 
+// The builtin plugins by their default library names (libddsc0debian ships them).
+void set_security_properties(dds_qos_t* qos, const SecurityFiles& f) {
+  const std::pair<const char*, std::string> props[] = {
+      {"dds.sec.auth.library.path", "dds_security_auth"},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.crypto.library.path", "dds_security_crypto"},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+      {"dds.sec.access.library.path", "dds_security_ac"},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+      {"dds.sec.auth.identity_ca", "file:" + f.identity_ca},
+      {"dds.sec.auth.identity_certificate", "file:" + f.identity_certificate},
+      {"dds.sec.auth.private_key", "file:" + f.private_key},
+      {"dds.sec.access.permissions_ca", "file:" + f.permissions_ca},
+      {"dds.sec.access.governance", "file:" + f.governance},
+      {"dds.sec.access.permissions", "file:" + f.permissions},
+  };
+  for (const auto& [name, value] : props) dds_qset_prop(qos, name, value.c_str());
+}
+
 }  // namespace
 
-std::string describe_config_choice(const ParticipantOptions& options) {
+namespace {
+std::string describe_transport(const ParticipantOptions& options) {
   if (!options.config.empty()) return "configuration given by the caller";
   if (env_config_set()) return std::string("CYCLONEDDS_URI=") + std::getenv("CYCLONEDDS_URI");
   return options.unicast_data ? "built-in loopback-only configuration, data by unicast"
                               : "built-in loopback-only configuration";
 }
+}  // namespace
+
+std::string describe_config_choice(const ParticipantOptions& options) {
+  return describe_transport(options) +
+         (options.security.enabled() ? ", DDS Security with " + options.security.identity_certificate : "");
+}
 
 Participant::Participant(const ParticipantOptions& options) : domain_id_(options.domain_id) {
   DomainRegistry::instance().acquire(domain_id_, effective_config(options));
-  const dds_entity_t handle = dds_create_participant(domain_id_, nullptr, nullptr);
+  dds_qos_t* qos = nullptr;
+  if (options.security.enabled()) {
+    qos = dds_create_qos();
+    set_security_properties(qos, options.security);
+  }
+  const dds_entity_t handle = dds_create_participant(domain_id_, qos, nullptr);
+  if (qos != nullptr) dds_delete_qos(qos);
   if (handle < 0) {
     DomainRegistry::instance().release(domain_id_);
-    check(handle, "creating DDS participant on domain " + std::to_string(domain_id_));
+    check(handle, "creating DDS participant on domain " + std::to_string(domain_id_) +
+                      (options.security.enabled()
+                           ? " with DDS Security (certificate " + options.security.identity_certificate +
+                                 "; the plugins' reason is in the log above; `trustfly security check` explains "
+                                 "most)"
+                           : std::string()));
   }
   entity_ = Entity(handle);
   if (options.watch_compatibility) watch_ = std::make_unique<CompatibilityWatch>(handle);

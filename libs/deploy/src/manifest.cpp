@@ -75,6 +75,7 @@ std::vector<std::string> service_arguments(const Manifest& m, const ServiceSpec&
   if (m.duration_s) a.insert(a.end(), {"--duration", exact_number(*m.duration_s)});
   if (m.peer_timeout_s) a.insert(a.end(), {"--peer-timeout", exact_number(*m.peer_timeout_s)});
   if (!m.cyclonedds_config.empty()) a.insert(a.end(), {"--dds-config", "file://" + m.cyclonedds_config});
+  if (!m.security_dir.empty()) a.insert(a.end(), {"--security", m.security_dir, "--identity", s.name});
   for (const auto& c : s.config_files) a.insert(a.end(), {"--" + c.option, c.path});
   a.insert(a.end(), s.args.begin(), s.args.end());
   if (s.executable == kPlantExecutable && records_every_topic(m) && !has_arg(s.args, "--wait-for-recorders"))
@@ -84,7 +85,8 @@ std::vector<std::string> service_arguments(const Manifest& m, const ServiceSpec&
 
 const std::vector<std::string>& launcher_owned_options() {
   static const std::vector<std::string> options{"--scenario", "--domain",       "--mode",      "--seed",
-                                                "--duration", "--peer-timeout", "--dds-config"};
+                                                "--duration", "--peer-timeout", "--dds-config",
+                                                "--security", "--identity"};
   return options;
 }
 

@@ -180,6 +180,13 @@ Manifest parse(const Node& root, const std::string& base_dir, const LoadOptions&
   m.domain_id = static_cast<std::uint32_t>(whole_number(root.child("domain"), 0, 232));
   if (const auto c = root.optional_child("cyclonedds_config"))
     m.cyclonedds_config = existing_file(*c, base_dir, "Cyclone DDS configuration");
+  if (const auto sec = root.optional_child("security")) {
+    // Only resolved here: `trustfly security init --manifest` reads the manifest before
+    // the directory exists; `trustfly up` checks its files before starting anything.
+    const std::string text = sec->as<std::string>();
+    if (text.empty()) sec->fail("expected a directory made by `trustfly security init`");
+    m.security_dir = fs::absolute(fs::path(base_dir) / text).lexically_normal().string();
+  }
   m.mode = root.choice_or("mode", "lockstep", {"lockstep", "realtime"}) == "lockstep" ? RunMode::kLockstep
                                                                                          : RunMode::kRealtime;
   m.scenario_path = existing_file(root.child("scenario"), base_dir, "scenario file");
@@ -230,7 +237,7 @@ Manifest parse(const Node& root, const std::string& base_dir, const LoadOptions&
 }  // namespace
 
 const std::vector<std::string>& manifest_keys() {
-  static const std::vector<std::string> keys{"description",   "domain",         "cyclonedds_config", "mode",
+  static const std::vector<std::string> keys{"description",   "domain",         "cyclonedds_config", "security",   "mode",
                                              "scenario",      "seed",           "duration_s",        "peer_timeout_s",
                                              "services",      "foreign_roles",  "foreign_timeout_s", "stop_timeout_s"};
   return keys;

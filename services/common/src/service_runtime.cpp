@@ -19,7 +19,7 @@ std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
 }  // namespace
 
-void add_common_options(CLI::App& app, CommonOptions& o) {
+void add_common_options(CLI::App& app, CommonOptions& o, const std::string& identity) {
   app.add_option("--scenario", o.scenario_path, "scenario file (configs/scenarios/*.yaml)")->required();
   app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
   app.add_option("--seed", o.seed, "run seed (default: the scenario's)");
@@ -30,6 +30,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--log-level", o.log_level, "log level: " + core::log_level_names())->capture_default_str();
   app.add_option("--dds-config", o.dds_config,
                  "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
+  add_security_options(app, o.security, identity);
 }
 
 sim::ScenarioSpec load_scenario_for(const CommonOptions& o) {
@@ -60,6 +61,7 @@ void install_stop_handlers() {
 dds::ParticipantOptions participant_options(const CommonOptions& options) {
   dds::ParticipantOptions p{options.domain_id, options.dds_config};
   p.unicast_data = options.mode != "realtime";
+  p.security = security_files(options.security, options.domain_id);
   return p;
 }
 

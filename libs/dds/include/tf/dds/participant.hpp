@@ -12,6 +12,20 @@
 
 namespace tf::dds {
 
+/// DDS Security files of one participant (docs/security.md); all absolute paths. With
+/// them set, the participant authenticates with its certificate, is access controlled
+/// by its signed permissions and encrypts as the signed governance says (Cyclone's
+/// builtin plugins, through the dds.sec.* participant QoS properties).
+struct SecurityFiles {
+  std::string identity_ca;
+  std::string identity_certificate;
+  std::string private_key;
+  std::string permissions_ca;
+  std::string governance;   ///< signed governance document (.p7s)
+  std::string permissions;  ///< signed permissions document (.p7s)
+  bool enabled() const { return !identity_certificate.empty(); }
+};
+
 struct ParticipantOptions {
   std::uint32_t domain_id = 0;
   /// Cyclone configuration (an XML fragment or file:// URI). Empty: $CYCLONEDDS_URI if
@@ -23,6 +37,8 @@ struct ParticipantOptions {
   /// With `config` empty and $CYCLONEDDS_URI unset: the built-in configuration with data
   /// by unicast (builtin_loopback_unicast_data_config) instead of builtin_loopback_config.
   bool unicast_data = false;
+  /// Empty: an unsecured participant (the default on loopback).
+  SecurityFiles security = {};
 };
 
 class CompatibilityWatch;

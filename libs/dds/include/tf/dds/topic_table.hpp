@@ -34,7 +34,17 @@ struct TopicSpec {
   /// write use the DDS default, by reception: a reader asking for source order never
   /// matches a writer that cannot offer it (eProsima Fast DDS 2.9 cannot).
   DestinationOrder destination_order;
+  /// Who may write and who may read it under access control (docs/security.md): roles
+  /// separated by spaces, from security_roles(). `trustfly security init` turns these
+  /// into each identity's signed permissions document.
+  std::string_view writer_roles;
+  std::string_view reader_roles;
 };
+
+/// The roles an identity can have: one per service executable (plant, disturbance,
+/// controller, learner, logger), the launcher, replay and viewer tools, operators
+/// (setpoints and ground-effect choices) and `tools` (read-only: status, topics).
+std::span<const std::string_view> security_roles();
 
 /// Every topic, in a stable order.
 std::span<const TopicSpec> topic_table();

@@ -77,6 +77,10 @@ struct Manifest {
   std::string description;
   std::uint32_t domain_id = 0;
   std::string cyclonedds_config;  ///< absolute path of a Cyclone XML file; empty: built-in loopback
+  /// DDS Security directory (`trustfly security init`), absolute; empty: unsecured. Each
+  /// service starts with the identity named like the service, the launcher with
+  /// `launcher` (docs/security.md).
+  std::string security_dir;
   RunMode mode = RunMode::kLockstep;
   std::string scenario_path;      ///< absolute
   std::optional<std::uint64_t> seed;
@@ -98,7 +102,8 @@ struct Manifest {
 
 /// The arguments the launcher passes to a service after its executable path: the common
 /// service options from the manifest's top level (--scenario, --domain, --mode, --seed,
-/// --duration, --peer-timeout, --dds-config), its config files, then its own `args`.
+/// --duration, --peer-timeout, --dds-config, and --security DIR --identity NAME in a
+/// secured set), its config files, then its own `args`.
 /// A plant in a set with a logger that records every topic also gets
 /// `--wait-for-recorders logger` (unless its args name recorders themselves), so the
 /// recording holds the run from state 0.

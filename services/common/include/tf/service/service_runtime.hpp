@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tf/dds/endpoint.hpp"
+#include "tf/service/security_options.hpp"
 #include "tf/sim/scenario.hpp"
 
 namespace tf::service {
@@ -29,10 +30,12 @@ struct CommonOptions {
   /// the wall clock and deadlines guard the streams.
   std::string mode = "lockstep";
   std::string dds_config;                     ///< Cyclone XML/URI; empty: built-in loopback
+  SecurityOptions security;                   ///< --security/--identity; empty: unsecured
 };
 
-/// Adds --scenario, --domain, --seed, --duration, --peer-timeout, --log-level, --dds-config.
-void add_common_options(CLI::App& app, CommonOptions& options);
+/// Adds --scenario, --domain, --seed, --duration, --peer-timeout, --log-level,
+/// --dds-config, --security and --identity (default: `identity`, the service's role).
+void add_common_options(CLI::App& app, CommonOptions& options, const std::string& identity);
 
 /// The service's DDS participant options: lockstep runs use the built-in configuration
 /// with data by unicast (docs/topics.md, lockstep throughput), real-time runs the default.
