@@ -91,6 +91,11 @@ void init_pki(const InitOptions& o) {
   if (o.days < 1 || o.days > 36500)
     throw std::invalid_argument("--days: expected a whole number of days in [1, 36500], got " + std::to_string(o.days));
   if (o.identities.empty()) throw std::invalid_argument("no identities to create");
+  // Cyclone DDS 0.10's governance parser refuses larger ids ("Can not parse governance
+  // file (code 137)").
+  if (o.domain_id > 230)
+    throw std::invalid_argument("DDS domain " + std::to_string(o.domain_id) +
+                                ": the DDS Security governance takes domain ids 0..230");
   std::set<std::string> names;
   for (const auto& id : o.identities) {
     check_identity_name(id.name);

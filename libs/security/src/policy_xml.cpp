@@ -32,10 +32,11 @@ void topic_rule(std::ostringstream& out, const std::string& expression, Protecti
       << "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
       << "          <enable_read_access_control>true</enable_read_access_control>\n"
       << "          <enable_write_access_control>true</enable_write_access_control>\n"
-      // The submessages (heartbeats, acknacks, gaps) are signed so that nobody can
-      // forge the reliability protocol; the payload is protected by data_protection_kind
-      // (encrypting both would encrypt the payload twice).
-      << "          <metadata_protection_kind>SIGN</metadata_protection_kind>\n"
+      // Submessages (heartbeats, acknacks, gaps) are not signed: signing them cost a
+      // sixth of the secured lockstep throughput more (docs/security.md), and the
+      // payload is authenticated by its AES-GCM encryption anyway, so what is left open
+      // is disruption of delivery by an on-path sender of forged packets, not forgery.
+      << "          <metadata_protection_kind>NONE</metadata_protection_kind>\n"
       << "          <data_protection_kind>" << governance_word(data) << "</data_protection_kind>\n"
       << "        </topic_rule>\n";
 }
