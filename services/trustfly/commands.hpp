@@ -35,5 +35,7 @@ void register_dataset(CLI::App& app, Action& action);
 void register_reproduce(CLI::App& app, Action& action);
 /// `trustfly view` (cmd_view.cpp): runs trustfly-viewer, the live view.
 void register_view(CLI::App& app, Action& action);
+/// `trustfly security init|check` (cmd_security.cpp): DDS Security material.
+void register_security(CLI::App& app, Action& action);
 
 }  // namespace tf::cli
