@@ -19,8 +19,10 @@
 
 #include <optional>
 
+#include "learner_adoption.hpp"
 #include "learner_link.hpp"
 #include "snapshot_receiver.hpp"
+#include "wire_limits.hpp"
 #include "tf/bridge/messages.hpp"
 #include "tf/bridge/reference.hpp"
 #include "tf/bridge/snapshot.hpp"
@@ -63,7 +65,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // vs 5,400-5,500); a controller alone on its core is faster on its main thread (3
   // processes: 14,500-15,100 vs 6,600-11,300 steps/s). Not explained; hence the default.
   const bool in_listener = !realtime && lopt.answer_in_listener.value_or(external_learner);
-  dds::Participant participant(service::participant_options(common));
+  dds::Participant participant(controller::participant_options(common, spec, name, seed));
   service::Heartbeat heartbeat(participant, "controller", spec.vehicle_id);
   const auto qos = service::stream_qos(common, spec);
   auto command_qos = qos;
@@ -80,6 +82,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
 
   // The learner's streams, with the QoS its writers use (trustfly-learner).
   std::optional<controller::SnapshotReceiver> snapshots;
+  std::optional<controller::LearnerAdoption> adoption;  // whose snapshots are genuine
   std::optional<dds::Reader<trustfly_ResidualEstimate>> residuals;
   controller::LearnerLink link(realtime ? lopt.silence_steps : 0);
   if (external_learner) {
@@ -91,7 +94,8 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       weights_qos.deadline = std::chrono::nanoseconds(0);
     }
     const auto& lr = learning->compensator().local_readout();
-    snapshots.emplace(participant, weights_qos, std::size_t{lr.feature_count} * lr.output_count);
+    snapshots.emplace(participant, weights_qos, lr.feature_count, lr.output_count);
+    adoption.emplace(participant, spec.vehicle_id);
     // The residual reports tell a synchronous controller what to wait for, and a real-time
     // one whether the learner keeps up (LearnerLink). An asynchronous lockstep controller
     // uses neither (the learner's liveliness is the snapshot writer's), so it does not
@@ -153,6 +157,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       }
       link.on_report(r.step, r.snapshot_version);
     });
+    if (adoption->poll()) snapshots->adopt(adoption->learner());
     snapshots->take_each([&](const esn::SnapshotView& view, const bridge::SnapshotStats&) {
       if (snapshots->writer_of_last_snapshot() != snapshot_writer) {
         if (snapshot_writer != 0) {
@@ -164,6 +169,9 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       link.on_snapshot(view.version);
       const esn::SnapshotVerdict verdict = learning->offer_snapshot(view);
       if (!verdict.accepted()) spdlog::warn("snapshot v{} rejected: {}", view.version, esn::describe(verdict));
+    }, [&](esn::SnapshotDecision refused) {
+      learning->count_refused_snapshot(refused);
+      spdlog::warn("snapshot of the learner refused before decoding: {}", esn::to_string(refused));
     });
   };
   // Synchronous mode: everything the learner published after consuming state k.
@@ -249,6 +257,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     status.loop_latency_p50_s = latency.p50_s;
     status.loop_latency_p99_s = latency.p99_s;
     status.loop_latency_max_s = latency.max_s;
+    controller::add_refusals(status, snapshots ? &*snapshots : nullptr, adoption ? &*adoption : nullptr);
     emit(status_writer, status);
   };
   // The answer to one measured state once its learner input is settled (both paths).
@@ -403,6 +412,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     spdlog::info("answered {} states; {} deadline misses; snapshots: {} applied, {} rejected, {} fallbacks; "
                  "scenario ended",
                  next_step, deadline_misses, ls.snapshots_applied, ls.snapshots_rejected, ls.fallbacks);
+    controller::log_refusals(ls, snapshots ? &*snapshots : nullptr, adoption ? &*adoption : nullptr);
   } else {
     spdlog::info("answered {} states; {} deadline misses; scenario ended", next_step, deadline_misses);
   }

@@ -122,6 +122,10 @@ void for_each_field(trustfly_ControllerStatus& a, trustfly_ControllerStatus& b, 
   TF_FIELD(loop_latency_p50_s);
   TF_FIELD(loop_latency_p99_s);
   TF_FIELD(loop_latency_max_s);
+  TF_FIELD(snapshots_foreign);
+  TF_FIELD(learner_claims_foreign);
+  TF_FIELD(wire_samples_refused);
+  TF_FIELD(last_wire_refusal);
 }
 template <class F>
 void for_each_field(trustfly_ServiceHeartbeat& a, trustfly_ServiceHeartbeat& b, F&& f) {

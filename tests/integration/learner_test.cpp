@@ -349,9 +349,17 @@ TEST(Learner, ControlStepWithSnapshotReceptionAllocatesNothing) {
   const auto params = tf::sim::learning_params_for_run(spec.controllers, {spec.seed, spec.control_period_s, true});
   tf::esn::Learner learner(tf::esn::LearnerConfig{params.reservoir, params.readout, params.model});
   const auto local = learning->compensator().local_readout();
-  tf::controller::SnapshotReceiver receiver(participant, weights_qos, std::size_t{local.feature_count} * 6);
+  tf::controller::SnapshotReceiver receiver(participant, weights_qos, local.feature_count, 6);
+  // This participant plays the learner: its writer is the genuine one.
+  dds_guid_t own{};
+  ASSERT_EQ(dds_get_guid(participant.handle(), &own), DDS_RETCODE_OK);
+  receiver.adopt(tf::dds::Guid::from(own));
   const double* storage = receiver.storage();
   ASSERT_TRUE(writer.wait_for_readers(1, 10s));
+  // A writer's first sight costs one look-up of its participant in the discovery data
+  // (Cyclone allocates it); here, as in the service, that happens when it matches.
+  receiver.take_each([](const tf::esn::SnapshotView&, const tf::bridge::SnapshotStats&) {},
+                     [](tf::esn::SnapshotDecision) {});
   ASSERT_EQ(learner.fingerprint(), local.reservoir_fingerprint);
 
   const tf::dynamics::Mixer mixer(spec.vehicle);
@@ -371,10 +379,12 @@ TEST(Learner, ControlStepWithSnapshotReceptionAllocatesNothing) {
     // The control step: take (into our storage), check, adopt, compensate, command.
     const tf::bridge::ActuatorCommand* command = nullptr;
     const auto counts = tf::testing::heap::count_allocations([&] {
-      receiver.take_each([&](const tf::esn::SnapshotView& v, const tf::bridge::SnapshotStats&) {
-        learning->offer_snapshot(v);
-        ++offered;
-      });
+      receiver.take_each(
+          [&](const tf::esn::SnapshotView& v, const tf::bridge::SnapshotStats&) {
+            learning->offer_snapshot(v);
+            ++offered;
+          },
+          [&](tf::esn::SnapshotDecision refused) { learning->count_refused_snapshot(refused); });
       command = &control.compute(plant.time_s(), x);
     });
     ASSERT_EQ(counts.news + counts.mallocs, 0) << "heap allocations in control step " << k;

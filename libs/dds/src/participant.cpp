@@ -54,19 +54,37 @@ bool env_config_set() {
   return uri != nullptr && uri[0] != '\0';
 }
 
-std::string effective_config(const ParticipantOptions& options) {
+std::string base_config(const ParticipantOptions& options) {
   if (!options.config.empty()) return options.config;
   if (env_config_set()) return {};
   return options.unicast_data ? builtin_loopback_unicast_data_config() : builtin_loopback_config();
 }
 
+// Cyclone reads a comma-separated list of files and XML fragments, later ones refining
+// earlier ones, so the sample bound is one more fragment after the base configuration.
+std::string effective_config(const ParticipantOptions& options) {
+  std::string config = base_config(options);
+  if (options.max_sample_size_bytes == 0) return config;
+  if (config.empty()) config = std::getenv("CYCLONEDDS_URI");
+  return config + ",<CycloneDDS><Domain id=\"any\"><Internal><MaxSampleSize>" +
+         std::to_string(options.max_sample_size_bytes) + " B</MaxSampleSize></Internal></Domain></CycloneDDS>";
+}
+
 }  // namespace
 
 std::string describe_config_choice(const ParticipantOptions& options) {
-  if (!options.config.empty()) return "configuration given by the caller";
-  if (env_config_set()) return std::string("CYCLONEDDS_URI=") + std::getenv("CYCLONEDDS_URI");
-  return options.unicast_data ? "built-in loopback-only configuration, data by unicast"
-                              : "built-in loopback-only configuration";
+  std::string base;
+  if (!options.config.empty()) {
+    base = "configuration given by the caller";
+  } else if (env_config_set()) {
+    base = std::string("CYCLONEDDS_URI=") + std::getenv("CYCLONEDDS_URI");
+  } else {
+    base = options.unicast_data ? "built-in loopback-only configuration, data by unicast"
+                                : "built-in loopback-only configuration";
+  }
+  if (options.max_sample_size_bytes > 0)
+    base += ", samples over " + std::to_string(options.max_sample_size_bytes) + " B dropped on receipt";
+  return base;
 }
 
 Participant::Participant(const ParticipantOptions& options) : domain_id_(options.domain_id) {

@@ -49,7 +49,8 @@ Qos make_qos(const TopicSpec& spec, const QosOverrides& overrides) {
                                                         : DDS_INFINITY);
   // Source timestamps order samples by when the writer produced them; topics written by
   // other vendors' programs keep the default (see TopicSpec::destination_order).
-  dds_qset_destination_order(q, spec.destination_order == DestinationOrder::kBySourceTimestamp
+  const DestinationOrder order = overrides.destination_order.value_or(spec.destination_order);
+  dds_qset_destination_order(q, order == DestinationOrder::kBySourceTimestamp
                                     ? DDS_DESTINATIONORDER_BY_SOURCE_TIMESTAMP
                                     : DDS_DESTINATIONORDER_BY_RECEPTION_TIMESTAMP);
   return qos;

@@ -32,6 +32,10 @@ const char* to_string(SnapshotDecision decision) {
       return "version not newer than the applied one";
     case SnapshotDecision::kStale:
       return "stale";
+    case SnapshotDecision::kOversize:
+      return "weight sequence longer than the local readout";
+    case SnapshotDecision::kMalformed:
+      return "malformed snapshot bytes";
   }
   return "unknown";
 }

@@ -116,14 +116,19 @@ esn::SnapshotVerdict LearningController::offer_snapshot(const esn::SnapshotView&
     ++status_.snapshots_applied;
     if (status_.fallback) ++status_.fresh_snapshots_in_fallback;
   } else {
-    ++status_.snapshots_rejected;
-    status_.fresh_snapshots_in_fallback = 0;  // the re-adoption needs them in a row
-    status_.last_reject = verdict.decision;
-    status_.last_reject_step = next_step_;
+    count_refused_snapshot(verdict.decision);
   }
   status_.applied_version = compensator_.applied_version();
   status_.applied_trained_through_step = compensator_.applied_trained_through_step();
   return verdict;
+}
+
+void LearningController::count_refused_snapshot(esn::SnapshotDecision reason) {
+  ++status_.snapshots_rejected;
+  ++status_.rejected_by_reason[static_cast<std::size_t>(reason)];
+  status_.fresh_snapshots_in_fallback = 0;  // the re-adoption needs them in a row
+  status_.last_reject = reason;
+  status_.last_reject_step = next_step_;
 }
 
 control::DisturbanceCompensation LearningController::clipped(const esn::CompensatorOutput& estimate) {

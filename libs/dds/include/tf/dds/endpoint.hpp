@@ -100,6 +100,13 @@ class Writer : public EndpointBase {
     check(rc, what("writing"));
     return true;
   }
+  /// try_write with an explicit source timestamp (ns since the Unix epoch).
+  bool try_write_ts(const T& sample, std::int64_t source_timestamp_ns) {
+    const dds_return_t rc = dds_write_ts(handle(), &sample, source_timestamp_ns);
+    if (rc == DDS_RETCODE_TIMEOUT) return false;
+    check(rc, what("writing"));
+    return true;
+  }
 
   dds_publication_matched_status_t matched_status() const {
     dds_publication_matched_status_t s{};
@@ -132,9 +139,15 @@ class Writer : public EndpointBase {
 template <class T>
 class Reader : public EndpointBase {
  public:
-  Reader(const Participant& participant, const TopicSpec& spec, const QosOverrides& overrides = {})
+  /// `filter` (optional): a Cyclone topic filter, set on this reader's own topic entity
+  /// before the reader exists (Cyclone's rule); a sample it refuses never enters the
+  /// reader's history. It runs on Cyclone's receive thread; its `arg` must outlive the
+  /// reader.
+  Reader(const Participant& participant, const TopicSpec& spec, const QosOverrides& overrides = {},
+         const dds_topic_filter* filter = nullptr)
       : EndpointBase(participant, spec, TypeTraits<T>::descriptor()) {
     check_topic_type(spec, TypeTraits<T>::scoped_name);
+    if (filter != nullptr) check(dds_set_topic_filter_extended(topic_.handle(), filter), what("setting topic filter"));
     const Qos qos = make_qos(spec, overrides);
     endpoint_ = Entity(check(dds_create_reader(participant.handle(), topic_.handle(), qos.get(), nullptr),
                              what("creating reader")));

@@ -23,6 +23,11 @@ struct ParticipantOptions {
   /// With `config` empty and $CYCLONEDDS_URI unset: the built-in configuration with data
   /// by unicast (builtin_loopback_unicast_data_config) instead of builtin_loopback_config.
   bool unicast_data = false;
+  /// Cyclone's Internal/MaxSampleSize for this domain (0: Cyclone's default, 2 GiB): a
+  /// sample whose serialised size exceeds it is dropped on receipt from the first
+  /// fragment's header, before any reassembly buffer is allocated (and counted by
+  /// tf/dds/wire_refusals.hpp). Applies to every topic and to discovery data.
+  std::uint32_t max_sample_size_bytes = 0;
 };
 
 class CompatibilityWatch;

@@ -38,6 +38,10 @@ struct QosOverrides {
   /// first steps (matching is discovered per side) still receives them from step 0, and
   /// the writer's memory stays bounded however long the run.
   std::optional<std::int32_t> late_joiner_depth;
+  /// Replace the table's destination order. A reader that must not let one writer's
+  /// clock decide what it keeps (a sample stamped in the future would make every later
+  /// sample of the instance "older" and dropped) orders by reception.
+  std::optional<DestinationOrder> destination_order;
   /// How long a reliable write may block when the history is full.
   std::chrono::nanoseconds max_blocking{std::chrono::milliseconds(100)};
 };

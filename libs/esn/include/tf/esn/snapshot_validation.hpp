@@ -11,6 +11,7 @@
 //   5. the version is newer than the last applied one (versions start at 1, so a
 //      version 0 snapshot is never applied);
 //   6. the snapshot is not older than the age limits (steps and seconds).
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -64,7 +65,14 @@ enum class SnapshotDecision : std::uint8_t {
   kNormTooLarge,
   kNotNewer,
   kStale,
+  // Refused by the receiver from the serialised bytes, before decoding (never returned
+  // by validate_snapshot): the weight sequence is longer than the local readout, or the
+  // bytes are not a complete EsnWeightSnapshot (tf/bridge/snapshot_cdr.hpp).
+  kOversize,
+  kMalformed,
 };
+/// How many SnapshotDecision values there are (for per-reason counters).
+inline constexpr std::size_t kSnapshotDecisionCount = 9;
 
 /// Short fixed text for logs and status messages ("accepted", "wrong reservoir
 /// fingerprint", ...). Never allocates.

@@ -33,6 +33,7 @@
 // controller's own output of the previous step is used.
 //
 // update() allocates nothing after construction.
+#include <array>
 #include <cstdint>
 #include <memory>
 
@@ -105,6 +106,8 @@ struct LearningStatus {
   esn::SnapshotDecision last_reject = esn::SnapshotDecision::kAccept;
   std::uint64_t last_reject_step = 0;
   const char* last_reject_reason() const { return esn::to_string(last_reject); }
+  /// Rejections per reason, indexed by esn::SnapshotDecision (kAccept stays 0).
+  std::array<std::uint64_t, esn::kSnapshotDecisionCount> rejected_by_reason{};
   /// The compensation handed to the base controller this step (clipped), and the raw
   /// ESN estimate before clipping.
   control::DisturbanceCompensation compensation;
@@ -158,6 +161,10 @@ class LearningController final : public control::Controller {
   /// and the limits, at the current step; on acceptance its weights are used from the
   /// next update on. Counted like the in-process ones. Allocation-free.
   esn::SnapshotVerdict offer_snapshot(const esn::SnapshotView& snapshot);
+  /// A snapshot of the learner that the service refused before it could be offered (its
+  /// bytes: kOversize, kWrongDimensions, kMalformed): counted as rejected, like an offer
+  /// that failed validation. Allocation-free.
+  void count_refused_snapshot(esn::SnapshotDecision reason);
 
   /// The external learner was restarted: its snapshots count versions from 1 again
   /// (Compensator::accept_new_version_sequence); the usual checks and the re-adoption

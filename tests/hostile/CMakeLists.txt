@@ -1,0 +1,20 @@
+# Hostile participants (programs of ours, our IDL, started by the tests) and the tests
+# that fly beside them.
+idlc_generate(TARGET trustfly_hostile_idl FILES loose_types.idl WARNINGS no-implicit-extensibility)
+add_executable(snapshot_attacker snapshot_attacker.cpp)
+target_link_libraries(snapshot_attacker PRIVATE trustfly::dds trustfly_hostile_idl CLI11::CLI11)
+trustfly_warnings(snapshot_attacker)
+
+if(TARGET trustfly-learner)
+  trustfly_test(NAME hostile_snapshot_test SOURCES hostile_snapshot_test.cpp
+                DEPS trustfly::scenario trustfly::dds trustfly::sim LABELS integration hostile TIMEOUT 300)
+  add_dependencies(hostile_snapshot_test snapshot_attacker trustfly-plant trustfly-disturbance trustfly-controller
+                   trustfly-learner)
+  set_tests_properties(hostile_snapshot_test PROPERTIES RUN_SERIAL TRUE)  # wall-clock paced flights
+endif()
+
+# The controller's receiver and learner adoption against bad samples, in one process.
+trustfly_test(NAME snapshot_receiver_test
+              SOURCES snapshot_receiver_test.cpp ../../services/controller/snapshot_receiver.cpp
+                      ../../services/controller/learner_adoption.cpp
+              DEPS trustfly::dds trustfly::bridge spdlog::spdlog LABELS hostile TIMEOUT 120)
