@@ -63,3 +63,12 @@ TEST(YamlNode, SyntaxErrorsAndMissingFiles) {
                 .find("/nonexistent/x.yaml: cannot open"),
             std::string::npos);
 }
+
+TEST(YamlNode, AKeyThatIsAMappingIsAConfigErrorNotAYamlException) {
+  // Found by config_loader_fuzz: "{a: 1} : x" makes a mapping the key.
+  const Node root = Node::load_string("pulses:\n  - {amplitude_N: 35, mean_s: 3} : 1\n", "s.yaml");
+  const Node pulse = root.child("pulses").elements().front();
+  const std::string e = config_error_of([&] { pulse.expect_keys({"amplitude_N", "mean_s"}); });
+  EXPECT_NE(e.find("s.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("plain key names"), std::string::npos) << e;
+}

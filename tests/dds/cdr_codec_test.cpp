@@ -91,6 +91,10 @@ TEST(CdrCodec, TruncatedBytesAreRefused) {
     std::vector<std::byte> truncated(cdr.begin(), cdr.begin() + static_cast<std::ptrdiff_t>(keep));
     EXPECT_THROW(tfd::decode<trustfly_EsnWeightSnapshot>(truncated), tfd::CdrError) << "kept " << keep;
   }
+  // The header's padding bits claim the only payload bytes (found by wire_decode_fuzz).
+  const std::vector<std::byte> padded_away = {std::byte{0x00}, std::byte{0x01}, std::byte{0x00}, std::byte{0x02},
+                                              std::byte{0x01}, std::byte{0x00}};
+  EXPECT_THROW(tfd::decode<trustfly_EsnWeightSnapshot>(padded_away), tfd::CdrError);
 }
 
 TEST(CdrCodec, UnknownEncapsulationAndOversizedSequenceAreRefused) {

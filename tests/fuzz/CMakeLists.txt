@@ -1,11 +1,20 @@
-# The MCAP reader fuzz target runs as a CTest test (label fuzz): run-fuzz.sh builds it with
-# clang + libFuzzer in its own directory and fuzzes for a bounded time with a fixed seed.
+# The fuzz targets run as CTest tests (label fuzz): run-fuzz.sh builds them with clang +
+# libFuzzer in its own directory and fuzzes one target for a bounded time with a fixed
+# seed. They share that build directory, hence the resource lock.
+# Not registered yet: `run-fuzz.sh --target wire` (decode-and-validate of every received
+# type) stops after ~130,000 inputs with seed 1 on an AddressSanitizer heap-state CHECK
+# raised from uninstrumented code (Cyclone's libddsc decoding a sample); the input does not
+# reproduce it alone. Registered once understood.
 find_program(TRUSTFLY_FUZZ_CLANG NAMES clang++-14 clang++)
 if(TRUSTFLY_FUZZ_CLANG)
-  add_test(NAME mcap_reader_fuzz
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-fuzz.sh --time 60 --seed 1 --jobs 2
-                   --build-dir ${CMAKE_BINARY_DIR}/fuzz)
-  set_tests_properties(mcap_reader_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
+  foreach(pair "mcap_reader_fuzz;mcap" "config_loader_fuzz;config")
+    list(GET pair 0 name)
+    list(GET pair 1 target)
+    add_test(NAME ${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-fuzz.sh --target ${target} --time 60 --seed 1 --jobs 2
+                     --build-dir ${CMAKE_BINARY_DIR}/fuzz)
+    set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 1200 RESOURCE_LOCK trustfly_fuzz_build)
+  endforeach()
 else()
-  message(WARNING "clang++ not found: the MCAP fuzz test (tests/fuzz) is not registered; scripts/install-deps installs clang")
+  message(WARNING "clang++ not found: the fuzz tests (tests/fuzz) are not registered; scripts/install-deps installs clang")
 endif()

@@ -84,6 +84,9 @@ void Node::expect_keys(std::initializer_list<std::string_view> allowed) const {
 void Node::expect_keys(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) fail("expected a mapping, got " + scalar_text(node_));
   for (const auto& entry : node_) {
+    // A key must be a plain name; YAML also allows a mapping or a list as a key.
+    if (!entry.first.IsScalar()) fail("expected plain key names, got a key that is a " +
+                                      std::string(entry.first.IsMap() ? "mapping" : "list"));
     const std::string key = entry.first.as<std::string>();
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     std::string best;

@@ -58,6 +58,9 @@ void decode_cdr(const dds_topic_descriptor_t& descriptor, std::span<const std::b
     throw CdrError("CDR of " + type_name(descriptor) + ": padding larger than the payload");
   const std::size_t payload_bytes = cdr.size() - kHeaderBytes - padding;
   if (payload_bytes > UINT32_MAX) throw CdrError("CDR of " + type_name(descriptor) + ": payload over 4 GiB");
+  // Every trustfly type starts with its 4-byte vehicle_id: an empty payload is truncated
+  // (and the normaliser must not be handed an empty buffer).
+  if (payload_bytes == 0) throw CdrError("CDR of " + type_name(descriptor) + ": empty payload");
 
   // The normaliser byte-swaps in place and checks every length against the buffer, so
   // it works on a private copy; a failure means truncated or inconsistent data.
