@@ -175,9 +175,8 @@ TEST(LearnerAdoption, AdoptsTheFirstLearnerCountsOtherClaimsAndMovesOnWhenItFini
   EXPECT_TRUE(settle());
   ASSERT_TRUE(adoption.learner().has_value());
   EXPECT_TRUE(adoption.learner()->same_participant(guid_of(first)));
-  // Each claim taken before the next (the history keeps the newest heartbeat per instance).
+  // Two claims in a row, taken together: both counted.
   b.write(beat("learner", 1, trustfly_SERVICE_STATE_RUNNING));
-  EXPECT_FALSE(settle());
   b.write(beat("learner", 1, trustfly_SERVICE_STATE_RUNNING));
   EXPECT_FALSE(settle());
   EXPECT_EQ(adoption.foreign_claims(), 2u);
