@@ -130,6 +130,10 @@ void for_each_field(trustfly_ControllerStatus& a, trustfly_ControllerStatus& b, 
   TF_FIELD(reference_failsafe_active);
   TF_FIELD(commands_replaced);
   TF_FIELD(states_rejected);
+  TF_FIELD(snapshots_foreign);
+  TF_FIELD(learner_claims_foreign);
+  TF_FIELD(wire_samples_refused);
+  TF_FIELD(last_wire_refusal);
 }
 template <class F>
 void for_each_field(trustfly_ServiceHeartbeat& a, trustfly_ServiceHeartbeat& b, F&& f) {
