@@ -1,5 +1,5 @@
 # Unit tests per library, then multi-process integration tests (real DDS, real processes).
-foreach(area core math config deploy dynamics disturbance control trajectory esn fnn dds bridge sim scenario integration mcap node foreign report plot)
+foreach(area core math config deploy dynamics sensors estimation disturbance control trajectory esn fnn dds bridge sim scenario integration mcap node foreign report plot)
   add_subdirectory(${area})
 endforeach()
 # Post-hoc analysis: t-SNE (libs/tsne) and `trustfly analyze` (libs/analysis).
