@@ -2,5 +2,5 @@
 # libraries' parameter structs.
 trustfly_library(NAME scenario
   SOURCES src/vehicle_loader.cpp src/trajectory_loader.cpp src/controller_loader.cpp src/scenario_loader.cpp
-          src/disturbance_loader.cpp src/esn_loader.cpp src/fnn_loader.cpp
+          src/disturbance_loader.cpp src/esn_loader.cpp src/fnn_loader.cpp src/sensor_suite_loader.cpp
   DEPS trustfly::sim trustfly::config)

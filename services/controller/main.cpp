@@ -235,7 +235,10 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       failsafe_ref = failsafe.reference(t_wall);
       ref = &failsafe_ref;
     }
-    bridge::ActuatorCommand command = control.compute(sim_time_s, bridge::rigid_body_state(m), ref);
+    const Eigen::Vector3d measured_acceleration_ned_mps2(m.acceleration_ned_mps2[0], m.acceleration_ned_mps2[1],
+                                                        m.acceleration_ned_mps2[2]);
+    bridge::ActuatorCommand command =
+        control.compute(sim_time_s, bridge::rigid_body_state(m), ref, &measured_acceleration_ned_mps2);
     if (failsafe.active()) {
       command.mode = failsafe.phase(t_wall) == control::FailsafePhase::kLevel ? trustfly_CONTROL_MODE_FAILSAFE_LEVEL
                                                                                : trustfly_CONTROL_MODE_FAILSAFE_DESCENT;

@@ -41,7 +41,9 @@ using std::chrono::nanoseconds;
 nanoseconds seconds_ns(double s) { return std::chrono::duration_cast<nanoseconds>(std::chrono::duration<double>(s)); }
 
 esn::StateSample sample_of(const trustfly_VehicleState& m) {
-  return sim::esn_state_sample(m.step, bridge::rigid_body_state(m));
+  const Eigen::Vector3d measured_acceleration_ned_mps2(m.acceleration_ned_mps2[0], m.acceleration_ned_mps2[1],
+                                                      m.acceleration_ned_mps2[2]);
+  return sim::esn_state_sample(m.step, bridge::rigid_body_state(m), measured_acceleration_ned_mps2);
 }
 
 struct LearnerEndpoints {

@@ -41,6 +41,7 @@ struct SimOptions {
   std::optional<double> duration_s;
   unsigned jobs = 0;
   std::string model_path;  ///< --model: the `fnn` controller's model file
+  std::string state_source;  ///< --state-source: truth | measured | estimated
 };
 
 /// Where the MCAP log of one run goes (empty: none).
@@ -84,6 +85,13 @@ int run(const SimOptions& o) {
   sim::ScenarioSpec spec = scenario::load_scenario(o.scenario);
   if (o.duration_s) spec.duration_s = *o.duration_s;
   if (!o.model_path.empty()) spec.controllers.residual_model_path = o.model_path;
+  if (!o.state_source.empty()) {
+    spec.state_source = o.state_source == "truth"      ? sim::StateSource::kTruth
+                        : o.state_source == "measured" ? sim::StateSource::kMeasured
+                                                       : sim::StateSource::kEstimated;
+    if (spec.state_source == sim::StateSource::kEstimated && !spec.sensor_suite)
+      throw std::invalid_argument("--state-source estimated: scenario '" + spec.name + "' has no sensor_suite");
+  }
   const std::uint32_t seeds = o.seeds.value_or(spec.seed_count);
   const std::uint64_t first_seed = o.seed.value_or(spec.seed);
   std::vector<std::string> controllers = o.controllers;
@@ -163,6 +171,9 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--model", options->model_path,
                   "model file of the fnn controller (trustfly model train; default: controllers.fnn.model)");
+  cmd->add_option("--state-source", options->state_source,
+                  "what the controllers fly on, overriding the scenario's state_source (docs/estimation.md)")
+      ->check(CLI::IsMember({"truth", "measured", "estimated"}));
   cmd->add_option("--jobs", options->jobs, "worker threads for independent seeds (default: all cores)");
   cmd->callback([&action, options] { action = [options] { return run(*options); }; });
 }

@@ -108,3 +108,64 @@ TEST(ScenarioLoader, UnknownControllerNameIsRefused) {
   EXPECT_TRUE(spec.controllers.make("adaptive"));
   EXPECT_TRUE(spec.controllers.make("logmap"));
 }
+
+TEST(ScenarioLoader, SensorSuitePresetsAndOverridesLoad) {
+  const auto path = write_scenario("suite.yaml", std::string(kMinimal) +
+                                                     "sensor_suite:\n"
+                                                     "  imu: {preset: icm42688, sample_rate_hz: 500}\n"
+                                                     "  position: {preset: rtk_gnss, latency_s: 0.1,\n"
+                                                     "             dropouts: [{from_s: 1, to_s: 1.5}]}\n"
+                                                     "  barometer: none\n"
+                                                     "  yaw: magnetometer\n"
+                                                     "state_source: estimated\n");
+  const auto spec = tf::scenario::load_scenario(path);
+  ASSERT_TRUE(spec.sensor_suite);
+  EXPECT_EQ(spec.state_source, tf::sim::StateSource::kEstimated);
+  EXPECT_EQ(spec.sensor_suite->imu.sample_rate_hz, 500.0);
+  EXPECT_EQ(spec.sensor_suite->imu.accel_noise_density_mps2_per_sqrt_hz,
+            tf::sensors::icm42688_imu().accel_noise_density_mps2_per_sqrt_hz);
+  EXPECT_TRUE(spec.sensor_suite->has_position);
+  EXPECT_EQ(spec.sensor_suite->position.latency_s, 0.1);
+  EXPECT_EQ(spec.sensor_suite->position.position_noise_std_m, tf::sensors::rtk_gnss_position().position_noise_std_m);
+  ASSERT_EQ(spec.sensor_suite->position.dropouts.size(), 1u);
+  EXPECT_FALSE(spec.sensor_suite->has_barometer);
+  EXPECT_TRUE(spec.sensor_suite->has_yaw);
+}
+
+TEST(ScenarioLoader, SensorSuiteErrorsNameFileLineAndField) {
+  const auto preset = write_scenario("badpreset.yaml", std::string(kMinimal) + "sensor_suite:\n  imu: bmi088\n");
+  const auto e1 = config_error_of([&] { tf::scenario::load_scenario(preset); });
+  EXPECT_NE(e1.find("badpreset.yaml:8"), std::string::npos) << e1;
+  EXPECT_NE(e1.find("got 'bmi088'"), std::string::npos) << e1;
+
+  const auto rate = write_scenario("badrate.yaml", std::string(kMinimal) +
+                                                       "sensor_suite:\n  imu: icm42688\n"
+                                                       "  position: {preset: rtk_gnss, rate_hz: 7}\n");
+  const auto e2 = config_error_of([&] { tf::scenario::load_scenario(rate); });
+  EXPECT_NE(e2.find("badrate.yaml:9"), std::string::npos) << e2;  // the position entry
+  EXPECT_NE(e2.find("position.rate_hz"), std::string::npos) << e2;
+
+  const auto key = write_scenario("badkey.yaml", std::string(kMinimal) +
+                                                     "sensor_suite:\n  imu: {preset: icm42688, gyro_noise: 1}\n");
+  const auto e3 = config_error_of([&] { tf::scenario::load_scenario(key); });
+  EXPECT_NE(e3.find("badkey.yaml:8"), std::string::npos) << e3;
+  EXPECT_NE(e3.find("gyro_noise"), std::string::npos) << e3;
+
+  const auto alone = write_scenario("nosuite.yaml", std::string(kMinimal) + "state_source: estimated\n");
+  const auto e4 = config_error_of([&] { tf::scenario::load_scenario(alone); });
+  EXPECT_NE(e4.find("nosuite.yaml:7"), std::string::npos) << e4;
+  EXPECT_NE(e4.find("needs a sensor_suite"), std::string::npos) << e4;
+
+  const auto period = write_scenario("period.yaml", "name: t\nvehicle: thesis-ch5\nduration_s: 2\n"
+                                                    "control_period_s: 0.0015\n"
+                                                    "trajectory:\n  - {type: hover, position_ned_m: [0, 0, -5]}\n"
+                                                    "sensor_suite: {imu: icm42688}\nstate_source: estimated\n");
+  const auto e5 = config_error_of([&] { tf::scenario::load_scenario(period); });
+  EXPECT_NE(e5.find("period.yaml:8"), std::string::npos) << e5;
+  EXPECT_NE(e5.find("whole number of IMU periods"), std::string::npos) << e5;
+
+  const auto source = write_scenario("source.yaml", std::string(kMinimal) + "state_source: guessed\n");
+  const auto e6 = config_error_of([&] { tf::scenario::load_scenario(source); });
+  EXPECT_NE(e6.find("source.yaml:7"), std::string::npos) << e6;
+  EXPECT_NE(e6.find("truth, measured or estimated"), std::string::npos) << e6;
+}

@@ -14,3 +14,8 @@ trustfly_test(NAME plant_step_alloc_test
   SOURCES plant_step_allocation_test.cpp sim_test_support.cpp
   DEPS trustfly::scenario
   LABELS unit)
+# Flying on the onboard estimator (state_source: estimated): what reaches the
+# controllers, determinism, and the ESN's gain over the nominal law on Table 5.2 A.
+trustfly_test(NAME estimated_flight_test
+  SOURCES sim_test_support.cpp estimated_flight_test.cpp
+  DEPS trustfly::scenario)

@@ -33,7 +33,11 @@ Wrench6 make_label(const NominalModel& model, const StateSample& previous, const
   const Eigen::Vector3d gravity_ned_N(0.0, 0.0, m * model.gravity_mps2);
   const Eigen::Vector3d& w0 = previous.angular_velocity_body_radps;
   Wrench6 label;
-  label.head<3>() = m * (current.velocity_ned_mps - previous.velocity_ned_mps) / ts - gravity_ned_N - f_u_ned_N;
+  if (model.label_source == NominalModel::LabelSource::kSpecificForce) {
+    label.head<3>() = m * current.acceleration_ned_mps2 - gravity_ned_N - f_u_ned_N;
+  } else {
+    label.head<3>() = m * (current.velocity_ned_mps - previous.velocity_ned_mps) / ts - gravity_ned_N - f_u_ned_N;
+  }
   label.tail<3>() = J * (current.angular_velocity_body_radps - w0) / ts + math::hat(w0) * (J * w0) -
                     applied_from_previous.torque_body_Nm;
   return label;

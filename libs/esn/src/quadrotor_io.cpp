@@ -19,7 +19,8 @@ void encode_input(const StateSample& state, Eigen::Ref<Eigen::VectorXd> input) {
 
 bool all_finite(const StateSample& state) {
   return state.position_ned_m.allFinite() && state.velocity_ned_mps.allFinite() &&
-         state.R_ned_from_body.allFinite() && state.angular_velocity_body_radps.allFinite();
+         state.R_ned_from_body.allFinite() && state.angular_velocity_body_radps.allFinite() &&
+         state.acceleration_ned_mps2.allFinite();
 }
 
 bool all_finite(const AppliedWrench& wrench) {

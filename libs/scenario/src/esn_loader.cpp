@@ -72,7 +72,17 @@ sim::LearningControllerParams load_esn(const std::optional<config::Node>& node,
                                        const dynamics::VehicleParams& vehicle, double control_period_s) {
   auto p = sim::LearningControllerParams::for_vehicle(vehicle, control_period_s);
   if (!node) return p;
-  node->expect_keys({"reservoir", "readout", "limits"});
+  node->expect_keys({"reservoir", "readout", "limits", "label_source"});
+  if (const auto n = node->optional_child("label_source")) {
+    const auto name = n->as<std::string>();
+    if (name == "velocity_difference") {
+      p.model.label_source = esn::NominalModel::LabelSource::kVelocityDifference;
+    } else if (name == "specific_force") {
+      p.model.label_source = esn::NominalModel::LabelSource::kSpecificForce;
+    } else {
+      n->fail("expected velocity_difference (thesis 5.5) or specific_force, got '" + name + "'");
+    }
+  }
   if (const auto r = node->optional_child("reservoir")) load_reservoir(*r, p.reservoir);
   if (const auto r = node->optional_child("readout")) load_readout(*r, p.readout);
   if (const auto l = node->optional_child("limits")) {

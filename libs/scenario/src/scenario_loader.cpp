@@ -1,8 +1,10 @@
 #include "tf/scenario/scenario_loader.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "tf/scenario/disturbance_loader.hpp"
+#include "tf/scenario/sensor_suite_loader.hpp"
 
 namespace tf::scenario {
 
@@ -17,7 +19,8 @@ sim::ScenarioSpec load_scenario(const std::string& path) {
   const config::Node root = config::Node::load_file(path);
   root.expect_keys({"name", "description", "vehicle", "vehicle_id", "seed", "seeds", "duration_s", "control_period_s",
                     "physics_step_s", "initial_state", "sensors", "mass_schedule", "disturbances", "ground_effect",
-                    "trajectory", "controllers", "lockstep", "published_results", "report_spans"});
+                    "trajectory", "controllers", "lockstep", "published_results", "report_spans",
+                    "sensor_suite", "state_source", "estimator"});
   sim::ScenarioSpec spec;
   spec.source_file = path;
   spec.name = root.get<std::string>("name");
@@ -38,6 +41,19 @@ sim::ScenarioSpec load_scenario(const std::string& path) {
 
   if (const auto n = root.optional_child("initial_state")) spec.initial_state = load_initial_state(*n);
   if (const auto n = root.optional_child("sensors")) spec.sensors = load_sensors(*n, spec.control_period_s);
+  if (const auto n = root.optional_child("sensor_suite")) spec.sensor_suite = load_sensor_suite(*n);
+  if (const auto n = root.optional_child("state_source")) {
+    spec.state_source = load_state_source(*n);
+    if (spec.state_source == sim::StateSource::kEstimated) {
+      if (!spec.sensor_suite) n->fail("state_source estimated needs a sensor_suite (imu, position, barometer, yaw)");
+      const double ratio = spec.control_period_s * spec.sensor_suite->imu.sample_rate_hz;
+      if (ratio < 0.5 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+        n->fail("control_period_s must be a whole number of IMU periods (imu.sample_rate_hz " +
+                std::to_string(spec.sensor_suite->imu.sample_rate_hz) + ")");
+      }
+    }
+  }
+  if (const auto n = root.optional_child("estimator")) spec.estimator_initial = load_estimator_initial(*n);
   if (const auto n = root.optional_child("mass_schedule")) spec.plant.mass_schedule = load_mass_schedule(*n);
   validated_at(root, [&] { spec.plant.validate(); });
 

@@ -38,7 +38,8 @@ RunResult run_embedded(const ScenarioSpec& spec, const std::string& controller, 
   for (std::uint64_t k = 0; k <= steps; ++k) {
     const double t = plant.time_s();
     const auto& wrench = disturbance.compute(t, plant.truth());
-    const auto& command = control.compute(t, plant.measured());
+    const Eigen::Vector3d measured_acceleration_ned_mps2 = plant.measured_extras().acceleration_ned_mps2;
+    const auto& command = control.compute(t, plant.measured(), nullptr, &measured_acceleration_ned_mps2);
     if (observer != nullptr) observer->on_step(StepView{k, t, k == steps, plant, wrench, control, command});
     StepRecord row = make_step_record(k, t, plant.truth(), plant.measured(), control.reference());
     row.rotor_speed_radps = plant.plant().rotor_speed_radps();

@@ -99,8 +99,15 @@ esn::StateSample esn_state_sample(std::uint64_t step, const dynamics::RigidBodyS
   return s;
 }
 
+esn::StateSample esn_state_sample(std::uint64_t step, const dynamics::RigidBodyState& state,
+                                  const Eigen::Vector3d& measured_acceleration_ned_mps2) {
+  esn::StateSample s = esn_state_sample(step, state);
+  s.acceleration_ned_mps2 = measured_acceleration_ned_mps2;
+  return s;
+}
+
 esn::StateSample LearningController::sample_of(const dynamics::RigidBodyState& state) const {
-  return esn_state_sample(next_step_, state);
+  return esn_state_sample(next_step_, state, measured_acceleration_ned_mps2_);
 }
 
 esn::SnapshotVerdict LearningController::offer_snapshot(const esn::SnapshotView& snapshot) {

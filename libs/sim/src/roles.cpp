@@ -1,5 +1,6 @@
 #include "tf/sim/roles.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "tf/trajectory/hover.hpp"
@@ -8,16 +9,46 @@ namespace tf::sim {
 
 // --- plant ---------------------------------------------------------------------------
 
+namespace {
+
+std::uint64_t imu_ticks_per_control_period(const ScenarioSpec& spec) {
+  const double ratio = spec.control_period_s * spec.sensor_suite->imu.sample_rate_hz;
+  const auto n = std::llround(ratio);
+  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
+    throw std::invalid_argument("scenario '" + spec.name + "': control_period_s " +
+                                std::to_string(spec.control_period_s) + " s is not a whole number of IMU periods (" +
+                                std::to_string(spec.sensor_suite->imu.sample_rate_hz) + " Hz)");
+  }
+  return static_cast<std::uint64_t>(n);
+}
+
+}  // namespace
+
 PlantRole::PlantRole(const ScenarioSpec& spec, std::uint64_t run_seed)
     : control_period_s_(spec.control_period_s),
       nominal_mass_kg_(spec.vehicle.mass_kg),
-      plant_(spec.vehicle, spec.initial_state, spec.plant) {
+      plant_(spec.vehicle, spec.initial_state, spec.plant),
+      state_source_(spec.state_source) {
   if (spec.sensors) sensors_.emplace(*spec.sensors, sensor_seed(run_seed));
+  if (state_source_ == StateSource::kEstimated) {
+    if (!spec.sensor_suite) {
+      throw std::invalid_argument("scenario '" + spec.name + "': state_source estimated needs a sensor_suite");
+    }
+    imu_ticks_per_step_ = imu_ticks_per_control_period(spec);
+    estimator_.emplace(*spec.sensor_suite, spec.vehicle.gravity_mps2, plant_.state(), plant_.specific_force_body_mps2(),
+                       sensor_suite_seed(run_seed), estimator_seed(run_seed), spec.estimator_initial);
+    estimated_mean_acceleration_ned_mps2_ = estimator_->filter().acceleration_ned_mps2();
+  }
   measure();
 }
 
 void PlantRole::measure() {
-  if (sensors_) {
+  if (state_source_ == StateSource::kTruth) {
+    measured_ = plant_.state();
+    measured_specific_force_ = plant_.specific_force_body_mps2();
+  } else if (estimator_) {
+    measured_ = estimator_->estimate();
+  } else if (sensors_) {
     const auto m = sensors_->measure(plant_.state(), plant_.specific_force_body_mps2());
     measured_ = m.state;
     measured_specific_force_ = m.specific_force_body_mps2;
@@ -41,7 +72,8 @@ bridge::VehicleStateExtras PlantRole::truth_extras() const {
 bridge::VehicleStateExtras PlantRole::measured_extras() const {
   bridge::VehicleStateExtras e;
   const auto& g = plant_.vehicle().gravity_mps2;
-  e.acceleration_ned_mps2 = measured_.R_ned_from_body * measured_specific_force_ + Eigen::Vector3d(0, 0, g);
+  e.acceleration_ned_mps2 = estimator_ ? estimated_mean_acceleration_ned_mps2_
+                                       : measured_.R_ned_from_body * measured_specific_force_ + Eigen::Vector3d(0, 0, g);
   e.rotor_speed_radps = plant_.rotor_speed_radps();
   e.mass_kg = nominal_mass_kg_;  // what the vehicle believes, not the scheduled truth
   e.on_ground = plant_.on_ground();
@@ -49,7 +81,19 @@ bridge::VehicleStateExtras PlantRole::measured_extras() const {
 }
 
 void PlantRole::advance(const dynamics::RotorSpeeds& command_radps, const dynamics::DisturbanceInput& disturbance) {
-  plant_.step(control_period_s_, command_radps, disturbance);
+  if (estimator_) {
+    const double imu_period_s = control_period_s_ / static_cast<double>(imu_ticks_per_step_);
+    Eigen::Vector3d acceleration_sum = Eigen::Vector3d::Zero();
+    for (std::uint64_t i = 0; i < imu_ticks_per_step_; ++i) {
+      // The acceleration held over this IMU period comes from the sample at its start.
+      acceleration_sum += estimator_->filter().acceleration_ned_mps2();
+      plant_.step(imu_period_s, command_radps, disturbance);
+      estimator_->tick(plant_.state(), plant_.specific_force_body_mps2());
+    }
+    estimated_mean_acceleration_ned_mps2_ = acceleration_sum / static_cast<double>(imu_ticks_per_step_);
+  } else {
+    plant_.step(control_period_s_, command_radps, disturbance);
+  }
   ++step_;
   measure();
 }
@@ -115,7 +159,8 @@ const control::ControllerStatus* ControllerRole::status() const {
 }
 
 const bridge::ActuatorCommand& ControllerRole::compute(double time_s, const dynamics::RigidBodyState& measured,
-                                                       const trajectory::ReferencePoint* external) {
+                                                       const trajectory::ReferencePoint* external,
+                                                       const Eigen::Vector3d* measured_acceleration_ned_mps2) {
   reference_ = external ? *external : trajectory_->sample(time_s);
   if (!controller_) {
     command_.rotor_speed_cmd_radps = open_loop_radps_;
@@ -125,6 +170,7 @@ const bridge::ActuatorCommand& ControllerRole::compute(double time_s, const dyna
   }
   const double dt_s = last_time_s_ ? time_s - *last_time_s_ : 0.0;
   last_time_s_ = time_s;
+  if (learning_ && measured_acceleration_ned_mps2) learning_->record_measured_acceleration(*measured_acceleration_ned_mps2);
   command_.thrust_torque = controller_->update(measured, reference_, dt_s);
   allocation_ = allocator_.allocate(command_.thrust_torque);
   // The learner labels the next interval with what the rotors were told to produce.

@@ -16,6 +16,20 @@
 // reason. Whatever the true plant does beyond this model (drag, ground effect,
 // discretisation error, mass and inertia error) lands in the label: that is the residual
 // the ESN learns.
+//
+// Specific-force labels (LabelSource::kSpecificForce), an option beside (5.5): the force
+// label takes the mean acceleration over the interval from the accelerometer (bias-
+// corrected by the estimator, rotated to NED, gravity added; StateSample::
+// acceleration_ned_mps2 of the later sample) instead of the velocity difference:
+//
+//   f_a[k-1] = m a_meas[k-1, k] - m g e3 - f_u[k-1]
+//
+// For a noise-free state the two agree: (v[k] - v[k-1]) / T_s is exactly the mean
+// acceleration over the interval. (5.5) is the velocity-difference form, what the
+// thesis's simulation computes from the true state. On a real vehicle the velocity is
+// an estimate whose corrections at each position fix turn into label noise of
+// m dv / T_s; the accelerometer's mean over T_s is measured directly. The torque label
+// stays (5.5b): there is no angular accelerometer.
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -33,6 +47,9 @@ struct NominalModel {
   double gravity_mps2 = 9.81;
   /// T_s, the sample interval (thesis 5.6: 0.02 s).
   double sample_time_s = 0.02;
+  /// Which force label (the file comment); (5.5) by default.
+  enum class LabelSource : std::uint8_t { kVelocityDifference, kSpecificForce };
+  LabelSource label_source = LabelSource::kVelocityDifference;
 
   /// Throws std::invalid_argument("<field>: expected <range>, got <value>").
   void validate() const;

@@ -18,6 +18,10 @@ struct StateSample {
   Eigen::Vector3d velocity_ned_mps = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_ned_from_body = Eigen::Matrix3d::Identity();
   Eigen::Vector3d angular_velocity_body_radps = Eigen::Vector3d::Zero();
+  /// Mean measured acceleration (NED, gravity included, m/s^2) over the interval that
+  /// ends at this sample: what the specific-force labels use (label_maker.hpp). Zero
+  /// where nothing measures it; the velocity-difference labels ignore it.
+  Eigen::Vector3d acceleration_ned_mps2 = Eigen::Vector3d::Zero();
 };
 
 /// Collective thrust (magnitude >= 0 along body -z, docs/conventions.md) and body

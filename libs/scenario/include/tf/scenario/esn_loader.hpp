@@ -11,6 +11,7 @@
 //                 form: auto | primal | dual, primal_refresh_period, condition_iterations}
 //     limits:    {max_weight_norm, max_staleness_steps, readopt_after_snapshots,
 //                 force_envelope_N: x | [x, y, z], torque_envelope_Nm: x | [x, y, z]}
+//     label_source: velocity_difference | specific_force   # (5.5) by default; label_maker.hpp
 //
 // The reservoir seed is not configurable: each run draws it from its run seed
 // (sim::learner_seed), so `--seeds N` flies N different reservoirs.

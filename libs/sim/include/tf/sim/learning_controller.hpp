@@ -50,6 +50,11 @@ namespace tf::sim {
 /// from this by esn::encode_input). One conversion for the controller, the learner
 /// service and the log tools, so they drive the reservoir with the same numbers.
 esn::StateSample esn_state_sample(std::uint64_t step, const dynamics::RigidBodyState& state);
+/// The same with the mean measured acceleration over the interval ending at `step`
+/// (VehicleState.acceleration_ned_mps2 of the measured stream), for the specific-force
+/// labels.
+esn::StateSample esn_state_sample(std::uint64_t step, const dynamics::RigidBodyState& state,
+                                  const Eigen::Vector3d& measured_acceleration_ned_mps2);
 
 /// Everything of the learning controller except the base law. The reservoir seed is
 /// the run's (learner_seed(run_seed)), set by the controller factory.
@@ -153,6 +158,11 @@ class LearningController final : public control::Controller {
   /// The wrench actually commanded after allocation at the last update: it acts over
   /// the interval until the next update and enters that update's label.
   void record_applied(const dynamics::ThrustTorque& applied);
+  /// The measured acceleration that comes with the next update()'s state (see
+  /// esn_state_sample); zero unless reported.
+  void record_measured_acceleration(const Eigen::Vector3d& acceleration_ned_mps2) {
+    measured_acceleration_ned_mps2_ = acceleration_ned_mps2;
+  }
 
   /// Validates a snapshot from an external learner against the compensator's reservoir
   /// and the limits, at the current step; on acceptance its weights are used from the
@@ -196,6 +206,7 @@ class LearningController final : public control::Controller {
   control::DisturbanceCompensation external_;
   /// Wrench held since the last update (reported or, failing that, the base output).
   esn::AppliedWrench applied_;
+  Eigen::Vector3d measured_acceleration_ned_mps2_ = Eigen::Vector3d::Zero();
   std::uint64_t next_step_ = 0;
   bool learner_alive_ = true;
   LearningStatus status_;

@@ -7,6 +7,11 @@
 //     DisturbanceRole  wrench_k      = f(t_k, truth_k), then advances its filters by Ts
 //     ControllerRole   command_k     = g(t_k, measured_k, reference(t_k))
 //     PlantRole        integrates [t_k, t_k + Ts] with command_k and wrench_k
+//
+// "measured" is what the controllers fly on (ScenarioSpec::state_source): the truth, the
+// `sensors` model's output, or the onboard estimator's estimate. With the estimator the
+// plant integrates Ts in IMU periods and feeds the sensors and the filter after each,
+// as a flight computer beside the vehicle would.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -18,6 +23,7 @@
 #include "tf/disturbance/disturbance_set.hpp"
 #include "tf/dynamics/plant.hpp"
 #include "tf/dynamics/sensors.hpp"
+#include "tf/estimation/onboard_estimator.hpp"
 #include "tf/sim/learning_controller.hpp"
 #include "tf/sim/residual_model_controller.hpp"
 #include "tf/sim/scenario.hpp"
@@ -33,8 +39,13 @@ class PlantRole {
   const dynamics::RigidBodyState& truth() const { return plant_.state(); }
   const dynamics::RigidBodyState& measured() const { return measured_; }
   bridge::VehicleStateExtras truth_extras() const;
+  /// With the estimator, acceleration_ned_mps2 is the mean of its bias-corrected
+  /// accelerometer (rotated to NED, plus gravity) over the last control period: what the
+  /// specific-force labels of the learner use.
   bridge::VehicleStateExtras measured_extras() const;
   const dynamics::Plant& plant() const { return plant_; }
+  /// The onboard estimator (`state_source: estimated`), or nullptr.
+  const estimation::OnboardEstimator* estimator() const { return estimator_ ? &*estimator_ : nullptr; }
 
   /// Integrates one control period with the command and the disturbance of this step.
   void advance(const dynamics::RotorSpeeds& command_radps, const dynamics::DisturbanceInput& disturbance);
@@ -44,7 +55,12 @@ class PlantRole {
   double control_period_s_;
   double nominal_mass_kg_;
   dynamics::Plant plant_;
+  StateSource state_source_;
   std::optional<dynamics::SensorModel> sensors_;
+  std::optional<estimation::OnboardEstimator> estimator_;
+  std::uint64_t imu_ticks_per_step_ = 0;
+  /// Mean of the estimator's acceleration over the last control period (NED, m/s^2).
+  Eigen::Vector3d estimated_mean_acceleration_ned_mps2_ = Eigen::Vector3d::Zero();
   dynamics::RigidBodyState measured_;
   Eigen::Vector3d measured_specific_force_ = Eigen::Vector3d::Zero();
   std::uint64_t step_ = 0;
@@ -92,9 +108,12 @@ class ControllerRole {
       : ControllerRole(spec, controller_name, spec.seed) {}
 
   /// The command for step k from the measured state at t_k. `external` replaces the
-  /// scenario trajectory when present (offboard reference).
+  /// scenario trajectory when present (offboard reference). measured_acceleration_ned_mps2:
+  /// the measured stream's acceleration (PlantRole::measured_extras), for a learner with
+  /// specific-force labels.
   const bridge::ActuatorCommand& compute(double time_s, const dynamics::RigidBodyState& measured,
-                                         const trajectory::ReferencePoint* external = nullptr);
+                                         const trajectory::ReferencePoint* external = nullptr,
+                                         const Eigen::Vector3d* measured_acceleration_ned_mps2 = nullptr);
 
   const trajectory::ReferencePoint& reference() const { return reference_; }
   const control::ControllerStatus* status() const;

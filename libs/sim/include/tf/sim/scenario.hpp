@@ -17,6 +17,8 @@
 #include "tf/dynamics/plant.hpp"
 #include "tf/dynamics/sensors.hpp"
 #include "tf/dynamics/vehicle_params.hpp"
+#include "tf/estimation/onboard_estimator.hpp"
+#include "tf/sensors/sensor_params.hpp"
 #include "tf/sim/learning_controller.hpp"
 #include "tf/trajectory/trajectory.hpp"
 
@@ -92,6 +94,13 @@ struct ReportSpan {
   std::string label;
 };
 
+/// What the controllers and the learner fly on (scenario key `state_source`).
+enum class StateSource {
+  kMeasured,   ///< the `sensors` model's output (the truth when `sensors: none`)
+  kTruth,      ///< the true state, whatever sensors are modelled
+  kEstimated,  ///< the error-state Kalman filter fed by `sensor_suite` (libs/estimation)
+};
+
 struct ScenarioSpec {
   std::string name;
   std::string source_file;  ///< where it came from (for messages and logs)
@@ -108,6 +117,12 @@ struct ScenarioSpec {
   dynamics::RigidBodyState initial_state;
   /// Unset: the controller sees the true state.
   std::optional<dynamics::SensorParams> sensors;
+  /// The IMU, position source, barometer and yaw source of `state_source: estimated`.
+  std::optional<sensors::SensorSuiteParams> sensor_suite;
+  StateSource state_source = StateSource::kMeasured;
+  /// The estimator's initial uncertainty (key `estimator`); its initial error is drawn
+  /// from it.
+  estimation::InitialUncertainty estimator_initial;
 
   disturbance::GroundEffectParams ground_effect;
   std::vector<GroundEffectSwitch> ground_effect_switches;
@@ -132,5 +147,8 @@ struct ScenarioSpec {
 std::uint64_t sensor_seed(std::uint64_t run_seed);
 std::uint64_t disturbance_seed(std::uint64_t run_seed);
 std::uint64_t learner_seed(std::uint64_t run_seed);
+/// The sensor suite's noise and biases, and the estimator's initial error.
+std::uint64_t sensor_suite_seed(std::uint64_t run_seed);
+std::uint64_t estimator_seed(std::uint64_t run_seed);
 
 }  // namespace tf::sim
