@@ -4,8 +4,10 @@
 //                         the aiding of that tick; RTK fixes arrive 50 ms late and are
 //                         fused by going back and re-propagating, so the mean includes
 //                         that replay
-// The counter control_budget_share is the mean tick cost times the IMU ticks per control
-// period, over the control period (arg: period in ms; 1 kHz IMU).
+// The counter cpu_share is the mean tick cost times the IMU rate: the fraction of one core
+// the estimator takes, which is also its share of every control period (a period of T_s
+// holds T_s f_imu ticks), whatever T_s. Google Benchmark prints an inverted rate in its
+// time format: "5.9ms" reads 0.0059, i.e. 0.59 %.
 // Run: bench_estimation --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -57,7 +59,6 @@ void BM_EskfPropagate(benchmark::State& state) {
 BENCHMARK(BM_EskfPropagate);
 
 void BM_OnboardTick(benchmark::State& state) {
-  const double control_period_s = static_cast<double>(state.range(0)) * 1e-3;
   const auto p = suite();
   Eigen::Vector3d f;
   const auto x0 = truth_at(0.0, f);
@@ -70,13 +71,12 @@ void BM_OnboardTick(benchmark::State& state) {
     benchmark::DoNotOptimize(est.filter().state());
   }
   state.SetItemsProcessed(state.iterations());
-  const double ticks_per_period = control_period_s * p.imu.sample_rate_hz;
-  // Rate + invert gives elapsed / value = (seconds per tick) * ticks per period / period.
-  state.counters["control_budget_share"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * ticks_per_period / control_period_s,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Rate + invert gives time / value = (seconds per tick) * f_imu.
+  state.counters["cpu_share"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) / p.imu.sample_rate_hz,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_OnboardTick)->Arg(2)->Arg(5)->Arg(20)->ArgName("control_period_ms");
+BENCHMARK(BM_OnboardTick);
 
 }  // namespace
 
