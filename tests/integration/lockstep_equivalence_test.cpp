@@ -34,7 +34,8 @@ std::vector<std::string> service(const std::string& name, const std::string& cor
           "--domain", std::to_string(domain), "--duration", duration, "--log-level", "warn"};
 }
 
-void expect_distributed_equals_embedded(const std::string& scenario_rel, double duration_s, std::uint32_t offset) {
+void expect_distributed_equals_embedded(const std::string& scenario_rel, double duration_s, std::uint32_t offset,
+                                        const std::string& controller_name = "") {
   const std::string scenario = source(scenario_rel);
   const auto domain = tf::testing::test_domain_id(offset);
   const std::string trace = (std::filesystem::temp_directory_path() /
@@ -43,7 +44,12 @@ void expect_distributed_equals_embedded(const std::string& scenario_rel, double 
   const std::string duration = std::to_string(duration_s);
   auto plant_args = service("plant", "0", scenario, domain, duration);
   plant_args.insert(plant_args.end(), {"--trace", trace});
-  ChildProcess controller(service("controller", "1", scenario, domain, duration));
+  auto controller_args = service("controller", "1", scenario, domain, duration);
+  // A named (learning) controller trains in process, as the embedded runner does.
+  if (!controller_name.empty()) {
+    controller_args.insert(controller_args.end(), {"--controller", controller_name, "--learner", "embedded"});
+  }
+  ChildProcess controller(controller_args);
   ChildProcess disturbance(service("disturbance", "0", scenario, domain, duration));
   ChildProcess plant(plant_args);
   ASSERT_EQ(plant.wait(120s), 0);
@@ -52,7 +58,8 @@ void expect_distributed_equals_embedded(const std::string& scenario_rel, double 
 
   auto spec = tf::scenario::load_scenario(scenario);
   spec.duration_s = duration_s;
-  const auto embedded = tf::sim::run_embedded(spec, spec.controllers.default_controller, spec.seed);
+  const auto embedded = tf::sim::run_embedded(
+      spec, controller_name.empty() ? spec.controllers.default_controller : controller_name, spec.seed);
   ASSERT_NO_FATAL_FAILURE(tf::testing::expect_trace_equals_embedded(trace, embedded.rows, spec.step_count()));
 }
 
@@ -65,6 +72,12 @@ TEST(LockstepEquivalence, ThesisScenarioAOverDdsMatchesEmbeddedBitForBit) {
 TEST(LockstepEquivalence, TurbulenceGroundEffectAndLandingMatchBitForBit) {
   // Dryden filters (stateful, seeded), Conyers ground effect, take-off from the ground.
   expect_distributed_equals_embedded("configs/scenarios/hover.yaml", 3.0, 12);
+}
+
+TEST(LockstepEquivalence, EstimatorAndSpecificForceLabelsMatchBitForBit) {
+  // The plant service runs the sensors and the filter; the ESN's specific-force labels
+  // take the estimator's mean acceleration from the measured VehicleState.
+  expect_distributed_equals_embedded("configs/scenarios/thesis-5.6.3-sensors.yaml", 3.0, 14, "esn");
 }
 
 TEST(LockstepPeers, MissingControllerEndsTheRunNamingTheTopic) {
