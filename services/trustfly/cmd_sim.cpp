@@ -42,6 +42,7 @@ struct SimOptions {
   unsigned jobs = 0;
   std::string model_path;  ///< --model: the `fnn` controller's model file
   std::string state_source;  ///< --state-source: truth | measured | estimated
+  std::string readout_model_path;  ///< --readout-model: the `esn-offline` controller's frozen readout
 };
 
 /// Where the MCAP log of one run goes (empty: none).
@@ -92,6 +93,7 @@ int run(const SimOptions& o) {
     if (spec.state_source == sim::StateSource::kEstimated && !spec.sensor_suite)
       throw std::invalid_argument("--state-source estimated: scenario '" + spec.name + "' has no sensor_suite");
   }
+  if (!o.readout_model_path.empty()) spec.controllers.offline_readout_path = o.readout_model_path;
   const std::uint32_t seeds = o.seeds.value_or(spec.seed_count);
   const std::uint64_t first_seed = o.seed.value_or(spec.seed);
   std::vector<std::string> controllers = o.controllers;
@@ -138,12 +140,11 @@ int run(const SimOptions& o) {
       spdlog::info("wrote {} CSV file(s) and MCAP log(s) to {}", results.size(), o.out_dir);
     }
   }
-  std::string text = o.json ? format_json(summaries) : format_table(spec, summaries);
+  const std::string json = format_json(spec, summaries, spans);
   const std::string span_text = spans.empty() ? "" : sim::format_span_table(spec.report_spans, spans);
-  if (!o.json) text += span_text;
-  std::fputs(text.c_str(), stdout);
+  std::fputs((o.json ? json : format_table(spec, summaries) + span_text).c_str(), stdout);
   if (!o.out_dir.empty()) {
-    std::ofstream(std::filesystem::path(o.out_dir) / "summary.json") << format_json(summaries);
+    std::ofstream(std::filesystem::path(o.out_dir) / "summary.json") << json;
     std::ofstream(std::filesystem::path(o.out_dir) / "summary.txt") << format_table(spec, summaries) << span_text;
   }
   for (const auto& s : summaries)
@@ -158,12 +159,12 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
   auto* cmd = app.add_subcommand("sim", "fly a scenario in one process (no DDS) and print tracking metrics");
   cmd->add_option("scenario", options->scenario, "scenario file (configs/scenarios/*.yaml)")->required();
   cmd->add_option("--controller", options->controllers,
-                  "controller(s) to fly, comma separated: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn "
+                  "controller(s) to fly, comma separated: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn, esn-offline "
                   "(default: the scenario's)")
       ->delimiter(',');
   cmd->add_option("--seeds", options->seeds, "number of seeds (default: the scenario's 'seeds')");
   cmd->add_option("--seed", options->seed, "first seed (default: the scenario's 'seed')");
-  cmd->add_flag("--json", options->json, "print a JSON list, one object per controller");
+  cmd->add_flag("--json", options->json, "print a JSON list, one object per controller (with its report_spans MAE and published results)");
   cmd->add_option("--out", options->out_dir, "write per-run CSV time series, MCAP logs (run.mcap for one run) and the summary to this directory");
   cmd->add_option("--trace", options->trace_path,
                   "write the exact (hex-float) trace of the run, as trustfly-plant --trace does (one controller, one seed)");
@@ -174,6 +175,9 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
   cmd->add_option("--state-source", options->state_source,
                   "what the controllers fly on, overriding the scenario's state_source (docs/estimation.md)")
       ->check(CLI::IsMember({"truth", "measured", "estimated"}));
+  cmd->add_option("--readout-model", options->readout_model_path,
+                  "frozen readout of the esn-offline controller (trustfly model train --kind esn-offline; default: "
+                  "controllers.esn_offline.model)");
   cmd->add_option("--jobs", options->jobs, "worker threads for independent seeds (default: all cores)");
   cmd->callback([&action, options] { action = [options] { return run(*options); }; });
 }

@@ -7,6 +7,8 @@
 
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_support.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/topic_table.hpp"
@@ -152,9 +154,17 @@ TEST(SimOut, TheLogHoldsTheRunAsTheCsvRecordsIt) {
   EXPECT_EQ(info.exit_code, 0) << info.output;
   EXPECT_NE(info.output.find("trustfly/learner/residual"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("metadata:  trustfly_run"), std::string::npos) << info.output;
-  const auto info_json = run_command(trustfly() + " log info --json " + file.string());
+  // --json parses, even for a file whose name holds quotes and control characters.
+  std::string odd_name = "run \"odd\" \\ name";
+  for (char c = 1; c < 0x20; ++c) odd_name += c;
+  const auto odd_file = dir / (odd_name + ".mcap");
+  std::filesystem::copy_file(file, odd_file);
+  const auto info_json = run_shell(trustfly() + " log info --json '" + odd_file.string() + "'");
   EXPECT_EQ(info_json.exit_code, 0) << info_json.output;
-  EXPECT_NE(info_json.output.find("\"metadata\": [\"trustfly_run\"]"), std::string::npos) << info_json.output;
+  const auto info_parsed = nlohmann::json::parse(info_json.output);
+  EXPECT_EQ(info_parsed.at("file").get<std::string>(), odd_file.string());
+  EXPECT_EQ(info_parsed.at("metadata"), nlohmann::json::array({"trustfly_run"}));
+  EXPECT_EQ(info_parsed.at("messages").get<std::uint64_t>(), report.message_count);
   std::filesystem::remove_all(dir);
 }
 
@@ -201,13 +211,21 @@ TEST(SimOut, BadRunMetadataIsRefusedNamingTheFileAndKey) {
   auto metadata = tf::service::to_metadata(run);
   const auto back = tf::service::run_description(metadata, "f.mcap");
   EXPECT_EQ(back.vehicle_ref, run.vehicle_ref);
-  const auto dir = tf::testing::test_dir("meta");
+  // A vehicle path leading out of the scratch tree is written inside it, never where it points.
+  const auto top = tf::testing::test_dir("meta");
+  const auto dir = top / "a" / "b" / "c";  // the vehicle path leads to top/outside.yaml
+  std::filesystem::create_directories(dir);
+  const auto outside = (dir / "configs" / "scenarios" / run.vehicle_ref).lexically_normal();
+  ASSERT_FALSE(std::filesystem::exists(outside)) << outside;
   try {
     tf::service::rebuild_scenario(run, dir, "f.mcap");
-    FAIL() << "a vehicle path outside the scratch tree was accepted";
+    FAIL() << "a scenario without its required keys was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("f.mcap: the recorded vehicle"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("f.mcap: the recorded scenario does not load"), std::string::npos)
+        << e.what();
   }
+  EXPECT_FALSE(std::filesystem::exists(outside)) << outside;
+  EXPECT_TRUE(std::filesystem::exists(dir / "recorded-vehicle.yaml"));
   metadata.erase("seed");
   try {
     tf::service::run_description(metadata, "f.mcap");
@@ -221,7 +239,7 @@ TEST(SimOut, BadRunMetadataIsRefusedNamingTheFileAndKey) {
   metadata["seed"] = "3";
   metadata["duration_s"] = "2 s";
   EXPECT_THROW(tf::service::run_description(metadata, "f.mcap"), std::runtime_error);
-  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(top);
 }
 
 }  // namespace

@@ -19,3 +19,8 @@ trustfly_test(NAME plant_step_alloc_test
 trustfly_test(NAME estimated_flight_test
   SOURCES sim_test_support.cpp estimated_flight_test.cpp
   DEPS trustfly::scenario)
+# The JSON form of the summary (trustfly sim / report / up --json).
+trustfly_test(NAME summary_json_test
+  SOURCES summary_json_test.cpp
+  DEPS trustfly::sim
+  LABELS unit)
