@@ -2,6 +2,7 @@
 // commands within the rotor limits (the last valid one, hover before the first,
 // otherwise), counted; and the plant refuses commands and disturbances it cannot use.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <limits>
