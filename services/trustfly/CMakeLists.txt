@@ -16,7 +16,7 @@ target_sources(trustfly PRIVATE cmd_dataset.cpp dataset_log.cpp)  # trustfly dat
 target_link_libraries(trustfly PRIVATE trustfly::dataset)
 # trustfly model train --kind dnn|pinn, trustfly reproduce table-3.3 (Ch. 3): exec
 # trustfly-pinn (services/pinn), so trustfly does not link libtorch
-target_sources(trustfly PRIVATE cmd_reproduce.cpp pinn_exec.cpp)
+target_sources(trustfly PRIVATE cmd_reproduce.cpp pinn_exec.cpp exec_program.cpp)
 target_link_libraries(trustfly PRIVATE trustfly::cli)  # main(): parse and run (services/common)
 target_link_libraries(trustfly PRIVATE trustfly::service)  # up: the lockstep streams' QoS for its state reader
 target_sources(trustfly PRIVATE cmd_view.cpp)  # trustfly view: execs trustfly-viewer (services/viewer)

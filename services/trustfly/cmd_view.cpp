@@ -1,12 +1,10 @@
 // `trustfly view --domain N [viewer options]`: a live view of a set that is already
 // running. Runs trustfly-viewer (services/viewer) in this process's place, so the two are
 // one program with one set of options (`trustfly view --help` lists them).
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
+#include <cstdio>
 
 #include "commands.hpp"
+#include "exec_program.hpp"
 #include "tf/deploy/executables.hpp"
 
 namespace tf::cli {
@@ -21,29 +19,16 @@ void register_view(CLI::App& app, Action& action) {
   cmd->callback([cmd, &action] {
     const std::vector<std::string> args = cmd->remaining();
     action = [args] {
-      std::error_code ec;
-      const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-      if (ec) {
-        std::fprintf(stderr, "trustfly: error: cannot find the trustfly executable (/proc/self/exe): %s\n",
-                     ec.message().c_str());
-        return 127;
-      }
+      const auto self = self_executable();
+      if (!self) return 127;
       std::filesystem::path viewer;
       try {
-        viewer = deploy::find_executable(deploy::kViewerExecutable, self);
+        viewer = deploy::find_executable(deploy::kViewerExecutable, *self);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "trustfly: error: %s\n", e.what());
         return 127;
       }
-      std::vector<std::string> storage{viewer.string()};
-      storage.insert(storage.end(), args.begin(), args.end());
-      std::vector<char*> argv;
-      for (auto& s : storage) argv.push_back(s.data());
-      argv.push_back(nullptr);
-      std::fflush(nullptr);
-      ::execv(argv[0], argv.data());
-      std::fprintf(stderr, "trustfly: error: cannot run %s: %s\n", argv[0], std::strerror(errno));
-      return 127;
+      return exec_program(viewer, args);
     };
   });
 }

@@ -2,9 +2,9 @@
 
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
+
+#include "exec_program.hpp"
 
 namespace tf::cli {
 
@@ -15,26 +15,13 @@ std::vector<std::filesystem::path> pinn_executable_candidates(const std::filesys
 }
 
 int exec_pinn(const std::vector<std::string>& args) {
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) {
-    std::fprintf(stderr, "trustfly: error: cannot find the trustfly executable (/proc/self/exe): %s\n",
-                 ec.message().c_str());
-    return 127;
-  }
+  const auto self = self_executable();
+  if (!self) return 127;
   std::string tried;
-  for (const auto& candidate : pinn_executable_candidates(self)) {
+  for (const auto& candidate : pinn_executable_candidates(*self)) {
     tried += "\n  " + candidate.lexically_normal().string();
     if (::access(candidate.c_str(), X_OK) != 0) continue;
-    std::vector<std::string> storage{candidate.string()};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& s : storage) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    std::fflush(nullptr);
-    ::execv(argv[0], argv.data());
-    std::fprintf(stderr, "trustfly: error: cannot run %s: %s\n", argv[0], std::strerror(errno));
-    return 127;
+    return exec_program(candidate, args);
   }
   std::fprintf(stderr,
                "trustfly: error: this command runs in trustfly-pinn (the executable that links libtorch), which was "

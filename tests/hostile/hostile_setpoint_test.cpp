@@ -15,6 +15,7 @@
 //            (level, then descent), never a non-finite command, the vehicle does not
 //            crash, and every NaN sample is counted.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -113,8 +114,10 @@ Flight fly(const std::string& tag, const std::string& attacks, std::uint32_t dom
     run.sent[std::stoul((*it)[1])] = std::stoull((*it)[2]);
   std::smatch m;
   if (std::regex_search(run.attacker_out, m, std::regex(R"(sent valid ([0-9]+))"))) run.sent_valid = std::stoull(m[1]);
-  if (std::regex_search(run.up_out, m, std::regex(R"("mae_m": \[([-0-9.e]+), ([-0-9.e]+), ([-0-9.e]+)\])"))) {
-    const double x = std::stod(m[1]), y = std::stod(m[2]), z = std::stod(m[3]);
+  const auto up = nlohmann::json::parse(run.up_out, nullptr, /*allow_exceptions=*/false);
+  if (up.is_object() && up.contains("summary") && !up["summary"].empty()) {
+    const auto& mae = up["summary"][0]["mae_m"];
+    const double x = mae[0].get<double>(), y = mae[1].get<double>(), z = mae[2].get<double>();
     run.mae_norm_m = std::sqrt(x * x + y * y + z * z);
   }
   fs::remove_all(dir);
@@ -125,10 +128,13 @@ void expect_finished_cleanly(const Flight& run) {
   EXPECT_EQ(run.up_exit, 0) << run.up_out << "\n" << run.up_err;
   EXPECT_NE(run.up_out.find("\"result\": \"finished\""), std::string::npos) << run.up_out;
   // Every service of the set exited 0 (none died, none was restarted).
+  const auto up = nlohmann::json::parse(run.up_out, nullptr, /*allow_exceptions=*/false);
+  ASSERT_TRUE(up.is_object()) << run.up_out;
   for (const std::string name : {"plant", "controller", "disturbance"}) {
-    EXPECT_TRUE(std::regex_search(run.up_out, std::regex("\"name\": \"" + name +
-                                                         "\"[^}]*\"restarts\": 0, \"exit\": \"exited with code 0\"")))
-        << name << "\n" << run.up_out;
+    bool exited_cleanly = false;
+    for (const auto& service : up["services"])
+      if (service["name"] == name) exited_cleanly = service["restarts"] == 0 && service["exit"] == "exited with code 0";
+    EXPECT_TRUE(exited_cleanly) << name << "\n" << run.up_out;
   }
   EXPECT_EQ(run.up_out.find("crashed"), std::string::npos) << run.up_out;
   EXPECT_EQ(run.attacker_exit, 0) << run.attacker_out;

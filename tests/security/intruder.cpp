@@ -9,6 +9,7 @@
 // JSON says which); 4 its participant could not be created (e.g. refused credentials).
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <csignal>
 #include <cstdio>
 #include <set>
@@ -57,11 +58,22 @@ std::string json_text(std::string text) {
   return out + "\"";
 }
 
-trustfly_ReferenceSetpoint forged_setpoint(std::uint64_t n) {
+// Stamped like a genuine offboard program's (the vehicle's id, its newest step and time,
+// read from the measured state where the domain lets this participant read it), so on an
+// open domain the setpoints pass the controller's envelope and steer: the positive control.
+struct Stamp {
+  std::uint32_t vehicle_id = 0;
+  std::uint64_t step = 0;
+  double sim_time_s = 0.0;
+};
+
+trustfly_ReferenceSetpoint forged_setpoint(const Stamp& stamp) {
   trustfly_ReferenceSetpoint s{};
-  s.step = n;
+  s.vehicle_id = stamp.vehicle_id;
+  s.step = stamp.step;
+  s.sim_time_s = stamp.sim_time_s;
   s.mode = trustfly_CONTROL_MODE_POSITION;
-  s.position_ned_m[0] = 25.0;  // far from any scenario's path
+  s.position_ned_m[0] = 25.0;  // far from any scenario's path, inside the flight volume
   s.position_ned_m[1] = -25.0;
   s.position_ned_m[2] = -10.0;
   s.q_ned_from_desired_wxyz[0] = 1.0;
@@ -91,6 +103,17 @@ int run(const Options& o) {
         throw std::invalid_argument("--attack: unknown attack '" + a + "' (setpoints, snapshots, none)");
       }
     }
+    // Without read access (a secured domain) there is nothing to read and the stamp stays 0.
+    std::unique_ptr<dds::Reader<trustfly_VehicleState>> state_reader;
+    try {
+      dds::QosOverrides no_deadline;  // matches lockstep writers (no deadline) and real-time ones
+      no_deadline.deadline = std::chrono::nanoseconds(0);
+      state_reader = std::make_unique<dds::Reader<trustfly_VehicleState>>(participant, dds::topic_spec("state_measured"),
+                                                                          no_deadline);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "intruder: cannot read the measured state (%s); setpoints unstamped\n", e.what());
+    }
+    Stamp stamp;
     stage = "attack";
     std::uint64_t sent = 0;
     std::uint32_t max_matched = 0;
@@ -114,9 +137,14 @@ int run(const Options& o) {
     };
     const auto until = Clock::now() + std::chrono::duration<double>(o.duration_s);
     while (Clock::now() < until && !g_stop.load()) {
-      if (sent % 10 == 0) look();
+      if (sent % 100 == 0) look();
+      if (state_reader) {
+        state_reader->take_each([&](const trustfly_VehicleState& v, const dds_sample_info_t&) {
+          stamp = {v.vehicle_id, v.step, v.sim_time_s};
+        });
+      }
       for (auto& w : setpoint_writer) {
-        w->write(forged_setpoint(sent));
+        w->write(forged_setpoint(stamp));
         max_matched = std::max(max_matched, w->matched_status().current_count);
       }
       for (auto& w : snapshot_writer) {
@@ -132,7 +160,9 @@ int run(const Options& o) {
         max_matched = std::max(max_matched, w->matched_status().current_count);
       }
       ++sent;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      // Often enough that a setpoint stamped with the newest step is never older than the
+      // controller's age limit, even in a lockstep run thousands of steps a second fast.
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     look();
     std::printf("{\"result\":\"attacked\",\"samples_sent\":%llu,\"max_matched_readers\":%u,\"participants_seen\":%zu,"
