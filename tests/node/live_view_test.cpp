@@ -87,9 +87,11 @@ TEST(LiveView, FoxgloveClientSeesWhatTheLoggerRecordsAndAStalledClientCostsTheFl
   ASSERT_EQ(recorded.exit_code, 0) << recorded.output.substr(0, 2000);
   std::string summary;
   const auto recorded_messages = tf::testing::parse_decoded_lines(recorded.output, summary);
-  std::map<std::tuple<std::string, std::string, std::string>, const Decoded*> by_step;
+  // Keyed by the source timestamp too: a real-time controller can write two commands and
+  // statuses for one step (the answer, then a failsafe repeat after a missed deadline).
+  std::map<std::tuple<std::string, std::string, std::string, std::string>, const Decoded*> by_step;
   for (const auto& d : recorded_messages)
-    if (kPerStepTopics.count(d.topic)) by_step[{d.topic, field(d, "vehicle_id"), field(d, "step")}] = &d;
+    if (kPerStepTopics.count(d.topic)) by_step[{d.topic, field(d, "vehicle_id"), field(d, "step"), d.time_b}] = &d;
 
   const std::string live_out = read_file(s.dir / "live.out");
   const auto live_messages = tf::testing::parse_decoded_lines(live_out, summary);
@@ -98,10 +100,10 @@ TEST(LiveView, FoxgloveClientSeesWhatTheLoggerRecordsAndAStalledClientCostsTheFl
   for (const auto& d : live_messages) {
     if (!kPerStepTopics.count(d.topic)) continue;
     ++per_step;
-    const auto it = by_step.find({d.topic, field(d, "vehicle_id"), field(d, "step")});
-    ASSERT_NE(it, by_step.end()) << d.topic << " step " << field(d, "step") << " is live but not in the recording";
+    const auto it = by_step.find({d.topic, field(d, "vehicle_id"), field(d, "step"), d.time_b});
+    ASSERT_NE(it, by_step.end()) << d.topic << " step " << field(d, "step") << " source timestamp " << d.time_b
+                                 << " is live but not in the recording";
     EXPECT_EQ(d.fields_text, it->second->fields_text) << d.topic << " step " << field(d, "step");
-    EXPECT_EQ(d.time_b, it->second->time_b) << d.topic << " step " << field(d, "step") << ": source timestamp";
     ++matched[d.topic];
   }
   // 4 s of a 500 Hz flight: every per-step topic was seen live, thousands of steps in all.
