@@ -6,43 +6,16 @@
 // sanitizer report, a hang past -timeout) is a bug. Scenario seeds name their vehicle
 // by absolute path (run-fuzz.sh), so mutations get past the vehicle file.
 // Built by tests/fuzz/run-fuzz.sh with clang -fsanitize=fuzzer,address,undefined.
-#include <sys/mman.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "memory_file.hpp"
 #include "tf/config/yaml_node.hpp"
 #include "tf/deploy/manifest_loader.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 
-namespace {
-
-// The scenario loader takes a path (it resolves the vehicle file relative to it).
-class MemoryFile {
- public:
-  MemoryFile() : fd_(::memfd_create("scenario-fuzz-input.yaml", 0)) {
-    if (fd_ < 0) {
-      std::perror("memfd_create");
-      std::abort();
-    }
-    path_ = "/proc/self/fd/" + std::to_string(fd_);
-  }
-  void assign(const std::uint8_t* data, std::size_t size) {
-    if (::ftruncate(fd_, 0) != 0 || (size > 0 && ::pwrite(fd_, data, size, 0) != static_cast<ssize_t>(size))) {
-      std::perror("memfd write");
-      std::abort();
-    }
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  int fd_;
-  std::string path_;
-};
-
-}  // namespace
+using tf::fuzz::MemoryFile;  // the scenario loader takes a path (the vehicle file is relative to it)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
@@ -55,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (void)tf::deploy::load_manifest_text(std::string(reinterpret_cast<const char*>(data + 1), size - 1),
                                            "fuzz.yaml", "/nonexistent", options);
     } else {
-      static MemoryFile file;
+      static MemoryFile file("scenario-fuzz-input.yaml");
       file.assign(data + 1, size - 1);
       (void)tf::scenario::load_scenario(file.path());
     }

@@ -3,43 +3,20 @@
 // recovery. Expected outcome for bad input: FormatError. Anything else (another
 // exception, a sanitizer report, a recovered file that does not validate) is a bug.
 // Built by tests/fuzz/run-fuzz.sh with clang -fsanitize=fuzzer,address,undefined.
-#include <sys/mman.h>
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "memory_file.hpp"
 #include "tf/mcap/log_time_order.hpp"
 #include "tf/mcap/reader.hpp"
 #include "tf/mcap/recover.hpp"
 
 namespace {
 
-/// An in-memory file with a path the library can open (the API takes paths).
-class MemoryFile {
- public:
-  explicit MemoryFile(const char* name) : fd_(::memfd_create(name, 0)) {
-    if (fd_ < 0) {
-      std::perror("memfd_create");
-      std::abort();
-    }
-    path_ = "/proc/self/fd/" + std::to_string(fd_);
-  }
-  void assign(const std::uint8_t* data, std::size_t size) {
-    if (::ftruncate(fd_, 0) != 0 || (size > 0 && ::pwrite(fd_, data, size, 0) != static_cast<ssize_t>(size))) {
-      std::perror("memfd write");
-      std::abort();
-    }
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  int fd_;
-  std::string path_;
-};
+using tf::fuzz::MemoryFile;
 
 [[noreturn]] void bug(const char* what, std::uint64_t a, std::uint64_t b) {
   std::fprintf(stderr, "invariant broken: %s (%llu vs %llu)\n", what, static_cast<unsigned long long>(a),
