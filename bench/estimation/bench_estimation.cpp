@@ -20,15 +20,7 @@ namespace {
 using namespace tf;
 
 sensors::SensorSuiteParams suite() {
-  sensors::SensorSuiteParams p;
-  p.imu = sensors::icm42688_imu();
-  p.has_position = true;
-  p.position = sensors::rtk_gnss_position();
-  p.has_barometer = true;
-  p.barometer = sensors::bmp388_barometer();
-  p.has_yaw = true;
-  p.yaw = sensors::magnetometer_yaw();
-  return p;
+  return sensors::outdoor_rtk_suite();
 }
 
 /// A slow circle at 5 m, level, for the sensors to sample.

@@ -32,15 +32,7 @@ std::vector<TruthTick> wander_truth(double imu_rate_hz, std::uint64_t ticks) {
 }
 
 sensors::SensorSuiteParams test_suite() {
-  sensors::SensorSuiteParams p;
-  p.imu = sensors::icm42688_imu();
-  p.has_position = true;
-  p.position = sensors::rtk_gnss_position();
-  p.has_barometer = true;
-  p.barometer = sensors::bmp388_barometer();
-  p.has_yaw = true;
-  p.yaw = sensors::magnetometer_yaw();
-  return p;
+  return sensors::outdoor_rtk_suite();
 }
 
 }  // namespace tf::estimation::testing

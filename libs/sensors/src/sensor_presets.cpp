@@ -74,6 +74,18 @@ YawSourceParams magnetometer_yaw() {
   return p;
 }
 
+SensorSuiteParams outdoor_rtk_suite() {
+  SensorSuiteParams p;
+  p.imu = icm42688_imu();
+  p.has_position = true;
+  p.position = rtk_gnss_position();
+  p.has_barometer = true;
+  p.barometer = bmp388_barometer();
+  p.has_yaw = true;
+  p.yaw = magnetometer_yaw();
+  return p;
+}
+
 const std::vector<std::string>& imu_preset_names() {
   static const std::vector<std::string> names{"icm42688"};
   return names;

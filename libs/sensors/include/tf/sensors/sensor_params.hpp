@@ -97,6 +97,9 @@ PositionSourceParams motion_capture_position();
 BarometerParams bmp388_barometer();
 /// Calibrated magnetometer heading: 0.5 deg per sample at 50 Hz.
 YawSourceParams magnetometer_yaw();
+/// Every source, each its preset above (ICM-42688 IMU, RTK GNSS, BMP388, magnetometer):
+/// the suite of the shipped *-sensors scenarios.
+SensorSuiteParams outdoor_rtk_suite();
 
 /// The preset names the scenario loader accepts for each sensor.
 const std::vector<std::string>& imu_preset_names();
