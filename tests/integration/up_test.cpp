@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/child_process.hpp"
+#include "../support/scratch_dir.hpp"
 
 using namespace std::chrono_literals;
 using tf::testing::ChildProcess;
@@ -30,27 +31,8 @@ std::string source(const std::string& rel) { return std::string(std::getenv("TRU
 std::string binary(const std::string& rel) { return std::string(std::getenv("TRUSTFLY_BINARY_DIR")) + "/" + rel; }
 std::string trustfly() { return binary("services/trustfly/trustfly"); }
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A scratch directory for one test, removed at the end.
-struct Scratch {
-  explicit Scratch(const std::string& tag)
-      : dir(fs::temp_directory_path() / ("tf-up-" + tag + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name) << text;
-    return dir / name;
-  }
-  fs::path dir;
-};
+using tf::testing::read_file;
+using tf::testing::Scratch;
 
 // Runs `argv` with stdout and stderr into files of the scratch directory.
 std::unique_ptr<ChildProcess> run_to_files(const std::vector<std::string>& argv, const Scratch& s) {

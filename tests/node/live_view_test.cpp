@@ -53,7 +53,7 @@ std::string field(const Decoded& d, const std::string& path) {
 
 TEST(LiveView, FoxgloveClientSeesWhatTheLoggerRecordsAndAStalledClientCostsTheFlightNothing) {
   require_node_packages();
-  Scratch s("live");
+  Scratch s("viewer-live");
   const auto port_file = s.dir / "port";
   std::ofstream(s.dir / "m.yaml") << tf::testing::flight_manifest(
       tf::testing::test_domain_id(41), port_file,

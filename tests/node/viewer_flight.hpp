@@ -14,28 +14,12 @@
 
 #include "../support/child_process.hpp"
 #include "../support/paths.hpp"
+#include "../support/scratch_dir.hpp"
 
 namespace tf::testing {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-
-inline std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Scratch {
-  explicit Scratch(const std::string& tag)
-      : dir(fs::temp_directory_path() / ("tf-viewer-" + tag + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  fs::path dir;
-};
 
 /// `argv` with stdout and stderr to files `<name>.out` and `<name>.err` in `dir`.
 inline std::unique_ptr<ChildProcess> start(const std::vector<std::string>& argv, const fs::path& dir, const std::string& name,

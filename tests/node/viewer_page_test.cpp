@@ -39,7 +39,7 @@ double as_number(const std::string& s) {
 TEST(ViewerPage, ShowsTheLiveFlightInHeadlessChromium) {
   require_node_packages();
   ASSERT_EQ(std::system("command -v chromium > /dev/null"), 0) << "chromium is not installed (scripts/install-deps)";
-  Scratch s("page");
+  Scratch s("viewer-page");
   const auto port_file = s.dir / "port";
   std::ofstream(s.dir / "m.yaml") << flight_manifest(test_domain_id(43), port_file, "");
   auto up = start({binary_path("services/trustfly/trustfly"), "up", (s.dir / "m.yaml").string(), "--duration", "16",
