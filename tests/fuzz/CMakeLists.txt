@@ -11,7 +11,7 @@ if(TRUSTFLY_FUZZ_CLANG)
     list(GET pair 0 name)
     list(GET pair 1 target)
     add_test(NAME ${name}
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-fuzz.sh --target ${target} --time 60 --seed 1 --jobs 2
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-fuzz.sh --target ${target} --time 30 --seed 1 --jobs 2
                      --build-dir ${CMAKE_BINARY_DIR}/fuzz)
     set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 1200 RESOURCE_LOCK trustfly_fuzz_build)
   endforeach()

@@ -48,7 +48,7 @@ TEST(ViewerPage, ShowsTheLiveFlightInHeadlessChromium) {
   const int port = wait_for_port(port_file, *up);
   ASSERT_GT(port, 0) << read_file(s.dir / "up.err");
   auto page = start({"node", "page_check.mjs", "http://127.0.0.1:" + std::to_string(port) + "/", "--ids",
-                     "conn,step,sim_time,track_points,messages,controller,mode,position_error,snapshots,fallback,altitude",
+                     "conn,server_status,step,sim_time,track_points,messages,controller,mode,position_error,snapshots,fallback,altitude",
                      "--ready-id", "controller", "--wait-s", "1", "--gap-s", "2", "--screenshot", (s.dir / "page.png").string()},
                     s.dir, "page", source_path("tests/node"));
   ASSERT_EQ(page->wait(120s), 0) << read_file(s.dir / "page.err");
@@ -58,6 +58,11 @@ TEST(ViewerPage, ShowsTheLiveFlightInHeadlessChromium) {
   for (const char* look : {"DOM1", "DOM2"}) {
     SCOPED_TRACE(std::string(look) + "\n" + out);
     EXPECT_EQ(dom_value(out, look, "conn"), "connected");
+    // A loaded machine may make the browser fall behind: the viewer then drops the oldest
+    // samples and says so; any other server warning is a failure.
+    const std::string server_status = dom_value(out, look, "server_status");
+    EXPECT_TRUE(server_status.empty() || server_status.starts_with("client not keeping up"))
+        << server_status;
     EXPECT_EQ(dom_value(out, look, "controller"), "nominal");  // hover.yaml's default
     EXPECT_EQ(dom_value(out, look, "mode"), "POSITION");
     EXPECT_EQ(dom_value(out, look, "fallback"), "no");
