@@ -18,8 +18,8 @@ add_library(trustfly_fastdds_types STATIC ${gen_files})
 target_include_directories(trustfly_fastdds_types SYSTEM PUBLIC ${gen_dir})
 target_link_libraries(trustfly_fastdds_types PUBLIC fastrtps fastcdr)
 
-# The mission and state checks are plain C++ (unit-tested without DDS).
-add_library(trustfly_foreign_mission STATIC mission.cpp state_check.cpp options.cpp)
+# The mission, state checks and security properties are plain C++ (unit-tested without DDS).
+add_library(trustfly_foreign_mission STATIC mission.cpp state_check.cpp options.cpp security.cpp)
 target_include_directories(trustfly_foreign_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 trustfly_warnings(trustfly_foreign_mission)
 add_library(trustfly::foreign_mission ALIAS trustfly_foreign_mission)

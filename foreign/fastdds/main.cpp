@@ -6,10 +6,13 @@
 // increasing), flies a waypoint mission by publishing trustfly::ReferenceSetpoint on
 // trustfly/reference/setpoint (which takes over from the scenario trajectory in the
 // controller), and watches trustfly/controller/status for external_reference_active.
+// With --security DIR --identity NAME it joins a DDS Security domain through Fast DDS's
+// builtin plugins, with an identity made by `trustfly security init` (docs/security.md).
 // Exit 0: every waypoint reached, no bad state, and the controller acknowledged the
 // external reference. Exit 1: timeout or setup error. Exit 2: a state failed a check.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -56,35 +59,47 @@ std::string fmt(const char* format, double a, double b = 0, double c = 0, double
   return buffer;
 }
 
+/// Adds the DDS Security properties of --security/--identity (none when unsecured).
+void add_security(DomainParticipantQos& qos, const PeerOptions& o) {
+  if (!o.security.enabled()) return;
+  for (const auto& [name, value] : tf::foreign::security_properties(o.security))
+    qos.properties().properties().emplace_back(name, value);
+  say("DDS Security with identity '" + o.security.identity + "' of " + o.security.dir);
+}
+
 /// The participant: from a Fast DDS XML profile, or with a UDPv4 transport restricted to
 /// one interface address. Without either it refuses to start: Fast DDS's built-in
 /// transports would use every interface of the machine.
 DomainParticipant* create_participant(const PeerOptions& o) {
   auto* factory = DomainParticipantFactory::get_instance();
+  DomainParticipantQos qos = PARTICIPANT_QOS_DEFAULT;
   if (!o.profile_file.empty()) {
     if (factory->load_XML_profiles_file(o.profile_file) != ReturnCode::RETCODE_OK)
       throw std::runtime_error("cannot load Fast DDS profiles from " + o.profile_file);
-    auto* p = factory->create_participant_with_profile(o.domain_id, o.profile_name);
-    if (p == nullptr)
-      throw std::runtime_error("no participant from profile '" + o.profile_name + "' in " + o.profile_file);
+    if (factory->get_participant_qos_from_profile(o.profile_name, qos) != ReturnCode::RETCODE_OK)
+      throw std::runtime_error("no participant profile '" + o.profile_name + "' in " + o.profile_file);
     say("participant from profile '" + o.profile_name + "' in " + o.profile_file);
-    return p;
+  } else {
+    if (o.interface_address.empty() && std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE") == nullptr)
+      throw std::runtime_error(
+          "give --profile FILE or --interface-address ADDR (or set FASTRTPS_DEFAULT_PROFILES_FILE): "
+          "the built-in transports would use every network interface");
+    if (!o.interface_address.empty()) {
+      auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+      udp->interfaceWhiteList.push_back(o.interface_address);
+      qos.transport().user_transports.push_back(udp);
+      qos.transport().use_builtin_transports = false;
+      say("participant with UDPv4 on " + o.interface_address + " only");
+    }
+    qos.name("trustfly-fastdds-peer");
   }
-  if (o.interface_address.empty() && std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE") == nullptr)
-    throw std::runtime_error(
-        "give --profile FILE or --interface-address ADDR (or set FASTRTPS_DEFAULT_PROFILES_FILE): "
-        "the built-in transports would use every network interface");
-  DomainParticipantQos qos = PARTICIPANT_QOS_DEFAULT;
-  if (!o.interface_address.empty()) {
-    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList.push_back(o.interface_address);
-    qos.transport().user_transports.push_back(udp);
-    qos.transport().use_builtin_transports = false;
-    say("participant with UDPv4 on " + o.interface_address + " only");
-  }
-  qos.name("trustfly-fastdds-peer");
+  add_security(qos, o);
   auto* p = factory->create_participant(o.domain_id, qos);
-  if (p == nullptr) throw std::runtime_error("cannot create Fast DDS participant");
+  if (p == nullptr)
+    throw std::runtime_error(o.security.enabled()
+                                 ? "cannot create the secured Fast DDS participant (the security plugins' reason is "
+                                   "logged above; `trustfly security check " + o.security.dir + "` checks the files)"
+                                 : "cannot create Fast DDS participant");
   return p;
 }
 
@@ -288,6 +303,10 @@ int main(int argc, char** argv) {
   try {
     const auto options = tf::foreign::parse_options(argc, argv);
     if (!options) return 0;  // --help
+    using eprosima::fastdds::dds::Log;
+    Log::SetVerbosity(options->fastdds_log == "info"      ? Log::Kind::Info
+                      : options->fastdds_log == "warning" ? Log::Kind::Warning
+                                                          : Log::Kind::Error);
     return run(*options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "trustfly-fastdds-peer: error: %s\n", e.what());

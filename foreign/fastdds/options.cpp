@@ -22,6 +22,10 @@ trustfly/reference/setpoint.
   --timeout S             wall seconds for the whole mission (default 120)
   --state-timeout S       wall seconds without a state before giving up (default 10)
   --no-controller-ack     do not wait for the controller's external_reference_active
+  --security DIR          join a secured domain with an identity of DIR (`trustfly security init`)
+  --identity NAME         that identity (an operator's, e.g. `--operators NAME` of security init)
+  --fastdds-log LEVEL     Fast DDS's own log: error (default), warning, info (e.g. to see why a
+                          secured endpoint does not match)
 )";
 
 double number(std::string_view flag, const std::string& text) {
@@ -87,10 +91,20 @@ std::optional<PeerOptions> parse_options(int argc, char** argv) {
       o.state_timeout_s = positive(flag, value());
     } else if (flag == "--no-controller-ack") {
       o.require_controller_ack = false;
+    } else if (flag == "--security") {
+      o.security.dir = value();
+    } else if (flag == "--identity") {
+      o.security.identity = value();
+    } else if (flag == "--fastdds-log") {
+      o.fastdds_log = value();
+      if (o.fastdds_log != "error" && o.fastdds_log != "warning" && o.fastdds_log != "info")
+        throw std::invalid_argument("--fastdds-log: expected error, warning or info, got '" + o.fastdds_log + "'");
     } else {
       throw std::invalid_argument("unknown option '" + std::string(flag) + "' (see --help)");
     }
   }
+  if (!o.security.identity.empty() && !o.security.enabled())
+    throw std::invalid_argument("--identity: only with --security DIR");
   o.mission.validate();
   return o;
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mission.hpp"
+#include "security.hpp"
 
 namespace tf::foreign {
 
@@ -20,6 +21,8 @@ struct PeerOptions {
   double timeout_s = 120.0;                  ///< wall time for the whole mission
   double state_timeout_s = 10.0;             ///< wall time without a state, once started
   bool require_controller_ack = true;        ///< wait for external_reference_active
+  PeerSecurity security;                     ///< --security DIR --identity NAME
+  std::string fastdds_log = "error";         ///< Fast DDS log verbosity: error, warning, info
 };
 
 /// The default mission: take off to 1.5 m, 1.5 m north, then 1.5 m east and 0.5 m up.

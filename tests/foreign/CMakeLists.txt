@@ -11,4 +11,10 @@ if(TARGET trustfly-fastdds-peer)
   # Serial: a lockstep flight of four processes on two shared cores.
   set_tests_properties(foreign_fastdds_mission_test PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS integration
                        RUN_SERIAL TRUE)
+  # The same flight in a DDS Security domain: Fast DDS's own security plugins with an
+  # operator identity of `trustfly security init` (docs/security.md, "Fast DDS").
+  add_test(NAME foreign_fastdds_secure_mission_test
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fastdds_mission_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} secure)
+  set_tests_properties(foreign_fastdds_secure_mission_test PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+                       LABELS integration RUN_SERIAL TRUE)
 endif()

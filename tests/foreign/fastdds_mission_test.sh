@@ -14,10 +14,17 @@
 #      and its endpoint on trustfly/reference/setpoint, and no mismatch,
 #   4. no service logged a compatibility warning,
 #   5. the logger records the foreign topic (trustfly log info lists it with samples).
+# With a third argument `secure`, the same flight in a DDS Security domain
+# (docs/security.md): a PKI is made for deploy/secure with an operator identity
+# `mission`; every trustfly process starts with its identity of it (the services their
+# role's, the logger `logger`, discovery `tools`) and the Fast DDS program with
+# `--security DIR --identity mission`, through Fast DDS's own builtin plugins.
 # Needs root for ip netns (CI runs as root).
 set -euo pipefail
 build="$1"
 src="$2"
+mode="${3:-plain}"
+[[ $mode == plain || $mode == secure ]] || { echo "usage: $0 BUILD SRC [plain|secure]"; exit 2; }
 source "$src/tests/support/netns.sh"
 tf_require_root
 
@@ -48,10 +55,27 @@ scenario="$src/configs/scenarios/hover.yaml"
 # Long enough for discovery plus the mission (about 15 simulated s) at lockstep speed.
 duration=60
 common=(--scenario "$scenario" --domain "$domain" --duration "$duration" --dds-config "$cyclone" --log-level info)
+secured=()       # trustfly processes: each takes its default identity (role, logger, tools)
+peer_secured=()  # the Fast DDS program: the operator identity
+if [[ $mode == secure ]]; then
+  "$trustfly" security init "$work/pki" --manifest "$src/deploy/secure/default.yaml" --operators mission \
+    --days 1 --domain "$domain" > /dev/null
+  secured=(--security "$work/pki")
+  peer_secured=(--security "$work/pki" --identity mission)
+  common+=("${secured[@]}")
+fi
 
 # The foreign participant first, so it is there when the vehicle starts.
-in_ns "$peer" --domain "$domain" --profile "$src/tests/foreign/fastdds-veth.xml" --timeout 150 > "$work/peer.log" 2>&1 &
+in_ns "$peer" --domain "$domain" --profile "$src/tests/foreign/fastdds-veth.xml" --timeout 150 "${peer_secured[@]}" \
+  > "$work/peer.log" 2>&1 &
 peer_pid=$!; pids+=("$peer_pid")
+stranger_pid=
+if [[ $mode == secure ]]; then
+  # The same Fast DDS program without credentials, for as long as the flight lasts.
+  in_ns "$peer" --domain "$domain" --profile "$src/tests/foreign/fastdds-veth.xml" --timeout 15 --no-controller-ack \
+    > "$work/stranger.log" 2>&1 &
+  stranger_pid=$!; pids+=("$stranger_pid")
+fi
 in_ns "$build/services/controller/trustfly-controller" "${common[@]}" > "$work/controller.log" 2>&1 &
 controller_pid=$!; pids+=("$controller_pid")
 in_ns "$build/services/disturbance/trustfly-disturbance" "${common[@]}" > "$work/disturbance.log" 2>&1 &
@@ -59,11 +83,12 @@ disturbance_pid=$!; pids+=("$disturbance_pid")
 
 # Discovery while the foreign participant and the controller are up: the plant starts
 # only afterwards, so the lockstep run cannot end before this looks.
-in_ns "$trustfly" topics --discover --domain "$domain" --wait 3 --dds-config "$cyclone" > "$work/discover.txt" 2>&1 || true
+in_ns "$trustfly" topics --discover --domain "$domain" --wait 3 --dds-config "$cyclone" "${secured[@]}" \
+  > "$work/discover.txt" 2>&1 || true
 
 # The logger records every trustfly topic, the foreign one included; it stops when the
 # plant's heartbeat says FINISHED.
-in_ns "$build/services/logger/trustfly-logger" --domain "$domain" --dds-config "$cyclone" --out "$work/run.mcap" \
+in_ns "$build/services/logger/trustfly-logger" --domain "$domain" --dds-config "$cyclone" "${secured[@]}" --out "$work/run.mcap" \
   > "$work/logger.log" 2>&1 &
 logger_pid=$!; pids+=("$logger_pid")
 sleep 1
@@ -78,6 +103,7 @@ status=0; wait "$plant_pid" || status=$?; plant_status=$status
 status=0; wait "$controller_pid" || status=$?; controller_status=$status
 status=0; wait "$disturbance_pid" || status=$?; disturbance_status=$status
 status=0; wait "$logger_pid" || status=$?; logger_status=$status
+stranger_status=0; [[ -z $stranger_pid ]] || wait "$stranger_pid" || stranger_status=$?
 pids=()
 
 echo "---- Fast DDS peer (exit $peer_status)"; cat "$work/peer.log"
@@ -110,18 +136,43 @@ grep -q "external reference received: it takes over from the scenario trajectory
 [[ $plant_status -eq 0 && $controller_status -eq 0 && $disturbance_status -eq 0 ]] ||
   fail "a trustfly service failed (plant $plant_status, controller $controller_status, disturbance $disturbance_status)"
 
-grep -Eq "^  010f[0-9a-f:]+ +0x010f +eProsima Fast DDS +trustfly-fastdds-peer" "$work/discover.txt" ||
-  fail "--discover did not list the Fast DDS participant with vendor 0x010f eProsima"
-grep -Eq "^  0110[0-9a-f:]+ +0x0110 +Eclipse Cyclone DDS" "$work/discover.txt" ||
-  fail "--discover did not list a Cyclone participant with vendor 0x0110"
-grep -Eq "^  writer trustfly/reference/setpoint \[trustfly::ReferenceSetpoint\] of 010f.*eProsima Fast DDS" "$work/discover.txt" ||
-  fail "--discover did not list the foreign writer on trustfly/reference/setpoint"
-grep -Eq "^  reader trustfly/reference/setpoint \[trustfly::ReferenceSetpoint\] of 0110.*Eclipse Cyclone DDS" "$work/discover.txt" ||
-  fail "--discover did not list the controller's reader on trustfly/reference/setpoint"
+if [[ $mode == plain ]]; then
+  grep -Eq "^  010f[0-9a-f:]+ +0x010f +eProsima Fast DDS +trustfly-fastdds-peer" "$work/discover.txt" ||
+    fail "--discover did not list the Fast DDS participant with vendor 0x010f eProsima"
+  grep -Eq "^  0110[0-9a-f:]+ +0x0110 +Eclipse Cyclone DDS" "$work/discover.txt" ||
+    fail "--discover did not list a Cyclone participant with vendor 0x0110"
+  grep -Eq "^  writer trustfly/reference/setpoint \[trustfly::ReferenceSetpoint\] of 010f.*eProsima Fast DDS" "$work/discover.txt" ||
+    fail "--discover did not list the foreign writer on trustfly/reference/setpoint"
+  grep -Eq "^  reader trustfly/reference/setpoint \[trustfly::ReferenceSetpoint\] of 0110.*Eclipse Cyclone DDS" "$work/discover.txt" ||
+    fail "--discover did not list the controller's reader on trustfly/reference/setpoint"
+else
+  # Secured, a participant's GUID prefix is derived from its certificate subject (DDS
+  # Security 9.3.3), so it no longer starts with the vendor id: the Fast DDS participant
+  # is recognised by its name.
+  grep -Eq "^  [0-9a-f:]+ +0x[0-9a-f]+ .* trustfly-fastdds-peer$" "$work/discover.txt" ||
+    fail "--discover (tools identity) did not list the secured Fast DDS participant"
+  grep -Eq "^  writer trustfly/reference/setpoint \[trustfly::ReferenceSetpoint\] of [0-9a-f:]+ 'trustfly-fastdds-peer'" "$work/discover.txt" ||
+    fail "--discover did not list the foreign writer on trustfly/reference/setpoint"
+  grep -Eq "^  reader trustfly/reference/setpoint \[trustfly::ReferenceSetpoint\] of " "$work/discover.txt" ||
+    fail "--discover did not list the controller's reader on trustfly/reference/setpoint"
+  grep -q "^fastdds-peer: DDS Security with identity 'mission'" "$work/peer.log" || fail "the Fast DDS program did not run secured"
+  grep -q "DDS Security with .*/identities/plant/cert.pem" "$work/plant.log" || fail "the plant did not run secured"
+  # The positive control's opposite: the same program without credentials saw and
+  # steered nothing.
+  echo "---- Fast DDS program without credentials (exit $stranger_status)"; cat "$work/stranger.log"
+  [[ $stranger_status -ne 0 ]] || fail "the Fast DDS program without credentials completed a mission"
+  if grep -q "first state\|reference writer matched [1-9]" "$work/stranger.log"; then
+    fail "the Fast DDS program without credentials received a state or matched the controller"
+  fi
+fi
 grep -q "^WARNINGS (0)" "$work/discover.txt" || fail "--discover reported mismatches"
 if grep -l "can never match" "$work"/{plant,controller,disturbance}.log; then
   fail "a service logged a compatibility warning"
 fi
 
 if ((failures > 0)); then show_logs; echo "FAIL: $failures check(s) failed"; exit 1; fi
-echo "PASS: Fast DDS flew 3 waypoints through trustfly/reference/setpoint; discover lists it as eProsima"
+if [[ $mode == plain ]]; then
+  echo "PASS: Fast DDS flew 3 waypoints through trustfly/reference/setpoint; discover lists it as eProsima"
+else
+  echo "PASS: in a DDS Security domain, Fast DDS with the operator identity 'mission' flew 3 waypoints; without credentials it saw nothing"
+fi

@@ -1,12 +1,18 @@
 // The Fast DDS peer's mission and state checks, without DDS: minimum-jerk legs against
-// their closed form, waypoint switching on the tolerance, and every check's failure.
+// their closed form, waypoint switching on the tolerance, every check's failure, and the
+// DDS Security properties it gives Fast DDS.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "mission.hpp"
 #include "options.hpp"
+#include "security.hpp"
 #include "state_check.hpp"
 
 using tf::foreign::MissionParams;
@@ -158,4 +164,66 @@ TEST(PeerOptions, DefaultsToThreeWaypointsAndParsesFlags) {
   EXPECT_EQ(tf::foreign::default_waypoints().size(), 3u);
   const char* bad[] = {"peer", "--state", "fused"};
   EXPECT_THROW(tf::foreign::parse_options(3, const_cast<char**>(bad)), std::invalid_argument);
+}
+
+namespace {
+
+// A directory with the files `trustfly security init` makes for one identity (empty
+// files: only their presence and the property names matter here).
+std::filesystem::path fake_security_dir(const std::string& identity) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("tf-peer-security-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "ca");
+  fs::create_directories(dir / "identities" / identity);
+  for (const fs::path& f : {dir / "ca" / "identity_ca.pem", dir / "ca" / "permissions_ca.pem", dir / "governance.p7s",
+                           dir / "identities" / identity / "cert.pem", dir / "identities" / identity / "key.pem",
+                           dir / "identities" / identity / "permissions.p7s"})
+    std::ofstream(f) << "x";
+  return dir;
+}
+
+}  // namespace
+
+TEST(PeerSecurity, BuiltinPluginPropertiesWithFileUris) {
+  const auto dir = fake_security_dir("mission");
+  const auto props = tf::foreign::security_properties({dir.string(), "mission"});
+  auto value = [&](const std::string& name) {
+    for (const auto& [n, v] : props)
+      if (n == name) return v;
+    return std::string("<missing>");
+  };
+  EXPECT_EQ(value("dds.sec.auth.plugin"), "builtin.PKI-DH");
+  EXPECT_EQ(value("dds.sec.access.plugin"), "builtin.Access-Permissions");
+  EXPECT_EQ(value("dds.sec.crypto.plugin"), "builtin.AES-GCM-GMAC");
+  // Fast DDS accepts only file:// URIs.
+  EXPECT_EQ(value("dds.sec.auth.builtin.PKI-DH.identity_certificate"),
+            "file://" + (dir / "identities" / "mission" / "cert.pem").string());
+  EXPECT_EQ(value("dds.sec.access.builtin.Access-Permissions.governance"), "file://" + (dir / "governance.p7s").string());
+  EXPECT_EQ(value("dds.sec.access.builtin.Access-Permissions.permissions"),
+            "file://" + (dir / "identities" / "mission" / "permissions.p7s").string());
+  EXPECT_EQ(props.size(), 9u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PeerSecurity, MissingIdentityOrFileIsNamed) {
+  const auto dir = fake_security_dir("mission");
+  try {
+    tf::foreign::security_properties({dir.string(), "alice"});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no identity 'alice'"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(dir / "governance.p7s");
+  try {
+    tf::foreign::security_properties({dir.string(), "mission"});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("governance.p7s is missing"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(tf::foreign::security_properties({dir.string(), ""}), std::invalid_argument);
+  EXPECT_THROW(tf::foreign::security_properties({dir.string(), "../x"}), std::invalid_argument);
+  const char* identity_alone[] = {"peer", "--identity", "mission"};
+  EXPECT_THROW(tf::foreign::parse_options(3, const_cast<char**>(identity_alone)), std::invalid_argument);
+  std::filesystem::remove_all(dir);
 }

@@ -103,6 +103,27 @@ TEST(SecurityPolicy, GovernanceClosesTheDomain) {
   EXPECT_EQ(governance_domains(g), (std::vector<std::uint32_t>{52}));
 }
 
+// The rule of one topic in a governance document.
+std::string rule_of(const std::string& governance, const std::string& topic) {
+  const auto at = governance.find("<topic_expression>" + topic + "</topic_expression>");
+  if (at == std::string::npos) return {};
+  return governance.substr(at, governance.find("</topic_rule>", at) - at);
+}
+
+TEST(SecurityPolicy, OperatorTopicsHaveSignedSubmessagesSoFastDdsWritersPair) {
+  const std::string g = governance_xml(52, table());
+  for (const char* t : {"trustfly/reference/setpoint", "trustfly/disturbance/ground_effect_selection"}) {
+    const auto rule = rule_of(g, t);
+    EXPECT_NE(rule.find("<metadata_protection_kind>SIGN</metadata_protection_kind>"), std::string::npos) << t << rule;
+    EXPECT_NE(rule.find("<data_protection_kind>ENCRYPT</data_protection_kind>"), std::string::npos) << t << rule;
+  }
+  for (const char* t : {"trustfly/state/measured", "trustfly/actuator/command", "trustfly/learner/esn_weights"}) {
+    const auto rule = rule_of(g, t);
+    ASSERT_FALSE(rule.empty()) << t;
+    EXPECT_NE(rule.find("<metadata_protection_kind>NONE</metadata_protection_kind>"), std::string::npos) << t << rule;
+  }
+}
+
 class SecurityPki : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -25,18 +25,14 @@ void domain_block(std::ostringstream& out, std::uint32_t domain_id, const char* 
   out << indent << "<domains><id>" << domain_id << "</id></domains>\n";
 }
 
-void topic_rule(std::ostringstream& out, const std::string& expression, Protection data) {
+void topic_rule(std::ostringstream& out, const std::string& expression, Protection metadata, Protection data) {
   out << "        <topic_rule>\n"
       << "          <topic_expression>" << expression << "</topic_expression>\n"
       << "          <enable_discovery_protection>true</enable_discovery_protection>\n"
       << "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
       << "          <enable_read_access_control>true</enable_read_access_control>\n"
       << "          <enable_write_access_control>true</enable_write_access_control>\n"
-      // Submessages (heartbeats, acknacks, gaps) are not signed: signing them cost a
-      // sixth of the secured lockstep throughput more (docs/security.md), and the
-      // payload is authenticated by its AES-GCM encryption anyway, so what is left open
-      // is disruption of delivery by an on-path sender of forged packets, not forgery.
-      << "          <metadata_protection_kind>NONE</metadata_protection_kind>\n"
+      << "          <metadata_protection_kind>" << governance_word(metadata) << "</metadata_protection_kind>\n"
       << "          <data_protection_kind>" << governance_word(data) << "</data_protection_kind>\n"
       << "        </topic_rule>\n";
 }
@@ -67,6 +63,19 @@ Protection data_protection(std::string_view topic_id) {
   return Protection::kEncrypt;
 }
 
+Protection metadata_protection(const TopicAccess& topic) {
+  // Submessages (heartbeats, acknacks, gaps) are not signed on the streams of the
+  // vehicle's own services: signing them cost a sixth of the secured lockstep throughput
+  // more (docs/security.md), and the payload is authenticated by its AES-GCM encryption
+  // anyway, so what is left open is disruption of delivery by an on-path sender of
+  // forged packets, not forgery. The topics operators write are signed: they are the
+  // ones other programs (other DDS vendors) write, and a Fast DDS writer pairs with a
+  // reader only once it has the reader's crypto tokens, which Cyclone sends only for a
+  // reader with key material of its own, i.e. with its submessages protected
+  // (docs/security.md, "Fast DDS"). Operators write seldom, so this costs nothing.
+  return has_role(topic.writer_roles, "operator") ? Protection::kSign : Protection::kNone;
+}
+
 std::vector<std::string> split_roles(std::string_view text) {
   std::vector<std::string> roles;
   std::istringstream in{std::string(text)};
@@ -88,8 +97,9 @@ std::string governance_xml(std::uint32_t domain_id, const std::vector<TopicAcces
       << "      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>\n"
       << "      <rtps_protection_kind>NONE</rtps_protection_kind>\n"
       << "      <topic_access_rules>\n";
-  for (const auto& t : topics) topic_rule(out, t.name, data_protection(t.id));
-  topic_rule(out, "*", Protection::kEncrypt);  // any other topic: first matching rule wins
+  for (const auto& t : topics) topic_rule(out, t.name, metadata_protection(t), data_protection(t.id));
+  // Any other topic (first matching rule wins): encrypted, submessages not signed.
+  topic_rule(out, "*", Protection::kNone, Protection::kEncrypt);
   out << "      </topic_access_rules>\n    </domain_rule>\n  </domain_access_rules>\n</dds>\n";
   return out.str();
 }

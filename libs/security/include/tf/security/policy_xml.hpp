@@ -24,10 +24,14 @@ struct TopicAccess {
 /// How the samples of a topic are protected (docs/security.md says why per topic).
 Protection data_protection(std::string_view topic_id);
 
+/// How the topic's submessages (heartbeats, acknacks, gaps) are protected: signed for
+/// the topics operators write (the ones foreign programs write), not otherwise.
+Protection metadata_protection(const TopicAccess& topic);
+
 /// Governance: only authenticated participants with valid permissions join `domain_id`;
 /// discovery and liveliness encrypted; read and write access control on every topic;
-/// each trustfly topic's data protected as data_protection() says, every other topic
-/// encrypted.
+/// each trustfly topic's data and submessages protected as data_protection() and
+/// metadata_protection() say, every other topic's data encrypted.
 std::string governance_xml(std::uint32_t domain_id, const std::vector<TopicAccess>& topics);
 
 /// The permissions of identity `name` with role `role` on `domain_id`: publish exactly
