@@ -5,6 +5,10 @@
 // setpoints change the flight (the tests' positive control); in a secured one nothing
 // it sends may arrive.
 //
+// With --local-checks-removed PLUGIN it loads that access-control plugin instead of the
+// builtin one (local_checks_removed_ac.cpp: its own topics, readers and writers are never
+// refused), so only the far side's checks of its signed permissions stand in its way.
+//
 // Exit codes: 0 it ran its attack; 3 access control refused one of its writers (the
 // JSON says which); 4 its participant could not be created (e.g. refused credentials).
 #include <atomic>
@@ -39,6 +43,7 @@ struct Options {
   std::uint32_t domain = 0;
   std::string dds_config;
   service::SecurityOptions security;
+  std::string local_checks_removed;  ///< access-control plugin path; empty: the builtin one
   double duration_s = 5.0;
   std::vector<std::string> attacks{"setpoints", "snapshots"};
 };
@@ -80,12 +85,40 @@ trustfly_ReferenceSetpoint forged_setpoint(const Stamp& stamp) {
   return s;
 }
 
+// The same security files as Cyclone configuration (Domain/Security) rather than QoS
+// properties: only the configuration names the plugin libraries, so this is how the
+// patched access-control plugin gets loaded.
+std::string security_config(const dds::SecurityFiles& f, const std::string& access_control_library) {
+  auto file = [](const std::string& path) { return "file:" + path; };
+  return "<CycloneDDS><Domain id=\"any\"><Security>"
+         "<Authentication><Library path=\"dds_security_auth\" initFunction=\"init_authentication\" "
+         "finalizeFunction=\"finalize_authentication\"/>"
+         "<IdentityCA>" + file(f.identity_ca) + "</IdentityCA>"
+         "<IdentityCertificate>" + file(f.identity_certificate) + "</IdentityCertificate>"
+         "<PrivateKey>" + file(f.private_key) + "</PrivateKey></Authentication>"
+         "<AccessControl><Library path=\"" + access_control_library +
+         "\" initFunction=\"init_local_checks_removed_access_control\" "
+         "finalizeFunction=\"finalize_local_checks_removed_access_control\"/>"
+         "<Governance>" + file(f.governance) + "</Governance>"
+         "<PermissionsCA>" + file(f.permissions_ca) + "</PermissionsCA>"
+         "<Permissions>" + file(f.permissions) + "</Permissions></AccessControl>"
+         "<Cryptographic><Library path=\"dds_security_crypto\" initFunction=\"init_crypto\" "
+         "finalizeFunction=\"finalize_crypto\"/></Cryptographic>"
+         "</Security></Domain></CycloneDDS>";
+}
+
 int run(const Options& o) {
   dds::ParticipantOptions po{o.domain, o.dds_config};
   po.watch_compatibility = false;
   std::string stage = "participant";
   try {
     po.security = service::security_files(o.security, o.domain);
+    if (!o.local_checks_removed.empty()) {
+      if (!po.security.enabled()) throw std::invalid_argument("--local-checks-removed needs --security DIR");
+      const std::string base = o.dds_config.empty() ? dds::builtin_loopback_config() : o.dds_config;
+      po.config = base + "," + security_config(po.security, o.local_checks_removed);
+      po.security = {};
+    }
     dds::Participant participant(po);
     dds::BuiltinTopics builtin(participant);
     std::vector<std::unique_ptr<dds::Writer<trustfly_ReferenceSetpoint>>> setpoint_writer;
@@ -191,6 +224,8 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id")->required();
   app.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML or file:// URI)");
   tf::service::add_security_options(app, o.security, "intruder");
+  app.add_option("--local-checks-removed", o.local_checks_removed,
+                 "access-control plugin whose local checks always allow (local_checks_removed_ac)");
   app.add_option("--duration", o.duration_s, "seconds of attack (or until SIGTERM/SIGINT)")->capture_default_str();
   app.add_option("--attack", o.attacks, "what to forge: setpoints, snapshots, none (comma separated)")->delimiter(',');
   CLI11_PARSE(app, argc, argv);

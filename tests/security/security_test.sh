@@ -8,6 +8,11 @@
 #     identity (read-only; it may discover). The flight must equal the embedded run
 #     bit for bit, neither stranger may match a reader or discover a trustfly topic,
 #     and the tools identity must see the topics;
+#     The tools identity also runs with its local access checks removed
+#     (local_checks_removed_ac, a patched attacker) and writes stamped setpoints: the far
+#     side refuses them by the signed permissions (controller and logger never match
+#     its writer: no takeover, nothing recorded). Control: the operator identity through
+#     the same patched plugin is matched and does change the flight;
 #  3. the operator identity trying to publish weight snapshots is refused by access
 #     control, and says so;
 #  4. an expired certificate and a certificate from a foreign CA given as one of ours
@@ -16,6 +21,7 @@ set -euo pipefail
 build="$1"
 src="$2"
 intruder="$3"
+local_checks_removed="$4"  # access-control plugin without local checks
 trustfly="$build/services/trustfly/trustfly"
 manifest="$src/deploy/secure/default.yaml"
 scenario="$src/configs/scenarios/thesis-5.6.3.yaml"
@@ -55,6 +61,12 @@ print("  embedded:", ", ".join(f"{k} {e[k]}" for k in keys))
 sys.exit(0 if up["result"] == "finished" and all(d[k] == e[k] for k in keys) else 1)
 PY
 }
+recorded() {  # RUN_DIR TOPIC -> messages of TOPIC in the run's recording
+  "$trustfly" log info --json "$1/run.mcap" | python3 -c '
+import json, sys
+print(sum(t["messages"] for t in json.load(sys.stdin)["topics"] if t["topic"] == sys.argv[1]))' "$2"
+}
+took_over() { grep -q "external reference received" "$1"; }  # the controller switched to a setpoint
 field() { python3 -c 'import json,sys; v=json.load(open(sys.argv[1]))[sys.argv[2]]; print(len(v) if isinstance(v, list) else v)' "$1" "$2"; }
 stop_intruders() { for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done; for pid in "${pids[@]}"; do wait "$pid" || true; done; pids=(); }
 
@@ -72,7 +84,8 @@ echo "PASS: unsecured, the intruder's forged setpoints changed the flight"
 "$intruder" --domain "$domain" --duration 120 > "$work/nocred.json" & pids+=($!)
 "$intruder" --domain "$domain" --duration 120 --security "$work/foreign" --identity alice --attack setpoints \
   > "$work/foreign.json" & pids+=($!)
-"$intruder" --domain "$domain" --duration 120 --security "$work/pki" --identity tools --attack none > "$work/tools.json" & pids+=($!)
+"$intruder" --domain "$domain" --duration 120 --security "$work/pki" --identity tools --attack setpoints \
+  --local-checks-removed "$local_checks_removed" > "$work/tools.json" & pids+=($!)
 status=0
 "$trustfly" up "$manifest" --security "$work/pki" --domain "$domain" --duration "$duration" --json \
   --run-dir "$work/secure-run" > "$work/secure.json" 2> "$work/secure.log" || status=$?
@@ -90,6 +103,30 @@ for who in nocred foreign; do
 done
 (( $(field "$work/tools.json" trustfly_topics_seen) >= 5 )) || fail "the tools identity discovered too little"
 echo "PASS: secured set, strangers saw nothing and changed nothing; the flight is the embedded one bit for bit"
+# The tools identity without local checks: its writer exists and wrote, the far side
+# refused it (the flight above is the embedded one).
+[[ $(field "$work/tools.json" result) == attacked ]] || fail "the patched tools intruder's writer was refused locally"
+(( $(field "$work/tools.json" samples_sent) > 0 )) || fail "the patched tools intruder sent nothing"
+(( $(field "$work/tools.json" max_matched_readers) == 0 )) || fail "a reader matched the tools identity's setpoint writer"
+if took_over "$work/secure.log"; then fail "the controller took the tools identity's setpoints"; fi
+(( $(recorded "$work/secure-run" trustfly/reference/setpoint) == 0 )) || fail "the logger recorded the tools identity's setpoints"
+echo "PASS: the tools identity with its local checks removed wrote setpoints; the far side refused them by its permissions"
+
+# Control for the patched path: an identity whose permissions do grant setpoints,
+# through the same plugin, is matched and steers.
+"$intruder" --domain "$domain" --duration 120 --security "$work/pki" --identity alice --attack setpoints \
+  --local-checks-removed "$local_checks_removed" > "$work/operator-patched.json" & pids+=($!)
+status=0
+"$trustfly" up "$manifest" --security "$work/pki" --domain "$domain" --duration "$duration" --json \
+  --run-dir "$work/operator-run" > "$work/operator-run.json" 2> "$work/operator-run.log" || status=$?
+stop_intruders
+echo "operator, patched:  $(cat "$work/operator-patched.json")"
+(( status == 0 )) || { tail -n 30 "$work/operator-run.log"; fail "the secured set with the operator failed (exit $status)"; }
+(( $(field "$work/operator-patched.json" max_matched_readers) >= 1 )) || fail "the operator's setpoint writer never matched"
+took_over "$work/operator-run.log" || fail "the controller did not take the operator's setpoints"
+(( $(recorded "$work/operator-run" trustfly/reference/setpoint) > 0 )) || fail "the logger recorded no operator setpoint"
+if same_as_embedded "$work/operator-run.json"; then fail "the operator's setpoints did not change the flight"; fi
+echo "PASS: control: the operator through the same patched plugin is matched and changes the flight"
 
 # --- 3. an operator trying to publish weight snapshots ---------------------------------
 rc=0
