@@ -42,6 +42,7 @@
 #include "tf/service/step_messages.hpp"
 #include "tf/sim/external_reference.hpp"
 #include "tf/sim/latency_histogram.hpp"
+#include "tf/sim/received_inputs.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace {
@@ -151,6 +152,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   std::uint64_t next_step = 0;
   std::uint32_t deadline_misses = 0;
   std::uint32_t states_rejected = 0;
+  sim::ReceivedInputs state_checks(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor);
   std::optional<trustfly_VehicleState> last_state;
   auto last_sample = Clock::now();
   const auto run_start = last_sample;
@@ -305,17 +307,20 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     controller::add_refusals(status, snapshots ? &*snapshots : nullptr, adoption ? &*adoption : nullptr);
     emit(status_writer, status);
   };
+  // Checked as it is taken, before a synchronous controller waits for the learner's
+  // answer to its step: the plant's states are finite, plausible and in order
+  // (sim::ReceivedInputs), so a refused one was forged; it is never answered and never
+  // reaches the law, and the genuine state of the step is answered as usual.
+  auto refuse_state = [&](const trustfly_VehicleState& m) {
+    const auto reason = state_checks.accept(m);
+    if (reason == sim::InputReject::kNone) return false;
+    ++states_rejected;
+    if (rejections.due(states_rejected))
+      spdlog::warn("step {}: measured state refused ({}; {} so far)", m.step, sim::to_string(reason), states_rejected);
+    return true;
+  };
   // The answer to one measured state once its learner input is settled (both paths).
   auto answer_state = [&](const trustfly_VehicleState& m, Clock::time_point received) {
-    if (!bridge::all_finite(m)) {
-      // Never into the law, and not answered: the plant's states are finite (it checks
-      // its inputs), so this one was forged, and the genuine state of the step is
-      // answered as usual.
-      ++states_rejected;
-      if (rejections.due(states_rejected))
-        spdlog::warn("step {}: measured state with a non-finite field refused ({} so far)", m.step, states_rejected);
-      return;
-    }
     last_state = m;
     if (external_learner) {
       learning->set_learner_alive(link.alive(m.step, snapshots->alive_writers(), snapshots->ever_alive()));
@@ -362,9 +367,13 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       take_reference();
       while (next_step <= last_step) {
         if (!held) {
-          if (state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { held = m; },
-                                     1) == 0)
+          if (state_reader.take_each(
+                  [&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
+                    if (!refuse_state(m)) held = m;
+                  },
+                  1) == 0)
             break;
+          if (!held) continue;
           held_at = last_sample = Clock::now();
         }
         if (external_learner) {
@@ -452,6 +461,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     last_sample = Clock::now();
     take_reference();
     state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
+      if (refuse_state(m)) return;
       const auto received = Clock::now();
       if (realtime) {
         const bool was_active = failsafe.active();

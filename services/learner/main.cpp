@@ -16,9 +16,13 @@
 // of the learner (state k+1 needs command k, which waits for this snapshot), so there
 // every readout is published, in order, as before.
 // The reservoir is the controller's (same configuration, seed learner_seed(run seed)),
-// so the fingerprints agree. Ends after the scenario's last state, or on SIGTERM.
+// so the fingerprints agree. Every received state and command is checked before it is
+// learned from (sim::ReceivedInputs: vehicle, finite, plausible, step and time); refused
+// ones are counted per reason, logged at powers of two and reported in the heartbeat's
+// detail and the last log line. Ends after the scenario's last state, or on SIGTERM.
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <chrono>
 
 #include "pairing.hpp"
@@ -30,6 +34,7 @@
 #include "tf/esn/learner.hpp"
 #include "tf/service/listener_steps.hpp"
 #include "tf/service/service_runtime.hpp"
+#include "tf/sim/received_inputs.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace {
@@ -128,14 +133,29 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
     }
   };
 
+  sim::ReceivedInputs inputs(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor);
+  std::array<char, 512> refusals{};  // the heartbeat carries its first 127 characters
+  auto refused = [&](sim::InputReject reason, const char* what, std::uint64_t step) {
+    const std::uint64_t n = inputs.refused();
+    if ((n & (n - 1)) != 0) return;  // every attack is visible, none floods the log
+    inputs.describe(refusals);
+    spdlog::warn("{} of step {} refused ({}), not learned from; {}", what, step, sim::to_string(reason),
+                 refusals.data());
+    heartbeat.set_state(running ? trustfly_SERVICE_STATE_RUNNING : trustfly_SERVICE_STATE_READY,
+                        common.mode + "; " + refusals.data());
+  };
+  // States first: a command is checked against the newest state (ReceivedInputs).
   auto drain = [&] {
+    const std::size_t states = io.states.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
+      if (const auto r = inputs.accept(m); r != sim::InputReject::kNone) return refused(r, "state", m.step);
+      pairing.add_state(sample_of(m), m.sim_time_s);
+    });
     io.commands.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
+      if (const auto r = inputs.accept(m); r != sim::InputReject::kNone) return refused(r, "command", m.step);
       const dynamics::ThrustTorque w = sim::applied_wrench(mixer, bridge::actuator_command(m).rotor_speed_cmd_radps);
       pairing.add_command(m.step, esn::AppliedWrench{w.thrust_N, w.torque_body_Nm});
     });
-    return io.states.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
-      pairing.add_state(sample_of(m), m.sim_time_s);
-    });
+    return states;
   };
 
   // Learns from one state and its command, publishes; true after the scenario's last state.
@@ -173,7 +193,8 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
     if (!running) {
       spdlog::info("first state: step {}", pair.state.step);
       running = true;
-      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
+      heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING,
+                          inputs.refused() ? common.mode + "; " + refusals.data() : common.mode);
     }
     return pair.state.step >= last_step;
   };
@@ -264,10 +285,14 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   }
   dds_wait_for_acks(io.weights.handle(), DDS_SECS(2));
   dds_wait_for_acks(io.residuals.handle(), DDS_SECS(2));
-  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, service::stop_requested() ? "stopped" : "scenario ended");
+  inputs.describe(refusals);
+  const std::string ended = service::stop_requested() ? "stopped" : "scenario ended";
+  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, inputs.refused() ? ended + "; " + refusals.data() : ended);
   spdlog::info("learned from {} states ({} without their own command), {} retrains, {} snapshots published "
-               "(the others superseded before they were sent), last version {}; {} writes waited for the main thread",
-               processed, inexact, trained, published, learner.version(), out.deferred());
+               "(the others superseded before they were sent), last version {}; {} writes waited for the main thread; "
+               "{}",
+               processed, inexact, trained, published, learner.version(), out.deferred(),
+               inputs.refused() ? refusals.data() : "no state or command refused");
   return 0;
 }
 

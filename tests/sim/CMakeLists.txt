@@ -10,9 +10,10 @@ trustfly_test(NAME sim_metrics_test
   DEPS trustfly::sim
   LABELS unit)
 # The controller's checks of what arrives from the wire: external setpoints (envelope,
-# hold, failsafe, shaping), the last line of defence on commands, the plant's inputs.
+# hold, failsafe, shaping), the last line of defence on commands, the plant's and the
+# learner's inputs.
 trustfly_test(NAME wire_input_test
-  SOURCES external_reference_test.cpp command_guard_test.cpp sim_test_support.cpp
+  SOURCES external_reference_test.cpp command_guard_test.cpp received_inputs_test.cpp sim_test_support.cpp
   DEPS trustfly::scenario
   LABELS unit)
 # Separate binary: it replaces the global allocation functions to count heap use.
