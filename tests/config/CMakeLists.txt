@@ -1,1 +1,1 @@
-trustfly_test(NAME config_test SOURCES yaml_node_test.cpp DEPS trustfly::config)
+trustfly_test(NAME config_test SOURCES yaml_node_test.cpp fields_test.cpp DEPS trustfly::config)

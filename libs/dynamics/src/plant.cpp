@@ -52,7 +52,7 @@ bool disturbance_in_range(const DisturbanceInput& d) {
 }
 
 void PlantOptions::validate() const {
-  detail::require_open_closed("physics_step_max_s", physics_step_max_s, 0.0, 1e-3);
+  params::check_fields<PlantOptions>(*this, kPlantFields);
   ground_contact.validate();
   validate_mass_schedule(mass_schedule);
   if (initial_rotor_speed_radps) {

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
+#include "tf/config/fields.hpp"
 #include "tf/scenario/disturbance_loader.hpp"
 #include "tf/scenario/sensor_suite_loader.hpp"
 
@@ -17,20 +20,20 @@ std::string resolve_vehicle_path(const std::string& scenario_path, const std::st
 
 sim::ScenarioSpec load_scenario(const std::string& path, const std::optional<std::string>& vehicle_file) {
   const config::Node root = config::Node::load_file(path);
-  root.expect_keys({"name", "description", "vehicle", "vehicle_id", "seed", "seeds", "duration_s", "control_period_s",
-                    "physics_step_s", "initial_state", "sensors", "mass_schedule", "disturbances", "ground_effect",
-                    "trajectory", "controllers", "lockstep", "published_results", "report_spans", "reference_envelope",
-                    "ground", "initial_rotor_speed_radps",
-                    "sensor_suite", "state_source", "estimator"});
+  // The numbers are declared with their structs (kScenarioFields, kPlantFields); the
+  // rest are sections with loaders of their own.
+  std::vector<std::string> keys = config::field_keys<sim::ScenarioSpec>(
+      sim::kScenarioFields,
+      {"name", "description", "vehicle", "initial_state", "sensors", "mass_schedule", "disturbances", "ground_effect",
+       "trajectory", "controllers", "lockstep", "published_results", "report_spans", "reference_envelope", "ground",
+       "initial_rotor_speed_radps", "sensor_suite", "state_source", "estimator"});
+  config::add_field_keys<dynamics::PlantOptions>(keys, dynamics::kPlantFields);
+  root.expect_keys(keys);
   sim::ScenarioSpec spec;
   spec.source_file = path;
   spec.name = root.get<std::string>("name");
-  spec.vehicle_id = static_cast<std::uint32_t>(root.number_or("vehicle_id", 1, 0, 4294967295.0));
-  spec.seed = root.get_or<std::uint64_t>("seed", 1);
-  spec.seed_count = static_cast<std::uint32_t>(root.number_or("seeds", 1, 1, 10000));
-  spec.duration_s = root.number("duration_s", 1e-3, 1e6);
-  spec.control_period_s = root.number("control_period_s", 1e-5, 1.0);
-  spec.plant.physics_step_max_s = root.number_or("physics_step_s", 1e-3, 1e-6, 1e-3);
+  config::read_fields<sim::ScenarioSpec>(root, sim::kScenarioFields, spec);
+  config::read_fields<dynamics::PlantOptions>(root, dynamics::kPlantFields, spec.plant);
 
   spec.vehicle_name = root.get<std::string>("vehicle");
   const std::string vehicle_path = vehicle_file.value_or(resolve_vehicle_path(path, spec.vehicle_name));
@@ -103,9 +106,10 @@ sim::ScenarioSpec load_scenario(const std::string& path, const std::optional<std
     }
   }
   if (const auto n = root.optional_child("lockstep")) {
-    n->expect_keys({"peer_timeout_s"});
-    spec.peer_timeout_s = n->number_or("peer_timeout_s", spec.peer_timeout_s, 0.01, 3600);
+    n->expect_keys(config::field_keys<sim::ScenarioSpec>(sim::kLockstepFields));
+    config::read_fields<sim::ScenarioSpec>(*n, sim::kLockstepFields, spec);
   }
+  config::validate_at(root, spec);
   return spec;
 }
 

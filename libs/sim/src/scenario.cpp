@@ -8,6 +8,11 @@ std::uint64_t ScenarioSpec::step_count() const {
   return static_cast<std::uint64_t>(std::llround(duration_s / control_period_s));
 }
 
+void ScenarioSpec::validate() const {
+  params::check_fields<ScenarioSpec>(*this, kScenarioFields);
+  params::check_fields<ScenarioSpec>(*this, kLockstepFields, "lockstep.");
+}
+
 // Distinct odd constants mixed through SplitMix64: independent streams per purpose.
 std::uint64_t sensor_seed(std::uint64_t run_seed) { return disturbance::splitmix64(run_seed ^ 0x5e5e5e5e0001ULL); }
 std::uint64_t disturbance_seed(std::uint64_t run_seed) { return disturbance::splitmix64(run_seed ^ 0xd15707b0002ULL); }

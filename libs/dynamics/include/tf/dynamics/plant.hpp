@@ -15,6 +15,7 @@
 #include "tf/dynamics/rigid_body.hpp"
 #include "tf/dynamics/types.hpp"
 #include "tf/dynamics/vehicle_params.hpp"
+#include "tf/params/fields.hpp"
 
 namespace tf::dynamics {
 
@@ -30,6 +31,12 @@ struct PlantOptions {
 
   /// Throws std::invalid_argument naming the field.
   void validate() const;
+};
+
+/// The scenario file's top-level plant keys.
+inline constexpr params::Field<PlantOptions> kPlantFields[] = {
+    {"physics_step_s", "s", &PlantOptions::physics_step_max_s, params::closed(1e-6, 1e-3),
+     "longest physics step (physics at >= 1 kHz); each control period is split into equal steps"},
 };
 
 /// True when the disturbance is one Plant::step() accepts (finite; thrust ratio in

@@ -19,6 +19,7 @@
 #include "tf/dynamics/sensors.hpp"
 #include "tf/dynamics/vehicle_params.hpp"
 #include "tf/estimation/onboard_estimator.hpp"
+#include "tf/params/fields.hpp"
 #include "tf/sensors/sensor_params.hpp"
 #include "tf/sim/learning_controller.hpp"
 #include "tf/trajectory/trajectory.hpp"
@@ -149,6 +150,28 @@ struct ScenarioSpec {
 
   /// Number of control steps (duration / period, rounded).
   std::uint64_t step_count() const;
+  /// Every declared field (kScenarioFields, kLockstepFields) in range; the plant options,
+  /// sensors and controllers are validated by their own structs. Throws
+  /// std::invalid_argument naming the key.
+  void validate() const;
+};
+
+/// The scenario file's top-level numbers (the sections have their own declarations).
+/// A scenario key belongs here, or in the table of the struct it fills.
+inline constexpr params::Field<ScenarioSpec> kScenarioFields[] = {
+    {"vehicle_id", "", &ScenarioSpec::vehicle_id, params::closed(0, 4294967295.0),
+     "DDS key of the vehicle this run flies as"},
+    {"seed", "", &ScenarioSpec::seed, params::non_negative(), "first run seed; run k uses seed + k"},
+    {"seeds", "", &ScenarioSpec::seed_count, params::closed(1, 10000),
+     "number of seeds `trustfly sim` flies and averages over"},
+    {"duration_s", "s", &ScenarioSpec::duration_s, params::closed(1e-3, 1e6), "run length", true},
+    {"control_period_s", "s", &ScenarioSpec::control_period_s, params::closed(1e-5, 1.0), "control period T_s",
+     true},
+};
+/// lockstep: {...}
+inline constexpr params::Field<ScenarioSpec> kLockstepFields[] = {
+    {"peer_timeout_s", "s", &ScenarioSpec::peer_timeout_s, params::closed(0.01, 3600),
+     "how long the plant waits for a peer's sample before it gives up"},
 };
 
 /// Derived per-purpose seeds, so one scenario seed fixes the whole run while the
