@@ -9,4 +9,5 @@ trustfly_library(NAME trajectory
     src/flip.cpp
     src/minimum_snap.cpp
     src/sequence.cpp
+    src/shifted.cpp
   DEPS Eigen3::Eigen trustfly::math)

@@ -74,6 +74,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // processes: 14,500-15,100 vs 6,600-11,300 steps/s). Not explained; hence the default.
   const bool in_listener = !realtime && lopt.answer_in_listener.value_or(external_learner);
   dds::Participant participant(controller::participant_options(common, spec, name, seed));
+  participant.serve_vehicle(spec.vehicle_id);  // other vehicles' samples never reach this controller
   service::Heartbeat heartbeat(participant, "controller", spec.vehicle_id);
   const auto qos = service::stream_qos(common, spec);
   auto command_qos = qos;
@@ -467,7 +468,8 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   }
   dds_wait_for_acks(command_writer.handle(), DDS_SECS(2));
   dds_wait_for_acks(status_writer.handle(), DDS_SECS(2));
-  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, "scenario ended");
+  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED,
+                      "scenario ended" + dds::foreign_vehicle_note(participant.foreign_vehicle_samples_dropped()));
   const sim::LatencySummary latency = loop_latency.summary();
   spdlog::info("loop latency state -> command p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us ({} states); {} writes "
                "waited for the main thread",

@@ -22,6 +22,7 @@ int run(const service::CommonOptions& common, bool answer_in_listener) {
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
   dds::Participant participant(service::participant_options(common));
+  participant.serve_vehicle(spec.vehicle_id);  // other vehicles' samples never reach this service
   service::Heartbeat heartbeat(participant, "disturbance", spec.vehicle_id);
   // Lockstep: answer in a data-available listener on Cyclone's receive thread (below),
   // whose writes must never block (dds::OrderedWrites).
@@ -130,7 +131,8 @@ int run(const service::CommonOptions& common, bool answer_in_listener) {
     truth_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { answer(m); });
   }
   dds_wait_for_acks(wrench_writer.handle(), DDS_SECS(2));
-  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, "scenario ended");
+  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED,
+                      "scenario ended" + dds::foreign_vehicle_note(participant.foreign_vehicle_samples_dropped()));
   spdlog::info("answered {} states; refused {} states and {} ground-effect selections; scenario ended", next_step,
                states_refused, selections_refused);
   return 0;

@@ -80,6 +80,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   const dynamics::Mixer mixer(spec.vehicle);
 
   dds::Participant participant(service::participant_options(common));
+  participant.serve_vehicle(spec.vehicle_id);  // other vehicles' samples never reach this learner
   service::Heartbeat heartbeat(participant, "learner", spec.vehicle_id);
   // Lockstep: keep every sample, no deadlines. Real time: the table (newest snapshot, 1 s
   // deadline; a residual stream without deadline), never blocking on a slow reader.
@@ -264,7 +265,8 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   }
   dds_wait_for_acks(io.weights.handle(), DDS_SECS(2));
   dds_wait_for_acks(io.residuals.handle(), DDS_SECS(2));
-  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, service::stop_requested() ? "stopped" : "scenario ended");
+  heartbeat.set_state(trustfly_SERVICE_STATE_FINISHED, (service::stop_requested() ? "stopped" : "scenario ended") +
+                                                           dds::foreign_vehicle_note(participant.foreign_vehicle_samples_dropped()));
   spdlog::info("learned from {} states ({} without their own command), {} retrains, {} snapshots published "
                "(the others superseded before they were sent), last version {}; {} writes waited for the main thread",
                processed, inexact, trained, published, learner.version(), out.deferred());

@@ -458,6 +458,7 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
   const sim::ScenarioSpec spec = service::load_scenario_for(common);
   const std::uint64_t seed = service::run_seed(common, spec);
   dds::Participant participant(service::participant_options(common));
+  participant.serve_vehicle(spec.vehicle_id);  // other vehicles' samples never reach this plant
   spdlog::info("scenario '{}' ({}), seed {}, {} steps of {} s, {} mode, DDS domain {} ({})", spec.name,
                common.scenario_path, seed, spec.step_count(), spec.control_period_s, common.mode, common.domain_id,
                dds::describe_config_choice(service::participant_options(common)));
@@ -503,7 +504,7 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
   }
   // The FINISHED heartbeat says how the run ended for the vehicle (`trustfly up` prints it).
   if (const auto& crash = plant.plant().crash()) finished = sim::crash_text(*crash) + "; " + finished;
-  finished += watch.refusals();
+  finished += watch.refusals() + dds::foreign_vehicle_note(participant.foreign_vehicle_samples_dropped());
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   spdlog::info("scenario finished: {} steps in {:.3f} s wall ({:.0f} steps/s, {:.1f}x real time)", steps, wall_s,
                static_cast<double>(steps) / wall_s, spec.duration_s / wall_s);

@@ -19,3 +19,4 @@ trustfly_test(NAME qos_metadata_test SOURCES qos_metadata_test.cpp DEPS trustfly
 trustfly_test(NAME dds_ordered_writes_test SOURCES ordered_writes_test.cpp DEPS trustfly::dds LABELS integration)
 target_compile_definitions(dds_ordered_writes_test PRIVATE TRUSTFLY_ROUNDTRIP_PEER="$<TARGET_FILE:roundtrip_peer>")
 add_dependencies(dds_ordered_writes_test roundtrip_peer)
+trustfly_test(NAME dds_vehicle_scope_test SOURCES vehicle_scope_test.cpp DEPS trustfly::dds)  # fleets (issue 18)

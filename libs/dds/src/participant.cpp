@@ -4,6 +4,7 @@
 #include <map>
 #include <utility>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 #include "tf/dds/compatibility.hpp"
@@ -137,6 +138,16 @@ Participant::Participant(const ParticipantOptions& options) : domain_id_(options
   }
   entity_ = Entity(handle);
   if (options.watch_compatibility) watch_ = std::make_unique<CompatibilityWatch>(handle);
+  if (options.vehicle_scope) serve_vehicle(*options.vehicle_scope);
+}
+
+void Participant::serve_vehicle(std::uint32_t vehicle_id) {
+  if (scope_) {
+    if (scope_->vehicle_id == vehicle_id) return;
+    throw std::logic_error("participant already serves vehicle " + std::to_string(scope_->vehicle_id) +
+                           ", not " + std::to_string(vehicle_id));
+  }
+  scope_ = std::make_shared<VehicleScope>(vehicle_id);
 }
 
 Participant::~Participant() {

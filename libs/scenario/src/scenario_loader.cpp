@@ -5,6 +5,7 @@
 
 #include "tf/scenario/disturbance_loader.hpp"
 #include "tf/scenario/sensor_suite_loader.hpp"
+#include "tf/trajectory/shifted.hpp"
 
 namespace tf::scenario {
 
@@ -21,7 +22,7 @@ sim::ScenarioSpec load_scenario(const std::string& path, const std::optional<std
                     "physics_step_s", "initial_state", "sensors", "mass_schedule", "disturbances", "ground_effect",
                     "trajectory", "controllers", "lockstep", "published_results", "report_spans", "reference_envelope",
                     "ground", "initial_rotor_speed_radps",
-                    "sensor_suite", "state_source", "estimator"});
+                    "sensor_suite", "state_source", "estimator", "offset_ned_m"});
   sim::ScenarioSpec spec;
   spec.source_file = path;
   spec.name = root.get<std::string>("name");
@@ -79,6 +80,15 @@ sim::ScenarioSpec load_scenario(const std::string& path, const std::optional<std
     spec.ground_effect_switches = ge.switches;
   }
   spec.trajectory = load_trajectory(root.child("trajectory"));
+  if (root.has("offset_ned_m")) {
+    // The whole flight moved (a fleet's vehicle in its own place): start and reference.
+    const auto o = root.numbers("offset_ned_m", 3);
+    const Eigen::Vector3d offset_ned_m(o[0], o[1], o[2]);
+    if (offset_ned_m.cwiseAbs().maxCoeff() > 1e5) root.child("offset_ned_m").fail("expected each component within 1e5 m");
+    spec.initial_state.position_ned_m += offset_ned_m;
+    spec.trajectory = std::make_shared<trajectory::ShiftedTrajectory>(spec.trajectory, offset_ned_m);
+    spec.offset_ned_m = {o[0], o[1], o[2]};
+  }
   spec.controllers = load_controllers(root.optional_child("controllers"), spec.vehicle, spec.control_period_s);
   if (const auto n = root.optional_child("published_results")) {
     for (const auto& e : n->elements()) {

@@ -19,6 +19,7 @@
 #include "tf/dds/qos.hpp"
 #include "tf/dds/topic_table.hpp"
 #include "tf/dds/types.hpp"
+#include "tf/dds/vehicle_scope.hpp"
 
 namespace tf::dds {
 
@@ -65,6 +66,9 @@ class EndpointBase {
 
   dds_entity_t participant_;
   const TopicSpec* spec_;
+  /// A reader's vehicle filter: Cyclone holds its address, so it is destroyed after the
+  /// topic and the endpoint (declaration order).
+  std::unique_ptr<ScopedFilter> scoped_;
   Entity topic_;     // destroyed after endpoint_ (declaration order)
   Entity endpoint_;
   CompatibilityWatch* watch_ = nullptr;
@@ -142,12 +146,21 @@ class Reader : public EndpointBase {
   /// `filter` (optional): a Cyclone topic filter, set on this reader's own topic entity
   /// before the reader exists (Cyclone's rule); a sample it refuses never enters the
   /// reader's history. It runs on Cyclone's receive thread; its `arg` must outlive the
-  /// reader.
+  /// reader. On a participant that serves one vehicle, a per-vehicle topic's reader
+  /// first refuses other vehicles' samples (tf/dds/vehicle_scope.hpp), then applies it.
   Reader(const Participant& participant, const TopicSpec& spec, const QosOverrides& overrides = {},
          const dds_topic_filter* filter = nullptr)
       : EndpointBase(participant, spec, TypeTraits<T>::descriptor()) {
     check_topic_type(spec, TypeTraits<T>::scoped_name);
-    if (filter != nullptr) check(dds_set_topic_filter_extended(topic_.handle(), filter), what("setting topic filter"));
+    if (participant.vehicle_scope() && is_per_vehicle(spec)) {
+      scoped_ = std::make_unique<ScopedFilter>();
+      scoped_->scope = participant.vehicle_scope();
+      if (filter != nullptr) scoped_->inner = *filter;
+      const dds_topic_filter scoped = scoped_filter_of<T>(*scoped_);
+      check(dds_set_topic_filter_extended(topic_.handle(), &scoped), what("setting the vehicle filter"));
+    } else if (filter != nullptr) {
+      check(dds_set_topic_filter_extended(topic_.handle(), filter), what("setting topic filter"));
+    }
     const Qos qos = make_qos(spec, overrides);
     endpoint_ = Entity(check(dds_create_reader(participant.handle(), topic_.handle(), qos.get(), nullptr),
                              what("creating reader")));
@@ -248,6 +261,11 @@ class Reader : public EndpointBase {
     dds_sample_lost_status_t s{};
     check(dds_get_sample_lost_status(handle(), &s), what("reading sample-lost status"));
     return s;
+  }
+
+  /// Samples of other vehicles this reader refused (0 unless vehicle scoped).
+  std::uint64_t foreign_vehicle_samples_dropped() const noexcept {
+    return scoped_ ? scoped_->foreign_dropped.load(std::memory_order_relaxed) : 0;
   }
 
   bool wait_for_writers(std::uint32_t count, std::chrono::nanoseconds timeout) const {

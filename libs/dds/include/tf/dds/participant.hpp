@@ -6,9 +6,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "tf/dds/entity.hpp"
+#include "tf/dds/vehicle_scope.hpp"
 
 namespace tf::dds {
 
@@ -45,6 +47,11 @@ struct ParticipantOptions {
   /// fragment's header, before any reassembly buffer is allocated (and counted by
   /// tf/dds/wire_refusals.hpp). Applies to every topic and to discovery data.
   std::uint32_t max_sample_size_bytes = 0;
+
+  /// The vehicle this participant serves (tf/dds/vehicle_scope.hpp): its readers of
+  /// per-vehicle topics take only that vehicle's samples. Empty: every vehicle (a logger,
+  /// the launcher, tools).
+  std::optional<std::uint32_t> vehicle_scope;
 };
 
 class CompatibilityWatch;
@@ -73,10 +80,22 @@ class Participant {
   /// Readers register with it.
   CompatibilityWatch* compatibility() const noexcept { return watch_.get(); }
 
+  /// Scopes the readers created from now on to one vehicle (as ParticipantOptions::
+  /// vehicle_scope); call it before creating any reader. Throws if already scoped to
+  /// another vehicle.
+  void serve_vehicle(std::uint32_t vehicle_id);
+  /// The scope (nullptr: every vehicle), shared with the readers' filters.
+  const std::shared_ptr<VehicleScope>& vehicle_scope() const noexcept { return scope_; }
+  /// Samples of other vehicles its scoped readers refused so far (0 when unscoped).
+  std::uint64_t foreign_vehicle_samples_dropped() const noexcept {
+    return scope_ ? scope_->foreign_dropped.load(std::memory_order_relaxed) : 0;
+  }
+
  private:
   std::uint32_t domain_id_;
   Entity entity_;
-  std::unique_ptr<CompatibilityWatch> watch_;  // reset before entity_ (its readers are children)
+  std::unique_ptr<CompatibilityWatch> watch_;
+  std::shared_ptr<VehicleScope> scope_;  // reset before entity_ (its readers are children)
 };
 
 }  // namespace tf::dds

@@ -111,6 +111,9 @@ struct ScenarioSpec {
   std::string name;
   std::string source_file;  ///< where it came from (for messages and logs)
   std::uint32_t vehicle_id = 1;
+  /// Where the whole flight was moved to (key offset_ned_m; already applied to the
+  /// initial state and the trajectory), m.
+  std::array<double, 3> offset_ned_m{};
   std::uint64_t seed = 1;
   std::uint32_t seed_count = 1;  ///< `trustfly sim` runs seed, seed+1, ...
 
