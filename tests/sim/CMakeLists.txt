@@ -30,3 +30,5 @@ trustfly_test(NAME summary_json_test
   SOURCES summary_json_test.cpp
   DEPS trustfly::sim
   LABELS unit)
+# Fleet metrics: minimum separation and near-misses (issue 18).
+trustfly_test(NAME fleet_metrics_test SOURCES fleet_metrics_test.cpp DEPS trustfly::sim nlohmann_json::nlohmann_json LABELS unit)
