@@ -8,6 +8,7 @@
 #include "tf/config/fields.hpp"
 #include "tf/scenario/disturbance_loader.hpp"
 #include "tf/scenario/sensor_suite_loader.hpp"
+#include "tf/trajectory/shifted.hpp"
 
 namespace tf::scenario {
 
@@ -26,7 +27,7 @@ sim::ScenarioSpec load_scenario(const std::string& path, const std::optional<std
       sim::kScenarioFields,
       {"name", "description", "vehicle", "initial_state", "sensors", "mass_schedule", "disturbances", "ground_effect",
        "trajectory", "controllers", "lockstep", "published_results", "report_spans", "reference_envelope", "ground",
-       "initial_rotor_speed_radps", "sensor_suite", "state_source", "estimator"});
+       "initial_rotor_speed_radps", "sensor_suite", "state_source", "estimator", "offset_ned_m"});
   config::add_field_keys<dynamics::PlantOptions>(keys, dynamics::kPlantFields);
   root.expect_keys(keys);
   sim::ScenarioSpec spec;
@@ -82,6 +83,15 @@ sim::ScenarioSpec load_scenario(const std::string& path, const std::optional<std
     spec.ground_effect_switches = ge.switches;
   }
   spec.trajectory = load_trajectory(root.child("trajectory"));
+  if (root.has("offset_ned_m")) {
+    // The whole flight moved (a fleet's vehicle in its own place): start and reference.
+    const auto o = root.numbers("offset_ned_m", 3);
+    const Eigen::Vector3d offset_ned_m(o[0], o[1], o[2]);
+    if (offset_ned_m.cwiseAbs().maxCoeff() > 1e5) root.child("offset_ned_m").fail("expected each component within 1e5 m");
+    spec.initial_state.position_ned_m += offset_ned_m;
+    spec.trajectory = std::make_shared<trajectory::ShiftedTrajectory>(spec.trajectory, offset_ned_m);
+    spec.offset_ned_m = {o[0], o[1], o[2]};
+  }
   spec.controllers = load_controllers(root.optional_child("controllers"), spec.vehicle, spec.control_period_s);
   if (const auto n = root.optional_child("published_results")) {
     for (const auto& e : n->elements()) {
