@@ -108,7 +108,9 @@ std::string security_config(const dds::SecurityFiles& f, const std::string& acce
 }
 
 int run(const Options& o) {
-  dds::ParticipantOptions po{o.domain, o.dds_config};
+  dds::ParticipantOptions po;
+  po.domain_id = o.domain;
+  po.config = o.dds_config;
   po.watch_compatibility = false;
   std::string stage = "participant";
   try {
