@@ -36,6 +36,7 @@ int run_model_train_torch(const std::string& kind, const std::vector<std::string
   pinn::TrainOptions o;
   o.kind = kind == "pinn" ? pinn::ModelKind::kPinn : pinn::ModelKind::kDnn;
   bool plot = true;
+  std::string lr_schedule = "constant";
   app.add_option("--data", data, "feature/label table (trustfly dataset DIR/<name>.csv)")->required()->check(CLI::ExistingFile);
   app.add_option("--vehicle", vehicle_file, "vehicle file of the data (CCE axis scaling)")->check(CLI::ExistingFile)->capture_default_str();
   app.add_option("--out", out, "output directory (epochs.csv, predictions.csv, cce.png)");
@@ -44,6 +45,12 @@ int run_model_train_torch(const std::string& kind, const std::vector<std::string
   app.add_option("--batch", o.batch_size, "batch size N_b")->capture_default_str();
   app.add_option("--lr", o.learning_rate, "Adam learning rate")->capture_default_str();
   app.add_option("--weight-decay", o.weight_decay, "Adam weight decay")->capture_default_str();
+  app.add_option("--lr-schedule", lr_schedule, "learning rate over the epochs: constant | cosine (decay to 0)")
+      ->check(CLI::IsMember({"constant", "cosine"}))
+      ->capture_default_str();
+  app.add_option("--eval-every", o.monitor_every,
+                 "learning curve: every N epochs evaluate |dy| on the training and test splits (epochs.csv; 0: never)")
+      ->capture_default_str();
   app.add_option("--layers", o.network.hidden_layers, "hidden layers N_l")->capture_default_str();
   app.add_option("--width", o.network.width, "neurons per hidden layer")->capture_default_str();
   app.add_flag("--bn", o.network.batch_norm, "batch normalisation in every hidden layer");
@@ -65,6 +72,8 @@ int run_model_train_torch(const std::string& kind, const std::vector<std::string
   }
   o.lambda.kind = lambda_kind == "constant" ? pinn::LambdaSchedule::Kind::kConstant : pinn::LambdaSchedule::Kind::kCyclical;
   o.lambda.epochs = o.epochs;
+  o.learning_rate_schedule =
+      lr_schedule == "cosine" ? pinn::LearningRateSchedule::kCosine : pinn::LearningRateSchedule::kConstant;
 
   const auto table = dataset::read_table_csv(data);
   // The CCE axes are scaled with the vehicle's rotor and inertia (metrics.hpp).
@@ -74,7 +83,9 @@ int run_model_train_torch(const std::string& kind, const std::vector<std::string
               kind.c_str(), data.c_str(), split.train.rows(), split.test.rows(), table.feature_count(),
               o.network.hidden_layers, o.network.width, o.network.batch_norm ? " +BN" : "", o.epochs,
               static_cast<unsigned long long>(o.seed));
+  o.monitor = &split.test;
   const auto model = pinn::train_model(split.train, o);
+  const auto train_e = pinn::evaluate(split.train, model.predict(split.train), pinn::AxisScale::from_vehicle(vehicle));
   const auto predictions = model.predict(split.test);
   const auto e = pinn::evaluate(split.test, predictions, pinn::AxisScale::from_vehicle(vehicle));
   double seconds = 0.0;
@@ -84,8 +95,8 @@ int run_model_train_torch(const std::string& kind, const std::vector<std::string
     epoch_s.push_back(l.cpu_seconds);
   }
   std::sort(epoch_s.begin(), epoch_s.end());
-  std::printf("final training MSE %.4e (standardised), test |dy| %.4e, rmse %.4e\n", model.log().back().mse,
-              e.mean_abs_error, e.rmse);
+  std::printf("final training MSE %.4e (standardised), train |dy| %.4e, test |dy| %.4e, rmse %.4e\n",
+              model.log().back().mse, train_e.mean_abs_error, e.mean_abs_error, e.rmse);
   for (std::size_t a = 0; a < 3; ++a)
     std::printf("  %-5s CCE angle label %7.3f deg, prediction %7.3f deg, dm %.3f deg\n", pinn::kAxisNames[a],
                 e.axes[a].label.angle_deg, e.axes[a].prediction.angle_deg, e.axes[a].dm_deg);
@@ -93,10 +104,11 @@ int run_model_train_torch(const std::string& kind, const std::vector<std::string
   if (!out.empty()) {
     std::filesystem::create_directories(out);
     std::ofstream epochs(std::filesystem::path(out) / "epochs.csv");
-    epochs << "epoch,lambda,mse,lm_roll,lm_pitch,lm_yaw,wall_s,cpu_s\n";
+    epochs << "epoch,lambda,lr,mse,lm_roll,lm_pitch,lm_yaw,wall_s,cpu_s,train_dy,test_dy\n";
     for (const auto& l : model.log())
-      epochs << l.epoch << ',' << l.lambda << ',' << l.mse << ',' << l.lm[0] << ',' << l.lm[1] << ',' << l.lm[2] << ','
-             << l.seconds << ',' << l.cpu_seconds << '\n';
+      epochs << l.epoch << ',' << l.lambda << ',' << l.learning_rate << ',' << l.mse << ',' << l.lm[0] << ',' << l.lm[1]
+             << ',' << l.lm[2] << ',' << l.seconds << ',' << l.cpu_seconds << ',' << l.train_mean_abs_error << ','
+             << l.monitor_mean_abs_error << '\n';
     std::ofstream pred(std::filesystem::path(out) / "predictions.csv");
     pred.precision(10);
     pred << "time_s,u1,u2,u3,u4,u1_hat,u2_hat,u3_hat,u4_hat\n";

@@ -21,6 +21,7 @@
 #include "tf/dataset/dataset_spec.hpp"
 #include "tf/dataset/dataset_statistics.hpp"
 #include "tf/dataset/table_csv.hpp"
+#include "tf/pinn/linearized_model.hpp"
 #include "tf/pinn/table_3_3.hpp"
 
 namespace tf::cli {
@@ -38,6 +39,7 @@ struct ReproduceOptions {
   int jobs = 1;
   double flight_scale = 1.0;
   double time_budget_min = 0.0;  // 0: none; else no training starts after this much wall time
+  std::string lr_schedule = "constant";
 };
 
 int run_table_3_3(ReproduceOptions o) {
@@ -66,7 +68,11 @@ int run_table_3_3(ReproduceOptions o) {
     std::printf("%s: %zu samples, %zu features, peak speed %.2f m/s\n", m.dataset.c_str(), generated.table.rows(),
                 generated.table.feature_count(), generated.peak_flown_speed_mps);
     // What the data contain (speeds, tilt, saturation, PCC of Fig. 3.2, affine fit).
-    const auto statistics = dataset::format_statistics(dataset::dataset_statistics(generated.table));
+    // The linearised model (3.2) on the whole table: how far the data are from (3.2).
+    const auto linearized = pinn::evaluate(generated.table, pinn::linearized_model_predict(generated.table, vehicle),
+                                           pinn::AxisScale::from_vehicle(vehicle));
+    const auto statistics = dataset::format_statistics(dataset::dataset_statistics(generated.table)) +
+                            "linearized_model_mean_abs_error " + std::to_string(linearized.mean_abs_error) + "\n";
     std::ofstream(std::filesystem::path(o.out) / (m.dataset + ".info.txt")) << statistics;
     std::string one_line = statistics;
     std::replace(one_line.begin(), one_line.end(), '\n', ' ');
@@ -77,6 +83,8 @@ int run_table_3_3(ReproduceOptions o) {
   pinn::TrainOptions base;
   base.epochs = static_cast<std::uint32_t>(o.epochs);
   base.lambda.epochs = base.epochs;
+  base.learning_rate_schedule =
+      o.lr_schedule == "cosine" ? pinn::LearningRateSchedule::kCosine : pinn::LearningRateSchedule::kConstant;
 
   struct Job {
     std::size_t model;
@@ -147,7 +155,8 @@ int run_table_3_3(ReproduceOptions o) {
   splits = std::move(kept_splits);
   if (summaries.empty()) throw std::runtime_error("--time-budget-min: no training finished");
   std::ostringstream heading;
-  heading << "Table 3.3 on trustfly data: " << o.seeds << " seeds x " << o.epochs << " epochs"
+  heading << "Table 3.3 on trustfly data (" << o.datasets_dir << "): " << o.seeds << " seeds x " << o.epochs
+          << " epochs, learning rate " << o.lr_schedule
           << (flagged || fewest_seeds < 5 ? "  ** REDUCED (fewer seeds/epochs/data than the full grid; not the documented result) **" : "")
           << (out_of_time ? "\n** PARTIAL: --time-budget-min " + std::to_string(o.time_budget_min) + " reached after " +
                                 std::to_string(done.load()) + " of " + std::to_string(jobs.size()) +
@@ -220,6 +229,9 @@ void register_reproduce(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--datasets", o->datasets_dir, "directory of d1.yaml, d2.yaml, d3.yaml")->capture_default_str();
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+  cmd->add_option("--lr-schedule", o->lr_schedule, "Adam learning rate over the epochs: constant (thesis) | cosine")
+      ->check(CLI::IsMember({"constant", "cosine"}))
+      ->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "trainings in parallel (one thread each)")->capture_default_str();
   cmd->add_option("--time-budget-min", o->time_budget_min,
                   "start no training after this many minutes of wall time (0: none); the table then has the seeds "

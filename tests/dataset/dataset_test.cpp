@@ -91,6 +91,35 @@ TEST(FeatureTable, ForwardDifferencesAnglesAndLabels) {
   EXPECT_NEAR(t.label(1, 3), 0.49, 1e-12);
 }
 
+TEST(FeatureTable, RotorSpeedFeatureAndMeasuredSource) {
+  const auto vehicle = dynamics::presets::airsim_quad();
+  std::vector<sim::StepRecord> rows(7);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    rows[k].time_s = 0.01 * static_cast<double>(k);
+    rows[k].truth.velocity_ned_mps = Eigen::Vector3d(static_cast<double>(k), 0, 0);
+    rows[k].measured.velocity_ned_mps = Eigen::Vector3d(2.0 * static_cast<double>(k), 0, 0);
+    rows[k].rotor_speed_radps = {445.0, 890.0, 0.0, 623.0};
+    rows[k].command.rotor_speed_cmd_radps = {890.0, 890.0, 890.0, 890.0};
+  }
+  FeatureOptions o;
+  o.settle_s = 0.0;
+  o.rotor_speed_feature = true;
+  auto t = build_feature_table(rows, vehicle, 0.01, o);
+  ASSERT_EQ(t.feature_count(), 20u);
+  EXPECT_EQ(t.feature_names[16], "rotor1_sq");
+  // (w / w_max)^2 of the rotor's own speed, not of the command (which is 1 for all four).
+  EXPECT_NEAR(t.feature(1, 16), 0.25, 1e-12);
+  EXPECT_NEAR(t.feature(1, 17), 1.0, 1e-12);
+  EXPECT_NEAR(t.feature(1, 18), 0.0, 1e-12);
+  EXPECT_NEAR(t.feature(1, 19), 0.49, 1e-12);
+  EXPECT_NEAR(t.feature(1, column::kVelocityNed), 5.0, 1e-12);
+  EXPECT_NEAR(t.feature(1, column::kAccelerationNed), 100.0, 1e-9);
+  o.source = FeatureOptions::Source::kMeasured;
+  t = build_feature_table(rows, vehicle, 0.01, o);
+  EXPECT_NEAR(t.feature(1, column::kVelocityNed), 10.0, 1e-12);
+  EXPECT_NEAR(t.feature(1, column::kAccelerationNed), 200.0, 1e-9);
+}
+
 TEST(TableCsv, RoundTripIsExactAndErrorsNameTheCell) {
   FeatureTable t;
   t.feature_names = feature_names(false);
@@ -122,6 +151,11 @@ TEST(DatasetSpec, ShippedFilesLoadAndTyposAreNamed) {
     const auto spec = load_dataset_spec(source_dir() + "/configs/datasets/" + name + ".yaml");
     EXPECT_EQ(spec.name, name);
     EXPECT_EQ(spec.features.altitude_feature, std::string(name) == "d2");
+  }
+  for (const char* name : {"d1", "d2", "d3", "d1-sensors"}) {
+    const auto spec = load_dataset_spec(source_dir() + "/configs/datasets-nonlinear/" + name + ".yaml");
+    EXPECT_TRUE(spec.features.rotor_speed_feature) << name;
+    EXPECT_EQ(spec.features.source == FeatureOptions::Source::kMeasured, std::string(name) == "d1-sensors") << name;
   }
   const auto dir = std::filesystem::temp_directory_path() / ("tf_dataset_spec_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -12,6 +12,7 @@
 #include "tf/pinn/cce.hpp"
 #include "tf/pinn/linearized_model.hpp"
 #include "tf/pinn/metrics.hpp"
+#include "tf/pinn/table_3_3.hpp"
 #include "tf/pinn/trainer.hpp"
 
 namespace tf::pinn {
@@ -185,6 +186,69 @@ TEST(Training, SameSeedSameWeightsOtherSeedOtherWeights) {
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+TEST(Training, CosineScheduleAndLearningCurve) {
+  const auto train = synthetic_table(300, 4);
+  const auto test = synthetic_table(200, 5);
+  TrainOptions o;
+  o.network.hidden_layers = 2;
+  o.network.width = 8;
+  o.epochs = 8;
+  o.learning_rate = 2e-3;
+  o.learning_rate_schedule = LearningRateSchedule::kCosine;
+  o.monitor_every = 3;
+  o.monitor = &test;
+  const auto model = train_model(train, o);
+  const auto& log = model.log();
+  ASSERT_EQ(log.size(), 8u);
+  // lr_k = lr (1 + cos(pi k / T)) / 2
+  EXPECT_DOUBLE_EQ(log[0].learning_rate, 2e-3);
+  EXPECT_NEAR(log[4].learning_rate, 1e-3, 1e-15);
+  EXPECT_NEAR(log[7].learning_rate, 1e-3 * (1.0 + std::cos(std::numbers::pi * 7.0 / 8.0)), 1e-15);
+  // Evaluated after epochs 3, 6 and the last; the last equals evaluate() on the final model.
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    const bool due = k == 2 || k == 5 || k == 7;
+    EXPECT_EQ(std::isnan(log[k].monitor_mean_abs_error), !due) << k;
+    EXPECT_EQ(std::isnan(log[k].train_mean_abs_error), !due) << k;
+  }
+  EXPECT_NEAR(log[7].monitor_mean_abs_error, evaluate(test, model.predict(test), AxisScale{}).mean_abs_error, 1e-12);
+  EXPECT_NEAR(log[7].train_mean_abs_error, evaluate(train, model.predict(train), AxisScale{}).mean_abs_error, 1e-12);
+}
+
+TEST(PairedComparison, PairsBySeedAndDecidesOnlyBeyondTheNoise) {
+  auto summary = [](std::vector<std::pair<std::uint64_t, double>> dy) {
+    std::vector<SeedResult> seeds;
+    for (auto [seed, v] : dy) {
+      SeedResult r;
+      r.seed = seed;
+      r.evaluation.mean_abs_error = v;
+      seeds.push_back(r);
+    }
+    return summarize(GridModel{}, seeds);
+  };
+  // Seed 9 has no partner and is ignored. Differences -1, -2, -3 (e-3): mean -2e-3, sd 1e-3,
+  // t = -2e-3 / (1e-3 / sqrt 3) = -3.46, inside t(2) = 4.303: undecided with 3 pairs.
+  const auto dnn = summary({{1, 0.010}, {2, 0.011}, {3, 0.012}, {9, 0.5}});
+  const auto pinn = summary({{3, 0.009}, {1, 0.009}, {2, 0.009}});
+  auto c = paired_comparison(dnn, pinn);
+  EXPECT_EQ(c.pairs, 3u);
+  EXPECT_EQ(c.pinn_better, 3u);
+  EXPECT_NEAR(c.mean_difference, -2e-3, 1e-15);
+  EXPECT_NEAR(c.t_statistic, -2.0 * std::sqrt(3.0), 1e-9);
+  EXPECT_DOUBLE_EQ(c.t_critical, 4.303);
+  EXPECT_FALSE(c.decided);
+  // Five pairs with a consistent difference: decided for the PINN.
+  const auto dnn5 = summary({{1, 0.010}, {2, 0.011}, {3, 0.012}, {4, 0.010}, {5, 0.011}});
+  const auto pinn5 = summary({{1, 0.008}, {2, 0.0095}, {3, 0.0098}, {4, 0.0085}, {5, 0.009}});
+  c = paired_comparison(dnn5, pinn5);
+  EXPECT_EQ(c.pairs, 5u);
+  EXPECT_TRUE(c.decided);
+  EXPECT_NE(c.describe().find("PINN better"), std::string::npos);
+  // And the other way round.
+  c = paired_comparison(pinn5, dnn5);
+  EXPECT_TRUE(c.decided);
+  EXPECT_NE(c.describe().find("DNN better"), std::string::npos);
 }
 
 TEST(Training, RejectsBadOptionsWithTheFieldName) {

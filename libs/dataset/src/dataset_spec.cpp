@@ -83,7 +83,7 @@ StickPilotParams load_stick(const config::Node& g) {
 DatasetSpec load_dataset_spec(const std::string& path) {
   const auto root = config::Node::load_file(path);
   root.expect_keys({"name", "description", "scenario", "controller", "generator", "sample_period_s", "settle_s",
-                    "altitude_feature"});
+                    "altitude_feature", "rotor_speed_feature", "feature_source"});
   DatasetSpec spec;
   spec.source_file = path;
   spec.name = root.get<std::string>("name");
@@ -103,6 +103,10 @@ DatasetSpec load_dataset_spec(const std::string& path) {
   spec.features.sample_period_s = root.number_or("sample_period_s", 0.05, 1e-4, 10.0);
   spec.features.settle_s = root.number_or("settle_s", 2.0, 0.0, 1e4);
   spec.features.altitude_feature = root.get_or<bool>("altitude_feature", false);
+  spec.features.rotor_speed_feature = root.get_or<bool>("rotor_speed_feature", false);
+  spec.features.source = root.choice_or("feature_source", "truth", {"truth", "measured"}) == "measured"
+                             ? FeatureOptions::Source::kMeasured
+                             : FeatureOptions::Source::kTruth;
   return spec;
 }
 

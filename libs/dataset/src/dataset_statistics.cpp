@@ -77,15 +77,35 @@ DatasetStatistics dataset_statistics(const FeatureTable& t) {
   s.tilt_deg = percentiles(tilt);
   s.saturated_fraction = static_cast<double>(saturated) / static_cast<double>(t.rows());
   for (std::size_t a = 0; a < 3; ++a) s.pcc_angular_acceleration_vs_command[a] = pearson(wdot[a], tau[a]);
+  {
+    std::vector<double> u(t.labels.begin(), t.labels.end());
+    double mean = 0.0, var = 0.0, change = 0.0;
+    for (double v : u) mean += v / static_cast<double>(u.size());
+    for (double v : u) var += (v - mean) * (v - mean) / static_cast<double>(u.size() - 1);
+    for (std::size_t i = 4; i < t.labels.size(); ++i) change += std::abs(t.labels[i] - t.labels[i - 4]);
+    std::sort(u.begin(), u.end());
+    const auto at = [&](double q) { return u[std::min(u.size() - 1, static_cast<std::size_t>(q * static_cast<double>(u.size())))]; };
+    s.command_p05 = at(0.05);
+    s.command_p50 = at(0.5);
+    s.command_p95 = at(0.95);
+    s.command_sd = std::sqrt(var);
+    s.command_change_mean_abs = change / static_cast<double>(t.labels.size() - 4);
+  }
 
   // Best affine map features -> labels (least squares, features standardised for
-  // conditioning).
+  // conditioning), from the (3.1) features (and altitude) only: the rotor speeds
+  // (FeatureOptions::rotor_speed_feature) would let a linear map copy the rotor state and
+  // hide how nonlinear the flight is.
+  std::vector<std::size_t> columns;
+  for (std::size_t c = 0; c < t.feature_count(); ++c)
+    if (!t.feature_names[c].starts_with("rotor")) columns.push_back(c);
   const auto n = static_cast<Eigen::Index>(t.rows());
-  const auto f = static_cast<Eigen::Index>(t.feature_count());
+  const auto f = static_cast<Eigen::Index>(columns.size());
   Eigen::MatrixXd X(n, f + 1);
   Eigen::MatrixXd Y(n, 4);
   for (Eigen::Index r = 0; r < n; ++r) {
-    for (Eigen::Index c = 0; c < f; ++c) X(r, c) = t.feature(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
+    for (Eigen::Index c = 0; c < f; ++c)
+      X(r, c) = t.feature(static_cast<std::size_t>(r), columns[static_cast<std::size_t>(c)]);
     X(r, f) = 1.0;
     for (Eigen::Index j = 0; j < 4; ++j) Y(r, j) = t.label(static_cast<std::size_t>(r), static_cast<std::size_t>(j));
   }
@@ -116,6 +136,8 @@ std::string format_statistics(const DatasetStatistics& s) {
   p("horizontal_acceleration_mps2", s.horizontal_acceleration_mps2);
   p("tilt_deg", s.tilt_deg);
   o << "saturated_fraction " << s.saturated_fraction << "\n";
+  o << "command_p05 " << s.command_p05 << "\ncommand_p50 " << s.command_p50 << "\ncommand_p95 " << s.command_p95
+    << "\ncommand_sd " << s.command_sd << "\ncommand_change_mean_abs " << s.command_change_mean_abs << "\n";
   o << "pcc_wdot_vs_command_roll " << s.pcc_angular_acceleration_vs_command[0] << "\npcc_wdot_vs_command_pitch "
     << s.pcc_angular_acceleration_vs_command[1] << "\npcc_wdot_vs_command_yaw " << s.pcc_angular_acceleration_vs_command[2]
     << "\n";

@@ -169,6 +169,13 @@ const PublishedRow* published(int id) {
   return nullptr;
 }
 
+/// Two-sided 5 % critical value of Student's t with df degrees of freedom.
+double t_critical_5pct(std::size_t df) {
+  static const double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                 2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086};
+  return df == 0 ? kNotApplicable : df <= 20 ? table[df - 1] : 1.96;
+}
+
 const ModelSummary* find(const std::vector<ModelSummary>& v, int id) {
   for (const auto& s : v)
     if (s.model.id == id) return &s;
@@ -208,6 +215,37 @@ std::string format_table_3_3(const std::vector<ModelSummary>& ours, const std::s
   return o.str();
 }
 
+std::string PairedComparison::describe() const {
+  std::string d = "PINN lower on " + std::to_string(pinn_better) + " of " + std::to_string(pairs) +
+                  " paired seeds, mean paired difference " + num(mean_difference, "%+.2e");
+  if (pairs < 2) return d + " (one pair: undecided)";
+  d += " (t = " + num(t_statistic, "%.2f") + ", 5 % critical " + num(t_critical, "%.2f") + ": ";
+  d += decided ? (mean_difference < 0.0 ? "PINN better)" : "DNN better)") : "undecided)";
+  return d;
+}
+
+PairedComparison paired_comparison(const ModelSummary& dnn, const ModelSummary& pinn) {
+  PairedComparison c;
+  std::vector<double> diff;
+  for (const auto& p : pinn.seeds)
+    for (const auto& d : dnn.seeds)
+      if (p.seed == d.seed) diff.push_back(p.evaluation.mean_abs_error - d.evaluation.mean_abs_error);
+  c.pairs = diff.size();
+  if (diff.empty()) return c;
+  for (double x : diff) {
+    c.mean_difference += x / static_cast<double>(diff.size());
+    c.pinn_better += x < 0.0 ? 1 : 0;
+  }
+  if (diff.size() < 2) return c;
+  double var = 0.0;
+  for (double x : diff) var += (x - c.mean_difference) * (x - c.mean_difference) / static_cast<double>(diff.size() - 1);
+  const double se = std::sqrt(var / static_cast<double>(diff.size()));
+  c.t_statistic = se > 0.0 ? c.mean_difference / se : (c.mean_difference == 0.0 ? 0.0 : std::copysign(1e9, c.mean_difference));
+  c.t_critical = t_critical_5pct(diff.size() - 1);
+  c.decided = std::abs(c.t_statistic) > c.t_critical;
+  return c;
+}
+
 std::vector<Finding> check_findings(const std::vector<ModelSummary>& ours) {
   std::vector<Finding> out;
   const auto* lin = find(ours, 1);
@@ -231,6 +269,8 @@ std::vector<Finding> check_findings(const std::vector<ModelSummary>& ours) {
     f.claim = "PINN (model " + std::to_string(pinn) + ") beats DNN (model " + std::to_string(dnn) + ") in |dy|";
     f.holds = p->dy_mean < d->dy_mean;
     f.detail = num(p->dy_mean) + " vs " + num(d->dy_mean);
+    const auto paired = paired_comparison(*d, *p);
+    if (paired.pairs > 0) f.detail += "; " + paired.describe();
     out.push_back(f);
     Finding g;
     g.claim = "PINN (model " + std::to_string(pinn) + ") beats DNN (model " + std::to_string(dnn) +

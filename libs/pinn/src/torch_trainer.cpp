@@ -5,6 +5,7 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -16,6 +17,10 @@
 namespace tf::pinn {
 
 const char* model_kind_name(ModelKind kind) { return kind == ModelKind::kDnn ? "dnn" : "pinn"; }
+
+const char* learning_rate_schedule_name(LearningRateSchedule s) {
+  return s == LearningRateSchedule::kConstant ? "constant" : "cosine";
+}
 
 void NetworkOptions::validate() const {
   params::require_int("NetworkOptions.hidden_layers", hidden_layers, 1, 100);
@@ -29,6 +34,7 @@ void TrainOptions::validate() const {
   params::require_open_closed("TrainOptions.learning_rate", learning_rate, 0.0, 10.0);
   params::require_closed("TrainOptions.weight_decay", weight_decay, 0.0, 10.0);
   params::require_open_closed("TrainOptions.lm_sharpness", lm_sharpness, 0.0, 1e9);
+  params::require_int("TrainOptions.monitor_every", monitor_every, 0, 1000000);
   lambda.validate();
 }
 
@@ -124,6 +130,12 @@ torch::Tensor standardized_labels(const dataset::FeatureTable& t, const Standard
   return torch::from_blob(v.data(), {static_cast<std::int64_t>(t.rows()), 4}, torch::kFloat32).clone();
 }
 
+double mean_abs_error(const dataset::FeatureTable& t, const std::vector<double>& predictions) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < predictions.size(); ++i) sum += std::abs(predictions[i] - t.labels[i]);
+  return sum / static_cast<double>(predictions.size());
+}
+
 double thread_cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -196,6 +208,9 @@ TrainedModel train_model(const dataset::FeatureTable& train, const TrainOptions&
   torch::optim::Adam optimizer(impl.net->parameters(),
                                torch::optim::AdamOptions(options.learning_rate).weight_decay(options.weight_decay));
   const bool physics = options.kind == ModelKind::kPinn;
+  if (options.monitor && options.monitor->feature_count() != train.feature_count())
+    throw std::invalid_argument("train_model: the monitor table has " + std::to_string(options.monitor->feature_count()) +
+                                " features, the training table " + std::to_string(train.feature_count()));
   std::vector<std::int64_t> order(train.rows());
   std::iota(order.begin(), order.end(), 0);
   impl.net->train();
@@ -206,6 +221,12 @@ TrainedModel train_model(const dataset::FeatureTable& train, const TrainOptions&
     EpochLog log;
     log.epoch = epoch;
     log.lambda = physics ? options.lambda.at(epoch) : 0.0;
+    log.learning_rate = options.learning_rate_schedule == LearningRateSchedule::kCosine
+                            ? 0.5 * options.learning_rate *
+                                  (1.0 + std::cos(std::numbers::pi * static_cast<double>(epoch) / static_cast<double>(options.epochs)))
+                            : options.learning_rate;
+    for (auto& group : optimizer.param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(log.learning_rate);
     std::size_t batches = 0;
     for (std::size_t b = 0; b + 2 <= order.size(); b += options.batch_size) {
       const std::size_t size = std::min<std::size_t>(options.batch_size, order.size() - b);
@@ -235,6 +256,11 @@ TrainedModel train_model(const dataset::FeatureTable& train, const TrainOptions&
     for (double& v : log.lm) v /= static_cast<double>(batches);
     log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     log.cpu_seconds = thread_cpu_seconds() - cpu_start;
+    if (options.monitor_every > 0 && ((epoch + 1) % options.monitor_every == 0 || epoch + 1 == options.epochs)) {
+      log.train_mean_abs_error = mean_abs_error(train, model.predict(train));
+      if (options.monitor) log.monitor_mean_abs_error = mean_abs_error(*options.monitor, model.predict(*options.monitor));
+      impl.net->train();  // predict() leaves eval mode on
+    }
     impl.log.push_back(log);
   }
   impl.net->eval();

@@ -25,7 +25,7 @@ inline constexpr std::size_t kRoll = 12;
 inline constexpr std::size_t kPitch = 13;
 inline constexpr std::size_t kSinYaw = 14;
 inline constexpr std::size_t kCosYaw = 15;
-inline constexpr std::size_t kAltitude = 16;
+inline constexpr std::size_t kAltitude = 16;       // with FeatureOptions::altitude_feature
 inline constexpr std::size_t kBaseFeatures = 16;
 }  // namespace column
 
@@ -51,11 +51,20 @@ struct FeatureOptions {
   double sample_period_s = 0.05;  ///< thesis Sec. 3.4.2: fixed sampling time 0.05 s
   double settle_s = 2.0;          ///< leading time dropped (take-off transient)
   bool altitude_feature = false;  ///< D2: altitude above ground as an extra input
+  /// Not in (3.1): append the four rotors' speeds at the sample time as
+  /// (w_i / w_max)^2 (what ESC telemetry reports). With a motor lag the command of a step
+  /// is not a function of the state and the acceleration alone: the acceleration over the
+  /// step mixes the new command with the rotor speeds it starts from (docs/pinn.md).
+  bool rotor_speed_feature = false;
+  /// Where the features come from: the true state, or the state the controller saw
+  /// (the scenario's sensor suite and estimator: sensor noise on the features). The
+  /// accelerations are then differences of the measured velocities and rates.
+  enum class Source { kTruth, kMeasured } source = Source::kTruth;
   void validate(double control_period_s) const;
 };
 
 /// Names of the features for the chosen options, in column order.
-std::vector<std::string> feature_names(bool altitude_feature);
+std::vector<std::string> feature_names(bool altitude_feature, bool rotor_speed_feature = false);
 
 /// Builds the table from a run: every sample_period_s (a whole number of control periods)
 /// after settle_s, accelerations by the forward difference over one control period (the

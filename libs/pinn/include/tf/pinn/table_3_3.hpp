@@ -90,4 +90,18 @@ struct Finding {
 };
 std::vector<Finding> check_findings(const std::vector<ModelSummary>& ours);
 
+/// |dy| of a PINN against its DNN over the seeds both ran (same seed: same initial weights
+/// and batch order): the paired differences PINN - DNN, and a two-sided paired t-test at
+/// 5 %. `decided` is false when the difference is within the seed-to-seed noise.
+struct PairedComparison {
+  std::size_t pairs = 0;
+  std::size_t pinn_better = 0;
+  double mean_difference = 0.0;  ///< mean of |dy|_PINN - |dy|_DNN
+  double t_statistic = kNotApplicable;
+  double t_critical = kNotApplicable;
+  bool decided = false;
+  std::string describe() const;
+};
+PairedComparison paired_comparison(const ModelSummary& dnn, const ModelSummary& pinn);
+
 }  // namespace tf::pinn

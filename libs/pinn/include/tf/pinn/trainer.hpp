@@ -20,6 +20,7 @@
 // gives the sign version of its footnote example. The DNN is the same with lambda = 0.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -40,16 +41,27 @@ struct NetworkOptions {
   void validate() const;
 };
 
+/// Learning rate over the epochs: constant (the thesis says only "Adam"), or cosine
+/// decay lr_k = lr (1 + cos(pi k / T)) / 2, which lets Adam settle into a minimum instead of
+/// hovering around it at the step size of a constant rate.
+enum class LearningRateSchedule { kConstant, kCosine };
+const char* learning_rate_schedule_name(LearningRateSchedule s);
+
 struct TrainOptions {
   ModelKind kind = ModelKind::kDnn;
   NetworkOptions network;
   std::uint32_t epochs = 300;        ///< T
   std::uint32_t batch_size = 64;     ///< N_b >= 2
   double learning_rate = 1e-3;
+  LearningRateSchedule learning_rate_schedule = LearningRateSchedule::kConstant;
   double weight_decay = 1e-5;        ///< Adam's L2 term ("Adam with weight decay")
   std::uint64_t seed = 1;
   LambdaSchedule lambda;             ///< PINN only; lambda.epochs should equal epochs
   double lm_sharpness = 1.0;         ///< s in tanh(s d)
+  /// Learning curve: every monitor_every epochs (0: never) the model is evaluated (eval
+  /// mode) on the training table and on *monitor (if set), EpochLog::*_mean_abs_error.
+  std::uint32_t monitor_every = 0;
+  const dataset::FeatureTable* monitor = nullptr;
   void validate() const;
 };
 
@@ -63,6 +75,11 @@ struct EpochLog {
   /// CPU time of the training thread in the epoch (torch runs single-threaded inline, so
   /// this is the epoch's compute cost even when other processes share the cores).
   double cpu_seconds = 0.0;
+  double learning_rate = 0.0;        ///< Adam's rate in this epoch
+  /// mean |y - y_hat| (label units) after this epoch on the training table and on
+  /// TrainOptions::monitor; NaN in epochs without an evaluation.
+  double train_mean_abs_error = std::numeric_limits<double>::quiet_NaN();
+  double monitor_mean_abs_error = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Feature/label standardisation fitted on a training table.
