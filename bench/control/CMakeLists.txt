@@ -5,5 +5,5 @@ target_link_libraries(bench_control PRIVATE trustfly::control trustfly::trajecto
 trustfly_warnings(bench_control)
 # Cost of checking an external setpoint per step, against a control step.
 add_executable(bench_setpoint bench_setpoint.cpp)
-target_link_libraries(bench_setpoint PRIVATE trustfly::sim benchmark::benchmark)
+target_link_libraries(bench_setpoint PRIVATE trustfly::sim trustfly::bridge benchmark::benchmark)
 trustfly_warnings(bench_setpoint)

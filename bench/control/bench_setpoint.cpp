@@ -55,7 +55,7 @@ void run_setpoints(benchmark::State& bench, const std::vector<trustfly_Reference
   for (auto _ : bench) {
     trustfly_ReferenceSetpoint m = setpoints[step % kSamples];
     m.step = step;  // always fresh and in order
-    const control::SetpointVerdict v = external.offer(m, step, kPeriod_s * static_cast<double>(step), flown);
+    const control::SetpointVerdict v = external.offer(bridge::received_setpoint(m), step, kPeriod_s * static_cast<double>(step), flown);
     const trajectory::ReferencePoint* r = external.reference(kPeriod_s * static_cast<double>(step), measured);
     benchmark::DoNotOptimize(v);
     benchmark::DoNotOptimize(r);

@@ -1,4 +1,5 @@
-# IDL message structs <-> library value types (exact copies). No DDS calls here.
-trustfly_library(NAME bridge SOURCES src/messages.cpp src/reference.cpp src/snapshot.cpp src/snapshot_cdr.cpp
-                 DEPS trustfly::idl trustfly::trajectory trustfly::esn Eigen3::Eigen)
+# IDL message structs <-> library value types (exact copies), the only library that
+# includes the generated IDL besides libs/dds. No DDS calls here.
+trustfly_library(NAME bridge SOURCES src/messages.cpp src/reference.cpp src/snapshot.cpp src/snapshot_cdr.cpp src/plant_inputs.cpp src/step_messages.cpp
+                 DEPS trustfly::idl trustfly::sim trustfly::control trustfly::trajectory trustfly::esn Eigen3::Eigen)
 target_include_directories(trustfly_bridge PUBLIC ${PROJECT_SOURCE_DIR}/libs/dynamics/include)

@@ -8,7 +8,7 @@ add_library(trustfly::service ALIAS trustfly_service)
 
 # Shared by every writer of trustfly MCAP logs (the logger, `trustfly sim --out`) and by
 # the controller service: channel/schema registration, controller-side messages, run logs.
-add_library(trustfly_recording STATIC src/mcap_channels.cpp src/step_messages.cpp src/run_log.cpp src/run_log_reader.cpp)
+add_library(trustfly_recording STATIC src/mcap_channels.cpp src/run_log.cpp src/run_log_reader.cpp)
 target_include_directories(trustfly_recording PUBLIC include)
 target_link_libraries(trustfly_recording PUBLIC trustfly::dds trustfly::bridge trustfly::sim trustfly::scenario trustfly::mcap trustfly::idl_text)
 trustfly_warnings(trustfly_recording)

@@ -256,8 +256,8 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // Computes and writes the command for state `m` and the status; `received` (when the
   // state was taken) is empty for a failsafe repeat, which has no state of its own.
   auto failsafe_mode = [](control::FailsafePhase phase) {
-    return phase == control::FailsafePhase::kLevel ? trustfly_CONTROL_MODE_FAILSAFE_LEVEL
-                                                   : trustfly_CONTROL_MODE_FAILSAFE_DESCENT;
+    return phase == control::FailsafePhase::kLevel ? sim::ControlMode::kFailsafeLevel
+                                                   : sim::ControlMode::kFailsafeDescent;
   };
   bool reference_failsafe = false;
   // `m` is a state whose fields are all finite (answer_state checks).
@@ -331,7 +331,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       const bool was_active = external.active();
       const std::uint64_t step = last_state ? last_state->step : 0;
       const double time_s = last_state ? last_state->sim_time_s : 0.0;
-      const control::SetpointVerdict verdict = external.offer(r, step, time_s, control.reference());
+      const control::SetpointVerdict verdict = external.offer(bridge::received_setpoint(r), step, time_s, control.reference());
       const auto& counts = external.counters();
       if (!verdict.accepted() && rejections.due(counts.rejected)) {
         spdlog::warn("step {}: setpoint refused: {} ({} refused, {} accepted so far)", step, counts.last_reason.data(),

@@ -3,7 +3,7 @@
 //            (matched by sequence number), integrate one period, publish state k+1.
 //  realtime: advance on the wall clock at the control rate, holding the newest command
 //            and disturbance; count late commands, measure loop latency and wake-up jitter.
-// A command or disturbance the plant cannot use (sim::PlantInputs) is refused, counted
+// A command or disturbance the plant cannot use (bridge::PlantInputs) is refused, counted
 // (log and heartbeat detail) and treated as lost; a crash (a touch-down too fast or too
 // tilted) is logged when it happens and reported in the FINISHED heartbeat.
 #include <sys/mman.h>
@@ -20,6 +20,7 @@
 #include <spdlog/spdlog.h>
 
 #include "tf/bridge/messages.hpp"
+#include "tf/bridge/plant_inputs.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/matched.hpp"
@@ -28,7 +29,6 @@
 #include "tf/service/service_runtime.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/latency_histogram.hpp"
-#include "tf/sim/plant_inputs.hpp"
 #include "tf/sim/summary.hpp"
 #include "tf/sim/roles.hpp"
 
@@ -202,7 +202,7 @@ class InputWatch {
     heartbeat_.set_state(trustfly_SERVICE_STATE_RUNNING, mode_ + refusals());
     return false;
   }
-  sim::PlantInputs inputs_;
+  bridge::PlantInputs inputs_;
   service::Heartbeat& heartbeat_;
   std::string mode_;
   bool crash_logged_ = false;

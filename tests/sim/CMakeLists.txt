@@ -13,12 +13,12 @@ trustfly_test(NAME sim_metrics_test
 # hold, failsafe, shaping), the last line of defence on commands, the plant's inputs.
 trustfly_test(NAME wire_input_test
   SOURCES external_reference_test.cpp command_guard_test.cpp sim_test_support.cpp
-  DEPS trustfly::scenario
+  DEPS trustfly::scenario trustfly::bridge
   LABELS unit)
 # Separate binary: it replaces the global allocation functions to count heap use.
 trustfly_test(NAME plant_step_alloc_test
   SOURCES plant_step_allocation_test.cpp sim_test_support.cpp
-  DEPS trustfly::scenario
+  DEPS trustfly::scenario trustfly::bridge
   LABELS unit)
 # Flying on the onboard estimator (state_source: estimated): what reaches the
 # controllers, determinism, and the ESN's gain over the nominal law on Table 5.2 A.

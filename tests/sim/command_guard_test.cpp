@@ -11,7 +11,7 @@
 #include "sim_test_support.hpp"
 #include "tf/dynamics/mixer.hpp"
 #include "tf/dynamics/motor_lag.hpp"
-#include "tf/sim/plant_inputs.hpp"
+#include "tf/bridge/plant_inputs.hpp"
 #include "tf/sim/roles.hpp"
 #include "tf/sim/summary.hpp"
 
@@ -76,7 +76,7 @@ TEST(CommandGuard, ANonFiniteLawOutputIsNeverSent) {
 
 TEST(PlantInputs, RefusesCommandsAndDisturbancesItCannotUse) {
   const ScenarioSpec spec = test::load_shipped_scenario("hover");
-  PlantInputs inputs(spec.vehicle.rotor);
+  bridge::PlantInputs inputs(spec.vehicle.rotor);
   trustfly_ActuatorCommand c{};
   for (double& w : c.rotor_speed_cmd_radps) w = 500.0;
   EXPECT_TRUE(inputs.accept(c));

@@ -40,7 +40,7 @@ struct Fixture : ::testing::Test {
     return r;
   }
   SetpointReject offer(const trustfly_ReferenceSetpoint& m, std::uint64_t step) {
-    return external.offer(m, step, kPeriod_s * static_cast<double>(step), flown).reason;
+    return external.offer(bridge::received_setpoint(m), step, kPeriod_s * static_cast<double>(step), flown).reason;
   }
 };
 

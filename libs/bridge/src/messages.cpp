@@ -1,6 +1,8 @@
 #include "tf/bridge/messages.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -24,6 +26,49 @@ void put_quaternion(const Eigen::Matrix3d& R, double (&out)[4]) {
 }
 
 }  // namespace
+
+trustfly_ControlMode to_message(sim::ControlMode mode) {
+  switch (mode) {
+    case sim::ControlMode::kPosition: return trustfly_CONTROL_MODE_POSITION;
+    case sim::ControlMode::kAttitude: return trustfly_CONTROL_MODE_ATTITUDE;
+    case sim::ControlMode::kOpenLoop: return trustfly_CONTROL_MODE_OPEN_LOOP;
+    case sim::ControlMode::kFailsafeLevel: return trustfly_CONTROL_MODE_FAILSAFE_LEVEL;
+    case sim::ControlMode::kFailsafeDescent: return trustfly_CONTROL_MODE_FAILSAFE_DESCENT;
+  }
+  throw std::invalid_argument("sim::ControlMode " + std::to_string(static_cast<int>(mode)) + " has no IDL value");
+}
+
+sim::ControlMode control_mode(trustfly_ControlMode mode) {
+  switch (mode) {
+    case trustfly_CONTROL_MODE_POSITION: return sim::ControlMode::kPosition;
+    case trustfly_CONTROL_MODE_ATTITUDE: return sim::ControlMode::kAttitude;
+    case trustfly_CONTROL_MODE_OPEN_LOOP: return sim::ControlMode::kOpenLoop;
+    case trustfly_CONTROL_MODE_FAILSAFE_LEVEL: return sim::ControlMode::kFailsafeLevel;
+    case trustfly_CONTROL_MODE_FAILSAFE_DESCENT: return sim::ControlMode::kFailsafeDescent;
+  }
+  throw std::invalid_argument("ControlMode: " + std::to_string(static_cast<int>(mode)) +
+                              " is not one of CONTROL_MODE_POSITION .. CONTROL_MODE_FAILSAFE_DESCENT (0..4)");
+}
+
+trustfly_GroundEffectModel to_message(disturbance::GroundEffectModel model) {
+  switch (model) {
+    case disturbance::GroundEffectModel::kNone: return trustfly_GROUND_EFFECT_NONE;
+    case disturbance::GroundEffectModel::kCheesemanBennett: return trustfly_GROUND_EFFECT_CHEESEMAN_BENNETT;
+    case disturbance::GroundEffectModel::kConyers: return trustfly_GROUND_EFFECT_CONYERS;
+  }
+  throw std::invalid_argument("disturbance::GroundEffectModel " + std::to_string(static_cast<int>(model)) +
+                              " has no IDL value");
+}
+
+disturbance::GroundEffectModel ground_effect_model(trustfly_GroundEffectModel model) {
+  switch (model) {
+    case trustfly_GROUND_EFFECT_NONE: return disturbance::GroundEffectModel::kNone;
+    case trustfly_GROUND_EFFECT_CHEESEMAN_BENNETT: return disturbance::GroundEffectModel::kCheesemanBennett;
+    case trustfly_GROUND_EFFECT_CONYERS: return disturbance::GroundEffectModel::kConyers;
+  }
+  throw std::invalid_argument("GroundEffectModel: " + std::to_string(static_cast<int>(model)) +
+                              " is not one of GROUND_EFFECT_NONE, _CHEESEMAN_BENNETT, _CONYERS (0..2)");
+}
 
 trustfly_VehicleState to_message(const Stamp& stamp, const dynamics::RigidBodyState& state,
                                  const VehicleStateExtras& extras) {
@@ -67,7 +112,7 @@ trustfly_ActuatorCommand to_message(const Stamp& stamp, const ActuatorCommand& c
   m.thrust_N = command.thrust_torque.thrust_N;
   put(command.thrust_torque.torque_body_Nm, m.torque_body_Nm);
   for (int i = 0; i < 4; ++i) m.rotor_speed_cmd_radps[i] = command.rotor_speed_cmd_radps[static_cast<std::size_t>(i)];
-  m.mode = command.mode;
+  m.mode = to_message(command.mode);
   copy_bounded(command.controller_id, m.controller_id, "ActuatorCommand.controller_id");
   return m;
 }
@@ -77,7 +122,7 @@ ActuatorCommand actuator_command(const trustfly_ActuatorCommand& m) {
   c.thrust_torque.thrust_N = m.thrust_N;
   c.thrust_torque.torque_body_Nm = get(m.torque_body_Nm);
   for (int i = 0; i < 4; ++i) c.rotor_speed_cmd_radps[static_cast<std::size_t>(i)] = m.rotor_speed_cmd_radps[i];
-  c.mode = m.mode;
+  c.mode = control_mode(m.mode);
   c.controller_id = m.controller_id;
   return c;
 }
@@ -95,7 +140,7 @@ trustfly_DisturbanceWrench to_message(const Stamp& stamp, const DisturbanceWrenc
   put(wrench.total.torque_body_Nm, m.torque_body_Nm);
   m.thrust_ratio = wrench.total.thrust_ratio;
   put(wrench.total.wind_velocity_ned_mps, m.wind_velocity_ned_mps);
-  m.ground_effect_model = wrench.ground_effect_model;
+  m.ground_effect_model = to_message(wrench.ground_effect_model);
   storage.resize(wrench.components.size());
   for (std::size_t i = 0; i < wrench.components.size(); ++i) {
     storage[i] = trustfly_WrenchComponent{};
@@ -121,7 +166,7 @@ dynamics::DisturbanceInput disturbance_total(const trustfly_DisturbanceWrench& m
 DisturbanceWrench disturbance_wrench(const trustfly_DisturbanceWrench& m) {
   DisturbanceWrench w;
   w.total = disturbance_total(m);
-  w.ground_effect_model = m.ground_effect_model;
+  w.ground_effect_model = ground_effect_model(m.ground_effect_model);
   for (std::uint32_t i = 0; i < m.components._length; ++i) {
     const auto& c = m.components._buffer[i];
     w.components.push_back({c.source, get(c.force_ned_N), get(c.torque_body_Nm)});

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "tf/bridge/reference.hpp"
 #include "tf/params/checks.hpp"
 
 namespace tf::sim {
@@ -13,51 +12,12 @@ using control::SetpointVerdict;
 
 namespace {
 
-template <std::size_t N>
-bool all_finite(const double (&v)[N]) {
-  for (const double x : v)
-    if (!std::isfinite(x)) return false;
-  return true;
-}
-
 control::ReferenceShaperParams shaper_params(const control::ReferenceEnvelopeParams& e) {
   e.validate();
   return {e.step_max_m, e.approach_speed_mps, e.approach_acceleration_mps2};
 }
 
 }  // namespace
-
-SetpointVerdict check_setpoint_message(const trustfly_ReferenceSetpoint& m) {
-  if (m.mode != trustfly_CONTROL_MODE_POSITION && m.mode != trustfly_CONTROL_MODE_ATTITUDE)
-    return {SetpointReject::kUnknownMode, "mode", static_cast<double>(m.mode), 0.0};
-  struct Field {
-    const char* name;
-    bool finite;
-  };
-  const Field fields[] = {
-      {"sim_time_s", std::isfinite(m.sim_time_s)},
-      {"position_ned_m", all_finite(m.position_ned_m)},
-      {"velocity_ned_mps", all_finite(m.velocity_ned_mps)},
-      {"acceleration_ned_mps2", all_finite(m.acceleration_ned_mps2)},
-      {"jerk_ned_mps3", all_finite(m.jerk_ned_mps3)},
-      {"snap_ned_mps4", all_finite(m.snap_ned_mps4)},
-      {"yaw_rad", std::isfinite(m.yaw_rad)},
-      {"yaw_rate_radps", std::isfinite(m.yaw_rate_radps)},
-      {"yaw_accel_radps2", std::isfinite(m.yaw_accel_radps2)},
-      {"q_ned_from_desired_wxyz", all_finite(m.q_ned_from_desired_wxyz)},
-      {"angular_velocity_desired_radps", all_finite(m.angular_velocity_desired_radps)},
-      {"angular_accel_desired_radps2", all_finite(m.angular_accel_desired_radps2)},
-      {"thrust_N", std::isfinite(m.thrust_N)},
-  };
-  for (const auto& f : fields)
-    if (!f.finite) return {SetpointReject::kNotFinite, f.name, 0.0, 0.0};
-  if (m.mode == trustfly_CONTROL_MODE_ATTITUDE) {
-    const auto& q = m.q_ned_from_desired_wxyz;
-    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (!(std::abs(norm - 1.0) <= 1e-3)) return {SetpointReject::kBadQuaternion, "q_ned_from_desired_wxyz", norm, 1.0};
-  }
-  return {};
-}
 
 ExternalReference::ExternalReference(const control::ReferenceEnvelopeParams& envelope, std::uint32_t vehicle_id,
                                      double control_period_s, const control::FailsafeParams& failsafe)
@@ -81,7 +41,7 @@ SetpointVerdict ExternalReference::refuse(const SetpointVerdict& verdict, double
   return verdict;
 }
 
-SetpointVerdict ExternalReference::offer(const trustfly_ReferenceSetpoint& m, std::uint64_t step, double time_s,
+SetpointVerdict ExternalReference::offer(const ReceivedSetpoint& m, std::uint64_t step, double time_s,
                                          const trajectory::ReferencePoint& flown) {
   if (m.vehicle_id != vehicle_id_)
     return refuse({SetpointReject::kWrongVehicle, "vehicle_id", static_cast<double>(m.vehicle_id),
@@ -94,8 +54,8 @@ SetpointVerdict ExternalReference::offer(const trustfly_ReferenceSetpoint& m, st
     return refuse({SetpointReject::kOutOfOrder, "step", static_cast<double>(m.step),
                    static_cast<double>(*last_accepted_step_)},
                   time_s);
-  if (const SetpointVerdict v = check_setpoint_message(m); !v.accepted()) return refuse(v, time_s);
-  const trajectory::ReferencePoint decoded = bridge::reference_point(m);  // the mode is known
+  if (!m.message_check.accepted()) return refuse(m.message_check, time_s);
+  const trajectory::ReferencePoint& decoded = m.reference;
   if (const SetpointVerdict v = control::check_reference(decoded, envelope_); !v.accepted()) return refuse(v, time_s);
 
   ++counters_.accepted;

@@ -60,8 +60,8 @@ void PlantRole::measure() {
   }
 }
 
-bridge::VehicleStateExtras PlantRole::truth_extras() const {
-  bridge::VehicleStateExtras e;
+VehicleStateExtras PlantRole::truth_extras() const {
+  VehicleStateExtras e;
   const auto& g = plant_.vehicle().gravity_mps2;
   e.acceleration_ned_mps2 = plant_.state().R_ned_from_body * plant_.specific_force_body_mps2() +
                             Eigen::Vector3d(0, 0, g);
@@ -71,8 +71,8 @@ bridge::VehicleStateExtras PlantRole::truth_extras() const {
   return e;
 }
 
-bridge::VehicleStateExtras PlantRole::measured_extras() const {
-  bridge::VehicleStateExtras e;
+VehicleStateExtras PlantRole::measured_extras() const {
+  VehicleStateExtras e;
   const auto& g = plant_.vehicle().gravity_mps2;
   e.acceleration_ned_mps2 = estimator_ ? estimated_mean_acceleration_ned_mps2_
                                        : measured_.R_ned_from_body * measured_specific_force_ + Eigen::Vector3d(0, 0, g);
@@ -108,7 +108,7 @@ DisturbanceRole::DisturbanceRole(const ScenarioSpec& spec, std::uint64_t run_see
   set_.reseed(disturbance_seed(run_seed));
 }
 
-const bridge::DisturbanceWrench& DisturbanceRole::compute(double time_s, const dynamics::RigidBodyState& truth) {
+const DisturbanceWrench& DisturbanceRole::compute(double time_s, const dynamics::RigidBodyState& truth) {
   // Switches scheduled at or before t_k apply to step k (half a period of slack absorbs
   // the rounding of k * Ts).
   while (next_switch_ < switches_.size() && switches_[next_switch_].time_s <= time_s + 0.5 * control_period_s_) {
@@ -117,7 +117,7 @@ const bridge::DisturbanceWrench& DisturbanceRole::compute(double time_s, const d
   }
   set_.step(time_s, control_period_s_, truth, sample_);
   wrench_.total = sample_.total;
-  wrench_.ground_effect_model = static_cast<trustfly_GroundEffectModel>(static_cast<int>(sample_.ground_effect_model));
+  wrench_.ground_effect_model = sample_.ground_effect_model;
   wrench_.components.resize(sample_.components.size());
   for (std::size_t i = 0; i < sample_.components.size(); ++i) {
     wrench_.components[i].source = sample_.components[i].name;
@@ -169,14 +169,14 @@ const control::ControllerStatus* ControllerRole::status() const {
   return controller_ ? &controller_->status() : nullptr;
 }
 
-const bridge::ActuatorCommand& ControllerRole::compute(double time_s, const dynamics::RigidBodyState& measured,
+const ActuatorCommand& ControllerRole::compute(double time_s, const dynamics::RigidBodyState& measured,
                                                        const trajectory::ReferencePoint* external,
                                                        const Eigen::Vector3d* measured_acceleration_ned_mps2) {
   reference_ = external ? *external : trajectory_->sample(time_s);
   if (!controller_) {
     command_.rotor_speed_cmd_radps = open_loop_radps_;
     command_.thrust_torque = mixer_.thrust_torque(open_loop_radps_);
-    command_.mode = trustfly_CONTROL_MODE_OPEN_LOOP;
+    command_.mode = ControlMode::kOpenLoop;
     return command_;
   }
   const double dt_s = last_time_s_ ? time_s - *last_time_s_ : 0.0;
@@ -198,8 +198,8 @@ const bridge::ActuatorCommand& ControllerRole::compute(double time_s, const dyna
   }
   // The learner labels the next interval with what the rotors were told to produce.
   if (learning_) learning_->record_applied(applied_wrench(mixer_, command_.rotor_speed_cmd_radps));
-  command_.mode = reference_.mode == trajectory::ReferenceMode::kAttitude ? trustfly_CONTROL_MODE_ATTITUDE
-                                                                           : trustfly_CONTROL_MODE_POSITION;
+  command_.mode =
+      reference_.mode == trajectory::ReferenceMode::kAttitude ? ControlMode::kAttitude : ControlMode::kPosition;
   return command_;
 }
 

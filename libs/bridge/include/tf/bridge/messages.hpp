@@ -8,18 +8,26 @@
 
 #include "tf/bridge/stamp.hpp"
 #include "tf/dynamics/types.hpp"
+#include "tf/sim/step_values.hpp"
 #include "trustfly.h"
 
 namespace tf::bridge {
 
-// --- vehicle state ---------------------------------------------------------------
-struct VehicleStateExtras {
-  Eigen::Vector3d acceleration_ned_mps2 = Eigen::Vector3d::Zero();
-  dynamics::RotorSpeeds rotor_speed_radps{};
-  double mass_kg = 0.0;
-  bool on_ground = false;
-};
+// The library values (libs/sim) under the names the services have always used.
+using sim::ActuatorCommand;
+using sim::DisturbanceWrench;
+using sim::VehicleStateExtras;
+using sim::WrenchComponent;
 
+// --- enums ---------------------------------------------------------------------------
+trustfly_ControlMode to_message(sim::ControlMode mode);
+/// Throws std::invalid_argument naming the value if it is not a ControlMode.
+sim::ControlMode control_mode(trustfly_ControlMode mode);
+trustfly_GroundEffectModel to_message(disturbance::GroundEffectModel model);
+/// Throws std::invalid_argument naming the value if it is not a GroundEffectModel.
+disturbance::GroundEffectModel ground_effect_model(trustfly_GroundEffectModel model);
+
+// --- vehicle state ---------------------------------------------------------------
 trustfly_VehicleState to_message(const Stamp& stamp, const dynamics::RigidBodyState& state,
                                  const VehicleStateExtras& extras);
 /// Uses R_ned_from_body_rowmajor (exact), not the quaternion.
@@ -27,35 +35,18 @@ dynamics::RigidBodyState rigid_body_state(const trustfly_VehicleState& m);
 VehicleStateExtras vehicle_state_extras(const trustfly_VehicleState& m);
 
 // --- actuator command ---------------------------------------------------------------
-struct ActuatorCommand {
-  dynamics::ThrustTorque thrust_torque;
-  dynamics::RotorSpeeds rotor_speed_cmd_radps{};
-  trustfly_ControlMode mode = trustfly_CONTROL_MODE_POSITION;
-  std::string controller_id;
-};
-
 trustfly_ActuatorCommand to_message(const Stamp& stamp, const ActuatorCommand& command);
+/// Throws std::invalid_argument if the mode is not a ControlMode.
 ActuatorCommand actuator_command(const trustfly_ActuatorCommand& m);
 
 // --- disturbance wrench ---------------------------------------------------------------
-struct WrenchComponent {
-  std::string source;
-  Eigen::Vector3d force_ned_N = Eigen::Vector3d::Zero();
-  Eigen::Vector3d torque_body_Nm = Eigen::Vector3d::Zero();
-};
-
-struct DisturbanceWrench {
-  dynamics::DisturbanceInput total;
-  trustfly_GroundEffectModel ground_effect_model = trustfly_GROUND_EFFECT_NONE;
-  std::vector<WrenchComponent> components;
-};
-
 /// The message's component sequence points into `storage`, which must outlive it.
 /// At most 8 components travel (the IDL bound); throws std::invalid_argument beyond.
 trustfly_DisturbanceWrench to_message(const Stamp& stamp, const DisturbanceWrench& wrench,
                                       std::vector<trustfly_WrenchComponent>& storage);
 /// The total only (what the plant integrates), without copying the components: no allocation.
 dynamics::DisturbanceInput disturbance_total(const trustfly_DisturbanceWrench& m);
+/// Throws std::invalid_argument if the ground-effect model is not a GroundEffectModel.
 DisturbanceWrench disturbance_wrench(const trustfly_DisturbanceWrench& m);
 
 // --- received samples ----------------------------------------------------------------

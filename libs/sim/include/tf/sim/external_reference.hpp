@@ -17,7 +17,6 @@
 #include "tf/control/reference_shaper.hpp"
 #include "tf/dynamics/types.hpp"
 #include "tf/trajectory/reference_point.hpp"
-#include "trustfly.h"
 
 namespace tf::sim {
 
@@ -32,10 +31,16 @@ struct SetpointCounters {
   std::array<char, 64> last_reason{};
 };
 
-/// The checks on the message itself that a decoded ReferencePoint can no longer show:
-/// the mode enum, every double finite (stamp, quaternion and thrust included) and, in
-/// attitude mode, a unit quaternion (|q| within 1e-3 of 1).
-control::SetpointVerdict check_setpoint_message(const trustfly_ReferenceSetpoint& m);
+/// One received trustfly/reference/setpoint as libs/bridge decodes it
+/// (bridge::received_setpoint): its stamp, the verdict of the checks only the message
+/// itself can show (mode enum, every double finite, unit quaternion), and the decoded
+/// reference when that verdict accepts.
+struct ReceivedSetpoint {
+  std::uint32_t vehicle_id = 0;
+  std::uint64_t step = 0;
+  control::SetpointVerdict message_check;
+  trajectory::ReferencePoint reference;  ///< valid only when message_check.accepted()
+};
 
 class ExternalReference {
  public:
@@ -46,7 +51,7 @@ class ExternalReference {
   /// One received setpoint. `step` and `time_s`: the controller's current step (the
   /// newest state it answered) and its simulation time; `flown`: the reference the
   /// controller flew for it (a jump is shaped from there).
-  control::SetpointVerdict offer(const trustfly_ReferenceSetpoint& m, std::uint64_t step, double time_s,
+  control::SetpointVerdict offer(const ReceivedSetpoint& m, std::uint64_t step, double time_s,
                                  const trajectory::ReferencePoint& flown);
 
   /// The reference for the measured state at time_s, or nullptr while no setpoint has

@@ -17,7 +17,7 @@
 #include <optional>
 #include <string>
 
-#include "tf/bridge/messages.hpp"
+#include "tf/sim/step_values.hpp"
 #include "tf/control/allocation.hpp"
 #include "tf/control/controller.hpp"
 #include "tf/disturbance/disturbance_set.hpp"
@@ -38,11 +38,11 @@ class PlantRole {
   double time_s() const { return plant_.time_s(); }
   const dynamics::RigidBodyState& truth() const { return plant_.state(); }
   const dynamics::RigidBodyState& measured() const { return measured_; }
-  bridge::VehicleStateExtras truth_extras() const;
+  VehicleStateExtras truth_extras() const;
   /// With the estimator, acceleration_ned_mps2 is the mean of its bias-corrected
   /// accelerometer (rotated to NED, plus gravity) over the last control period: what the
   /// specific-force labels of the learner use.
-  bridge::VehicleStateExtras measured_extras() const;
+  VehicleStateExtras measured_extras() const;
   const dynamics::Plant& plant() const { return plant_; }
   /// The onboard estimator (`state_source: estimated`), or nullptr.
   const estimation::OnboardEstimator* estimator() const { return estimator_ ? &*estimator_ : nullptr; }
@@ -71,7 +71,7 @@ class DisturbanceRole {
   DisturbanceRole(const ScenarioSpec& spec, std::uint64_t run_seed);
 
   /// The wrench for step k at t_k from the true state; advances the sources by Ts.
-  const bridge::DisturbanceWrench& compute(double time_s, const dynamics::RigidBodyState& truth);
+  const DisturbanceWrench& compute(double time_s, const dynamics::RigidBodyState& truth);
   /// Run-time switch (ground-effect selection topic); takes effect from the next step.
   void select_ground_effect(disturbance::GroundEffectModel model) { set_.set_ground_effect_model(model); }
 
@@ -81,7 +81,7 @@ class DisturbanceRole {
   std::vector<GroundEffectSwitch> switches_;
   std::size_t next_switch_ = 0;
   disturbance::DisturbanceSample sample_;
-  bridge::DisturbanceWrench wrench_;
+  DisturbanceWrench wrench_;
 };
 
 /// What the learning controller's learner sees as the wrench applied over a control
@@ -111,7 +111,7 @@ class ControllerRole {
   /// scenario trajectory when present (offboard reference). measured_acceleration_ned_mps2:
   /// the measured stream's acceleration (PlantRole::measured_extras), for a learner with
   /// specific-force labels.
-  const bridge::ActuatorCommand& compute(double time_s, const dynamics::RigidBodyState& measured,
+  const ActuatorCommand& compute(double time_s, const dynamics::RigidBodyState& measured,
                                          const trajectory::ReferencePoint* external = nullptr,
                                          const Eigen::Vector3d* measured_acceleration_ned_mps2 = nullptr);
 
@@ -149,7 +149,7 @@ class ControllerRole {
   control::AllocationResult allocation_;
   std::optional<double> last_time_s_;
   trajectory::ReferencePoint reference_;
-  bridge::ActuatorCommand command_;
+  ActuatorCommand command_;
   ValidCommand last_valid_;
   std::uint64_t commands_replaced_ = 0;
 };

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "tf/bridge/messages.hpp"
+#include "tf/sim/step_values.hpp"
 #include "tf/dynamics/types.hpp"
 
 namespace tf::sim {
@@ -19,7 +19,7 @@ struct StepRecord {
   Eigen::Vector3d reference_position_ned_m = Eigen::Vector3d::Zero();
   double reference_yaw_rad = 0.0;
   /// Command computed at this step (zero in the final row, which has none).
-  bridge::ActuatorCommand command;
+  ActuatorCommand command;
   dynamics::RotorSpeeds rotor_speed_radps{};
   dynamics::DisturbanceInput disturbance;
   double mass_estimate_kg = 0.0;

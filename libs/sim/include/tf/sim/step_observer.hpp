@@ -5,7 +5,7 @@
 // knowing about DDS or files.
 #include <cstdint>
 
-#include "tf/bridge/messages.hpp"
+#include "tf/sim/step_values.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace tf::sim {
@@ -18,10 +18,10 @@ struct StepView {
   bool final_step = false;
   const PlantRole& plant;
   /// What the disturbance role computed from truth at t_k.
-  const bridge::DisturbanceWrench& wrench;
+  const DisturbanceWrench& wrench;
   /// The controller after computing the command of this step (reference, status, learner).
   const ControllerRole& control;
-  const bridge::ActuatorCommand& command;
+  const ActuatorCommand& command;
 };
 
 class StepObserver {

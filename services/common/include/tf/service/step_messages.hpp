@@ -1,45 +1,14 @@
 #pragma once
-// The IDL samples the controller side publishes, built from the lockstep roles, in one
-// place so that the controller service and `trustfly sim --out` write the same fields.
-// (State, command, wrench and reference go through libs/bridge's to_message.)
-#include <cstdint>
-#include <vector>
-
-#include "tf/bridge/messages.hpp"
-#include "tf/sim/external_reference.hpp"
-#include "tf/sim/roles.hpp"
-#include "trustfly.h"
+// The controller side's messages now live with every other conversion in libs/bridge
+// (tf/bridge/step_messages.hpp); these names keep the services' calls unchanged.
+#include "tf/bridge/step_messages.hpp"
 
 namespace tf::service {
 
-/// trustfly/controller/status for the command just computed by `role` (the same fields
-/// as the controller service's status): the law's
-/// errors and estimates, the allocation's saturation, and with a learning controller
-/// the snapshot counters (5.10-5.12). Latency and deadline fields stay zero (the
-/// caller fills them if it measures them).
-trustfly_ControllerStatus controller_status_message(const bridge::Stamp& stamp, const sim::ControllerRole& role,
-                                                    const bridge::ActuatorCommand& command, bool external_reference);
-
-/// The setpoint counters of the controller's reference envelope into its status.
-void fill_setpoint_status(trustfly_ControllerStatus& status, const sim::SetpointCounters& counters,
-                          bool reference_failsafe);
-
-/// trustfly/learner/esn_weights for the learner's current readout (W_out of (5.3),
-/// 6 x feature_count row-major). `weights` receives the values the message points into
-/// and must outlive it. train_time_s is left 0: a wall time would make logs of the same
-/// run differ.
-trustfly_EsnWeightSnapshot esn_snapshot_message(const bridge::Stamp& stamp, const esn::Learner& learner,
-                                                std::vector<double>& weights);
-
-/// trustfly/learner/residual after the learner consumed the sample of `step` (as the
-/// learner service publishes it): the prediction y[step] (5.12) and the label (5.5) of
-/// step - 1, which the sample of `step` completes; snapshot_version = the newest readout.
-struct ResidualOfStep {
-  esn::Wrench6 prediction = esn::Wrench6::Zero();
-  bool label_valid = false;
-  esn::Wrench6 label = esn::Wrench6::Zero();  ///< of step - 1
-  std::uint64_t snapshot_version = 0;         ///< newest readout version (0: none yet)
-};
-trustfly_ResidualEstimate residual_message(const bridge::Stamp& stamp, const ResidualOfStep& residual);
+using bridge::controller_status_message;
+using bridge::esn_snapshot_message;
+using bridge::fill_setpoint_status;
+using bridge::residual_message;
+using bridge::ResidualOfStep;
 
 }  // namespace tf::service

@@ -1,6 +1,6 @@
 #pragma once
 // What the plant accepts from the wire. A command whose rotor speeds are not finite or
-// not within the rotor limits, or a disturbance the plant cannot integrate (not finite,
+// not within the rotor limits, or whose mode is outside the ControlMode enum, or a disturbance the plant cannot integrate (not finite,
 // thrust ratio outside [0, 100]), is not an input: it is counted and treated as lost,
 // as an ESC treats a corrupt frame (real time: the last valid input is held; lockstep:
 // the valid input of the step is still waited for). Our controller and disturbance
@@ -10,7 +10,7 @@
 #include "tf/dynamics/vehicle_params.hpp"
 #include "trustfly.h"
 
-namespace tf::sim {
+namespace tf::bridge {
 
 class PlantInputs {
  public:
@@ -30,4 +30,4 @@ class PlantInputs {
   std::uint64_t wrenches_refused_ = 0;
 };
 
-}  // namespace tf::sim
+}  // namespace tf::bridge

@@ -1,18 +1,18 @@
-#include "tf/service/step_messages.hpp"
+#include "tf/bridge/step_messages.hpp"
 
 #include <cstring>
 #include <type_traits>
 
 #include "tf/bridge/snapshot.hpp"
 
-namespace tf::service {
+namespace tf::bridge {
 
-trustfly_ControllerStatus controller_status_message(const bridge::Stamp& stamp, const sim::ControllerRole& role,
-                                                    const bridge::ActuatorCommand& command, bool external_reference) {
+trustfly_ControllerStatus controller_status_message(const Stamp& stamp, const sim::ControllerRole& role,
+                                                    const ActuatorCommand& command, bool external_reference) {
   trustfly_ControllerStatus m{};
-  bridge::write_stamp(stamp, m);
-  bridge::copy_bounded(role.name(), m.controller_id, "ControllerStatus.controller_id");
-  m.mode = command.mode;
+  write_stamp(stamp, m);
+  copy_bounded(role.name(), m.controller_id, "ControllerStatus.controller_id");
+  m.mode = to_message(command.mode);
   m.external_reference_active = external_reference;
   m.thrust_saturated = role.allocation().thrust_clamped;
   m.torque_saturated = role.allocation().roll_pitch_scale < 1.0 || role.allocation().yaw_scale < 1.0;
@@ -33,7 +33,7 @@ trustfly_ControllerStatus controller_status_message(const bridge::Stamp& stamp, 
     m.snapshots_applied = static_cast<std::uint32_t>(ls.snapshots_applied);
     m.snapshots_rejected = static_cast<std::uint32_t>(ls.snapshots_rejected);
     if (ls.snapshots_rejected > 0)
-      bridge::copy_bounded(ls.last_reject_reason(), m.last_reject_reason, "ControllerStatus.last_reject_reason");
+      copy_bounded(ls.last_reject_reason(), m.last_reject_reason, "ControllerStatus.last_reject_reason");
   }
   return m;
 }
@@ -51,7 +51,7 @@ void fill_setpoint_status(trustfly_ControllerStatus& m, const sim::SetpointCount
   m.reference_failsafe_active = reference_failsafe;
 }
 
-trustfly_EsnWeightSnapshot esn_snapshot_message(const bridge::Stamp& stamp, const esn::Learner& learner,
+trustfly_EsnWeightSnapshot esn_snapshot_message(const Stamp& stamp, const esn::Learner& learner,
                                                 std::vector<double>& weights) {
   const auto w = learner.weights_rowmajor();
   weights.assign(w.begin(), w.end());
@@ -59,18 +59,11 @@ trustfly_EsnWeightSnapshot esn_snapshot_message(const bridge::Stamp& stamp, cons
   view.weights_rowmajor = weights;  // the caller's copy outlives the learner's next retrain
   const esn::TrainReport& report = learner.last_train_report();
   // train_time_s 0: a wall time would make two logs of the same run differ.
-  const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
+  const SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
                                     report.condition_number, 0.0};
-  return bridge::to_message(stamp, view, stats);  // the learner service's own message
+  return to_message(stamp, view, stats);  // the learner service's own message
 }
 
-trustfly_ResidualEstimate residual_message(const bridge::Stamp& stamp, const ResidualOfStep& r) {
-  bridge::ResidualReport report;
-  report.prediction = r.prediction;
-  report.label_valid = r.label_valid;
-  report.label = r.label;
-  report.snapshot_version = r.snapshot_version;
-  return bridge::to_message(stamp, report);
-}
+trustfly_ResidualEstimate residual_message(const Stamp& stamp, const ResidualOfStep& r) { return to_message(stamp, r); }
 
-}  // namespace tf::service
+}  // namespace tf::bridge
