@@ -22,5 +22,7 @@ add_subdirectory(foxglove_ws)  # Foxglove WebSocket protocol + server (the live 
 add_subdirectory(plot)
 add_subdirectory(tsne)
 add_subdirectory(analysis)
+add_subdirectory(runlog)  # MCAP run logs: the one reader and the one writer
+add_subdirectory(report)  # trustfly report / analyze: figures, CSVs, the HTML page
 add_subdirectory(dataset)
 add_subdirectory(pinn)

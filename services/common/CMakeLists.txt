@@ -6,12 +6,11 @@ target_link_libraries(trustfly_service PUBLIC trustfly::dds trustfly::bridge tru
 trustfly_warnings(trustfly_service)
 add_library(trustfly::service ALIAS trustfly_service)
 
-# Shared by every writer of trustfly MCAP logs (the logger, `trustfly sim --out`) and by
-# the controller service: channel/schema registration, controller-side messages, run logs.
-add_library(trustfly_recording STATIC src/mcap_channels.cpp src/run_log.cpp src/run_log_reader.cpp)
-target_include_directories(trustfly_recording PUBLIC include)
-target_link_libraries(trustfly_recording PUBLIC trustfly::dds trustfly::bridge trustfly::sim trustfly::scenario trustfly::mcap trustfly::idl_text)
-trustfly_warnings(trustfly_recording)
+# The services' names for libs/runlog (run logs, MCAP channels) and libs/bridge's
+# controller-side messages (forwarding headers, so the services' includes stay).
+add_library(trustfly_recording INTERFACE)
+target_include_directories(trustfly_recording INTERFACE include)
+target_link_libraries(trustfly_recording INTERFACE trustfly::runlog trustfly::bridge)
 add_library(trustfly::recording ALIAS trustfly_recording)
 
 # The parse-and-run tail of the command-line executables' main() (trustfly, trustfly-pinn).

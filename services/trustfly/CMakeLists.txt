@@ -5,14 +5,14 @@ target_sources(trustfly PRIVATE cmd_replay.cpp replay_plan.cpp replay_player.cpp
 install(TARGETS trustfly RUNTIME DESTINATION bin)
 target_sources(trustfly PRIVATE cmd_log.cpp)  # trustfly log info|recover
 target_link_libraries(trustfly PRIVATE trustfly::mcap)
-target_link_libraries(trustfly PRIVATE trustfly::recording)  # sim --out MCAP logs, report
-target_sources(trustfly PRIVATE cmd_report.cpp report_esp.cpp report_figures.cpp report_html.cpp)  # trustfly report
-target_link_libraries(trustfly PRIVATE trustfly::plot)
-target_sources(trustfly PRIVATE cmd_analyze.cpp analyze_log.cpp analyze_outputs.cpp analyze_plot.cpp)  # trustfly analyze
+target_link_libraries(trustfly PRIVATE trustfly::runlog)  # sim --out, dataset, report, analyze, model train
+target_sources(trustfly PRIVATE cmd_report.cpp)  # trustfly report
+target_link_libraries(trustfly PRIVATE trustfly::report)
+target_sources(trustfly PRIVATE cmd_analyze.cpp)  # trustfly analyze
 target_link_libraries(trustfly PRIVATE trustfly::analysis trustfly::tsne)
-target_sources(trustfly PRIVATE cmd_model.cpp model_train_fnn.cpp model_train_esn.cpp flight_log.cpp residual_dataset.cpp)  # trustfly model train
+target_sources(trustfly PRIVATE cmd_model.cpp model_train_fnn.cpp model_train_esn.cpp residual_dataset.cpp)  # trustfly model train
 target_link_libraries(trustfly PRIVATE trustfly::fnn)
-target_sources(trustfly PRIVATE cmd_dataset.cpp dataset_log.cpp)  # trustfly dataset (Ch. 3 data sets)
+target_sources(trustfly PRIVATE cmd_dataset.cpp)  # trustfly dataset (Ch. 3 data sets)
 target_link_libraries(trustfly PRIVATE trustfly::dataset)
 # trustfly model train --kind dnn|pinn, trustfly reproduce table-3.3 (Ch. 3): exec
 # trustfly-pinn (services/pinn), so trustfly does not link libtorch

@@ -1,5 +1,5 @@
 // `trustfly analyze FILE --out DIR`: post-hoc analysis of a logged ESN flight (thesis 5.5).
-//   1. decode the log (analyze_log.cpp): measured states, ESN weight snapshots, wrenches
+//   1. decode the log (libs/runlog analysis_log): measured states, ESN weight snapshots, wrenches
 //   2. rebuild the reservoir from the scenario's ESN configuration and the run seed, and
 //      require the snapshots' reservoir_fingerprint (else: which run seed would match)
 //   3. replay the measured states through it: every layer's states X^(l) (5.3)
@@ -7,7 +7,7 @@
 //      (Fig. 5.3)
 //   5. t-SNE of the readout weights over time and of each layer's states, coloured by
 //      the wind magnitude (Fig. 5.7)
-//   6. CSVs, gnuplot PNGs (analyze_plot.cpp) and summary.txt in DIR
+//   6. CSVs, gnuplot PNGs (libs/report analysis_plot) and summary.txt in DIR
 // --seed seeds every random choice of the analysis (t-SNE initialisation, ESP initial
 // states): the same log and options give the same files.
 #include <chrono>
@@ -18,9 +18,8 @@
 #include <optional>
 #include <sstream>
 
-#include "analyze_log.hpp"
-#include "analyze_outputs.hpp"
-#include "analyze_plot.hpp"
+#include "tf/report/analysis_outputs.hpp"
+#include "tf/report/analysis_plot.hpp"
 #include "commands.hpp"
 #include "tf/analysis/esp_settling.hpp"
 #include "tf/analysis/replay.hpp"
@@ -28,8 +27,7 @@
 #include "tf/analysis/wind_neighbours.hpp"
 #include "tf/esn/esp_trajectories.hpp"
 #include "tf/scenario/scenario_loader.hpp"
-#include "tf/service/run_log.hpp"
-#include "tf/service/run_log_reader.hpp"
+#include "tf/runlog/analysis_log.hpp"
 #include "tf/sim/learning_controller.hpp"
 #include "tf/tsne/tsne.hpp"
 
@@ -138,17 +136,16 @@ int run(const AnalyzeOptions& o) {
 
   // The scenario (its ESN configuration) and the run seed: as given, else from the log's
   // "trustfly_run" metadata, which trustfly sim --out and the logger under trustfly up record.
-  std::optional<service::RunDescription> recorded;
+  std::optional<runlog::RunDescription> recorded;
   if (o.scenario.empty()) {
-    recorded = service::read_run_description(o.file);
+    recorded = runlog::read_run_description(o.file);
     if (!recorded)
       throw std::runtime_error(o.file + ": no trustfly_run metadata (scenario) in the log; pass --scenario FILE");
   }
   const sim::ScenarioSpec spec =
-      recorded ? service::rebuild_scenario(*recorded, std::filesystem::path(o.out_dir) / "scenario", o.file)
+      recorded ? runlog::rebuild_scenario(*recorded, std::filesystem::path(o.out_dir) / "scenario", o.file)
                : scenario::load_scenario(o.scenario);
-  const DecodedLog decoded = read_flight_log(o.file, spec.vehicle_id);
-  const analysis::FlightLog& log = decoded.flight;
+  const analysis::FlightLog log = runlog::read_analysis_log(o.file, spec.vehicle_id);
   if (log.measured.empty()) {
     throw std::runtime_error(o.file + ": trustfly/state/measured: no samples for vehicle " +
                              std::to_string(spec.vehicle_id));
@@ -171,7 +168,7 @@ int run(const AnalyzeOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
   const esn::EspTrajectories esp = esn::esp_trajectories(reservoir, inputs, esp_options, o.esp_unit);
   const double esp_seconds = seconds_since(t0);
-  write_esp_index_csv(out / "esp_index.csv", esp.report);
+  report::write_esp_index_csv(out / "esp_index.csv", esp.report);
   // Fig. 5.3 zoom: up to twice the time the distances need to fall below 1e-6 of their
   // start (at least 1 s), or the whole run if they never do.
   const double t0_s = log.measured_time_s.front();
@@ -179,10 +176,10 @@ int run(const AnalyzeOptions& o) {
   if (const auto t = analysis::esp_settling_time_s(esp, log.measured_time_s, 1e-6)) {
     settled_s = std::min(settled_s, t0_s + std::max(1.0, 2.0 * (*t - t0_s)));
   }
-  std::vector<plot::EspPanel> esp_panels;
+  std::vector<report::analysis_plot::EspPanel> esp_panels;
   for (int l = 0; l < reservoir.layer_count(); ++l) {
     const std::string csv = "esp_layer" + std::to_string(l + 1) + ".csv";
-    write_esp_layer_csv(out / csv, esp, l, first_step, log.measured_time_s);
+    report::write_esp_layer_csv(out / csv, esp, l, first_step, log.measured_time_s);
     char title[96];
     std::snprintf(title, sizeof title, "layer %d, ESPI %.3g, rho %.3g", l + 1,
                   esp.report.index_per_layer[static_cast<std::size_t>(l)],
@@ -191,10 +188,10 @@ int run(const AnalyzeOptions& o) {
   }
 
   // Fig. 5.7 (a): the readout weights over time, one point per snapshot.
-  std::vector<EmbeddingTable> tables;
+  std::vector<report::EmbeddingTable> tables;
   const analysis::ReadoutSeries readout = analysis::readout_series(log);
   {
-    EmbeddingTable t;
+    report::EmbeddingTable t;
     t.name = "readout";
     t.step = readout.step;
     t.sim_time_s = readout.sim_time_s;
@@ -208,7 +205,7 @@ int run(const AnalyzeOptions& o) {
   // Fig. 5.7 (b)-(f): each layer's states, one point per step after the washout (the
   // states before it still remember the zero initial state).
   for (int l = 0; l < reservoir.layer_count(); ++l) {
-    EmbeddingTable t;
+    report::EmbeddingTable t;
     t.name = "layer" + std::to_string(l + 1);
     const Eigen::MatrixXd& x = states[static_cast<std::size_t>(l)];
     for (Eigen::Index k = washout; k < x.rows(); ++k) {
@@ -221,16 +218,16 @@ int run(const AnalyzeOptions& o) {
     t.seconds = seconds_since(t0);
     tables.push_back(std::move(t));
   }
-  std::vector<plot::ScatterPanel> panels;
-  for (const EmbeddingTable& t : tables) {
+  std::vector<report::analysis_plot::ScatterPanel> panels;
+  for (const report::EmbeddingTable& t : tables) {
     const std::string csv = "tsne_" + t.name + ".csv";
-    const EmbeddingColumns c = write_embedding_csv(out / csv, t, wind);
+    const report::EmbeddingColumns c = report::write_embedding_csv(out / csv, t, wind);
     const std::string title = t.name == "readout" ? "(a) readout weights W_{out} over time"
                                                   : "(" + std::string(1, static_cast<char>('a' + panels.size())) +
                                                         ") reservoir states, " + t.name;
     panels.push_back({csv, title, c.x, c.y, c.colour});
   }
-  write_kl_csv(out / "tsne_kl.csv", tables);
+  report::write_kl_csv(out / "tsne_kl.csv", tables);
 
   std::ostringstream summary;
   summary << "log:        " << o.file << " (" << log.measured.size() << " measured states, " << log.snapshots.size()
@@ -253,7 +250,7 @@ int run(const AnalyzeOptions& o) {
   summary << "\nt-SNE (Fig. 5.7); wind_nn_ratio = mean |wind - wind of the nearest embedded point more than "
           << o.neighbour_exclusion_s << " s away| / mean |wind difference| of all pairs (0: grouped by wind, ~1: not):\n"
           << "  embedding  points  dims  method      KL        wind_nn_ratio  seconds\n";
-  for (const EmbeddingTable& t : tables) {
+  for (const report::EmbeddingTable& t : tables) {
     const analysis::WindNeighbourScore score =
         analysis::wind_neighbour_score(t.result.embedding, t.wind, t.sim_time_s, o.neighbour_exclusion_s);
     std::snprintf(line, sizeof line, "  %-9s  %6zu  %4d  %-10s  %-8.4f  %-13.3f  %.3f\n", t.name.c_str(),
@@ -262,12 +259,12 @@ int run(const AnalyzeOptions& o) {
     summary << line;
   }
   if (!o.no_plots) {
-    plot::run_gnuplot(out, "esp_trajectories.gp", plot::esp_script("esp_trajectories.png", esp_panels, o.esp_unit,
+    report::analysis_plot::run_gnuplot(out, "esp_trajectories.gp", report::analysis_plot::esp_script("esp_trajectories.png", esp_panels, o.esp_unit,
                                                                         t0_s, settled_s));
-    plot::run_gnuplot(out, "tsne.gp", plot::scatter_script("tsne.png", panels, wind.label));
-    for (const plot::ScatterPanel& p : panels) {
+    report::analysis_plot::run_gnuplot(out, "tsne.gp", report::analysis_plot::scatter_script("tsne.png", panels, wind.label));
+    for (const report::analysis_plot::ScatterPanel& p : panels) {
       const std::string stem = p.csv.substr(0, p.csv.size() - 4);
-      plot::run_gnuplot(out, stem + ".gp", plot::scatter_script(stem + ".png", {p}, wind.label));
+      report::analysis_plot::run_gnuplot(out, stem + ".gp", report::analysis_plot::scatter_script(stem + ".png", {p}, wind.label));
     }
     summary << "\nplots: esp_trajectories.png, tsne.png, tsne_<embedding>.png (gnuplot scripts beside them)\n";
   }

@@ -1,7 +1,8 @@
 // `trustfly dataset --scenario configs/datasets/d1.yaml --out DIR`: flies the seeded
 // pilot-like trajectory of a data-set file (thesis Sec. 3.4.2, D1/D2/D3) with the plant
 // and a controller in the embedded runner, and writes
-//   DIR/<name>.mcap       the run as a log (logger format: state, command, disturbance)
+//   DIR/<name>.mcap       the run as a log (logger format: true and measured state,
+//                         command, disturbance)
 //   DIR/<name>.csv        the (3.1) feature/label table sampled every 0.05 s
 //   DIR/<name>.info.txt   what was flown (samples, peak speeds, sources) and what the
 //                         table contains (speeds, tilts, PCCs, affine fit; dataset_statistics.hpp)
@@ -12,10 +13,10 @@
 #include <ostream>
 
 #include "commands.hpp"
-#include "dataset_log.hpp"
 #include "tf/dataset/dataset_spec.hpp"
 #include "tf/dataset/dataset_statistics.hpp"
 #include "tf/dataset/table_csv.hpp"
+#include "tf/runlog/writer.hpp"
 
 namespace tf::cli {
 namespace {
@@ -33,8 +34,13 @@ int run_dataset(const DatasetOptions& o) {
   const auto generated = dataset::generate_dataset(spec);
   const auto base = std::filesystem::path(o.out) / spec.name;
   dataset::write_table_csv(base.string() + ".csv", generated.table);
-  RunLogCounts counts;
-  if (!o.no_mcap) counts = write_run_mcap(base.string() + ".mcap", generated.scenario, generated.run);
+  std::uint64_t mcap_messages = 0;
+  if (!o.no_mcap) {
+    runlog::RunLogWriter log(base.string() + ".mcap", generated.scenario.vehicle_id, "trustfly-dataset");
+    log.write_rows(generated.run.rows, generated.scenario.control_period_s);
+    log.finish();
+    mcap_messages = log.messages();
+  }
   if (o.run_csv) {
     std::ofstream rows(base.string() + ".run.csv");
     sim::write_csv(rows, generated.run.rows);
@@ -44,7 +50,7 @@ int run_dataset(const DatasetOptions& o) {
        << "\ncontroller " << spec.controller << "\nflight_s " << generated.scenario.duration_s << "\nsamples "
        << generated.table.rows() << "\nfeatures " << generated.table.feature_count() << "\npeak_reference_speed_mps "
        << generated.peak_reference_speed_mps << "\npeak_flown_speed_mps " << generated.peak_flown_speed_mps
-       << "\nmax_tracking_error_m " << generated.run.metrics.max_error_m << "\nmcap_messages " << counts.messages
+       << "\nmax_tracking_error_m " << generated.run.metrics.max_error_m << "\nmcap_messages " << mcap_messages
        << "\n";
   const auto statistics = dataset::format_statistics(dataset::dataset_statistics(generated.table));
   info << statistics;

@@ -2,9 +2,6 @@
 // republishes a log written by trustfly-logger on the live topics, each with the QoS its
 // channel metadata records, in log-time order and with the recorded source timestamps
 // (so readers ordering by source timestamp see the original order). docs/replay.md.
-#include <signal.h>
-
-#include <atomic>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -20,6 +17,7 @@
 #include "tf/dds/topic_table.hpp"
 #include "tf/mcap/reader.hpp"
 #include "tf/service/security_options.hpp"
+#include "tf/service/service_runtime.hpp"
 
 namespace tf::cli {
 namespace {
@@ -33,18 +31,6 @@ struct ReplayOptions {
   service::SecurityOptions security;
   bool json = false;
 };
-
-std::atomic<int> g_stop_signal{0};
-
-void on_stop_signal(int signal) { g_stop_signal.store(signal); }
-
-void install_stop_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_stop_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 std::string mode_text(const PlayerOptions& o) {
   if (o.fast) return "fast";
@@ -98,8 +84,8 @@ void print_summary(const ReplayOptions& o, const ReplayResult& r, const std::vec
 
 int replay(const ReplayOptions& o) {
   o.player.validate();  // option errors before any file error
-  install_stop_handlers();
-  const auto stop_requested = [] { return g_stop_signal.load() != 0; };
+  service::install_stop_handlers();
+  const auto stop_requested = [] { return service::stop_requested(); };
   const mcap::Reader reader(o.file);
   const ReplayPlan plan = plan_replay(reader.summary(), o.file, o.topics);
   for (const auto& topic : plan.filtered_out) {

@@ -15,11 +15,11 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
-#include "report_esp.hpp"
-#include "report_figures.hpp"
-#include "report_html.hpp"
+#include "tf/report/esp.hpp"
+#include "tf/report/figures.hpp"
+#include "tf/report/html.hpp"
 #include "tf/plot/gnuplot.hpp"
-#include "tf/service/run_log_reader.hpp"
+#include "tf/runlog/reader.hpp"
 #include "tf/sim/span_metrics.hpp"
 #include "tf/sim/summary.hpp"
 
@@ -35,7 +35,7 @@ struct ReportOptions {
 };
 
 /// Without recorded metadata (a logger file): the values the table prints, from the log.
-sim::ScenarioSpec spec_from_rows(const service::LoggedRun& run) {
+sim::ScenarioSpec spec_from_rows(const runlog::LoggedRun& run) {
   sim::ScenarioSpec spec;
   spec.name = fs::path(run.file).stem().string();
   spec.source_file = run.file + ", no scenario metadata";
@@ -56,9 +56,11 @@ int run(const ReportOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path out_dir(o.out_dir);
   fs::create_directories(out_dir);
-  const service::LoggedRun logged = service::read_run_log(o.file);
+  const runlog::LoggedRun logged = runlog::read_run_log(o.file);
+  if (!logged.has_truth)
+    throw std::runtime_error(o.file + ": no samples on trustfly/state/true: the report compares the flown truth");
   const sim::ScenarioSpec spec =
-      logged.run ? service::rebuild_scenario(*logged.run, out_dir / "scenario", o.file) : spec_from_rows(logged);
+      logged.run ? runlog::rebuild_scenario(*logged.run, out_dir / "scenario", o.file) : spec_from_rows(logged);
   const std::string controller = logged.controller.empty() ? "unknown" : logged.controller;
 
   sim::RunResult result;
@@ -79,8 +81,8 @@ int run(const ReportOptions& o) {
   write_text(out_dir / "summary.json", json);
 
   std::string esp_why_not;
-  const auto esp = esp_index_of_run(spec, logged, esp_why_not);
-  const ReportPlan plan = plan_report(logged, esp, esp_why_not, logged.run ? &spec : nullptr, out_dir);
+  const auto esp = report::esp_index_of_run(spec, logged, esp_why_not);
+  const report::ReportPlan plan = report::plan_report(logged, esp, esp_why_not, logged.run ? &spec : nullptr, out_dir);
   const std::string terminal = plot::png_terminal();
   // One gnuplot process per figure, as many at once as there are cores (gnuplot is
   // most of the report's time); the first failure is reported.
@@ -97,7 +99,7 @@ int run(const ReportOptions& o) {
     for (auto& r : renders) r.get();
   }
 
-  ReportPage page;
+  report::ReportPage page;
   page.title = "trustfly report: " + spec.name + " (" + controller + ")";
   page.source_file = o.file;
   page.metrics_table = table;
@@ -111,11 +113,11 @@ int run(const ReportOptions& o) {
     page.notes.push_back("incomplete log: first step " + std::to_string(logged.rows.front().step) + ", " +
                          std::to_string(logged.missing_steps) +
                          " step(s) missing in between; the metrics cover the logged steps only");
-  if (logged.reference == service::ReferenceSource::kControllerStatus)
+  if (logged.reference == runlog::ReferenceSource::kControllerStatus)
     page.notes.push_back("no trustfly/reference/setpoint: reference = measured position - controller position error");
   if (logged.other_vehicle_samples > 0)
     page.notes.push_back(std::to_string(logged.other_vehicle_samples) + " samples of other vehicles not shown");
-  write_text(out_dir / "index.html", index_html(page, plan));
+  write_text(out_dir / "index.html", report::index_html(page, plan));
 
   std::fputs((o.json ? json : table).c_str(), stdout);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

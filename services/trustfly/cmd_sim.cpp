@@ -17,7 +17,7 @@
 
 #include "commands.hpp"
 #include "tf/scenario/scenario_loader.hpp"
-#include "tf/service/run_log.hpp"
+#include "tf/runlog/writer.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/span_metrics.hpp"
 #include "tf/sim/summary.hpp"
@@ -66,7 +66,7 @@ std::vector<sim::RunResult> run_seeds(const sim::ScenarioSpec& spec, const std::
           if (log_path.empty()) {
             results[i] = sim::run_embedded(spec, controller, seed, nullptr, keep_rows);
           } else {
-            service::RunLogWriter log(log_path, service::describe_run(scenario_file, spec, controller, seed));
+            runlog::RunLogWriter log(log_path, runlog::describe_run(scenario_file, spec, controller, seed));
             results[i] = sim::run_embedded(spec, controller, seed, &log, keep_rows);
             log.finish();
           }

@@ -14,7 +14,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "flight_log.hpp"
+#include "tf/runlog/training_log.hpp"
 #include "model_train.hpp"
 #include "residual_dataset.hpp"
 #include "tf/esn/compensator.hpp"
@@ -31,7 +31,7 @@ int train_esn_offline(const ModelTrainOptions& o) {
     throw std::invalid_argument("--train-until-s: expected > 0, got " + std::to_string(o.train_until_s));
   }
   const sim::ScenarioSpec spec = scenario::load_scenario(o.scenario_path);
-  const FlightLog log = read_flight_log(o.log_path);
+  const runlog::TrainingLog log = runlog::read_training_log(o.log_path);
   // The online ESN of run seed --seed: same reservoir, same labels' T_s.
   sim::LearningControllerParams p =
       sim::learning_params_for_run(spec.controllers, sim::ControllerContext{o.seed, spec.control_period_s});
@@ -57,7 +57,7 @@ int train_esn_offline(const ModelTrainOptions& o) {
   const ResidualDataset all = make_residual_dataset(log, p.model, spec.vehicle, -1e300, 1e300);
   std::vector<esn::Wrench6> predictions;
   std::vector<std::uint64_t> predicted_steps;
-  for (const FlightSample& sample : log.samples) {
+  for (const runlog::TrainingSample& sample : log.samples) {
     const auto& y = compensator.step(sample.state);
     esn::Wrench6 w;
     w << y.force_ned_N, y.torque_body_Nm;

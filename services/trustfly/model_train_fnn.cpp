@@ -11,7 +11,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "flight_log.hpp"
+#include "tf/runlog/training_log.hpp"
 #include "model_train.hpp"
 #include "residual_dataset.hpp"
 #include "tf/fnn/lm_training.hpp"
@@ -24,7 +24,7 @@ namespace tf::cli {
 namespace {
 
 // T_s of the log from its step stamps; the labels (5.5) divide by it.
-double logged_period_s(const FlightLog& log) {
+double logged_period_s(const runlog::TrainingLog& log) {
   for (std::size_t i = 1; i < log.samples.size(); ++i) {
     const auto& a = log.samples[i - 1];
     const auto& b = log.samples[i];
@@ -58,7 +58,7 @@ int train_fnn(const ModelTrainOptions& o) {
                                 "), got " + std::to_string(o.train_until_s));
   }
   const sim::ScenarioSpec spec = scenario::load_scenario(o.scenario_path);
-  const FlightLog log = read_flight_log(o.log_path);
+  const runlog::TrainingLog log = runlog::read_training_log(o.log_path);
   const double period_s = logged_period_s(log);
   if (std::abs(period_s - spec.control_period_s) > 1e-9 * spec.control_period_s) {
     throw std::runtime_error(o.log_path + ": logged step period " + std::to_string(period_s) +
@@ -78,7 +78,7 @@ int train_fnn(const ModelTrainOptions& o) {
                              std::to_string(o.train_until_s) + ") s; need at least 20");
   }
   spdlog::info("{}: {} states, {} commands of vehicle {}; {} labelled samples in [{}, {}) s ({} skipped)",
-               o.log_path, log.state_messages, log.command_messages, log.vehicle_id, train.inputs.cols(),
+               o.log_path, log.samples.size(), log.command_count, log.vehicle_id, train.inputs.cols(),
                o.train_from_s, o.train_until_s, train.skipped);
 
   fnn::TrainingOptions training;

@@ -8,7 +8,7 @@
 
 namespace tf::cli {
 
-ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalModel& model,
+ResidualDataset make_residual_dataset(const runlog::TrainingLog& log, const esn::NominalModel& model,
                                       const dynamics::VehicleParams& vehicle, double from_s, double until_s) {
   const dynamics::Mixer mixer(vehicle);
   esn::LabelMaker labels(model);
@@ -16,8 +16,8 @@ ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalMo
   std::vector<esn::Wrench6> targets;
   ResidualDataset out;
   Eigen::VectorXd u(esn::kQuadrotorInputCount);
-  const FlightSample* previous = nullptr;
-  for (const FlightSample& sample : log.samples) {
+  const runlog::TrainingSample* previous = nullptr;
+  for (const runlog::TrainingSample& sample : log.samples) {
     esn::AppliedWrench applied;
     bool usable = previous != nullptr && previous->has_command;
     if (usable) {
@@ -54,12 +54,12 @@ ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalMo
   return out;
 }
 
-std::vector<esn::RecordedStep> recorded_steps(const FlightLog& log, const dynamics::VehicleParams& vehicle,
+std::vector<esn::RecordedStep> recorded_steps(const runlog::TrainingLog& log, const dynamics::VehicleParams& vehicle,
                                               double until_s) {
   const dynamics::Mixer mixer(vehicle);
   std::vector<esn::RecordedStep> steps;
-  const FlightSample* previous = nullptr;
-  for (const FlightSample& sample : log.samples) {
+  const runlog::TrainingSample* previous = nullptr;
+  for (const runlog::TrainingSample& sample : log.samples) {
     esn::RecordedStep s;
     s.state = sample.state;
     if (previous != nullptr) {

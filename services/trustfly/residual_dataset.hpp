@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "flight_log.hpp"
+#include "tf/runlog/training_log.hpp"
 #include "tf/dynamics/vehicle_params.hpp"
 #include "tf/esn/frozen_readout.hpp"
 #include "tf/esn/label_maker.hpp"
@@ -29,7 +29,7 @@ struct ResidualDataset {
 /// held over [k, k+1] is the one the rotors were commanded to produce: the vehicle's
 /// mixer (2.4) applied to the logged rotor speed command, sim::applied_wrench, the
 /// function the online learner's labels use.
-ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalModel& model,
+ResidualDataset make_residual_dataset(const runlog::TrainingLog& log, const esn::NominalModel& model,
                                       const dynamics::VehicleParams& vehicle, double from_s, double until_s);
 
 /// The online learner's inputs from the log, for esn::fit_frozen_readout: sample k with
@@ -37,7 +37,7 @@ ResidualDataset make_residual_dataset(const FlightLog& log, const esn::NominalMo
 /// up to the first one at or after `until_s`, whose label is that of the last step
 /// before it (Algorithm 2 labels k-1 from sample k). Throws std::runtime_error naming
 /// the log and step when a command is missing.
-std::vector<esn::RecordedStep> recorded_steps(const FlightLog& log, const dynamics::VehicleParams& vehicle,
+std::vector<esn::RecordedStep> recorded_steps(const runlog::TrainingLog& log, const dynamics::VehicleParams& vehicle,
                                               double until_s);
 
 }  // namespace tf::cli

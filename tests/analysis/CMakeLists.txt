@@ -6,7 +6,7 @@ add_library(trustfly_test_esn_flight_log STATIC esn_flight_log.cpp)
 target_include_directories(trustfly_test_esn_flight_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trustfly_test_esn_flight_log PUBLIC trustfly::sim trustfly::dds trustfly::bridge
                       trustfly::mcap trustfly::idl_text trustfly::esn
-                      trustfly::recording)  # the logger's channels and the snapshot message
+                      trustfly::runlog)  # the logger's channels and the snapshot message
 trustfly_warnings(trustfly_test_esn_flight_log)
 
 # A log for manual runs and the docs: write_esn_flight_log SCENARIO OUT.mcap [RUN_SEED] [DURATION_S]
@@ -15,10 +15,9 @@ target_link_libraries(write_esn_flight_log PRIVATE trustfly_test_esn_flight_log 
 trustfly_warnings(write_esn_flight_log)
 
 trustfly_test(NAME analysis_test
-  SOURCES replay_test.cpp wind_test.cpp wind_neighbours_test.cpp esp_settling_test.cpp ${PROJECT_SOURCE_DIR}/services/trustfly/analyze_log.cpp
-  DEPS trustfly_test_esn_flight_log trustfly::analysis trustfly::scenario
+  SOURCES replay_test.cpp wind_test.cpp wind_neighbours_test.cpp esp_settling_test.cpp
+  DEPS trustfly_test_esn_flight_log trustfly::analysis trustfly::scenario trustfly::runlog
   TIMEOUT 300)
-target_include_directories(analysis_test PRIVATE ${PROJECT_SOURCE_DIR}/services/trustfly)
 
 trustfly_test(NAME analyze_cli_test
   SOURCES analyze_cli_test.cpp

@@ -5,19 +5,19 @@
 #include <stdexcept>
 
 #include "tf/bridge/messages.hpp"
+#include "tf/bridge/step_messages.hpp"
 #include "tf/dds/cdr_codec.hpp"
 #include "tf/dds/topic_table.hpp"
 #include "tf/esn/quadrotor_io.hpp"
 #include "tf/mcap/writer.hpp"
-#include "tf/service/mcap_channels.hpp"
-#include "tf/service/step_messages.hpp"
+#include "tf/runlog/channels.hpp"
 #include "tf/sim/learning_controller.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace tf::testing {
 namespace {
 
-// The logger's channels and schemas (tf::service::TopicChannels), CDR at the sample's
+// The logger's channels and schemas (tf::runlog::TopicChannels), CDR at the sample's
 // simulation time.
 class LogWriter {
  public:
@@ -34,7 +34,7 @@ class LogWriter {
 
  private:
   mcap::Writer writer_;
-  service::TopicChannels channels_;
+  runlog::TopicChannels channels_;
 };
 
 }  // namespace
@@ -76,7 +76,7 @@ EsnFlightLog write_esn_flight_log(const sim::ScenarioSpec& spec, std::uint64_t r
     const esn::Learner& learner = learning.learner();
     if (learner.version() != published_version && learner.has_readout()) {
       published_version = learner.version();
-      log.write(weights_ch, t, service::esn_snapshot_message(stamp, learner, weight_storage));
+      log.write(weights_ch, t, bridge::esn_snapshot_message(stamp, learner, weight_storage));
       readouts.push_back(weight_storage);
       ++out.snapshots;
     }

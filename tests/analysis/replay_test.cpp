@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "analyze_log.hpp"
+#include "tf/runlog/analysis_log.hpp"
 #include "esn_flight_log.hpp"
 #include "tf/analysis/replay.hpp"
 #include "tf/esn/esp_index.hpp"
@@ -20,7 +20,7 @@ std::string source(const std::string& rel) { return std::string(std::getenv("TRU
 struct Flown {
   sim::ScenarioSpec spec;
   testing::EsnFlightLog truth;
-  cli::DecodedLog decoded;
+  FlightLog decoded;
 };
 
 const Flown& flown() {
@@ -30,7 +30,7 @@ const Flown& flown() {
     r.spec.duration_s = 4.0;
     const auto file = std::filesystem::temp_directory_path() / ("analysis_replay_" + std::to_string(getpid()) + ".mcap");
     r.truth = testing::write_esn_flight_log(r.spec, 3, file);
-    r.decoded = cli::read_flight_log(file, r.spec.vehicle_id);
+    r.decoded = runlog::read_analysis_log(file, r.spec.vehicle_id);
     std::filesystem::remove(file);
     return r;
   }();
@@ -44,18 +44,18 @@ esn::ReservoirConfig reservoir_config(const sim::ScenarioSpec& spec, std::uint64
 
 TEST(Replay, DecodedLogHoldsEveryStepAndSnapshot) {
   const Flown& f = flown();
-  EXPECT_EQ(f.decoded.flight.measured.size(), f.truth.steps);
-  EXPECT_EQ(f.decoded.flight.snapshots.size(), f.truth.snapshots);
-  EXPECT_EQ(f.decoded.flight.disturbances.size(), f.truth.steps);
+  EXPECT_EQ(f.decoded.measured.size(), f.truth.steps);
+  EXPECT_EQ(f.decoded.snapshots.size(), f.truth.snapshots);
+  EXPECT_EQ(f.decoded.disturbances.size(), f.truth.steps);
   EXPECT_GT(f.truth.snapshots, f.truth.steps / 2);  // retrained every step after the first few
-  for (const LoggedSnapshot& s : f.decoded.flight.snapshots) EXPECT_EQ(s.reservoir_fingerprint, f.truth.reservoir_fingerprint);
+  for (const LoggedSnapshot& s : f.decoded.snapshots) EXPECT_EQ(s.reservoir_fingerprint, f.truth.reservoir_fingerprint);
 }
 
 TEST(Replay, LayerStatesEqualTheInFlightFeaturesBitForBit) {
   const Flown& f = flown();
   const esn::DeepReservoir reservoir(reservoir_config(f.spec, 3));
-  EXPECT_NO_THROW(check_fingerprint(f.decoded.flight, reservoir));
-  const Eigen::MatrixXd inputs = reservoir_inputs(f.decoded.flight);
+  EXPECT_NO_THROW(check_fingerprint(f.decoded, reservoir));
+  const Eigen::MatrixXd inputs = reservoir_inputs(f.decoded);
   EXPECT_EQ(inputs, f.truth.inputs);
   const std::vector<Eigen::MatrixXd> states = layer_states(reservoir, inputs);
   ASSERT_EQ(states.size(), 5u);
@@ -70,11 +70,11 @@ TEST(Replay, LayerStatesEqualTheInFlightFeaturesBitForBit) {
 
 TEST(Replay, ReadoutSeriesIsTheSnapshotsInOrder) {
   const Flown& f = flown();
-  const ReadoutSeries r = readout_series(f.decoded.flight);
+  const ReadoutSeries r = readout_series(f.decoded);
   ASSERT_EQ(static_cast<std::uint64_t>(r.rows.rows()), f.truth.snapshots);
   EXPECT_EQ(r.rows.cols(), 6 * 101);
   for (std::size_t i = 1; i < r.version.size(); ++i) EXPECT_GT(r.version[i], r.version[i - 1]);
-  const LoggedSnapshot& last = f.decoded.flight.snapshots.back();
+  const LoggedSnapshot& last = f.decoded.snapshots.back();
   EXPECT_EQ(r.rows.row(r.rows.rows() - 1)(605), last.weights_rowmajor[605]);
 }
 
@@ -82,7 +82,7 @@ TEST(Replay, AnotherRunSeedIsAFingerprintMismatch) {
   const Flown& f = flown();
   const esn::DeepReservoir wrong(reservoir_config(f.spec, 4));
   try {
-    check_fingerprint(f.decoded.flight, wrong);
+    check_fingerprint(f.decoded, wrong);
     FAIL() << "expected FingerprintMismatch";
   } catch (const FingerprintMismatch& e) {
     const std::string what = e.what();
@@ -93,7 +93,7 @@ TEST(Replay, AnotherRunSeedIsAFingerprintMismatch) {
 }
 
 TEST(Replay, GapsInTheMeasuredStatesAreRefused) {
-  FlightLog log = flown().decoded.flight;
+  FlightLog log = flown().decoded;
   log.measured.erase(log.measured.begin() + 10);
   log.measured_time_s.erase(log.measured_time_s.begin() + 10);
   try {

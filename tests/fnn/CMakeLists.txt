@@ -17,9 +17,9 @@ trustfly_test(NAME fnn_alloc_test
 # fnn controller loading a model. Uses the CLI's log reader sources directly.
 set(cli_dir ${PROJECT_SOURCE_DIR}/services/trustfly)
 trustfly_test(NAME fnn_train_test
-  SOURCES model_train_test.cpp ${cli_dir}/flight_log.cpp ${cli_dir}/residual_dataset.cpp
+  SOURCES model_train_test.cpp ${cli_dir}/residual_dataset.cpp
   DEPS trustfly::fnn trustfly::scenario trustfly::sim trustfly::mcap trustfly::dds trustfly::bridge
-       trustfly::recording  # run_mcap.hpp: the logger's channels (tf::service::TopicChannels)
+       trustfly::runlog  # the run-log writer and reader
   LABELS unit
   TIMEOUT 600)
 target_include_directories(fnn_train_test PRIVATE ${cli_dir})

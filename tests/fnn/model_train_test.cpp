@@ -7,14 +7,15 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "flight_log.hpp"
 #include "residual_dataset.hpp"
-#include "run_mcap.hpp"
+#include "tf/dds/cdr_codec.hpp"
 #include "tf/esn/compensator.hpp"
 #include "tf/esn/frozen_readout.hpp"
 #include "tf/fnn/lm_training.hpp"
 #include "tf/fnn/model_file.hpp"
 #include "tf/fnn/quadrotor_signature.hpp"
+#include "tf/mcap/writer.hpp"
+#include "tf/runlog/writer.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/learning_controller.hpp"
@@ -41,12 +42,12 @@ esn::NominalModel nominal_of(const sim::ScenarioSpec& spec) {
   return m;
 }
 
-// An embedded flight of scenario B (thesis 5.6.4) for `duration_s`, logged as the logger
-// records it (run_mcap.hpp) and read back by the CLI's log reader.
+// An embedded flight of scenario B (thesis 5.6.4) for `duration_s`, logged in the
+// logger's format by the run-log writer and read back by the run-log reader.
 struct LoggedRun {
   sim::ScenarioSpec spec;
   sim::RunResult run;
-  FlightLog log;
+  runlog::TrainingLog log;
 };
 LoggedRun logged_run(double duration_s, const std::string& controller, std::uint64_t seed, const std::string& file) {
   LoggedRun r;
@@ -54,8 +55,10 @@ LoggedRun logged_run(double duration_s, const std::string& controller, std::uint
   r.spec.duration_s = duration_s;
   r.run = sim::run_embedded(r.spec, controller, seed);
   const auto path = temp(file);
-  fnn::testing::write_run_mcap(path, r.run.rows, r.spec.vehicle_id);
-  r.log = read_flight_log(path);
+  runlog::RunLogWriter writer(path, r.spec.vehicle_id, "fnn_train_test");
+  writer.write_rows(r.run.rows, r.spec.control_period_s);
+  writer.finish();
+  r.log = runlog::read_training_log(path);
   std::filesystem::remove(path);
   return r;
 }
@@ -63,7 +66,7 @@ LoggedRun logged_run(double duration_s, const std::string& controller, std::uint
 TEST(ResidualDataset, LabelsAndInputsEqualTheOnlineLearners) {
   const auto [spec, run, log] = logged_run(4.0, "esn", 3, "esn.mcap");
   EXPECT_EQ(log.samples.size(), run.rows.size());
-  EXPECT_EQ(log.command_messages, run.rows.size() - 1);
+  EXPECT_EQ(log.command_count, run.rows.size() - 1);
 
   const ResidualDataset data = make_residual_dataset(log, nominal_of(spec), spec.vehicle, 0.0, 1e9);
   // Every step but the last has a label (the last has no successor).
@@ -92,7 +95,7 @@ TEST(ResidualDataset, SpanSelectsByTime) {
   EXPECT_NEAR(d.times_s.back(), 0.98, 1e-12);
 }
 
-TEST(FlightLog, MissingTopicIsNamed) {
+TEST(TrainingLog, MissingTopicIsNamed) {
   const auto path = temp("states-only.mcap");
   {
     mcap::Writer w(path);
@@ -103,7 +106,7 @@ TEST(FlightLog, MissingTopicIsNamed) {
     w.close();
   }
   try {
-    read_flight_log(path);
+    runlog::read_training_log(path);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no messages on topic 'trustfly/actuator/command'"), std::string::npos)

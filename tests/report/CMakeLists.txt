@@ -1,5 +1,5 @@
 # `trustfly sim --out` MCAP logs and `trustfly report` (run the CLI as a user would).
-trustfly_test(NAME sim_out_test SOURCES sim_out_test.cpp DEPS trustfly::recording trustfly::mcap trustfly::dds nlohmann_json::nlohmann_json
+trustfly_test(NAME sim_out_test SOURCES sim_out_test.cpp DEPS trustfly::recording trustfly::idl_text trustfly::mcap trustfly::dds nlohmann_json::nlohmann_json
               LABELS integration TIMEOUT 300)
 add_dependencies(sim_out_test trustfly)
 

@@ -1,4 +1,4 @@
-#include "report_figures.hpp"
+#include "tf/report/figures.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +8,7 @@
 
 #include "tf/plot/table.hpp"
 
-namespace tf::cli {
+namespace tf::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -46,8 +46,8 @@ fs::path write_table(const Table& table, const fs::path& out_dir, const std::str
   return file;
 }
 
-void trajectory_and_errors(const service::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
-  if (run.reference == service::ReferenceSource::kNone) {
+void trajectory_and_errors(const runlog::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
+  if (run.reference == runlog::ReferenceSource::kNone) {
     for (const char* name : {"trajectory (2-D, 3-D)", "position error per axis"})
       plan.skipped.push_back({name, "the log has neither trustfly/reference/setpoint nor controller status with "
                                     "measured states, so there is no reference"});
@@ -62,7 +62,7 @@ void trajectory_and_errors(const service::LoggedRun& run, const fs::path& out_di
     t.add_row({static_cast<double>(r.step), r.time_s, p[0], p[1], p[2], -p[2], ref[0], ref[1], ref[2], -ref[2], e[0], e[1], e[2]});
   }
   const fs::path file = write_table(t, out_dir, "trajectory.csv", plan);
-  const std::string ref_note = run.reference == service::ReferenceSource::kSetpointTopic
+  const std::string ref_note = run.reference == runlog::ReferenceSource::kSetpointTopic
                                    ? "reference from trustfly/reference/setpoint"
                                    : "reference rebuilt from controller status as p_measured - e_p";
 
@@ -107,7 +107,7 @@ void trajectory_and_errors(const service::LoggedRun& run, const fs::path& out_di
                           err});
 }
 
-void control_inputs(const service::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
+void control_inputs(const runlog::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
   if (!run.has_command) {
     plan.skipped.push_back({"control inputs and rotor speeds", "no trustfly/actuator/command in the log"});
     return;
@@ -146,7 +146,7 @@ void control_inputs(const service::LoggedRun& run, const fs::path& out_dir, Repo
                           f});
 }
 
-void esn_prediction(const service::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
+void esn_prediction(const runlog::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
   if (!run.has_residual) {
     plan.skipped.push_back({"ESN prediction against label (Fig. 5.4)",
                             "no trustfly/learner/residual in the log (the run has no learning controller)"});
@@ -182,11 +182,11 @@ void esn_prediction(const service::LoggedRun& run, const fs::path& out_dir, Repo
   plan.figures.push_back({"esn_prediction.png",
                           "ESN prediction of the residual force (NED) and torque (body) against its label, per "
                           "component (thesis Fig. 5.4); " +
-                              std::to_string(run.esn_snapshots) + " weight snapshot(s) in the log.",
+                              std::to_string(run.snapshots.size()) + " weight snapshot(s) in the log.",
                           f});
 }
 
-void estimates(const service::LoggedRun& run, const sim::ScenarioSpec* scenario, const fs::path& out_dir,
+void estimates(const runlog::LoggedRun& run, const sim::ScenarioSpec* scenario, const fs::path& out_dir,
                ReportPlan& plan) {
   if (!run.has_status) {
     plan.skipped.push_back({"mass and inertia estimates (Fig. 4.4c)", "no trustfly/controller/status in the log"});
@@ -200,7 +200,7 @@ void estimates(const service::LoggedRun& run, const sim::ScenarioSpec* scenario,
     // |J_hat - J|_2, the spectral norm of Fig. 4.4(c) (a symmetric matrix: its largest |eigenvalue|).
     double error_norm = 0.0;
     if (scenario != nullptr) {
-      const Eigen::Matrix3d error = run.inertia_estimate_kgm2[k] - true_inertia_kgm2(*scenario, r.time_s);
+      const Eigen::Matrix3d error = run.logged[k].inertia_estimate_kgm2 - true_inertia_kgm2(*scenario, r.time_s);
       error_norm = Eigen::JacobiSVD<Eigen::Matrix3d>(error).singularValues()[0];
     }
     t.add_row({r.time_s, r.mass_estimate_kg, r.true_mass_kg, J[0], J[1], J[2], error_norm});
@@ -228,15 +228,16 @@ void estimates(const service::LoggedRun& run, const sim::ScenarioSpec* scenario,
        f});
 }
 
-void disturbance(const service::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
+void disturbance(const runlog::LoggedRun& run, const fs::path& out_dir, ReportPlan& plan) {
   if (!run.has_disturbance) {
     plan.skipped.push_back({"disturbance components", "no trustfly/disturbance/wrench in the log"});
     return;
   }
   std::vector<std::string> sources;  // in order of first appearance
-  for (const auto& step : run.components)
-    for (const auto& c : step)
-      if (std::find(sources.begin(), sources.end(), c.source) == sources.end()) sources.push_back(c.source);
+  for (const auto& logged : run.logged)
+    if (logged.wrench)
+      for (const auto& c : logged.wrench->components)
+        if (std::find(sources.begin(), sources.end(), c.source) == sources.end()) sources.push_back(c.source);
   std::vector<std::string> columns{"time_s",     "total_f_n_N",    "total_f_e_N",    "total_f_d_N",
                                    "total_tau_x_Nm", "total_tau_y_Nm", "total_tau_z_Nm", "thrust_ratio",
                                    "wind_n_mps", "wind_e_mps",     "wind_d_mps"};
@@ -255,7 +256,8 @@ void disturbance(const service::LoggedRun& run, const fs::path& out_dir, ReportP
                             d.torque_body_Nm[2],      d.thrust_ratio,            d.wind_velocity_ned_mps[0],
                             d.wind_velocity_ned_mps[1], d.wind_velocity_ned_mps[2]};
     for (const auto& s : sources) {
-      const auto& step = run.components[k];
+      static const std::vector<sim::WrenchComponent> kNoComponents;
+      const auto& step = run.logged[k].wrench ? run.logged[k].wrench->components : kNoComponents;
       const auto it = std::find_if(step.begin(), step.end(), [&](const auto& c) { return c.source == s; });
       if (it == step.end()) {
         row.insert(row.end(), {0.0, 0.0, 0.0, 0.0});
@@ -352,7 +354,7 @@ void mark_report_spans(const std::vector<sim::ReportSpan>& spans, ReportPlan& pl
       if (!panel.three_d && panel.x_label.rfind("time", 0) == 0) panel.bands = bands;
 }
 
-ReportPlan plan_report(const service::LoggedRun& run, const std::optional<esn::EspReport>& esp_report,
+ReportPlan plan_report(const runlog::LoggedRun& run, const std::optional<esn::EspReport>& esp_report,
                        const std::string& esp_why_not, const sim::ScenarioSpec* scenario, const fs::path& out_dir) {
   ReportPlan plan;
   trajectory_and_errors(run, out_dir, plan);
@@ -365,4 +367,4 @@ ReportPlan plan_report(const service::LoggedRun& run, const std::optional<esn::E
   return plan;
 }
 
-}  // namespace tf::cli
+}  // namespace tf::report

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "report_figures.hpp"
+#include "tf/report/figures.hpp"
 
-namespace tf::cli {
+namespace tf::report {
 
 struct ReportPage {
   std::string title;
@@ -22,4 +22,4 @@ std::string index_html(const ReportPage& page, const ReportPlan& plan);
 /// Text with &, <, >, " escaped.
 std::string html_escape(const std::string& text);
 
-}  // namespace tf::cli
+}  // namespace tf::report

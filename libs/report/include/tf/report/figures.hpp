@@ -9,10 +9,10 @@
 
 #include "tf/esn/esp_index.hpp"
 #include "tf/plot/gnuplot.hpp"
-#include "tf/service/run_log_reader.hpp"
+#include "tf/runlog/reader.hpp"
 #include "tf/sim/scenario.hpp"
 
-namespace tf::cli {
+namespace tf::report {
 
 struct ReportFigure {
   std::string png;  ///< file name in the output directory
@@ -35,7 +35,7 @@ struct ReportPlan {
 /// when there is one; `esp_why_not` says why not otherwise. `scenario` (rebuilt from the
 /// log's metadata, or nullptr) gives the plant's true inertia over time, for the
 /// inertia estimation error of Fig. 4.4(c).
-ReportPlan plan_report(const service::LoggedRun& run, const std::optional<esn::EspReport>& esp,
+ReportPlan plan_report(const runlog::LoggedRun& run, const std::optional<esn::EspReport>& esp,
                        const std::string& esp_why_not, const sim::ScenarioSpec* scenario,
                        const std::filesystem::path& out_dir);
 
@@ -43,4 +43,4 @@ ReportPlan plan_report(const service::LoggedRun& run, const std::optional<esn::E
 /// before t applied (as dynamics::Plant applies them, within 1 ns).
 Eigen::Matrix3d true_inertia_kgm2(const sim::ScenarioSpec& scenario, double time_s);
 
-}  // namespace tf::cli
+}  // namespace tf::report

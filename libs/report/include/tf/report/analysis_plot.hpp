@@ -1,12 +1,12 @@
 #pragma once
-// The gnuplot side of `trustfly analyze`, in one file so it can move to libs/plot: each
+// The gnuplot side of `trustfly analyze`: each
 // function returns a gnuplot script that reads the CSVs the command wrote; run_gnuplot()
 // saves it beside them and runs gnuplot (Debian gnuplot-nox, pngcairo terminal).
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace tf::cli::plot {
+namespace tf::report::analysis_plot {
 
 /// A 2-D embedding coloured by wind: CSV columns x_column, y_column, colour_column (1-based).
 struct ScatterPanel {
@@ -37,4 +37,4 @@ std::string esp_script(const std::string& png, const std::vector<EspPanel>& laye
 /// std::runtime_error if gnuplot cannot be started or fails (with its exit status).
 void run_gnuplot(const std::filesystem::path& dir, const std::string& script_name, const std::string& script);
 
-}  // namespace tf::cli::plot
+}  // namespace tf::report::analysis_plot

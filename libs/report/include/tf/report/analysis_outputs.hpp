@@ -9,7 +9,7 @@
 #include "tf/esn/esp_trajectories.hpp"
 #include "tf/tsne/tsne.hpp"
 
-namespace tf::cli {
+namespace tf::report {
 
 /// One embedded point set: row i of `embedding` is the point of step[i].
 struct EmbeddingTable {
@@ -41,4 +41,4 @@ void write_esp_layer_csv(const std::filesystem::path& file, const esn::EspTrajec
 /// embedding,iteration,kl for every table.
 void write_kl_csv(const std::filesystem::path& file, const std::vector<EmbeddingTable>& tables);
 
-}  // namespace tf::cli
+}  // namespace tf::report

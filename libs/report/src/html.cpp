@@ -1,8 +1,8 @@
-#include "report_html.hpp"
+#include "tf/report/html.hpp"
 
 #include <sstream>
 
-namespace tf::cli {
+namespace tf::report {
 
 std::string html_escape(const std::string& text) {
   std::string out;
@@ -65,4 +65,4 @@ std::string index_html(const ReportPage& page, const ReportPlan& plan) {
   return h.str();
 }
 
-}  // namespace tf::cli
+}  // namespace tf::report

@@ -1,12 +1,12 @@
-#include "report_esp.hpp"
+#include "tf/report/esp.hpp"
 
 #include "tf/esn/quadrotor_io.hpp"
 #include "tf/sim/learning_controller.hpp"
 #include "tf/sim/roles.hpp"
 
-namespace tf::cli {
+namespace tf::report {
 
-std::optional<esn::EspReport> esp_index_of_run(const sim::ScenarioSpec& spec, const service::LoggedRun& run,
+std::optional<esn::EspReport> esp_index_of_run(const sim::ScenarioSpec& spec, const runlog::LoggedRun& run,
                                                std::string& why_not) {
   if (!run.run) {
     why_not = "the log has no trustfly_run metadata (scenario and seed), so the reservoir cannot be rebuilt";
@@ -35,4 +35,4 @@ std::optional<esn::EspReport> esp_index_of_run(const sim::ScenarioSpec& spec, co
   return esn::esp_index(reservoir, inputs, esn::EspOptions{});
 }
 
-}  // namespace tf::cli
+}  // namespace tf::report

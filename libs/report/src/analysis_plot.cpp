@@ -1,4 +1,4 @@
-#include "analyze_plot.hpp"
+#include "tf/report/analysis_plot.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -12,7 +12,7 @@
 
 extern char** environ;
 
-namespace tf::cli::plot {
+namespace tf::report::analysis_plot {
 namespace {
 
 std::string quoted(const std::string& s) {
@@ -98,4 +98,4 @@ void run_gnuplot(const std::filesystem::path& dir, const std::string& script_nam
   }
 }
 
-}  // namespace tf::cli::plot
+}  // namespace tf::report::analysis_plot

@@ -7,14 +7,14 @@
 #include <string>
 
 #include "tf/esn/esp_index.hpp"
-#include "tf/service/run_log_reader.hpp"
+#include "tf/runlog/reader.hpp"
 #include "tf/sim/scenario.hpp"
 
-namespace tf::cli {
+namespace tf::report {
 
 /// The report, or nullopt with `why_not` saying why there is none (no learning
 /// controller, no measured states, too few steps for the washout).
-std::optional<esn::EspReport> esp_index_of_run(const sim::ScenarioSpec& spec, const service::LoggedRun& run,
+std::optional<esn::EspReport> esp_index_of_run(const sim::ScenarioSpec& spec, const runlog::LoggedRun& run,
                                                std::string& why_not);
 
-}  // namespace tf::cli
+}  // namespace tf::report

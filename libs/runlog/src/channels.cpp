@@ -1,11 +1,11 @@
-#include "tf/service/mcap_channels.hpp"
+#include "tf/runlog/channels.hpp"
 
 #include <span>
 #include <string>
 
 #include "tf/idl/idl_text.hpp"
 
-namespace tf::service {
+namespace tf::runlog {
 namespace {
 std::string ns_text(std::chrono::nanoseconds d) { return std::to_string(d.count()); }
 }  // namespace
@@ -39,4 +39,4 @@ std::uint16_t TopicChannels::channel(const dds::TopicSpec& spec) {
   return id;
 }
 
-}  // namespace tf::service
+}  // namespace tf::runlog

@@ -1,9 +1,9 @@
-#include "analyze_outputs.hpp"
+#include "tf/report/analysis_outputs.hpp"
 
 #include <fstream>
 #include <stdexcept>
 
-namespace tf::cli {
+namespace tf::report {
 namespace {
 
 std::ofstream open_csv(const std::filesystem::path& file) {
@@ -73,4 +73,4 @@ void write_kl_csv(const std::filesystem::path& file, const std::vector<Embedding
   finish(out, file);
 }
 
-}  // namespace tf::cli
+}  // namespace tf::report

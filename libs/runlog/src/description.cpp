@@ -1,4 +1,4 @@
-#include "tf/service/run_log.hpp"
+#include "tf/runlog/description.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -9,11 +9,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "tf/bridge/reference.hpp"
-#include "tf/dds/cdr_codec.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 
-namespace tf::service {
+namespace tf::runlog {
 namespace {
 
 std::string exact(double v) {
@@ -141,56 +139,4 @@ sim::ScenarioSpec rebuild_scenario(const RunDescription& run, const std::filesys
   }
 }
 
-RunLogWriter::RunLogWriter(const std::filesystem::path& path, const RunDescription& run)
-    : writer_(path,
-              [] {
-                mcap::WriterOptions o;
-                o.library = "trustfly-sim";
-                return o;
-              }()),
-      channels_(writer_),
-      vehicle_id_(run.vehicle_id) {
-  writer_.write_metadata(kRunMetadataName, to_metadata(run));
-  for (const char* id : {"state_true", "state_measured", "disturbance_wrench", "actuator_command",
-                         "controller_status", "reference_setpoint"})
-    channels_.channel(dds::topic_spec(id));
-}
-
-template <class Message>
-void RunLogWriter::write(const dds::TopicSpec& topic, const Message& message, std::uint64_t time_ns) {
-  const std::vector<std::byte> cdr = dds::encode(message);
-  writer_.write_message(channels_.channel(topic), time_ns, time_ns, cdr);
-}
-
-void RunLogWriter::on_step(const sim::StepView& v) {
-  const std::uint64_t t_ns = sim_time_ns(v.time_s);
-  const bridge::Stamp stamp{vehicle_id_, v.step, v.time_s, static_cast<std::int64_t>(t_ns)};
-  write(dds::topic_spec("state_true"), bridge::to_message(stamp, v.plant.truth(), v.plant.truth_extras()), t_ns);
-  write(dds::topic_spec("state_measured"), bridge::to_message(stamp, v.plant.measured(), v.plant.measured_extras()),
-        t_ns);
-  write(dds::topic_spec("disturbance_wrench"), bridge::to_message(stamp, v.wrench, component_storage_), t_ns);
-  write(dds::topic_spec("actuator_command"), bridge::to_message(stamp, v.command), t_ns);
-  write(dds::topic_spec("controller_status"), controller_status_message(stamp, v.control, v.command, false), t_ns);
-  write(dds::topic_spec("reference_setpoint"), bridge::to_message(stamp, v.control.reference()), t_ns);
-
-  const sim::LearningController* learning = v.control.learning();
-  if (learning == nullptr) return;
-  // The learner's two topics, in the learner service's order: the snapshot of a retrain
-  // first, then the residual report that announces its version.
-  const esn::Learner& learner = learning->learner();
-  if (learner.version() != last_snapshot_version_) {
-    write(dds::topic_spec("esn_weights"), esn_snapshot_message(stamp, learner, weight_storage_), t_ns);
-    last_snapshot_version_ = learner.version();
-  }
-  const sim::LearningStatus& ls = learning->learning_status();
-  ResidualOfStep residual;
-  residual.prediction = ls.prediction;
-  residual.label_valid = ls.label_valid && ls.label_step + 1 == v.step;
-  if (residual.label_valid) residual.label = ls.label;
-  residual.snapshot_version = learner.version();
-  write(dds::topic_spec("residual_estimate"), residual_message(stamp, residual), t_ns);
-}
-
-void RunLogWriter::finish() { writer_.close(); }
-
-}  // namespace tf::service
+}  // namespace tf::runlog
