@@ -42,7 +42,7 @@
 #include "tf/service/step_messages.hpp"
 #include "tf/sim/external_reference.hpp"
 #include "tf/sim/latency_histogram.hpp"
-#include "tf/sim/received_inputs.hpp"
+#include "tf/bridge/received_inputs.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace {
@@ -153,7 +153,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   std::uint64_t next_step = 0;
   std::uint32_t deadline_misses = 0;
   std::uint32_t states_rejected = 0;
-  sim::ReceivedInputs state_checks(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor);
+  bridge::ReceivedInputs state_checks(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor);
   std::optional<trustfly_VehicleState> last_state;
   auto last_sample = Clock::now();
   const auto run_start = last_sample;
@@ -259,8 +259,8 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // Computes and writes the command for state `m` and the status; `received` (when the
   // state was taken) is empty for a failsafe repeat, which has no state of its own.
   auto failsafe_mode = [](control::FailsafePhase phase) {
-    return phase == control::FailsafePhase::kLevel ? trustfly_CONTROL_MODE_FAILSAFE_LEVEL
-                                                   : trustfly_CONTROL_MODE_FAILSAFE_DESCENT;
+    return phase == control::FailsafePhase::kLevel ? sim::ControlMode::kFailsafeLevel
+                                                   : sim::ControlMode::kFailsafeDescent;
   };
   bool reference_failsafe = false;
   // `m` is a state whose fields are all finite (answer_state checks).
@@ -310,7 +310,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   };
   // Checked as it is taken, before a synchronous controller waits for the learner's
   // answer to its step: the plant's states are finite, plausible and in order
-  // (sim::ReceivedInputs), so a refused one was forged; it is never answered and never
+  // (bridge::ReceivedInputs), so a refused one was forged; it is never answered and never
   // reaches the law, and the genuine state of the step is answered as usual.
   auto refuse_state = [&](const trustfly_VehicleState& m) {
     const auto reason = state_checks.accept(m);
@@ -337,7 +337,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       const bool was_active = external.active();
       const std::uint64_t step = last_state ? last_state->step : 0;
       const double time_s = last_state ? last_state->sim_time_s : 0.0;
-      const control::SetpointVerdict verdict = external.offer(r, step, time_s, control.reference());
+      const control::SetpointVerdict verdict = external.offer(bridge::received_setpoint(r), step, time_s, control.reference());
       const auto& counts = external.counters();
       if (!verdict.accepted() && rejections.due(counts.rejected)) {
         spdlog::warn("step {}: setpoint refused: {} ({} refused, {} accepted so far)", step, counts.last_reason.data(),

@@ -17,7 +17,7 @@
 // every readout is published, in order, as before.
 // The reservoir is the controller's (same configuration, seed learner_seed(run seed)),
 // so the fingerprints agree. Every received state and command is checked before it is
-// learned from (sim::ReceivedInputs: vehicle, finite, plausible, step and time); refused
+// learned from (bridge::ReceivedInputs: vehicle, finite, plausible, step and time); refused
 // ones are counted per reason, logged at powers of two and reported in the heartbeat's
 // detail and the last log line. Ends after the scenario's last state, or on SIGTERM.
 #include <spdlog/spdlog.h>
@@ -34,7 +34,7 @@
 #include "tf/esn/learner.hpp"
 #include "tf/service/listener_steps.hpp"
 #include "tf/service/service_runtime.hpp"
-#include "tf/sim/received_inputs.hpp"
+#include "tf/bridge/received_inputs.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace {
@@ -134,7 +134,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
     }
   };
 
-  sim::ReceivedInputs inputs(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor);
+  bridge::ReceivedInputs inputs(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor);
   std::array<char, 512> refusals{};  // the heartbeat carries its first 127 characters
   auto refused = [&](sim::InputReject reason, const char* what, std::uint64_t step) {
     const std::uint64_t n = inputs.refused();

@@ -1,4 +1,4 @@
-// What trustfly-learner accepts from the wire (sim::ReceivedInputs): every refusal reason
+// What trustfly-learner accepts from the wire (bridge::ReceivedInputs): every refusal reason
 // on states and commands, with valid samples around it still accepted, the resync after
 // a genuine gap, and the report text.
 #include <gtest/gtest.h>
@@ -10,10 +10,11 @@
 #include "sim_test_support.hpp"
 #include "tf/bridge/messages.hpp"
 #include "tf/dynamics/mixer.hpp"
-#include "tf/sim/received_inputs.hpp"
+#include "tf/bridge/received_inputs.hpp"
 
 namespace tf::sim {
 namespace {
+using namespace tf::bridge;
 
 using R = InputReject;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
