@@ -98,7 +98,7 @@ TEST(Fields, ValidateChecksTheSameRangeInTheSharedWords) {
   EXPECT_EQ(invalid_argument_of(r), "rotor.offset_m[1]: expected a finite value in [-1, 1], got -3");
   r = Rotor{};
   r.count = 0;
-  EXPECT_EQ(invalid_argument_of(r), "rotor.count: expected a finite value in [1, 8], got 0");
+  EXPECT_EQ(invalid_argument_of(r), "rotor.count: expected an integer in [1, 8], got 0");
 }
 
 TEST(Fields, RangeWords) {

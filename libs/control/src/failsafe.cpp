@@ -5,16 +5,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "tf/params/checks.hpp"
+
 namespace tf::control {
 
 void FailsafeParams::validate() const {
-  auto positive = [](double v, const char* field) {
-    if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument(std::string(field) + ": expected > 0, got " + std::to_string(v));
-  };
-  if (!(std::isfinite(level_duration_s) && level_duration_s >= 0))
-    throw std::invalid_argument("failsafe.level_duration_s: expected >= 0, got " + std::to_string(level_duration_s));
-  positive(descent_speed_mps, "failsafe.descent_speed_mps");
-  positive(recovery_s, "failsafe.recovery_s");
+  params::require_non_negative("failsafe.level_duration_s", level_duration_s);
+  params::require_positive("failsafe.descent_speed_mps", descent_speed_mps);
+  params::require_positive("failsafe.recovery_s", recovery_s);
 }
 
 Failsafe::Failsafe(const FailsafeParams& params) : params_(params) { params_.validate(); }

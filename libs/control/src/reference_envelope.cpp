@@ -12,8 +12,7 @@ namespace tf::control {
 
 void ReferenceEnvelopeParams::validate() const {
   using namespace tf::params;
-  require_finite("reference_envelope.flight_volume_min_ned_m", flight_volume_min_ned_m);
-  require_finite("reference_envelope.flight_volume_max_ned_m", flight_volume_max_ned_m);
+  check_fields<ReferenceEnvelopeParams>(*this, kReferenceEnvelopeFields, "reference_envelope.");
   for (Eigen::Index i = 0; i < 3; ++i) {
     if (!(flight_volume_max_ned_m(i) > flight_volume_min_ned_m(i)))
       fail_range("reference_envelope.flight_volume_max_ned_m[" + std::to_string(i) + "]",
@@ -21,23 +20,9 @@ void ReferenceEnvelopeParams::validate() const {
                      std::to_string(flight_volume_min_ned_m(i)) + ")",
                  flight_volume_max_ned_m(i));
   }
-  require_open_closed("reference_envelope.speed_max_mps", speed_max_mps, 0.0, 1e3);
-  require_open_closed("reference_envelope.acceleration_max_mps2", acceleration_max_mps2, 0.0, 1e4);
-  require_open_closed("reference_envelope.jerk_max_mps3", jerk_max_mps3, 0.0, 1e6);
-  require_open_closed("reference_envelope.snap_max_mps4", snap_max_mps4, 0.0, 1e8);
-  require_open_closed("reference_envelope.yaw_rate_max_radps", yaw_rate_max_radps, 0.0, 1e3);
-  require_open_closed("reference_envelope.yaw_acceleration_max_radps2", yaw_acceleration_max_radps2, 0.0, 1e5);
-  require_open_closed("reference_envelope.tilt_max_rad", tilt_max_rad, 0.0, std::numbers::pi);
-  require_open_closed("reference_envelope.angular_rate_max_radps", angular_rate_max_radps, 0.0, 1e3);
-  require_open_closed("reference_envelope.angular_acceleration_max_radps2", angular_acceleration_max_radps2, 0.0,
-                      1e5);
-  require_open_closed("reference_envelope.thrust_max_N", thrust_max_N, 0.0, 1e5);
-  require_open_closed("reference_envelope.step_max_m", step_max_m, 0.0, 1e4);
   require_open_closed("reference_envelope.approach_speed_mps", approach_speed_mps, 0.0, speed_max_mps);
   require_open_closed("reference_envelope.approach_acceleration_mps2", approach_acceleration_mps2, 0.0,
                       acceleration_max_mps2);
-  require_open_closed("reference_envelope.max_age_s", max_age_s, 0.0, 3600.0);
-  require_open_closed("reference_envelope.reject_failsafe_s", reject_failsafe_s, 0.0, 3600.0);
 }
 
 const char* to_string(SetpointReject reason) {

@@ -5,7 +5,7 @@
 namespace tf::disturbance {
 
 void ConstantWindParams::validate() const {
-  detail::require_finite("ConstantWindParams.wind_ned_mps", wind_ned_mps);
+  params::check_fields<ConstantWindParams>(*this, kConstantWindFields, "ConstantWindParams.");
 }
 
 ConstantWind::ConstantWind(const ConstantWindParams& params) : params_(params) {

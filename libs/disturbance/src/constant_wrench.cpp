@@ -5,8 +5,7 @@
 namespace tf::disturbance {
 
 void ConstantWrenchParams::validate() const {
-  detail::require_finite("ConstantWrenchParams.force_ned_N", force_ned_N);
-  detail::require_finite("ConstantWrenchParams.torque_body_Nm", torque_body_Nm);
+  params::check_fields<ConstantWrenchParams>(*this, kConstantWrenchFields, "ConstantWrenchParams.");
 }
 
 ConstantWrench::ConstantWrench(const ConstantWrenchParams& params) : params_(params) {

@@ -36,13 +36,9 @@ void DrydenParams::validate() const {
     detail::fail("DrydenParams.mode", "kLowAltitude (0) or kFixed (1)",
                  static_cast<double>(static_cast<int>(mode)));
   }
-  detail::require_non_negative("DrydenParams.wind_speed_at_6m_mps", wind_speed_at_6m_mps);
-  detail::require_non_negative("DrydenParams.fixed_scales.sigma_uvw_mps",
-                               fixed_scales.sigma_uvw_mps);
-  detail::require_positive("DrydenParams.fixed_scales.length_uvw_m", fixed_scales.length_uvw_m);
-  detail::require_finite("DrydenParams.mean_wind_ned_mps", mean_wind_ned_mps);
-  detail::require_positive("DrydenParams.min_airspeed_mps", min_airspeed_mps);
-  detail::require_positive("DrydenParams.min_altitude_m", min_altitude_m);
+  params::check_fields<DrydenParams>(*this, kDrydenLowAltitudeFields, "DrydenParams.");
+  params::check_fields<DrydenScales>(fixed_scales, kDrydenFixedScaleFields, "DrydenParams.fixed_scales.");
+  params::check_fields<DrydenParams>(*this, kDrydenFields, "DrydenParams.");
 }
 
 DrydenTurbulence::DrydenTurbulence(const DrydenParams& params) : params_(params) {

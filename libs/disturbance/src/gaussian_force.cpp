@@ -17,10 +17,7 @@ void GaussianForceParams::validate() const {
     for (std::size_t k = 0; k < pulses_ned[axis].size(); ++k) {
       const std::string f = "GaussianForceParams.pulses_ned[" + std::to_string(axis) + "][" +
                             std::to_string(k) + "]";
-      const GaussianPulse& p = pulses_ned[axis][k];
-      detail::require_finite(f + ".amplitude_N", p.amplitude_N);
-      detail::require_finite(f + ".mean_s", p.mean_s);
-      detail::require_positive(f + ".sigma_s", p.sigma_s);
+      params::check_fields<GaussianPulse>(pulses_ned[axis][k], kGaussianPulseFields, f + ".");
     }
   }
 }

@@ -8,15 +8,11 @@
 namespace tf::disturbance {
 
 void PeriodicWindParams::validate() const {
-  detail::require_finite("PeriodicWindParams.direction_ned", direction_ned);
+  params::check_fields<PeriodicWindParams>(*this, kPeriodicWindFields, "PeriodicWindParams.");
   if (!(direction_ned.norm() > 0.0)) {
     detail::fail("PeriodicWindParams.direction_ned", "a non-zero vector (norm > 0)",
                  direction_ned.norm());
   }
-  detail::require_finite("PeriodicWindParams.mean_speed_mps", mean_speed_mps);
-  detail::require_finite("PeriodicWindParams.amplitude_mps", amplitude_mps);
-  detail::require_non_negative("PeriodicWindParams.frequency_hz", frequency_hz);
-  detail::require_finite("PeriodicWindParams.phase_rad", phase_rad);
 }
 
 PeriodicWind::PeriodicWind(const PeriodicWindParams& params) : params_(params) {

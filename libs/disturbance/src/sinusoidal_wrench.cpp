@@ -17,17 +17,13 @@ Eigen::Vector3d Sinusoid3::value(double time_s) const {
   return v;
 }
 
-void Sinusoid3::validate(const char* field) const {
-  const std::string f(field);
-  detail::require_finite(f + ".offset", offset);
-  detail::require_finite(f + ".amplitude", amplitude);
-  detail::require_non_negative(f + ".frequency_hz", frequency_hz);
-  detail::require_finite(f + ".phase_rad", phase_rad);
+void Sinusoid3::validate(std::string_view field, params::Fields<Sinusoid3> fields) const {
+  params::check_fields<Sinusoid3>(*this, fields, std::string(field) + ".");
 }
 
 void SinusoidalWrenchParams::validate() const {
-  force_ned_N.validate("SinusoidalWrenchParams.force_ned_N");
-  torque_body_Nm.validate("SinusoidalWrenchParams.torque_body_Nm");
+  force_ned_N.validate("SinusoidalWrenchParams.force_ned_N", kSinusoidForceFields);
+  torque_body_Nm.validate("SinusoidalWrenchParams.torque_body_Nm", kSinusoidTorqueFields);
 }
 
 SinusoidalWrench::SinusoidalWrench(const SinusoidalWrenchParams& params) : params_(params) {

@@ -8,10 +8,10 @@
 namespace tf::disturbance {
 
 void StepGustParams::validate() const {
-  detail::require_finite("StepGustParams.gust_ned_mps", gust_ned_mps);
-  detail::require_finite("StepGustParams.start_time_s", start_time_s);
-  detail::require_non_negative("StepGustParams.ramp_time_s", ramp_time_s);
-  detail::require_non_negative_or_inf("StepGustParams.hold_time_s", hold_time_s);
+  params::check_fields<StepGustParams>(*this, kStepGustFields, "StepGustParams.");
+  if (!(std::isinf(hold_time_s) && hold_time_s > 0.0) && !ranges::kDurationS.contains(hold_time_s)) {
+    params::fail_range("StepGustParams.hold_time_s", ranges::kDurationS.expected_value() + " (or +inf)", hold_time_s);
+  }
 }
 
 StepGust::StepGust(const StepGustParams& params) : params_(params) { params_.validate(); }

@@ -11,9 +11,9 @@ namespace tf::dynamics {
 void GroundContactParams::validate() const {
   detail::require_closed("ground_contact.contact_tolerance_m", contact_tolerance_m, 0.0, 1.0);
   detail::require_open_closed("ground_contact.landing_speed_max_mps", landing_speed_max_mps, 0.0, 100.0);
+  params::check_fields<GroundContactParams>(*this, kCrashFields, "ground_contact.");
   detail::require_closed("ground_contact.touchdown_speed_max_mps", touchdown_speed_max_mps, landing_speed_max_mps,
                          100.0);
-  detail::require_open_closed("ground_contact.ground_tilt_max_rad", ground_tilt_max_rad, 0.0, std::numbers::pi);
 }
 
 double tilt_from_vertical_rad(const Eigen::Matrix3d& R) {

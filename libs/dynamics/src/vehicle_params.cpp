@@ -8,7 +8,6 @@
 
 namespace tf::dynamics {
 
-using detail::require_closed;
 using detail::require_open_closed;
 
 void validate_inertia(const Eigen::Matrix3d& inertia_kgm2, const char* field) {
@@ -36,29 +35,11 @@ void validate_inertia(const Eigen::Matrix3d& inertia_kgm2, const char* field) {
 }
 
 void VehicleParams::validate() const {
-  require_open_closed("mass_kg", mass_kg, 0.0, 1000.0);
+  params::check_fields<VehicleParams>(*this, kVehicleFields);
   validate_inertia(inertia_kgm2, "inertia_kgm2");
-  require_open_closed("moment_arm_m", moment_arm_m, 0.0, 10.0);
-  require_closed("gravity_mps2", gravity_mps2, 0.0, 100.0);
-
-  require_open_closed("rotor.thrust_coefficient_N_per_radps2", rotor.thrust_coefficient_N_per_radps2, 0.0,
-                      1.0);
-  require_open_closed("rotor.torque_coefficient_Nm_per_radps2", rotor.torque_coefficient_Nm_per_radps2, 0.0,
-                      1.0);
-  require_open_closed("rotor.prop_radius_m", rotor.prop_radius_m, 0.0, 5.0);
-  require_closed("rotor.min_speed_radps", rotor.min_speed_radps, 0.0, 1e5);
+  params::check_fields<RotorParams>(rotor, kRotorFields, "rotor.");
   require_open_closed("rotor.max_speed_radps", rotor.max_speed_radps, rotor.min_speed_radps, 1e5);
-  require_closed("rotor.time_constant_up_s", rotor.time_constant_up_s, 0.0, 10.0);
-  require_closed("rotor.time_constant_down_s", rotor.time_constant_down_s, 0.0, 10.0);
-
-  require_closed("drag.rotor_drag_coefficient_N_per_mps_per_radps",
-                 drag.rotor_drag_coefficient_N_per_mps_per_radps, 0.0, 1.0);
-  for (int i = 0; i < 3; ++i) {
-    require_closed("drag.body_drag_coefficients_N_per_mps2[" + std::to_string(i) + "]",
-                   drag.body_drag_coefficients_N_per_mps2(i), 0.0, 1e3);
-  }
-  require_closed("drag.angular_drag_coefficient_Nm_per_radps", drag.angular_drag_coefficient_Nm_per_radps,
-                 0.0, 1e3);
+  params::check_fields<DragParams>(drag, kDragFields, "drag.");
 }
 
 RotorCoefficients rotor_coefficients_from_propeller_convention(double thrust_coefficient_C_T,

@@ -31,6 +31,10 @@ EskfParams eskf_params_for(const sensors::SensorSuiteParams& suite, double gravi
   return p;
 }
 
+void InitialUncertainty::validate() const {
+  params::check_fields<InitialUncertainty>(*this, kInitialUncertaintyFields, "estimator.");
+}
+
 ErrorMatrix initial_covariance(const sensors::SensorSuiteParams& suite, const InitialUncertainty& initial) {
   ErrorVector sigma;
   sigma.segment<3>(kIdxP).setConstant(initial.position_m);

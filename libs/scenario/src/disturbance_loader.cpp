@@ -4,12 +4,12 @@
 #include <initializer_list>
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "tf/config/fields.hpp"
 #include "tf/disturbance/constant_wind.hpp"
 #include "tf/disturbance/constant_wrench.hpp"
 #include "tf/disturbance/dryden_turbulence.hpp"
@@ -24,28 +24,13 @@ namespace {
 using config::Node;
 namespace dist = tf::disturbance;
 
-// Accepted ranges. They are plausibility bounds for a small multirotor scenario, wide
-// enough for every thesis profile and narrow enough to catch unit slips (degrees for
-// radians, km/h for m/s, ms for s). The README's "Scenario keys" lists the same numbers.
+// The ranges of the disturbance keys are declared with their structs
+// (tf/disturbance/scenario_ranges.hpp); only the ground-effect ones are local.
 struct Range {
   double min;
   double max;
 };
-constexpr Range kAirSpeedMps{-60.0, 60.0};  // wind components, mean/amplitude speeds
-constexpr Range kForceN{-1000.0, 1000.0};
-constexpr Range kTorqueNm{-100.0, 100.0};
-constexpr Range kFrequencyHz{0.0, 100.0};
-constexpr Range kPhaseRad{-2.0 * std::numbers::pi, 2.0 * std::numbers::pi};
-constexpr Range kDirection{-1000.0, 1000.0};  // normalised by the source
-constexpr Range kTimeS{0.0, 86400.0};         // instants after the start of the run
-constexpr Range kDurationS{0.0, 86400.0};
-constexpr Range kPulseMeanS{-86400.0, 86400.0};  // a pulse may peak before t = 0
-constexpr Range kPulseSigmaS{1e-3, 86400.0};
-constexpr Range kDrydenW20Mps{0.0, 60.0};
-constexpr Range kDrydenSigmaMps{0.0, 30.0};
-constexpr Range kDrydenLengthM{1.0, 10000.0};
-constexpr Range kDrydenMinAirspeedMps{0.01, 60.0};
-constexpr Range kDrydenMinAltitudeM{0.1, 304.8};  // up to 1000 ft, the model's ceiling
+constexpr Range kTimeS{0.0, 86400.0};  // instants after the start of the run (switch times)
 constexpr Range kRotorHeightM{-1.0, 1.0};
 constexpr Range kMaxThrustRatio{1.0, 100.0};
 constexpr Range kPropRadiusM{0.005, 2.0};
@@ -56,77 +41,43 @@ double number_or(const Node& map, std::string_view key, double fallback, Range r
   return map.number_or(key, fallback, r.min, r.max);
 }
 
-[[noreturn]] void fail_range(const Node& node, Range r, double got) {
-  std::ostringstream msg;
-  msg << "expected a number in [" << r.min << ", " << r.max << "], got " << got;
-  node.fail(msg.str());
-}
-
-/// Three numbers, each in `r`; an out-of-range entry is reported at that entry.
-Eigen::Vector3d vector3(const Node& map, std::string_view key, Range r) {
-  (void)map.numbers(key, 3);  // type and length, with the config layer's messages
-  const std::vector<Node> entries = map.child(key).elements();
-  Eigen::Vector3d out;
-  for (Eigen::Index i = 0; i < 3; ++i) {
-    const Node& e = entries[static_cast<std::size_t>(i)];
-    const double v = e.as<double>();
-    if (v < r.min || v > r.max) fail_range(e, r, v);
-    out(i) = v;
-  }
-  return out;
-}
-
-Eigen::Vector3d vector3_or(const Node& map, std::string_view key, const Eigen::Vector3d& fallback, Range r) {
-  return map.has(key) ? vector3(map, key, r) : fallback;
-}
-
-/// Runs the struct's own checks (cross-field ones such as a zero wind direction that
-/// per-key ranges cannot see) and reports them at `node`.
-template <class Params>
-void validate_at(const Node& node, const Params& params) {
-  try {
-    params.validate();
-  } catch (const std::invalid_argument& e) {
-    node.fail(e.what());
-  }
-}
-
 std::vector<std::string> keys_with_common(std::initializer_list<std::string_view> type_keys) {
   std::vector<std::string> keys = {"name", "type"};
   for (auto k : type_keys) keys.emplace_back(k);
   return keys;
 }
 
+/// The keys of `fields` with name and type (and `more`) allowed, read into p.
+template <class Params>
+void read_typed(const Node& n, params::Fields<Params> fields, Params& p,
+                std::initializer_list<std::string_view> more = {}) {
+  std::vector<std::string> keys = keys_with_common(more);
+  config::add_field_keys<Params>(keys, fields);
+  n.expect_keys(keys);
+  config::read_fields<Params>(n, fields, p);
+}
+
 dist::ConstantWindParams parse_constant_wind(const Node& n) {
-  n.expect_keys(keys_with_common({"wind_ned_mps"}));
   dist::ConstantWindParams p;
-  p.wind_ned_mps = vector3(n, "wind_ned_mps", kAirSpeedMps);
+  read_typed<dist::ConstantWindParams>(n, dist::kConstantWindFields, p);
   return p;
 }
 
 dist::PeriodicWindParams parse_periodic_wind(const Node& n) {
-  n.expect_keys(keys_with_common({"direction_ned", "mean_speed_mps", "amplitude_mps", "frequency_hz", "phase_rad"}));
   dist::PeriodicWindParams p;
-  p.direction_ned = vector3(n, "direction_ned", kDirection);
-  p.mean_speed_mps = number(n, "mean_speed_mps", kAirSpeedMps);
-  p.amplitude_mps = number(n, "amplitude_mps", kAirSpeedMps);
-  p.frequency_hz = number(n, "frequency_hz", kFrequencyHz);
-  p.phase_rad = number_or(n, "phase_rad", 0.0, kPhaseRad);
+  read_typed<dist::PeriodicWindParams>(n, dist::kPeriodicWindFields, p);
   return p;
 }
 
 dist::StepGustParams parse_step_gust(const Node& n) {
-  n.expect_keys(keys_with_common({"gust_ned_mps", "start_time_s", "ramp_time_s", "hold_time_s"}));
   dist::StepGustParams p;
-  p.gust_ned_mps = vector3(n, "gust_ned_mps", kAirSpeedMps);
-  p.start_time_s = number(n, "start_time_s", kTimeS);
-  p.ramp_time_s = number_or(n, "ramp_time_s", 0.0, kDurationS);
+  read_typed<dist::StepGustParams>(n, dist::kStepGustFields, p, {"hold_time_s"});
   // A permanent step is spelled out ("forever") rather than implied by a missing key.
   const Node hold = n.child("hold_time_s");
   if (hold.yaml().IsScalar() && hold.yaml().Scalar() == "forever") {
     p.hold_time_s = std::numeric_limits<double>::infinity();
   } else {
-    p.hold_time_s = number(n, "hold_time_s", kDurationS);
+    p.hold_time_s = config::number_in(hold, dist::ranges::kDurationS);
   }
   return p;
 }
@@ -135,21 +86,20 @@ dist::DrydenParams parse_dryden(const Node& n) {
   dist::DrydenParams p;
   const std::string mode = n.choice_or("mode", "low_altitude", {"low_altitude", "fixed"});
   // The scale keys of the other mode would be silently ignored, so they are unknown keys.
+  std::vector<std::string> keys = keys_with_common({"mode"});
+  config::add_field_keys<dist::DrydenParams>(keys, dist::kDrydenFields);
   if (mode == "low_altitude") {
-    n.expect_keys(keys_with_common(
-        {"mode", "wind_speed_at_6m_mps", "mean_wind_ned_mps", "min_airspeed_mps", "min_altitude_m"}));
+    config::add_field_keys<dist::DrydenParams>(keys, dist::kDrydenLowAltitudeFields);
+    n.expect_keys(keys);
     p.mode = dist::DrydenScaleMode::kLowAltitude;
-    p.wind_speed_at_6m_mps = number(n, "wind_speed_at_6m_mps", kDrydenW20Mps);
+    config::read_fields<dist::DrydenParams>(n, dist::kDrydenLowAltitudeFields, p);
   } else {
-    n.expect_keys(keys_with_common(
-        {"mode", "sigma_uvw_mps", "length_uvw_m", "mean_wind_ned_mps", "min_airspeed_mps", "min_altitude_m"}));
+    config::add_field_keys<dist::DrydenScales>(keys, dist::kDrydenFixedScaleFields);
+    n.expect_keys(keys);
     p.mode = dist::DrydenScaleMode::kFixed;
-    p.fixed_scales.sigma_uvw_mps = vector3(n, "sigma_uvw_mps", kDrydenSigmaMps);
-    p.fixed_scales.length_uvw_m = vector3(n, "length_uvw_m", kDrydenLengthM);
+    config::read_fields<dist::DrydenScales>(n, dist::kDrydenFixedScaleFields, p.fixed_scales);
   }
-  p.mean_wind_ned_mps = vector3_or(n, "mean_wind_ned_mps", Eigen::Vector3d::Zero(), kAirSpeedMps);
-  p.min_airspeed_mps = number_or(n, "min_airspeed_mps", p.min_airspeed_mps, kDrydenMinAirspeedMps);
-  p.min_altitude_m = number_or(n, "min_altitude_m", p.min_altitude_m, kDrydenMinAltitudeM);
+  config::read_fields<dist::DrydenParams>(n, dist::kDrydenFields, p);
   // No seed key: the runner reseeds every source from the run seed (sim::disturbance_seed),
   // so a per-file seed would be overwritten anyway.
   return p;
@@ -162,23 +112,18 @@ void require_one_of(const Node& n, std::string_view a, std::string_view b) {
 }
 
 dist::ConstantWrenchParams parse_constant_wrench(const Node& n) {
-  n.expect_keys(keys_with_common({"force_ned_N", "torque_body_Nm"}));
-  require_one_of(n, "force_ned_N", "torque_body_Nm");
   dist::ConstantWrenchParams p;
-  p.force_ned_N = vector3_or(n, "force_ned_N", Eigen::Vector3d::Zero(), kForceN);
-  p.torque_body_Nm = vector3_or(n, "torque_body_Nm", Eigen::Vector3d::Zero(), kTorqueNm);
+  read_typed<dist::ConstantWrenchParams>(n, dist::kConstantWrenchFields, p);
+  require_one_of(n, "force_ned_N", "torque_body_Nm");
   return p;
 }
 
-/// {offset, amplitude, frequency_hz, phase_rad}; the unit of offset and amplitude is the
-/// one of the enclosing key (N or N m), whose range `value_range` is.
-dist::Sinusoid3 parse_sinusoid3(const Node& n, Range value_range) {
-  n.expect_keys({"offset", "amplitude", "frequency_hz", "phase_rad"});
+/// {offset, amplitude, frequency_hz, phase_rad}; `fields` gives offset and amplitude the
+/// unit and range of the enclosing key (N or N m).
+dist::Sinusoid3 parse_sinusoid3(const Node& n, params::Fields<dist::Sinusoid3> fields) {
+  n.expect_keys(config::field_keys<dist::Sinusoid3>(fields));
   dist::Sinusoid3 s;
-  s.offset = vector3_or(n, "offset", Eigen::Vector3d::Zero(), value_range);
-  s.amplitude = vector3(n, "amplitude", value_range);
-  s.frequency_hz = vector3(n, "frequency_hz", kFrequencyHz);
-  s.phase_rad = vector3_or(n, "phase_rad", Eigen::Vector3d::Zero(), kPhaseRad);
+  config::read_fields<dist::Sinusoid3>(n, fields, s);
   return s;
 }
 
@@ -186,8 +131,10 @@ dist::SinusoidalWrenchParams parse_sinusoidal_wrench(const Node& n) {
   n.expect_keys(keys_with_common({"force_ned_N", "torque_body_Nm"}));
   require_one_of(n, "force_ned_N", "torque_body_Nm");
   dist::SinusoidalWrenchParams p;
-  if (n.has("force_ned_N")) p.force_ned_N = parse_sinusoid3(n.child("force_ned_N"), kForceN);
-  if (n.has("torque_body_Nm")) p.torque_body_Nm = parse_sinusoid3(n.child("torque_body_Nm"), kTorqueNm);
+  if (n.has("force_ned_N")) p.force_ned_N = parse_sinusoid3(n.child("force_ned_N"), dist::kSinusoidForceFields);
+  if (n.has("torque_body_Nm")) {
+    p.torque_body_Nm = parse_sinusoid3(n.child("torque_body_Nm"), dist::kSinusoidTorqueFields);
+  }
   return p;
 }
 
@@ -202,10 +149,11 @@ dist::GaussianForceParams parse_gaussian_force(const Node& n) {
     const auto list = axes.optional_child(kAxes[axis]);
     if (!list) continue;
     for (const Node& pulse : list->elements()) {
-      pulse.expect_keys({"amplitude_N", "mean_s", "sigma_s"});
       // (5.15): g(a, mu, sigma) = a exp(-(t - mu)^2 / (2 sigma^2)).
-      p.pulses_ned[axis].push_back({number(pulse, "amplitude_N", kForceN), number(pulse, "mean_s", kPulseMeanS),
-                                    number(pulse, "sigma_s", kPulseSigmaS)});
+      pulse.expect_keys(config::field_keys<dist::GaussianPulse>(dist::kGaussianPulseFields));
+      dist::GaussianPulse g;
+      config::read_fields<dist::GaussianPulse>(pulse, dist::kGaussianPulseFields, g);
+      p.pulses_ned[axis].push_back(g);
       ++count;
     }
   }
@@ -215,7 +163,7 @@ dist::GaussianForceParams parse_gaussian_force(const Node& n) {
 
 template <class Source, class Params>
 sim::DisturbanceSourceSpec make_spec(const Node& element, const std::string& type, Params params) {
-  validate_at(element, params);
+  config::validate_at(element, params);  // cross-field checks (a zero wind direction)
   // Captured by value: every run builds its own source from the same parameters.
   return {"", type, [params]() -> std::unique_ptr<dist::DisturbanceSource> {
             return std::make_unique<Source>(params);
@@ -280,7 +228,7 @@ GroundEffectConfig load_ground_effect(const config::Node& node, double prop_radi
   p.max_thrust_ratio = number_or(node, "max_thrust_ratio", std::numeric_limits<double>::infinity(), kMaxThrustRatio);
   p.prop_radius_m = number_or(node, "prop_radius_m", prop_radius_m, kPropRadiusM);
   p.prop_spacing_m = number_or(node, "prop_spacing_m", prop_spacing_m, kPropSpacingM);
-  validate_at(node, p);
+  config::validate_at(node, p);
 
   if (const auto switches = node.optional_child("switches")) {
     for (const config::Node& s : switches->elements()) {

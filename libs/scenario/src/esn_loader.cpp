@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "tf/config/fields.hpp"
 #include "tf/scenario/loaders.hpp"
 
 namespace tf::scenario {
@@ -25,15 +26,8 @@ Eigen::Vector3d envelope(const config::Node& node, std::string_view key, const E
 }
 
 void load_reservoir(const config::Node& node, esn::ReservoirConfig& r) {
-  node.expect_keys({"units_per_layer", "layer_count", "input_scaling", "inter_layer_scaling", "spectral_radius",
-                    "leak_rate", "washout_steps", "input_offset", "input_scale"});
-  r.units_per_layer = node.get_or<int>("units_per_layer", r.units_per_layer);
-  r.layer_count = node.get_or<int>("layer_count", r.layer_count);
-  r.input_scaling = node.number_or("input_scaling", r.input_scaling, 0, kHuge);
-  r.inter_layer_scaling = node.number_or("inter_layer_scaling", r.inter_layer_scaling, 0, kHuge);
-  r.spectral_radius = node.number_or("spectral_radius", r.spectral_radius, 0, 100);
-  r.leak_rate = node.number_or("leak_rate", r.leak_rate, 0, 1);
-  r.washout_steps = node.get_or<int>("washout_steps", r.washout_steps);
+  node.expect_keys(config::field_keys<esn::ReservoirConfig>(esn::kReservoirFields, {"input_offset", "input_scale"}));
+  config::read_fields<esn::ReservoirConfig>(node, esn::kReservoirFields, r);
   const auto n = static_cast<std::size_t>(esn::kQuadrotorInputCount);
   if (node.has("input_offset")) r.input_offset = vector_of(node, "input_offset", n);
   if (node.has("input_scale")) r.input_scale = vector_of(node, "input_scale", n);
@@ -41,18 +35,12 @@ void load_reservoir(const config::Node& node, esn::ReservoirConfig& r) {
 }
 
 void load_readout(const config::Node& node, esn::ReadoutConfig& r) {
-  node.expect_keys({"window_samples", "min_train_samples", "ridge_lambda", "forgetting_factor", "form",
-                    "primal_refresh_period", "condition_iterations"});
-  r.window_samples = node.get_or<int>("window_samples", r.window_samples);
-  r.min_train_samples = node.get_or<int>("min_train_samples", r.min_train_samples);
-  r.ridge_lambda = node.number_or("ridge_lambda", r.ridge_lambda, 0, kHuge);
-  r.forgetting_factor = node.number_or("forgetting_factor", r.forgetting_factor, 0, 1);
+  node.expect_keys(config::field_keys<esn::ReadoutConfig>(esn::kReadoutFields, {"form"}));
+  config::read_fields<esn::ReadoutConfig>(node, esn::kReadoutFields, r);
   const std::string form = node.choice_or("form", "auto", {"auto", "primal", "dual"});
   r.form = form == "primal" ? esn::RidgeFormChoice::kPrimal
            : form == "dual" ? esn::RidgeFormChoice::kDual
                             : esn::RidgeFormChoice::kAuto;
-  r.primal_refresh_period = node.get_or<int>("primal_refresh_period", r.primal_refresh_period);
-  r.condition_iterations = node.get_or<int>("condition_iterations", r.condition_iterations);
   validated_at(node, [&] { r.validate(); });
 }
 

@@ -1,15 +1,13 @@
 #include "tf/scenario/sensor_suite_loader.hpp"
 
+#include <initializer_list>
+#include <string_view>
+
+#include "tf/config/fields.hpp"
 #include "tf/scenario/loaders.hpp"
 
 namespace tf::scenario {
 namespace {
-
-Eigen::Vector3d vec3_or(const config::Node& node, std::string_view key, const Eigen::Vector3d& fallback) {
-  if (!node.has(key)) return fallback;
-  const auto v = node.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
 
 std::string joined(const std::vector<std::string>& names) {
   std::string s;
@@ -44,32 +42,20 @@ bool preset_or_mapping(const config::Node& node, const std::vector<std::string>&
   return true;
 }
 
+/// The keys present in the mapping `m` replace the preset's (or the defaults') values.
+template <class Params>
+void override_fields(const config::Node& m, params::Fields<Params> fields, Params& p,
+                     std::initializer_list<std::string_view> other_keys = {}) {
+  m.expect_keys(config::field_keys<Params>(fields, other_keys));
+  config::read_fields<Params>(m, fields, p);
+}
+
 void override_imu(const config::Node& m, sensors::ImuParams& imu) {
-  m.expect_keys({"preset", "sample_rate_hz", "gyro_noise_density_radps_per_sqrt_hz",
-                 "gyro_bias_random_walk_radps_per_sqrt_s", "gyro_turn_on_bias_std_radps",
-                 "accel_noise_density_mps2_per_sqrt_hz", "accel_bias_random_walk_mps2_per_sqrt_s",
-                 "accel_turn_on_bias_std_mps2"});
-  imu.sample_rate_hz = m.number_or("sample_rate_hz", imu.sample_rate_hz, 10, 1e5);
-  imu.gyro_noise_density_radps_per_sqrt_hz =
-      m.number_or("gyro_noise_density_radps_per_sqrt_hz", imu.gyro_noise_density_radps_per_sqrt_hz, 0, 1);
-  imu.gyro_bias_random_walk_radps_per_sqrt_s =
-      m.number_or("gyro_bias_random_walk_radps_per_sqrt_s", imu.gyro_bias_random_walk_radps_per_sqrt_s, 0, 1);
-  imu.gyro_turn_on_bias_std_radps = m.number_or("gyro_turn_on_bias_std_radps", imu.gyro_turn_on_bias_std_radps, 0, 1);
-  imu.accel_noise_density_mps2_per_sqrt_hz =
-      m.number_or("accel_noise_density_mps2_per_sqrt_hz", imu.accel_noise_density_mps2_per_sqrt_hz, 0, 10);
-  imu.accel_bias_random_walk_mps2_per_sqrt_s =
-      m.number_or("accel_bias_random_walk_mps2_per_sqrt_s", imu.accel_bias_random_walk_mps2_per_sqrt_s, 0, 10);
-  imu.accel_turn_on_bias_std_mps2 = m.number_or("accel_turn_on_bias_std_mps2", imu.accel_turn_on_bias_std_mps2, 0, 10);
+  override_fields<sensors::ImuParams>(m, sensors::kImuFields, imu, {"preset"});
 }
 
 void override_position(const config::Node& m, sensors::PositionSourceParams& p) {
-  m.expect_keys({"preset", "rate_hz", "latency_s", "position_noise_std_m", "provides_velocity",
-                 "velocity_noise_std_mps", "dropouts"});
-  p.rate_hz = m.number_or("rate_hz", p.rate_hz, 1e-3, 1e5);
-  p.latency_s = m.number_or("latency_s", p.latency_s, 0, 1);
-  p.position_noise_std_m = vec3_or(m, "position_noise_std_m", p.position_noise_std_m);
-  p.provides_velocity = m.get_or<bool>("provides_velocity", p.provides_velocity);
-  p.velocity_noise_std_mps = vec3_or(m, "velocity_noise_std_mps", p.velocity_noise_std_mps);
+  override_fields<sensors::PositionSourceParams>(m, sensors::kPositionSourceFields, p, {"preset", "dropouts"});
   if (const auto list = m.optional_child("dropouts")) {
     p.dropouts.clear();
     for (const auto& e : list->elements()) {
@@ -84,17 +70,11 @@ void override_position(const config::Node& m, sensors::PositionSourceParams& p) 
 }
 
 void override_barometer(const config::Node& m, sensors::BarometerParams& p) {
-  m.expect_keys({"preset", "rate_hz", "noise_std_m", "bias_random_walk_m_per_sqrt_s", "turn_on_bias_std_m"});
-  p.rate_hz = m.number_or("rate_hz", p.rate_hz, 1e-3, 1e5);
-  p.noise_std_m = m.number_or("noise_std_m", p.noise_std_m, 0, 100);
-  p.bias_random_walk_m_per_sqrt_s = m.number_or("bias_random_walk_m_per_sqrt_s", p.bias_random_walk_m_per_sqrt_s, 0, 10);
-  p.turn_on_bias_std_m = m.number_or("turn_on_bias_std_m", p.turn_on_bias_std_m, 0, 1e3);
+  override_fields<sensors::BarometerParams>(m, sensors::kBarometerFields, p, {"preset"});
 }
 
 void override_yaw(const config::Node& m, sensors::YawSourceParams& p) {
-  m.expect_keys({"preset", "rate_hz", "noise_std_rad"});
-  p.rate_hz = m.number_or("rate_hz", p.rate_hz, 1e-3, 1e5);
-  p.noise_std_rad = m.number_or("noise_std_rad", p.noise_std_rad, 0, 1);
+  override_fields<sensors::YawSourceParams>(m, sensors::kYawSourceFields, p, {"preset"});
 }
 
 /// One aiding sensor: preset / none / mapping, overrides, then its validate() at its node.
@@ -137,13 +117,11 @@ sensors::SensorSuiteParams load_sensor_suite(const config::Node& node) {
 }
 
 estimation::InitialUncertainty load_estimator_initial(const config::Node& node) {
-  node.expect_keys({"initial_position_std_m", "initial_velocity_std_mps", "initial_tilt_std_rad", "initial_yaw_std_rad"});
-  estimation::InitialUncertainty u;
-  // Lower bounds keep the initial covariance positive definite.
-  u.position_m = node.number_or("initial_position_std_m", u.position_m, 1e-6, 100);
-  u.velocity_mps = node.number_or("initial_velocity_std_mps", u.velocity_mps, 1e-6, 100);
-  u.tilt_rad = node.number_or("initial_tilt_std_rad", u.tilt_rad, 1e-6, 0.5);
-  u.yaw_rad = node.number_or("initial_yaw_std_rad", u.yaw_rad, 1e-6, 3.0);
+  using estimation::InitialUncertainty;
+  node.expect_keys(config::field_keys<InitialUncertainty>(estimation::kInitialUncertaintyFields));
+  InitialUncertainty u;
+  config::read_fields<InitialUncertainty>(node, estimation::kInitialUncertaintyFields, u);
+  config::validate_at(node, u);
   return u;
 }
 

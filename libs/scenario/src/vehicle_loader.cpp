@@ -1,5 +1,6 @@
 #include <Eigen/Core>
 
+#include "tf/config/fields.hpp"
 #include "tf/math/so3.hpp"
 #include "tf/scenario/loaders.hpp"
 
@@ -30,33 +31,23 @@ Eigen::Matrix3d matrix3(const config::Node& node) {
 }  // namespace
 
 dynamics::VehicleParams load_vehicle(const config::Node& root) {
-  root.expect_keys({"name", "mass_kg", "inertia_kgm2", "gravity_mps2", "moment_arm_m", "rotor", "drag",
-                    "reference_envelope", "crash"});  // the last two: load_vehicle_limits
-  dynamics::VehicleParams v;
-  v.mass_kg = root.number("mass_kg", 1e-3, 1000);
+  using dynamics::DragParams;
+  using dynamics::RotorParams;
+  using dynamics::VehicleParams;
+  // reference_envelope and crash: load_vehicle_limits.
+  root.expect_keys(config::field_keys<VehicleParams>(
+      dynamics::kVehicleFields, {"name", "inertia_kgm2", "rotor", "drag", "reference_envelope", "crash"}));
+  VehicleParams v;
+  config::read_fields<VehicleParams>(root, dynamics::kVehicleFields, v);
   v.inertia_kgm2 = matrix3(root.child("inertia_kgm2"));
-  v.gravity_mps2 = root.number_or("gravity_mps2", 9.81, 0, 30);
-  v.moment_arm_m = root.number("moment_arm_m", 1e-3, 10);
 
   const auto rotor = root.child("rotor");
-  rotor.expect_keys({"thrust_coefficient_N_per_radps2", "torque_coefficient_Nm_per_radps2", "prop_radius_m",
-                     "min_speed_radps", "max_speed_radps", "time_constant_up_s", "time_constant_down_s"});
-  v.rotor.thrust_coefficient_N_per_radps2 = rotor.number("thrust_coefficient_N_per_radps2", 1e-12, 1);
-  v.rotor.torque_coefficient_Nm_per_radps2 = rotor.number("torque_coefficient_Nm_per_radps2", 1e-14, 1);
-  v.rotor.prop_radius_m = rotor.number("prop_radius_m", 1e-3, 5);
-  v.rotor.min_speed_radps = rotor.number_or("min_speed_radps", 0, 0, 1e5);
-  v.rotor.max_speed_radps = rotor.number("max_speed_radps", 1, 1e5);
-  v.rotor.time_constant_up_s = rotor.number_or("time_constant_up_s", 0, 0, 10);
-  v.rotor.time_constant_down_s = rotor.number_or("time_constant_down_s", 0, 0, 10);
+  rotor.expect_keys(config::field_keys<RotorParams>(dynamics::kRotorFields));
+  config::read_fields<RotorParams>(rotor, dynamics::kRotorFields, v.rotor);
 
   if (const auto drag = root.optional_child("drag")) {
-    drag->expect_keys({"rotor_drag_coefficient_N_per_mps_per_radps", "body_drag_coefficients_N_per_mps2",
-                       "angular_drag_coefficient_Nm_per_radps"});
-    v.drag.rotor_drag_coefficient_N_per_mps_per_radps =
-        drag->number_or("rotor_drag_coefficient_N_per_mps_per_radps", 0, 0, 1);
-    v.drag.body_drag_coefficients_N_per_mps2 =
-        vec3_or(*drag, "body_drag_coefficients_N_per_mps2", Eigen::Vector3d::Zero());
-    v.drag.angular_drag_coefficient_Nm_per_radps = drag->number_or("angular_drag_coefficient_Nm_per_radps", 0, 0, 100);
+    drag->expect_keys(config::field_keys<DragParams>(dynamics::kDragFields));
+    config::read_fields<DragParams>(*drag, dynamics::kDragFields, v.drag);
   }
   validated_at(root, [&] { v.validate(); });
   return v;

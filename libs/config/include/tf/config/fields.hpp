@@ -37,12 +37,7 @@ inline double number_in(const Node& node, const params::Range& range, bool integ
   const double v = node.as<double>();
   if (!range.contains(v) || (integer && v != std::floor(v))) {
     std::ostringstream msg;
-    msg << "expected " << (integer ? "an integer" : range.expected_number());
-    if (integer && !range.bounds().empty()) {
-      const std::string b = range.bounds();
-      msg << ((b[0] == '[' || b[0] == '(') ? " in " : " ") << b;
-    }
-    msg << ", got " << v;
+    msg << "expected " << range.expected_number(integer ? "an integer" : "a number") << ", got " << v;
     node.fail(msg.str());
   }
   return v;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "tf/params/fields.hpp"
 #include "tf/trajectory/reference_point.hpp"
 
 namespace tf::control {
@@ -47,6 +48,46 @@ struct ReferenceEnvelopeParams {
 
   /// Throws std::invalid_argument naming the field and the expected range.
   void validate() const;
+};
+
+/// `reference_envelope: {...}` of a vehicle file or a scenario. Also checked by validate():
+/// max > min on every axis of the flight volume, approach_speed_mps <= speed_max_mps,
+/// approach_acceleration_mps2 <= acceleration_max_mps2.
+inline constexpr params::Field<ReferenceEnvelopeParams> kReferenceEnvelopeFields[] = {
+    {"flight_volume_min_ned_m", "m", &ReferenceEnvelopeParams::flight_volume_min_ned_m, params::finite(),
+     "flight volume, lower corner (NED)"},
+    {"flight_volume_max_ned_m", "m", &ReferenceEnvelopeParams::flight_volume_max_ned_m, params::finite(),
+     "flight volume, upper corner (NED; z = 0 is the ground)"},
+    {"speed_max_mps", "m/s", &ReferenceEnvelopeParams::speed_max_mps, params::open_closed(0.0, 1e3),
+     "position mode: largest |v|"},
+    {"acceleration_max_mps2", "m/s^2", &ReferenceEnvelopeParams::acceleration_max_mps2,
+     params::open_closed(0.0, 1e4), "position mode: largest |a|"},
+    {"jerk_max_mps3", "m/s^3", &ReferenceEnvelopeParams::jerk_max_mps3, params::open_closed(0.0, 1e6),
+     "position mode: largest |jerk|"},
+    {"snap_max_mps4", "m/s^4", &ReferenceEnvelopeParams::snap_max_mps4, params::open_closed(0.0, 1e8),
+     "position mode: largest |snap|"},
+    {"yaw_rate_max_radps", "rad/s", &ReferenceEnvelopeParams::yaw_rate_max_radps, params::open_closed(0.0, 1e3),
+     "position mode: largest |yaw rate|"},
+    {"yaw_acceleration_max_radps2", "rad/s^2", &ReferenceEnvelopeParams::yaw_acceleration_max_radps2,
+     params::open_closed(0.0, 1e5), "position mode: largest |yaw acceleration|"},
+    {"tilt_max_rad", "rad", &ReferenceEnvelopeParams::tilt_max_rad, params::open_closed(0.0, 3.141592653589793),
+     "attitude mode: largest angle of the desired body z axis from the vertical"},
+    {"angular_rate_max_radps", "rad/s", &ReferenceEnvelopeParams::angular_rate_max_radps,
+     params::open_closed(0.0, 1e3), "attitude mode: largest |w_d|"},
+    {"angular_acceleration_max_radps2", "rad/s^2", &ReferenceEnvelopeParams::angular_acceleration_max_radps2,
+     params::open_closed(0.0, 1e5), "attitude mode: largest |w_d'|"},
+    {"thrust_max_N", "N", &ReferenceEnvelopeParams::thrust_max_N, params::open_closed(0.0, 1e5),
+     "attitude mode: largest collective thrust"},
+    {"step_max_m", "m", &ReferenceEnvelopeParams::step_max_m, params::open_closed(0.0, 1e4),
+     "a setpoint farther than this from the flown reference is approached, not stepped to"},
+    {"approach_speed_mps", "m/s", &ReferenceEnvelopeParams::approach_speed_mps, params::open_closed(0.0, 1e3),
+     "speed of that approach (<= speed_max_mps)"},
+    {"approach_acceleration_mps2", "m/s^2", &ReferenceEnvelopeParams::approach_acceleration_mps2,
+     params::open_closed(0.0, 1e4), "acceleration of that approach (<= acceleration_max_mps2)"},
+    {"max_age_s", "s", &ReferenceEnvelopeParams::max_age_s, params::open_closed(0.0, 3600.0),
+     "a setpoint stamped more than this before or after the controller's step is stale"},
+    {"reject_failsafe_s", "s", &ReferenceEnvelopeParams::reject_failsafe_s, params::open_closed(0.0, 3600.0),
+     "only refused setpoints for this long: failsafe"},
 };
 
 /// Why a setpoint was refused. The numeric values index

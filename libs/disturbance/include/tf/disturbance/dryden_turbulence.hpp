@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include "tf/disturbance/scenario_ranges.hpp"
 #include "tf/disturbance/source.hpp"
 
 namespace tf::disturbance {
@@ -49,6 +50,28 @@ struct DrydenParams {
   double min_altitude_m = 3.048;  // > 0, 10 ft: the low-altitude formulas need h > 0
   std::uint64_t seed = 1;
   void validate() const;
+};
+
+/// disturbances: {type: dryden, mode: low_altitude | fixed, ...}: these keys in both
+/// modes (the seed comes from the run seed, sim::disturbance_seed), ...
+inline constexpr params::Field<DrydenParams> kDrydenFields[] = {
+    {"mean_wind_ned_mps", "m/s", &DrydenParams::mean_wind_ned_mps, ranges::kAirSpeedMps,
+     "mean wind, NED (its horizontal direction is the u axis)"},
+    {"min_airspeed_mps", "m/s", &DrydenParams::min_airspeed_mps, ranges::kDrydenMinAirspeedMps,
+     "airspeed floor of the filters"},
+    {"min_altitude_m", "m", &DrydenParams::min_altitude_m, ranges::kDrydenMinAltitudeM,
+     "altitude floor of the low-altitude formulas"},
+};
+/// ... this one in low_altitude mode (MIL-F-8785C scales from the altitude) ...
+inline constexpr params::Field<DrydenParams> kDrydenLowAltitudeFields[] = {
+    {"wind_speed_at_6m_mps", "m/s", &DrydenParams::wind_speed_at_6m_mps, ranges::kDrydenW20Mps,
+     "W_20 (7.7 light, 15.4 moderate, 23.2 severe)", true},
+};
+/// ... and these in fixed mode.
+inline constexpr params::Field<DrydenScales> kDrydenFixedScaleFields[] = {
+    {"sigma_uvw_mps", "m/s", &DrydenScales::sigma_uvw_mps, ranges::kDrydenSigmaMps,
+     "turbulence intensity per axis", true},
+    {"length_uvw_m", "m", &DrydenScales::length_uvw_m, ranges::kDrydenLengthM, "scale length per axis", true},
 };
 
 class DrydenTurbulence final : public DisturbanceSource {

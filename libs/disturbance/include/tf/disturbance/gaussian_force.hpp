@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "tf/disturbance/scenario_ranges.hpp"
 #include "tf/disturbance/source.hpp"
 
 namespace tf::disturbance {
@@ -16,6 +17,13 @@ struct GaussianPulse {
   double amplitude_N = 0.0;
   double mean_s = 0.0;
   double sigma_s = 1.0;  // > 0
+};
+
+/// One pulse of disturbances: {type: gaussian_force, pulses_ned: {x: [...], y, z}}.
+inline constexpr params::Field<GaussianPulse> kGaussianPulseFields[] = {
+    {"amplitude_N", "N", &GaussianPulse::amplitude_N, ranges::kForceN, "a in (5.15)", true},
+    {"mean_s", "s", &GaussianPulse::mean_s, ranges::kPulseMeanS, "mu in (5.15)", true},
+    {"sigma_s", "s", &GaussianPulse::sigma_s, ranges::kPulseSigmaS, "sigma in (5.15)", true},
 };
 
 struct GaussianForceParams {

@@ -3,6 +3,7 @@
 // along a fixed NED direction, acting through drag (air velocity). The thesis profile
 // is v = 2.5 sin(pi t / 5) + 2.5 m/s "in the forward direction" (the defaults below:
 // f = 0.1 Hz, direction north).
+#include "tf/disturbance/scenario_ranges.hpp"
 #include "tf/disturbance/source.hpp"
 
 namespace tf::disturbance {
@@ -15,6 +16,16 @@ struct PeriodicWindParams {
   double frequency_hz = 0.1;   // pi t / 5  <=>  2 pi (0.1 Hz) t;  >= 0
   double phase_rad = 0.0;
   void validate() const;
+};
+/// disturbances: {type: periodic_wind, ...}; the direction must not be zero.
+/// Wind = direction / |direction| (mean + amplitude sin(2 pi f t + phase)).
+inline constexpr params::Field<PeriodicWindParams> kPeriodicWindFields[] = {
+    {"direction_ned", "-", &PeriodicWindParams::direction_ned, ranges::kDirection, "wind direction, NED (normalised)",
+     true},
+    {"mean_speed_mps", "m/s", &PeriodicWindParams::mean_speed_mps, ranges::kAirSpeedMps, "mean speed", true},
+    {"amplitude_mps", "m/s", &PeriodicWindParams::amplitude_mps, ranges::kAirSpeedMps, "amplitude (any sign)", true},
+    {"frequency_hz", "Hz", &PeriodicWindParams::frequency_hz, ranges::kFrequencyHz, "frequency", true},
+    {"phase_rad", "rad", &PeriodicWindParams::phase_rad, ranges::kPhaseRad, "phase"},
 };
 
 class PeriodicWind final : public DisturbanceSource {

@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "tf/dynamics/types.hpp"
+#include "tf/params/fields.hpp"
 
 namespace tf::dynamics {
 
@@ -38,6 +39,15 @@ struct GroundContactParams {
   /// Throws std::invalid_argument naming the field (tolerance in [0, 1] m, speeds in
   /// (0, 100] m/s, touchdown_speed_max_mps >= landing_speed_max_mps, tilt in (0, pi]).
   void validate() const;
+};
+
+/// A vehicle file's `crash: {...}` (the other fields are not per vehicle).
+/// touchdown_speed_max_mps must also be at least landing_speed_max_mps.
+inline constexpr params::Field<GroundContactParams> kCrashFields[] = {
+    {"touchdown_speed_max_mps", "m/s", &GroundContactParams::touchdown_speed_max_mps, params::open_closed(0.0, 100.0),
+     "touch-downs faster than this are crashes"},
+    {"ground_tilt_max_rad", "rad", &GroundContactParams::ground_tilt_max_rad,
+     params::open_closed(0.0, 3.141592653589793), "touch-downs tilted more than this from the vertical are crashes"},
 };
 
 enum class ContactEventKind { kTakeOff, kLanding, kHardTouchdown };

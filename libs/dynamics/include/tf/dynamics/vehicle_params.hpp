@@ -1,11 +1,14 @@
 #pragma once
 // Physical parameters of one quadrotor airframe (thesis (2.1) and (2.4)), SI units.
-// One struct per concern; VehicleParams::validate() checks every field and throws
-// std::invalid_argument naming the field and the expected range.
+// One struct per concern, each with its declared fields (key, unit, range) below;
+// VehicleParams::validate() checks every field and throws std::invalid_argument naming
+// the field and the expected range.
 //
 // The YAML presets in configs/vehicles/ use exactly these names (see the README there);
 // the C++ presets in presets.hpp repeat their values for tests and benchmarks.
 #include <Eigen/Core>
+
+#include "tf/params/fields.hpp"
 
 namespace tf::dynamics {
 
@@ -55,6 +58,40 @@ struct VehicleParams {
 
   /// Throws std::invalid_argument("<field>: expected <range>, got <value>").
   void validate() const;
+};
+
+/// The vehicle file's top-level numbers (inertia_kgm2 is a matrix: validate_inertia).
+inline constexpr params::Field<VehicleParams> kVehicleFields[] = {
+    {"mass_kg", "kg", &VehicleParams::mass_kg, params::open_closed(0.0, 1000.0), "nominal mass m", true},
+    {"moment_arm_m", "m", &VehicleParams::moment_arm_m, params::open_closed(0.0, 10.0),
+     "l in (2.4): rotor axis to the body x and y axes", true},
+    {"gravity_mps2", "m/s^2", &VehicleParams::gravity_mps2, params::closed(0.0, 100.0), "g in (2.1)"},
+};
+/// rotor: {...}; max_speed_radps must also exceed min_speed_radps.
+inline constexpr params::Field<RotorParams> kRotorFields[] = {
+    {"thrust_coefficient_N_per_radps2", "N/(rad/s)^2", &RotorParams::thrust_coefficient_N_per_radps2,
+     params::open_closed(0.0, 1.0), "c_T in (2.4)", true},
+    {"torque_coefficient_Nm_per_radps2", "N m/(rad/s)^2", &RotorParams::torque_coefficient_Nm_per_radps2,
+     params::open_closed(0.0, 1.0), "c_Q in (2.4)", true},
+    {"prop_radius_m", "m", &RotorParams::prop_radius_m, params::open_closed(0.0, 5.0),
+     "propeller radius (ground-effect models)", true},
+    {"min_speed_radps", "rad/s", &RotorParams::min_speed_radps, params::closed(0.0, 1e5), "lowest rotor speed"},
+    {"max_speed_radps", "rad/s", &RotorParams::max_speed_radps, params::open_closed(0.0, 1e5),
+     "highest rotor speed (> min_speed_radps)", true},
+    {"time_constant_up_s", "s", &RotorParams::time_constant_up_s, params::closed(0.0, 10.0),
+     "motor lag while speeding up (0: none)"},
+    {"time_constant_down_s", "s", &RotorParams::time_constant_down_s, params::closed(0.0, 10.0),
+     "motor lag while slowing down (0: none)"},
+};
+/// drag: {...}
+inline constexpr params::Field<DragParams> kDragFields[] = {
+    {"rotor_drag_coefficient_N_per_mps_per_radps", "N/((m/s)(rad/s))",
+     &DragParams::rotor_drag_coefficient_N_per_mps_per_radps, params::closed(0.0, 1.0),
+     "linear rotor drag per rotor, in the rotor plane"},
+    {"body_drag_coefficients_N_per_mps2", "N/(m/s)^2", &DragParams::body_drag_coefficients_N_per_mps2,
+     params::closed(0.0, 1e3), "quadratic body drag per body axis"},
+    {"angular_drag_coefficient_Nm_per_radps", "N m/(rad/s)", &DragParams::angular_drag_coefficient_Nm_per_radps,
+     params::closed(0.0, 1e3), "linear rotational damping"},
 };
 
 /// Throws std::invalid_argument unless J is a physical inertia matrix (finite,

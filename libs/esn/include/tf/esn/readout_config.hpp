@@ -2,6 +2,8 @@
 // Configuration of the sliding-window ridge readout (thesis (5.3), Algorithm 2).
 #include <cstdint>
 
+#include "tf/params/fields.hpp"
+
 namespace tf::esn {
 
 /// Which closed form of the ridge solution (5.3) to use.
@@ -37,6 +39,22 @@ struct ReadoutConfig {
 
   /// Throws std::invalid_argument("<field>: expected <range>, got <value>").
   void validate() const;
+};
+
+/// controllers.esn.readout: {...} (`form` is a name: auto, primal, dual).
+/// validate() also checks min_train_samples <= window_samples.
+inline constexpr params::Field<ReadoutConfig> kReadoutFields[] = {
+    {"window_samples", "", &ReadoutConfig::window_samples, params::closed(1, 100000),
+     "N_t, samples in the sliding window"},
+    {"min_train_samples", "", &ReadoutConfig::min_train_samples, params::closed(0, 100000),
+     "samples before the first fit (0 = window_samples)"},
+    {"ridge_lambda", "", &ReadoutConfig::ridge_lambda, params::open_closed(0.0, 1e12), "ridge regularisation"},
+    {"forgetting_factor", "", &ReadoutConfig::forgetting_factor, params::open_closed(0.0, 1.0),
+     "weight beta^age of a sample (1 = plain sliding window, the thesis)"},
+    {"primal_refresh_period", "", &ReadoutConfig::primal_refresh_period, params::closed(1, 1e9),
+     "primal form: updates between full refactorisations"},
+    {"condition_iterations", "", &ReadoutConfig::condition_iterations, params::closed(0, 10000),
+     "power iterations of the condition estimate"},
 };
 
 }  // namespace tf::esn

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "tf/esn/types.hpp"
+#include "tf/params/fields.hpp"
 
 namespace tf::esn {
 
@@ -40,6 +41,22 @@ struct ReservoirConfig {
 
   /// Throws std::invalid_argument("<field>: expected <range>, got <value>").
   void validate() const;
+};
+
+/// controllers.esn.reservoir: {...} (input_offset and input_scale, vectors of
+/// input_count, are checked by validate(), as are input_count and N_l N_r <= 100000).
+inline constexpr params::Field<ReservoirConfig> kReservoirFields[] = {
+    {"units_per_layer", "", &ReservoirConfig::units_per_layer, params::closed(1, 10000), "N_r, units per layer"},
+    {"layer_count", "", &ReservoirConfig::layer_count, params::closed(1, 1000), "N_l, layers"},
+    {"input_scaling", "", &ReservoirConfig::input_scaling, params::open_closed(0.0, 1e6), "W_in = scaling U[-1, 1]"},
+    {"inter_layer_scaling", "", &ReservoirConfig::inter_layer_scaling, params::open_closed(0.0, 1e6),
+     "W_il = scaling U[-1, 1], layers 2..N_l"},
+    {"spectral_radius", "", &ReservoirConfig::spectral_radius, params::open_closed(0.0, 100.0),
+     "rho(W_state) of each layer ((5.4) needs < 1)"},
+    {"leak_rate", "", &ReservoirConfig::leak_rate, params::open_closed(0.0, 1.0),
+     "a in (5.1a); 1 = no leaky integration (Table 5.1's alpha = 0)"},
+    {"washout_steps", "", &ReservoirConfig::washout_steps, params::closed(0, 1e9),
+     "N_w, updates after a reset not used for training"},
 };
 
 }  // namespace tf::esn

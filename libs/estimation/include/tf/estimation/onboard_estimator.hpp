@@ -10,6 +10,7 @@
 
 #include "tf/dynamics/types.hpp"
 #include "tf/estimation/eskf.hpp"
+#include "tf/params/fields.hpp"
 #include "tf/sensors/sensor_suite.hpp"
 
 namespace tf::estimation {
@@ -20,6 +21,22 @@ struct InitialUncertainty {
   double velocity_mps = 0.02;
   double tilt_rad = 0.01;
   double yaw_rad = 0.02;
+
+  /// Throws std::invalid_argument naming the key.
+  void validate() const;
+};
+
+/// The scenario's `estimator: {...}`. The lower bounds keep the initial covariance
+/// positive definite.
+inline constexpr params::Field<InitialUncertainty> kInitialUncertaintyFields[] = {
+    {"initial_position_std_m", "m", &InitialUncertainty::position_m, params::closed(1e-6, 100.0),
+     "initial position uncertainty (and error), 1 sigma per axis"},
+    {"initial_velocity_std_mps", "m/s", &InitialUncertainty::velocity_mps, params::closed(1e-6, 100.0),
+     "initial velocity uncertainty, 1 sigma per axis"},
+    {"initial_tilt_std_rad", "rad", &InitialUncertainty::tilt_rad, params::closed(1e-6, 0.5),
+     "initial roll and pitch uncertainty, 1 sigma"},
+    {"initial_yaw_std_rad", "rad", &InitialUncertainty::yaw_rad, params::closed(1e-6, 3.0),
+     "initial yaw uncertainty, 1 sigma"},
 };
 
 EskfParams eskf_params_for(const sensors::SensorSuiteParams& suite, double gravity_mps2);

@@ -56,11 +56,12 @@ struct Range {
     if (b[0] == '[' || b[0] == '(') return "a finite value in " + b;
     return "finite and " + b;
   }
-  /// What the loader says is expected ("a number in [lo, hi]", "a number > 0").
-  std::string expected_number() const {
+  /// What the loader says is expected ("a number in [lo, hi]", "a number > 0"); with
+  /// `what` "an integer": "an integer in [lo, hi]" (the words of require_int).
+  std::string expected_number(std::string_view what = "a number") const {
     const std::string b = bounds();
-    if (b.empty()) return "a number";
-    return (b[0] == '[' || b[0] == '(') ? "a number in " + b : "a number " + b;
+    if (b.empty()) return std::string(what);
+    return std::string(what) + ((b[0] == '[' || b[0] == '(') ? " in " : " ") + b;
   }
 };
 
@@ -121,10 +122,10 @@ double scalar_value(const S& s, const Field<S>& f) {
 template <class S>
 void check_fields(const S& s, Fields<S> fields, std::string_view prefix = {}) {
   for (const Field<S>& f : fields) {
-    auto fail_at = [&](double value, int index) {
+    auto fail_at = [&](auto value, int index, bool integer) {
       std::string name = std::string(prefix) + std::string(f.key);
       if (index >= 0) name += "[" + std::to_string(index) + "]";
-      fail_range(name, f.range.expected_value(), value);
+      fail_range(name, integer ? f.range.expected_number("an integer") : f.range.expected_value(), value);
     };
     std::visit(
         [&](auto member) {
@@ -132,10 +133,12 @@ void check_fields(const S& s, Fields<S> fields, std::string_view prefix = {}) {
           const T& v = s.*member;
           if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
             for (int i = 0; i < 3; ++i)
-              if (!f.range.contains(v(i))) fail_at(v(i), i);
+              if (!f.range.contains(v(i))) fail_at(v(i), i, false);
           } else if constexpr (std::is_same_v<T, bool>) {
+          } else if constexpr (std::is_same_v<T, double>) {
+            if (!f.range.contains(v)) fail_at(v, -1, false);
           } else {
-            if (!f.range.contains(static_cast<double>(v))) fail_at(static_cast<double>(v), -1);
+            if (!f.range.contains(static_cast<double>(v))) fail_at(v, -1, true);
           }
         },
         f.member);

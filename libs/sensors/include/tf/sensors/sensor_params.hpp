@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "tf/params/fields.hpp"
+
 namespace tf::sensors {
 
 struct ImuParams {
@@ -70,6 +72,47 @@ struct YawSourceParams {
   double noise_std_rad = 0.0;
 
   void validate(double imu_rate_hz) const;
+};
+
+/// The scenario keys of each sensor (`sensor_suite.imu: {...}` etc.). validate() also
+/// checks that every rate divides the IMU rate, that every provided velocity axis has
+/// noise, and the dropouts.
+inline constexpr params::Field<ImuParams> kImuFields[] = {
+    {"sample_rate_hz", "Hz", &ImuParams::sample_rate_hz, params::closed(10.0, 1e5), "IMU sample rate (the tick)"},
+    {"gyro_noise_density_radps_per_sqrt_hz", "rad/s/sqrt(Hz)", &ImuParams::gyro_noise_density_radps_per_sqrt_hz,
+     params::closed(0.0, 1.0), "gyro white noise density"},
+    {"gyro_bias_random_walk_radps_per_sqrt_s", "rad/s/sqrt(s)", &ImuParams::gyro_bias_random_walk_radps_per_sqrt_s,
+     params::closed(0.0, 1.0), "gyro bias random walk"},
+    {"gyro_turn_on_bias_std_radps", "rad/s", &ImuParams::gyro_turn_on_bias_std_radps, params::closed(0.0, 1.0),
+     "gyro turn-on bias, 1 sigma per axis"},
+    {"accel_noise_density_mps2_per_sqrt_hz", "m/s^2/sqrt(Hz)", &ImuParams::accel_noise_density_mps2_per_sqrt_hz,
+     params::closed(0.0, 10.0), "accelerometer white noise density"},
+    {"accel_bias_random_walk_mps2_per_sqrt_s", "m/s^2/sqrt(s)", &ImuParams::accel_bias_random_walk_mps2_per_sqrt_s,
+     params::closed(0.0, 10.0), "accelerometer bias random walk"},
+    {"accel_turn_on_bias_std_mps2", "m/s^2", &ImuParams::accel_turn_on_bias_std_mps2, params::closed(0.0, 10.0),
+     "accelerometer turn-on bias, 1 sigma per axis"},
+};
+inline constexpr params::Field<PositionSourceParams> kPositionSourceFields[] = {
+    {"rate_hz", "Hz", &PositionSourceParams::rate_hz, params::closed(1e-3, 1e5), "fix rate (divides the IMU rate)"},
+    {"latency_s", "s", &PositionSourceParams::latency_s, params::closed(0.0, 1.0),
+     "delay from sampling to the estimator"},
+    {"position_noise_std_m", "m", &PositionSourceParams::position_noise_std_m, params::open_closed(0.0, 1e3),
+     "per-fix white noise, NED axes"},
+    {"provides_velocity", "", &PositionSourceParams::provides_velocity, {}, "fixes carry velocity (GNSS Doppler)"},
+    {"velocity_noise_std_mps", "m/s", &PositionSourceParams::velocity_noise_std_mps, params::closed(0.0, 1e3),
+     "per-fix velocity white noise (> 0 when provides_velocity)"},
+};
+inline constexpr params::Field<BarometerParams> kBarometerFields[] = {
+    {"rate_hz", "Hz", &BarometerParams::rate_hz, params::closed(1e-3, 1e5), "sample rate (divides the IMU rate)"},
+    {"noise_std_m", "m", &BarometerParams::noise_std_m, params::open_closed(0.0, 100.0), "white noise"},
+    {"bias_random_walk_m_per_sqrt_s", "m/sqrt(s)", &BarometerParams::bias_random_walk_m_per_sqrt_s,
+     params::closed(0.0, 10.0), "offset random walk"},
+    {"turn_on_bias_std_m", "m", &BarometerParams::turn_on_bias_std_m, params::closed(0.0, 1e3),
+     "turn-on offset, 1 sigma"},
+};
+inline constexpr params::Field<YawSourceParams> kYawSourceFields[] = {
+    {"rate_hz", "Hz", &YawSourceParams::rate_hz, params::closed(1e-3, 1e5), "sample rate (divides the IMU rate)"},
+    {"noise_std_rad", "rad", &YawSourceParams::noise_std_rad, params::open_closed(0.0, 1.0), "white noise"},
 };
 
 struct SensorSuiteParams {
