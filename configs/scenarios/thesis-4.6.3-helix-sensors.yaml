@@ -52,11 +52,9 @@ controllers:
   # after the 51x inertia jump and every law diverges (MAE ~2 m). The thesis result
   # (adaptive bounded, log-map not) needs the deviation of libs/control README "Scheduled
   # attitude gains": K_r, K_w follow J_bar and (4.18) gets the matching regressor terms.
-  # tests/sim/helix_adaptation_test.cpp flies it (MAE 0.1 / 0.4 / 17 mm, max 0.30 m;
-  # log-map MAE 1.4 / 1.7 / 1.7 m). Its three settings below wait for loader keys:
-  #   scale_attitude_gains_with_inertia_estimate: true
-  #   gamma_inertia: 0.02          # 0.01..0.1 work; 0.001..0.005 adapt too slowly
-  #   yaw_bandwidth_radps: 10      # 40 rad/s saturates the drag-torque yaw axis
+  # tests/sim/helix_adaptation_test.cpp flies the true-state helix with it (adaptive
+  # bounded, log-map diverging); below, the same deviation with gains retuned for the
+  # noisy estimated state.
   adaptive:
     # Projection sets cover the jumps: m_bar in [0.04, 0.12] kg (true 0.063 -> 0.093),
     # column i of J_bar within a ball around the midpoint of [J_ii / 2, max_i] with

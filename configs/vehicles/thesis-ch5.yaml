@@ -24,7 +24,8 @@ rotor:
   # 2 l c_T w_max^2 = 36 N m with two rotors at the limit (5.8 N m at constant hover
   # thrust, bounded by w >= 0). With 1000 rad/s (hover at 50 % thrust) the feedback
   # against scenario A's 2 N m torque and [5, 3, 0] N force saturated the rotors at 0
-  # and 1000 rad/s in the first seconds: 2.8 m altitude loss, z MAE 0.63 m (thesis 0.034).
+  # and 1000 rad/s in the first seconds and the vehicle lost metres of altitude, a z error
+  # far above the thesis's.
   max_speed_radps: 2500.0
   # Ch. 5 applies f_u and tau_u directly (no actuator dynamics): no lag.
   time_constant_up_s: 0.0

@@ -5,8 +5,7 @@
 // (attitude w_n 20 rad/s, K_p = K_v = 3, gamma_m = 0.15 m, J_bar balls centred at 0)
 // both the adaptive and the log-map law flipped the vehicle and ended hundreds of
 // metres away; with the bandwidths from recommended_*() they track like the nominal
-// controller (trustfly sim: MAE 0.48 / 0.29 / 0.17 m adaptive, 0.51 / 0.31 / 0.03 m
-// log-map, 0.53 / 0.34 / 0.03 m nominal).
+// controller (the bounds below are the nominal law's error on the same run, with margin).
 #include <cmath>
 #include <numbers>
 
@@ -111,8 +110,8 @@ TEST(SlowLoopDisturbance, InertiaProjectionSetExcludesNonPositiveDiagonal) {
 
 TEST(SlowLoopDisturbance, AdaptiveTracksScenarioALikeNominal) {
   const TrackingResult r = fly_scenario_a(scenario_a_params());
-  // Nominal thesis_ch5 on the same run: MAE 0.53 / 0.34 / 0.03 m, max 1.35 m. The z
-  // offset of the adaptive law comes from (4.2) under the unmodelled horizontal force.
+  // The bounds: the nominal thesis_ch5 law's error on the same run, with margin; z is
+  // looser because (4.2) offsets it under the unmodelled horizontal force.
   EXPECT_LT(r.mae_m.x(), 0.6);
   EXPECT_LT(r.mae_m.y(), 0.4);
   EXPECT_LT(r.mae_m.z(), 0.25);

@@ -182,8 +182,8 @@ TEST(HostileSnapshots, TheAttackedFlightKeepsItsLearnerAndCountsEveryBadSample) 
   EXPECT_GT(compensated, attacked.rows.size() * 8 / 10);
   // The error. The flood is not free: every participant's receive path handles the
   // bursts (tens of thousands of samples per second) beside the flight, so the learner's
-  // weights arrive later and fewer steps are compensated (seen: x 0.34 m against 0.16 m
-  // clean on a loaded machine). What the attack must not do is what issue 16 found, make
+  // weights arrive later and fewer steps are compensated, more so on a loaded machine.
+  // What the attack must not do is what issue 16 found, make
   // learning worse than no learning: the attacked flight stays within the nominal law's
   // error (+10 %) and within 4 x the clean run's on the horizontal axes.
   for (std::size_t i = 0; i < 2; ++i) {

@@ -11,8 +11,8 @@ if(TARGET trustfly-learner)  # the learner service (#5): replayed states and com
                 LABELS integration TIMEOUT 300)
   add_dependencies(replay_learner_test trustfly trustfly-logger trustfly-learner trustfly-plant trustfly-disturbance
                    trustfly-controller)
-  # Alone: beside other tests the asynchronous learner once published one snapshot more on
-  # the replay (97 vs 96) than in the recording (1 of 2 full parallel runs; 4 of 4 alone).
+  # Alone: beside other tests the asynchronous learner's timing depends on the load, and
+  # the replay can publish one snapshot more than the recording did.
   set_tests_properties(replay_learner_test PROPERTIES RUN_SERIAL TRUE)
 endif()
 

@@ -214,20 +214,18 @@ TEST(Learner, AsynchronousLockstepRunAppliesTheLearnersSnapshotsAndCompensates) 
     }
   }
   // How many steps find a fresh snapshot depends on how far the lockstep (which does not
-  // wait for the learner) outruns it: 1000 of 1001 on a quiet machine, 897 and 518 seen
-  // under parallel test load once the lockstep became faster than the learner's answer.
-  // A quarter is the floor asserted; the compensation itself is checked by the MAE below.
+  // wait for the learner) outruns it, i.e. on the machine's load: nearly all when the
+  // learner keeps up, far fewer under parallel test load. A quarter is the floor
+  // asserted; the compensation itself is checked by the MAE below.
   EXPECT_GT(compensated, log.rows.size() / 4);
   const auto nominal = tf::sim::run_embedded(spec, "nominal", spec.seed).metrics.mae_m;
   const auto mae = log.mae_m();
   std::printf("async lockstep, %.0f s: ESN MAE [%.4f, %.4f, %.4f] m (%zu of %zu steps compensated), nominal "
               "[%.4f, %.4f, %.4f] m\n",
               duration_s, mae[0], mae[1], mae[2], compensated, log.rows.size(), nominal[0], nominal[1], nominal[2]);
-  // With weights up to 5 steps old the error depends on the same race: x 0.05-0.18 m,
-  // y 0.03-0.12 m on the quiet machine, 0.37 / 0.24 m with two CPU hogs beside a full
-  // parallel ctest (nominal 0.50 / 0.31 m). How much better than nominal is a property of
-  // the machine's load, not of the code, so the test asks only that compensation helps;
-  // the synchronous case above checks the exact run.
+  // With weights up to 5 steps old the error depends on the same race, so how much better
+  // than nominal it is is a property of the machine's load, not of the code: the test
+  // asks only that compensation helps; the synchronous case above checks the exact run.
   for (int i = 0; i < 2; ++i) {
     const auto axis = static_cast<std::size_t>(i);
     EXPECT_LT(mae[axis], nominal[axis]) << "axis " << i;
@@ -253,9 +251,9 @@ TEST(Learner, AsynchronousRealTimeRunCompensatesFarBetterThanNominal) {
   const auto mae = log.mae_m();
   std::printf("async real time, %.0f s: ESN MAE [%.4f, %.4f, %.4f] m, embedded nominal [%.4f, %.4f, %.4f] m\n",
               duration_s, mae[0], mae[1], mae[2], nominal[0], nominal[1], nominal[2]);
-  // Wall-clock paced, so the learner's lag varies from run to run: x 0.09-0.20 m and y
-  // 0.03-0.15 m seen on the quiet machine (nominal 0.56 / 0.35 m; 0.3 x nominal failed 2
-  // of 15 runs there). Half the nominal error is what compensation must beat.
+  // Wall-clock paced, so the learner's lag, and with it the error, varies from run to
+  // run; half the nominal error is what compensation must beat (a tighter bound would
+  // test the machine's load, not the code).
   for (int i = 0; i < 2; ++i) {
     const auto axis = static_cast<std::size_t>(i);
     EXPECT_LT(mae[axis], 0.5 * nominal[axis]) << "axis " << i << ": async ESN " << mae[axis] << " m, nominal "

@@ -72,8 +72,8 @@ TEST(ReportOfLoggerFile, DistributedRunGivesTheEmbeddedMetrics) {
   ASSERT_EQ(report.exit_code, 0) << report.output;
 
   // The plant waited for the logger to read both state topics (--wait-for-recorders):
-  // every state is in the recording. (Without it a lockstep run outran the 64-state
-  // late-joiner history under load, and CI saw 75 of 101.)
+  // every state is in the recording. (Without it a lockstep run can outrun the 64-state
+  // late-joiner history under load, and states go missing.)
   const Csv embedded = read_csv(embedded_dir / "nominal_seed1.csv");
   const Csv logged = read_csv(out / "trajectory.csv");
   ASSERT_EQ(embedded.rows.size(), 101u);

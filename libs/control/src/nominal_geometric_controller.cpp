@@ -50,8 +50,8 @@ NominalGeometricParams NominalGeometricParams::thesis_ch5() {
   const double m = 2.95;
   NominalGeometricParams p = for_vehicle(m, 0.5 * Mat3::Identity(), std::sqrt(10.0 / m), 10.0);
   // The thesis gives no gains. K_p sets the steady offsets under scenario A's [5, 3, 0] N
-  // (f / K_p), hence the nominal MAE: 10.7 N/m gives 0.503 / 0.310 m against the thesis's
-  // 0.495 / 0.297 m (10 N/m: 0.526 / 0.339). K_v = 9.5 N s/m (zeta 0.85 instead of 1)
+  // (f / K_p), hence the nominal MAE: 10.7 N/m puts it near the thesis's 0.495 / 0.297 m
+  // (docs/results.md). K_v = 9.5 N s/m (zeta 0.85 instead of 1)
   // damps the 1 m initial error of the figure-8 faster, which is what bounds the
   // compensated (ESN) error in x. Both laws fly the same gains.
   p.Kp_N_per_m = 10.7 * Mat3::Identity();

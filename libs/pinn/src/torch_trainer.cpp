@@ -132,7 +132,7 @@ double thread_cpu_seconds() {
 
 void configure_torch_once() {
   static const bool done = [] {
-    torch::set_num_threads(1);  // deterministic reductions; the 2 CI cores are shared
+    torch::set_num_threads(1);  // deterministic reductions (a thread pool reorders them)
     at::globalContext().setDeterministicAlgorithms(true, false);
     return true;
   }();
