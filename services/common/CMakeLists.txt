@@ -1,8 +1,8 @@
 # Shared by the service executables: options, heartbeat, stop handling, lockstep waits.
-add_library(trustfly_service STATIC src/service_runtime.cpp src/listener_steps.cpp src/security_options.cpp)
+add_library(trustfly_service STATIC src/service_runtime.cpp src/listener_steps.cpp src/node.cpp src/peer_waits.cpp src/security_options.cpp)
 target_include_directories(trustfly_service PUBLIC include)
-target_link_libraries(trustfly_service PUBLIC trustfly::dds trustfly::bridge trustfly::scenario trustfly::core CLI11::CLI11
-                      PRIVATE trustfly::security)
+target_link_libraries(trustfly_service PUBLIC trustfly::dds trustfly::bridge trustfly::sim trustfly::scenario trustfly::core CLI11::CLI11
+                      PRIVATE trustfly::security spdlog::spdlog)
 trustfly_warnings(trustfly_service)
 add_library(trustfly::service ALIAS trustfly_service)
 

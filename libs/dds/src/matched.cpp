@@ -41,6 +41,16 @@ std::optional<dds_guid_t> publishing_participant(dds_entity_t reader, dds_instan
   return p;
 }
 
+std::uint32_t publications_matched_total(dds_entity_t reader) {
+  dds_subscription_matched_status_t matched{};
+  return dds_get_subscription_matched_status(reader, &matched) < 0 ? 0 : matched.total_count;
+}
+
+std::size_t matched_publications(dds_entity_t reader, std::span<dds_instance_handle_t> out) {
+  const dds_return_t n = check(dds_get_matched_publications(reader, out.data(), out.size()), "listing matched writers");
+  return std::min(static_cast<std::size_t>(n), out.size());
+}
+
 bool includes_all(const std::vector<dds_guid_t>& present, const std::vector<dds_guid_t>& required) {
   return std::all_of(required.begin(), required.end(), [&](const dds_guid_t& r) {
     return std::any_of(present.begin(), present.end(), [&](const dds_guid_t& p) { return same(p, r); });

@@ -129,6 +129,12 @@ class Writer : public EndpointBase {
     return s;
   }
 
+  /// Waits until every matched reader acknowledged what was written (reliable
+  /// readers), at most `timeout`; false if some had not.
+  bool wait_for_acks(std::chrono::nanoseconds timeout) const {
+    return dds_wait_for_acks(handle(), timeout.count()) == DDS_RETCODE_OK;
+  }
+
   /// Waits until at least `count` readers are matched.
   bool wait_for_readers(std::uint32_t count, std::chrono::nanoseconds timeout) const {
     return wait_for_status(participant_, handle(), DDS_PUBLICATION_MATCHED_STATUS, timeout,
