@@ -1,11 +1,10 @@
 #include "snapshot_receiver.hpp"
 
-#include <dds/ddsi/ddsi_serdata.h>
-
 #include <algorithm>
 #include <cstddef>
 
 #include "tf/dds/matched.hpp"
+#include "tf/dds/serialized.hpp"
 
 namespace tf::controller {
 namespace {
@@ -85,47 +84,40 @@ SnapshotReceiver::Verdict SnapshotReceiver::classify(dds_instance_handle_t write
 
 void SnapshotReceiver::refresh_writers() {
   // Writers are classified when they match, usually before their first sample.
-  dds_subscription_matched_status_t matched{};
-  if (dds_get_subscription_matched_status(reader_.handle(), &matched) < 0 || matched.total_count == matched_total_)
-    return;
-  matched_total_ = matched.total_count;
+  const std::uint32_t matched_total = dds::publications_matched_total(reader_.handle());
+  if (matched_total == matched_total_) return;
+  matched_total_ = matched_total;
   std::array<dds_instance_handle_t, kWriterSlots> writers{};
-  const dds_return_t n = dds_get_matched_publications(reader_.handle(), writers.data(), writers.size());
-  for (dds_return_t i = 0; i < std::min<dds_return_t>(n, static_cast<dds_return_t>(writers.size())); ++i)
-    classify(writers[static_cast<std::size_t>(i)]);
+  const std::size_t n = dds::matched_publications(reader_.handle(), writers);
+  for (std::size_t i = 0; i < n; ++i) classify(writers[i]);
 }
 
 SnapshotReceiver::Taken SnapshotReceiver::take_one() {
   while (true) {
-    ddsi_serdata* serdata = nullptr;
-    dds_sample_info_t info;
-    const dds_return_t n =
-        dds::check(dds_takecdr(reader_.handle(), &serdata, 1, &info, DDS_ANY_STATE), "taking a weight snapshot");
-    if (n <= 0) return Taken::kNone;
-    // An invalid sample (e.g. the writer went away) carries no data: take the next.
-    if (!info.valid_data) {
-      ddsi_serdata_unref(serdata);
-      continue;
-    }
-    if (classify(info.publication_handle) != Verdict::kGenuine) {
-      ++foreign_taken_;
-      ddsi_serdata_unref(serdata);
-      continue;
-    }
-    // The fixed fields first: sizes are checked before anything is decoded.
-    std::array<std::byte, bridge::kSnapshotCdrPrefixBytes> prefix{};
-    const std::size_t size = ddsi_serdata_size(serdata);
-    const std::size_t prefix_size = std::min(size, prefix.size());
-    ddsi_serdata_to_ser(serdata, 0, prefix_size, prefix.data());
-    last_refusal_ = bridge::check_snapshot_cdr(std::span(prefix.data(), prefix_size), size, feature_count_,
-                                               output_count_);
-    // Exactly the readout's weight count: decoded in place, into our buffer.
-    if (last_refusal_ == esn::SnapshotDecision::kAccept && !ddsi_serdata_to_sample(serdata, &sample_, nullptr, nullptr))
-      last_refusal_ = esn::SnapshotDecision::kMalformed;
-    ddsi_serdata_unref(serdata);
-    if (last_refusal_ != esn::SnapshotDecision::kAccept) return Taken::kRefused;
-    last_writer_ = info.publication_handle;
-    return Taken::kDelivered;
+    Taken taken = Taken::kNone;  // stays so for a sample that is skipped: take the next
+    const bool any = dds::take_serialized(reader_, [&](const dds::SerializedSample& cdr, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;  // e.g. the writer went away: no data
+      if (classify(info.publication_handle) != Verdict::kGenuine) {
+        ++foreign_taken_;
+        return;
+      }
+      // The fixed fields first: sizes are checked before anything is decoded.
+      std::array<std::byte, bridge::kSnapshotCdrPrefixBytes> prefix{};
+      const std::size_t prefix_size = cdr.copy_prefix(prefix);
+      last_refusal_ = bridge::check_snapshot_cdr(std::span(prefix.data(), prefix_size), cdr.size(), feature_count_,
+                                                 output_count_);
+      // Exactly the readout's weight count: decoded in place, into our buffer.
+      if (last_refusal_ == esn::SnapshotDecision::kAccept && !cdr.decode_into(sample_))
+        last_refusal_ = esn::SnapshotDecision::kMalformed;
+      if (last_refusal_ != esn::SnapshotDecision::kAccept) {
+        taken = Taken::kRefused;
+        return;
+      }
+      last_writer_ = info.publication_handle;
+      taken = Taken::kDelivered;
+    });
+    if (!any) return Taken::kNone;
+    if (taken != Taken::kNone) return taken;
   }
 }
 
