@@ -36,22 +36,17 @@ struct TopicStreams::Stream {
       : spec(&s), reader(p, s, viewing_qos()), channel(channel_for(s, id)) {}
   const dds::TopicSpec* spec;
   dds::RawReader reader;
-  dds::Entity condition;
   foxglove_ws::Channel channel;
   bool advertised = false;
 };
 
-TopicStreams::TopicStreams(const dds::Participant& participant, foxglove_ws::Server& server) : server_(server) {
-  waitset_ = dds::Entity(dds::check(dds_create_waitset(participant.handle()), "creating the viewer's waitset"));
-  guard_ = dds::Entity(dds::check(dds_create_guardcondition(participant.handle()), "creating the viewer's guard"));
-  dds::check(dds_waitset_attach(waitset_.handle(), guard_.handle(), 0), "attaching the viewer's guard");
+TopicStreams::TopicStreams(const dds::Participant& participant, foxglove_ws::Server& server)
+    : server_(server), waitset_(participant) {
+  waitset_.attach_guard();
   const auto table = dds::topic_table();
   for (std::size_t i = 0; i < table.size(); ++i) {
     auto s = std::make_unique<Stream>(participant, table[i], static_cast<std::uint32_t>(i + 1));
-    s->condition = dds::Entity(dds::check(dds_create_readcondition(s->reader.handle(), DDS_ANY_STATE),
-                                          "creating a read condition for " + std::string(table[i].name)));
-    dds::check(dds_waitset_attach(waitset_.handle(), s->condition.handle(), 0),
-               "attaching " + std::string(table[i].name) + " to the viewer's waitset");
+    waitset_.attach(s->reader);
     streams_.push_back(std::move(s));
   }
   thread_ = std::thread([this] { run(); });
@@ -59,10 +54,8 @@ TopicStreams::TopicStreams(const dds::Participant& participant, foxglove_ws::Ser
 
 TopicStreams::~TopicStreams() {
   running_ = false;
-  dds_set_guardcondition(guard_.handle(), true);
+  waitset_.wake();
   if (thread_.joinable()) thread_.join();
-  for (auto& s : streams_) dds_waitset_detach(waitset_.handle(), s->condition.handle());
-  dds_waitset_detach(waitset_.handle(), guard_.handle());
 }
 
 void TopicStreams::refresh_advertisements() {
@@ -91,7 +84,7 @@ void TopicStreams::run() {
       refresh_advertisements();
       last_refresh = Clock::now();
     }
-    dds_waitset_wait(waitset_.handle(), nullptr, 0, DDS_MSECS(100));
+    waitset_.wait(std::chrono::milliseconds(100));
     for (auto& s : streams_) {
       // A sample whose writer matched between two refreshes goes out once advertised.
       if (!s->advertised && s->reader.matched_status().current_count > 0) refresh_advertisements();

@@ -16,6 +16,7 @@
 
 #include "tf/dds/participant.hpp"
 #include "tf/dds/raw.hpp"
+#include "tf/dds/waitset.hpp"
 #include "tf/foxglove_ws/server.hpp"
 
 namespace tf::viewer {
@@ -45,8 +46,7 @@ class TopicStreams {
   void refresh_advertisements();
   foxglove_ws::Server& server_;
   std::vector<std::unique_ptr<Stream>> streams_;
-  dds::Entity waitset_;
-  dds::Entity guard_;
+  dds::Waitset waitset_;  // over every stream's reader, and woken to stop
   std::atomic<bool> running_{true};
   std::atomic<std::uint64_t> samples_{0};
   std::atomic<std::size_t> advertised_{0};
