@@ -39,6 +39,8 @@ ControlStep::ControlStep(service::Node& node, sim::ControllerRole& control, cons
                      node.step_writer_qos(service::lockstep_qos())),
       reference_reader_(node.participant(), dds::topic_spec("reference_setpoint"), reference_qos()),
       external_(node.spec().reference_envelope, node.spec().vehicle_id, node.spec().control_period_s),
+      state_checks_(node.spec().vehicle_id, node.spec().control_period_s, node.spec().step_count(),
+                    node.spec().vehicle.rotor),
       state_deadline_(node.stream_qos().deadline.value_or(std::chrono::nanoseconds(0))) {}
 
 void ControlStep::take_reference() {
@@ -60,12 +62,11 @@ void ControlStep::take_reference() {
 }
 
 bool ControlStep::accept(const trustfly_VehicleState& m) {
-  if (bridge::all_finite(m)) return true;
-  // Never into the law, and not answered: the plant's states are finite (it checks its
-  // inputs), so this one was forged, and the genuine state of the step is answered.
+  const auto reason = state_checks_.accept(m);
+  if (reason == sim::InputReject::kNone) return true;
   ++states_rejected_;
   if (log_due(states_rejected_))
-    spdlog::warn("step {}: measured state with a non-finite field refused ({} so far)", m.step, states_rejected_);
+    spdlog::warn("step {}: measured state refused ({}; {} so far)", m.step, sim::to_string(reason), states_rejected_);
   return false;
 }
 

@@ -2,8 +2,8 @@
 // One answer of the controller: the reference (the scenario's trajectory, an external
 // setpoint through the reference envelope, or a failsafe), the law's command for a
 // measured state, and the status that goes with it. Nothing from the wire is trusted:
-// a setpoint is checked and counted (sim::ExternalReference), a state with a non-finite
-// field is refused and not answered, and the law's command is bounded
+// a setpoint is checked and counted (sim::ExternalReference), a forged state is refused
+// and not answered (sim::ReceivedInputs), and the law's command is bounded
 // (sim::ControllerRole).
 #include <chrono>
 #include <cstdint>
@@ -14,6 +14,7 @@
 #include "tf/service/node.hpp"
 #include "tf/sim/external_reference.hpp"
 #include "tf/sim/latency_histogram.hpp"
+#include "tf/sim/received_inputs.hpp"
 #include "tf/sim/roles.hpp"
 
 namespace tf::controller {
@@ -26,8 +27,11 @@ class ControlStep {
   /// Takes the external setpoints that have arrived: each is checked and counted, and
   /// logged when its count reaches a power of two.
   void take_reference();
-  /// False for a measured state with a non-finite field: it is refused (counted, and
-  /// logged when the count reaches a power of two) and not answered.
+  /// Checked as a state is taken, before a synchronous controller waits for the
+  /// learner's answer to its step: the plant's states are finite, plausible and in order
+  /// (sim::ReceivedInputs), so a refused one was forged; it is counted (and logged when
+  /// the count reaches a power of two), never answered and never reaches the law, and
+  /// the genuine state of the step is answered as usual.
   bool accept(const trustfly_VehicleState& m);
   /// Answers an accepted measured state, taken at `received`, with its command and status.
   void answer(const trustfly_VehicleState& m, Clock::time_point received);
@@ -64,6 +68,7 @@ class ControlStep {
   // The controller's own loop latency, state taken -> its command written, in a fixed
   // histogram (no allocation per step); its running p50/p99/max go into every status.
   sim::LatencyHistogram loop_latency_;
+  sim::ReceivedInputs state_checks_;
   std::optional<trustfly_VehicleState> last_state_;
   std::uint32_t states_rejected_ = 0;
   std::uint32_t deadline_misses_ = 0;

@@ -45,7 +45,8 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   std::string name = controller_name;
   bool external_learner = false, sync = false;
   // Answering in a listener pays with a learner process on the controller's core; a
-  // controller alone on its core is faster on its main thread (docs/results.md).
+  // controller alone on its core is faster on its main thread (docs/topics.md, "Lockstep
+  // throughput").
   service::Node node(common, "controller", false, [&](const sim::ScenarioSpec& spec, std::uint64_t seed) {
     if (name.empty()) name = spec.controllers.default_controller;
     external_learner = (name == "esn" || name == "adaptive+esn") && lopt.mode != "embedded";
@@ -101,8 +102,13 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     step.take_reference();
     while (next_step <= last_step) {
       if (!held) {
-        if (state_reader.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) { held = m; }, 1) == 0)
-          break;
+        const auto taken = state_reader.take_each(
+            [&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
+              if (step.accept(m)) held = m;
+            },
+            1);
+        if (taken == 0) break;
+        if (!held) continue;  // refused
         held_at = last_sample = Clock::now();
         if (realtime) step.state_on_time();
       }
@@ -114,14 +120,12 @@ int run(const service::CommonOptions& common, const std::string& controller_name
           learner->on_wait_timeout();
         }
       }
-      if (step.accept(*held)) {
-        if (learner) learning->set_learner_alive(learner->alive(held->step));
-        step.answer(*held, held_at);
-        if (learning) report_fallback();
-        node.progress(held->step, held->sim_time_s);
-        if (next_step == 0) node.running();
-        next_step = held->step + 1;
-      }
+      if (learner) learning->set_learner_alive(learner->alive(held->step));
+      step.answer(*held, held_at);
+      if (learning) report_fallback();
+      node.progress(held->step, held->sim_time_s);
+      if (next_step == 0) node.running();
+      next_step = held->step + 1;
       held.reset();
       if (node.writes_pending()) break;  // the rest after the main thread has sent it
     }

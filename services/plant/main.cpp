@@ -116,9 +116,7 @@ int run(const service::CommonOptions& common, const Options& options) {
   spdlog::info("scenario finished: {} steps in {:.3f} s wall ({:.0f} steps/s, {:.1f}x real time)", spec.step_count(),
                wall_s, static_cast<double>(spec.step_count()) / wall_s, spec.duration_s / wall_s);
   trace.finish();
-  node.heartbeat().set_state(trustfly_SERVICE_STATE_FINISHED, finished);
-  io.truth.wait_for_acks(std::chrono::seconds(2));  // let the peers see the final state
-  io.measured.wait_for_acks(std::chrono::seconds(2));
+  node.finish(finished, io.truth, io.measured);  // the peers see the final state first
   return 0;
 }
 

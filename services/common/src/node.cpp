@@ -9,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "tf/dds/vehicle_scope.hpp"
 #include "tf/service/listener_steps.hpp"
 
 namespace tf::service {
@@ -36,7 +37,9 @@ Node::Node(const CommonOptions& common, std::string name, bool answer_in_listene
       seed_(run_seed(common, spec_)),
       in_listener_(answer_in_listener && common.mode != "realtime"),
       participant_(std::make_unique<dds::Participant>(options ? options(spec_, seed_) : participant_options(common))),
-      heartbeat_(std::make_unique<Heartbeat>(*participant_, std::move(name), spec_.vehicle_id)) {}
+      heartbeat_(std::make_unique<Heartbeat>(*participant_, std::move(name), spec_.vehicle_id)) {
+  participant_->serve_vehicle(spec_.vehicle_id);  // other vehicles' samples never reach this service
+}
 
 Node::~Node() = default;
 
@@ -47,6 +50,11 @@ dds::QosOverrides Node::step_writer_qos(dds::QosOverrides qos) const {
 
 std::chrono::nanoseconds Node::peer_timeout() const { return seconds_ns(spec_.peer_timeout_s); }
 std::chrono::nanoseconds Node::silence_timeout() const { return seconds_ns(spec_.peer_timeout_s + 5.0); }
+
+void Node::finished(const std::string& detail, const std::string& tail) {
+  heartbeat_->set_state(trustfly_SERVICE_STATE_FINISHED,
+                        detail + dds::foreign_vehicle_note(participant_->foreign_vehicle_samples_dropped()) + tail);
+}
 
 void Node::running(const std::string& detail) {
   heartbeat_->set_state(trustfly_SERVICE_STATE_RUNNING, detail.empty() ? common_.mode : detail);

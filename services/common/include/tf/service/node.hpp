@@ -35,8 +35,8 @@ class Node {
   /// The participant's options, when a service needs other than participant_options().
   using ParticipantFor = std::function<dds::ParticipantOptions(const sim::ScenarioSpec&, std::uint64_t seed)>;
 
-  /// Loads the scenario (command-line overrides applied), joins the domain and starts
-  /// the heartbeat of `name`. `answer_in_listener`: lockstep steps run in listeners
+  /// Loads the scenario (command-line overrides applied), joins the domain serving the
+  /// scenario's vehicle only and starts the heartbeat of `name`. `answer_in_listener`: lockstep steps run in listeners
   /// (real time always runs on the main thread).
   Node(const CommonOptions& common, std::string name, bool answer_in_listener, const ParticipantFor& options = {});
   ~Node();
@@ -128,12 +128,20 @@ class Node {
   void wait_for_input(Clock::time_point until);
 
   /// The end of the run: waits (at most 2 s each) until every reader acknowledged what
-  /// `writers` wrote, then the FINISHED heartbeat with `detail`.
+  /// `writers` wrote, then the FINISHED heartbeat with `detail` and, if any, how many
+  /// samples of other vehicles were dropped.
   template <class... Writers>
   void finish(const std::string& detail, Writers&... writers) {
-    (writers.wait_for_acks(std::chrono::seconds(2)), ...);
-    heartbeat_->set_state(trustfly_SERVICE_STATE_FINISHED, detail);
+    drain(writers...);
+    finished(detail);
   }
+  /// The two halves of finish(): the FINISHED detail is `detail`, the note about other
+  /// vehicles' samples, then `tail`.
+  template <class... Writers>
+  void drain(Writers&... writers) {
+    (writers.wait_for_acks(std::chrono::seconds(2)), ...);
+  }
+  void finished(const std::string& detail, const std::string& tail = "");
 
  private:
   struct Input {
