@@ -1,0 +1,54 @@
+#pragma once
+// The learner's topics: it reads the measured states and the commands, writes the
+// readout snapshots and the residual reports.
+#include <spdlog/spdlog.h>
+
+#include "tf/service/node.hpp"
+
+namespace tf::learner {
+
+struct LearnerEndpoints {
+  explicit LearnerEndpoints(const service::Node& node)
+      : states(node.participant(), dds::topic_spec("state_measured"), node.stream_qos()),
+        commands(node.participant(), dds::topic_spec("actuator_command"), node.stream_qos()),
+        weights(node.participant(), dds::topic_spec("esn_weights"), node.step_writer_qos(weights_qos(node))),
+        residuals(node.participant(), dds::topic_spec("residual_estimate"), node.step_writer_qos(residual_qos(node))) {}
+
+  // Lockstep: keep every sample, no deadlines. Real time: the table (newest snapshot, 1 s
+  // deadline; a residual stream without deadline), never blocking on a slow reader.
+  static dds::QosOverrides weights_qos(const service::Node& node) {
+    dds::QosOverrides q;
+    if (node.realtime()) {
+      q.max_blocking = std::chrono::milliseconds(1);
+    } else {
+      q.deadline = std::chrono::nanoseconds(0);
+    }
+    return q;
+  }
+  static dds::QosOverrides residual_qos(const service::Node& node) {
+    dds::QosOverrides q = service::lockstep_qos();
+    if (node.realtime()) {
+      q.max_blocking = std::chrono::milliseconds(1);
+      q.deadline.reset();
+      q.history_depth.reset();
+    }
+    return q;
+  }
+
+  // READY once we hear the plant. Nothing is lost if its writer learns of our reader a
+  // moment later: the lockstep streams serve their first steps to late joiners
+  // (service::lockstep_qos), and a real-time learner starts with whatever comes.
+  void wait_for_peers(std::chrono::nanoseconds timeout) {
+    if (!states.wait_for_writers(1, timeout))
+      throw std::runtime_error("no writer of 'trustfly/state/measured' (the plant) appeared within the peer timeout");
+    // An asynchronous lockstep controller reads the snapshots only, not the reports.
+    if (!weights.wait_for_readers(1, timeout)) spdlog::warn("nobody reads the snapshots yet; training anyway");
+  }
+
+  dds::Reader<trustfly_VehicleState> states;
+  dds::Reader<trustfly_ActuatorCommand> commands;
+  dds::Writer<trustfly_EsnWeightSnapshot> weights;
+  dds::Writer<trustfly_ResidualEstimate> residuals;
+};
+
+}  // namespace tf::learner
