@@ -51,7 +51,6 @@ struct Recorder::Topic {
       : spec(&s), reader(p, s, qos) {}
   const dds::TopicSpec* spec;
   dds::RawReader reader;
-  dds::Entity condition;
   std::uint16_t channel_id = 0;
   bool per_step = false;
   bool heartbeat = false;
@@ -71,11 +70,11 @@ Recorder::Recorder(const dds::Participant& participant, RecorderOptions options)
         w.chunk_size_bytes = options_.chunk_size_bytes;
         w.library = "trustfly-logger";
         return w;
-      }()) {
+      }()),
+      waitset_(participant) {
   // Schemas and channels exactly as every trustfly log writer registers them.
   service::TopicChannels channels(writer_);
   for (const auto& [name, metadata] : options_.metadata) writer_.write_metadata(name, metadata);
-  waitset_ = dds::Entity(dds::check(dds_create_waitset(participant.handle()), "creating the logger's waitset"));
   for (const dds::TopicSpec* spec : options_.topics) {
     dds::QosOverrides qos = recording_qos();
     if (options_.lockstep && is_per_step_topic(*spec)) qos.late_joiner_depth = service::kLockstepLateJoinerDepth;
@@ -83,19 +82,12 @@ Recorder::Recorder(const dds::Participant& participant, RecorderOptions options)
     topic->channel_id = channels.channel(*spec);
     topic->per_step = is_per_step_topic(*spec);
     topic->heartbeat = spec->id == "heartbeat";
-    topic->condition = dds::Entity(dds::check(dds_create_readcondition(topic->reader.handle(), DDS_ANY_STATE),
-                                              "creating a read condition for " + std::string(spec->name)));
-    dds::check(dds_waitset_attach(waitset_.handle(), topic->condition.handle(), 0),
-               "attaching " + std::string(spec->name) + " to the logger's waitset");
+    waitset_.attach(topic->reader);
     topics_.push_back(std::move(topic));
   }
 }
 
-Recorder::~Recorder() {
-  for (auto& t : topics_) {
-    if (t->condition) dds_waitset_detach(waitset_.handle(), t->condition.handle());
-  }
-}
+Recorder::~Recorder() = default;
 
 void Recorder::track_step(Topic& t, dds_instance_handle_t writer, std::uint64_t step) {
   auto it = t.writers.find(writer);
@@ -149,7 +141,7 @@ std::size_t Recorder::drain(Topic& t) {
 
 std::size_t Recorder::poll(std::chrono::nanoseconds timeout) {
   if (finished_) throw std::logic_error("Recorder::poll after finish()");
-  dds::check(dds_waitset_wait(waitset_.handle(), nullptr, 0, timeout.count()), "waiting for samples");
+  waitset_.wait(timeout);
   std::size_t taken = 0;
   for (auto& t : topics_) taken += drain(*t);
   total_samples_ += taken;

@@ -19,6 +19,7 @@
 
 #include "cdr_peek.hpp"
 #include "tf/dds/raw.hpp"
+#include "tf/dds/waitset.hpp"
 #include "tf/mcap/writer.hpp"
 
 namespace tf::logger {
@@ -86,7 +87,7 @@ class Recorder {
   const dds::Participant& participant_;
   mcap::Writer writer_;
   std::vector<std::unique_ptr<Topic>> topics_;
-  dds::Entity waitset_;
+  dds::Waitset waitset_;  // over every topic's reader
   std::uint64_t total_samples_ = 0;
   std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
   bool finished_ = false;
