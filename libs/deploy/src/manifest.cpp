@@ -37,6 +37,13 @@ std::optional<std::size_t> Manifest::plant_index() const {
   return std::nullopt;
 }
 
+std::vector<std::size_t> Manifest::plant_indexes() const {
+  std::vector<std::size_t> plants;
+  for (std::size_t i = 0; i < services.size(); ++i)
+    if (services[i].executable == kPlantExecutable) plants.push_back(i);
+  return plants;
+}
+
 namespace {
 // Shortest text that reads back as the same double (the services parse it with CLI11),
 // so a duration override means exactly the same step count in every process.
@@ -69,13 +76,13 @@ bool records_every_topic(const Manifest& m) {
 }  // namespace
 
 std::vector<std::string> service_arguments(const Manifest& m, const ServiceSpec& s) {
-  std::vector<std::string> a{"--scenario", m.scenario_path, "--domain", std::to_string(m.domain_id),
-                             "--mode", to_string(m.mode)};
-  if (m.seed) a.insert(a.end(), {"--seed", std::to_string(*m.seed)});
+  std::vector<std::string> a{"--scenario", s.scenario_path.empty() ? m.scenario_path : s.scenario_path,
+                             "--domain", std::to_string(m.domain_id), "--mode", to_string(m.mode)};
+  if (const auto seed = s.seed ? s.seed : m.seed) a.insert(a.end(), {"--seed", std::to_string(*seed)});
   if (m.duration_s) a.insert(a.end(), {"--duration", exact_number(*m.duration_s)});
   if (m.peer_timeout_s) a.insert(a.end(), {"--peer-timeout", exact_number(*m.peer_timeout_s)});
   if (!m.cyclonedds_config.empty()) a.insert(a.end(), {"--dds-config", "file://" + m.cyclonedds_config});
-  if (!m.security_dir.empty()) a.insert(a.end(), {"--security", m.security_dir, "--identity", s.name});
+  if (!m.security_dir.empty()) a.insert(a.end(), {"--security", m.security_dir, "--identity", s.identity.empty() ? s.name : s.identity});
   for (const auto& c : s.config_files) a.insert(a.end(), {"--" + c.option, c.path});
   a.insert(a.end(), s.args.begin(), s.args.end());
   if (s.executable == kPlantExecutable && records_every_topic(m) && !has_arg(s.args, "--wait-for-recorders"))

@@ -1,12 +1,14 @@
 #include "tf/deploy/manifest_loader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "tf/deploy/executables.hpp"
+#include "tf/deploy/fleet_expansion.hpp"
 #include "tf/deploy/start_order.hpp"
 
 namespace tf::deploy {
@@ -172,6 +174,67 @@ ServiceSpec parse_service(const Node& node, std::string name, const std::string&
   return s;
 }
 
+std::array<double, 3> three_numbers(const Node& parent, const std::string& key, double limit) {
+  const auto v = parent.numbers(key, 3);
+  for (double x : v)
+    if (!(std::abs(x) <= limit)) parent.child(key).fail("expected 3 numbers within +-" + std::to_string(int(limit)));
+  return {v[0], v[1], v[2]};
+}
+
+FleetVehicle parse_vehicle(const Node& e, const LoadOptions& options) {
+  e.expect_keys({"id", "seed", "offset_ned_m", "controller", "cpu"});
+  FleetVehicle v;
+  v.where = e.where();
+  v.vehicle_id = static_cast<std::uint32_t>(whole_number(e.child("id"), 0, 4294967295.0));
+  if (e.has("seed")) v.seed = static_cast<std::uint64_t>(whole_number(e.child("seed"), 0, 9007199254740992.0));
+  if (e.has("offset_ned_m")) v.offset_ned_m = three_numbers(e, "offset_ned_m", 1e5);
+  if (e.has("controller")) {
+    v.controller = e.get<std::string>("controller");
+    if (v.controller->empty()) e.child("controller").fail("expected a controller name");
+  }
+  if (const auto cpu = e.optional_child("cpu")) {
+    if (!cpu->is_map()) cpu->fail("expected a mapping of service name -> CPU id(s), e.g. {plant: [0], controller: [1]}");
+    for (const auto& entry : cpu->yaml()) {
+      const std::string service = entry.first.as<std::string>();
+      v.cpus[service] = parse_cpus(cpu->child(service), options.cpu_count);
+    }
+  }
+  return v;
+}
+
+// `vehicles:` a count (ids 1..N, vehicle i moved (i - 1) x vehicle_spacing_ned_m) or a
+// list of entries with their own overrides.
+Fleet parse_fleet(const Node& root, const LoadOptions& options) {
+  Fleet f;
+  const Node vehicles = root.child("vehicles");
+  if (vehicles.is_sequence()) {
+    if (root.has("vehicle_spacing_ned_m"))
+      root.child("vehicle_spacing_ned_m").fail("only with 'vehicles: N' (a list gives each vehicle's offset_ned_m)");
+    for (const auto& e : vehicles.elements()) {
+      FleetVehicle v = parse_vehicle(e, options);
+      for (const auto& other : f.vehicles)
+        if (other.vehicle_id == v.vehicle_id)
+          e.child("id").fail("vehicle id " + std::to_string(v.vehicle_id) + " is already used at " + other.where);
+      f.vehicles.push_back(std::move(v));
+    }
+    if (f.vehicles.empty()) vehicles.fail("expected at least one vehicle");
+  } else {
+    const auto count = static_cast<std::uint32_t>(whole_number(vehicles, 1, 64));
+    const std::array<double, 3> spacing = root.has("vehicle_spacing_ned_m")
+                                              ? three_numbers(root, "vehicle_spacing_ned_m", 1e4)
+                                              : kDefaultVehicleSpacing_ned_m;
+    for (std::uint32_t i = 0; i < count; ++i) {
+      FleetVehicle v;
+      v.vehicle_id = i + 1;
+      v.where = vehicles.where();
+      for (int a = 0; a < 3; ++a) v.offset_ned_m[a] = spacing[a] * i;
+      f.vehicles.push_back(v);
+    }
+  }
+  f.near_miss_radius_m = root.number_or("near_miss_radius_m", f.near_miss_radius_m, 0.0, 1e4);
+  return f;
+}
+
 Manifest parse(const Node& root, const std::string& base_dir, const LoadOptions& options) {
   root.expect_keys(manifest_keys());
   Manifest m;
@@ -231,6 +294,24 @@ Manifest parse(const Node& root, const std::string& base_dir, const LoadOptions&
     }
   }
   start_order(m);  // unknown `after` names and cycles are errors now, not at start time
+  if (root.has("vehicles")) {
+    m.fleet = parse_fleet(root, options);
+    for (const auto& v : m.fleet->vehicles) {
+      for (const auto& [service, cpus] : v.cpus) {
+        const ServiceSpec* s = m.find(service);
+        if (s == nullptr)
+          throw config::ConfigError(v.where + ": cpu: no service '" + service + "' in this manifest");
+        if (is_fleet_wide(*s))
+          throw config::ConfigError(v.where + ": cpu: '" + service +
+                                    "' serves every vehicle (started once); place it in its own entry");
+      }
+    }
+    if (!m.security_dir.empty())
+      root.child("vehicles").fail("a fleet with DDS Security is not supported yet (identities are per service name)");
+  } else {
+    for (const char* key : {"vehicle_spacing_ned_m", "near_miss_radius_m"})
+      if (root.has(key)) root.child(key).fail("only with 'vehicles:' (a fleet manifest)");
+  }
   return m;
 }
 
@@ -239,7 +320,8 @@ Manifest parse(const Node& root, const std::string& base_dir, const LoadOptions&
 const std::vector<std::string>& manifest_keys() {
   static const std::vector<std::string> keys{"description",   "domain",         "cyclonedds_config", "security",   "mode",
                                              "scenario",      "seed",           "duration_s",        "peer_timeout_s",
-                                             "services",      "foreign_roles",  "foreign_timeout_s", "stop_timeout_s"};
+                                             "services",      "foreign_roles",  "foreign_timeout_s", "stop_timeout_s",
+                                             "vehicles",      "vehicle_spacing_ned_m", "near_miss_radius_m"};
   return keys;
 }
 

@@ -51,7 +51,7 @@ struct ParticipantOptions {
   /// The vehicle this participant serves (tf/dds/vehicle_scope.hpp): its readers of
   /// per-vehicle topics take only that vehicle's samples. Empty: every vehicle (a logger,
   /// the launcher, tools).
-  std::optional<std::uint32_t> vehicle_scope;
+  std::optional<std::uint32_t> vehicle_scope = std::nullopt;
 };
 
 class CompatibilityWatch;

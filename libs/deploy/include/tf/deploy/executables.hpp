@@ -18,6 +18,7 @@ bool is_known_executable(std::string_view name);
 /// The executable that owns simulation time (its end is the end of the run).
 inline constexpr std::string_view kPlantExecutable = "trustfly-plant";
 inline constexpr std::string_view kLoggerExecutable = "trustfly-logger";
+inline constexpr std::string_view kControllerExecutable = "trustfly-controller";
 inline constexpr std::string_view kViewerExecutable = "trustfly-viewer";
 
 /// The paths tried for `executable`, in order, given the launcher's own path:

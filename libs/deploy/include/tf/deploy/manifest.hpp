@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "tf/deploy/fleet.hpp"
+
 namespace tf::deploy {
 
 enum class RunMode { kLockstep, kRealtime };
@@ -70,6 +72,13 @@ struct ServiceSpec {
   std::vector<std::string> after;  ///< names that must be ready before this one starts
   std::string where;        ///< "file:line:col" of the entry, for messages
   std::string after_where;  ///< "file:line:col" of its `after:` (or of the entry)
+
+  // Set by expand_fleet (fleet_expansion.hpp) on a vehicle's copy of a service; empty in
+  // a single-vehicle manifest, where the manifest's top level applies.
+  std::optional<std::uint32_t> vehicle_id;
+  std::string scenario_path;           ///< this vehicle's scenario file (absolute)
+  std::optional<std::uint64_t> seed;   ///< this vehicle's seed
+  std::string identity;                ///< DDS Security identity (empty: `name`)
 };
 
 struct Manifest {
@@ -93,11 +102,17 @@ struct Manifest {
   double foreign_timeout_s = 30.0;
   /// After SIGTERM to a service's process group, SIGKILL follows after this long.
   double stop_timeout_s = 5.0;
+  /// `vehicles:` (tf/deploy/fleet.hpp): the services are one vehicle's set, started once
+  /// per vehicle by expand_fleet. Empty: one vehicle, the scenario's vehicle_id.
+  std::optional<Fleet> fleet;
 
   /// The service with this name, or nullptr.
   const ServiceSpec* find(const std::string& name) const;
-  /// Index of the plant service (the one that owns simulation time), if any.
+  /// Index of the plant service (the one that owns simulation time), if any; in an
+  /// expanded fleet, the first vehicle's.
   std::optional<std::size_t> plant_index() const;
+  /// Indexes of every plant service (one per vehicle in an expanded fleet).
+  std::vector<std::size_t> plant_indexes() const;
 };
 
 /// The arguments the launcher passes to a service after its executable path: the common

@@ -17,8 +17,9 @@ struct VehicleScenario {
   std::optional<std::array<double, 3>> offset_ned_m;
 };
 
-/// The YAML text of `base_scenario_path` with the vehicle's keys set. The `vehicle:`
-/// reference is made absolute (the text is written elsewhere than the base file).
+/// The YAML text of `base_scenario_path` with the vehicle's keys set. The paths in it that
+/// are relative to the base file (`vehicle:`, the fnn and esn_offline `model:`) are made
+/// absolute: the text is written elsewhere.
 /// Throws config::ConfigError if the base file cannot be read.
 std::string vehicle_scenario_yaml(const std::string& base_scenario_path, const VehicleScenario& vehicle);
 
