@@ -55,10 +55,12 @@ std::optional<HeartbeatPeek> peek_heartbeat(std::span<const std::byte> cdr) {
   auto c = CdrCursor::open(cdr);
   if (!c) return std::nullopt;
   // vehicle_id, step, sim_time_s, source_wall_time_ns
-  if (!c->unsigned_int(4) || !c->unsigned_int(8) || !c->unsigned_int(8)) return std::nullopt;
+  const auto vehicle = c->unsigned_int(4);
+  if (!vehicle || !c->unsigned_int(8) || !c->unsigned_int(8)) return std::nullopt;
   const auto wall = c->unsigned_int(8);
   if (!wall) return std::nullopt;
   HeartbeatPeek h;
+  h.vehicle_id = static_cast<std::uint32_t>(*vehicle);
   h.source_wall_time_ns = static_cast<std::int64_t>(*wall);
   auto name = c->string();
   const auto pid = c->unsigned_int(4);

@@ -20,6 +20,7 @@ struct SampleStamp {
 std::optional<SampleStamp> peek_stamp(std::span<const std::byte> cdr);
 
 struct HeartbeatPeek {
+  std::uint32_t vehicle_id = 0;          ///< the vehicle the service serves
   std::int64_t source_wall_time_ns = 0;  ///< the stamp's wall time: when the beat was sent
   std::string service_name;
   std::int32_t pid = 0;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -41,6 +42,7 @@ struct LoggerOptions {
   std::uint64_t chunk_size_bytes = 1u << 20;
   double flush_interval_s = 1.0;
   std::string stop_on = "plant";
+  std::uint32_t stop_count = 1;  ///< a fleet: that many vehicles' --stop-on services must finish
   double linger_s = 0.5;
   double max_duration_s = 0.0;
   std::string stats_path;
@@ -118,13 +120,15 @@ int run(LoggerOptions o) {
   // from an earlier run, served by the transient-local history, does not count; a run
   // so short that it finished before the logger discovered it still does).
   std::map<std::int32_t, bool> seen_working;  // pid -> seen a state other than FINISHED
+  std::set<std::uint32_t> vehicles_finished;  // a fleet's vehicles whose --stop-on service finished
   std::optional<Clock::time_point> finished_at;
   const std::int64_t started_wall_ns = core::wall_time_ns();
   ro.on_heartbeat = [&](const logger::HeartbeatPeek& beat) {
     if (o.stop_on.empty() || beat.service_name != o.stop_on) return;
     if (beat.state != trustfly_SERVICE_STATE_FINISHED) {
       seen_working[beat.pid] = true;
-    } else if ((seen_working[beat.pid] || beat.source_wall_time_ns >= started_wall_ns) && !finished_at) {
+    } else if ((seen_working[beat.pid] || beat.source_wall_time_ns >= started_wall_ns) && !finished_at &&
+               vehicles_finished.insert(beat.vehicle_id).second && vehicles_finished.size() >= o.stop_count) {
       finished_at = Clock::now();
       spdlog::info("{} (pid {}) finished; recording {} s more", beat.service_name, beat.pid, o.linger_s);
     }
@@ -217,6 +221,10 @@ int main(int argc, char** argv) {
   app.add_option("--flush-interval", o.flush_interval_s, "write the open chunk at least this often, s")
       ->capture_default_str();
   app.add_option("--stop-on", o.stop_on, "stop when this service's heartbeat turns FINISHED (\"\": never)")
+      ->capture_default_str();
+  app.add_option("--stop-count", o.stop_count,
+                 "a fleet: stop once the --stop-on service of this many vehicles has finished")
+      ->check(CLI::Range(1u, 4096u))
       ->capture_default_str();
   app.add_option("--linger", o.linger_s, "after that, keep recording this long for the last samples, s")
       ->capture_default_str();

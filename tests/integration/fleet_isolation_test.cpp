@@ -48,7 +48,7 @@ TEST(FleetIsolation, TwoLockstepSetsOnOneDomainEachEqualTheirOwnEmbeddedRun) {
   const double duration_s = 6.0;
   const std::string duration = std::to_string(duration_s);
 
-  tf::dds::Participant participant({domain});
+  tf::dds::Participant participant({domain, {}});
   tf::dds::Reader<trustfly_ServiceHeartbeat> beats(participant, tf::dds::topic_spec("heartbeat"),
                                                    tf::testing::keep_all_no_deadline());
 
