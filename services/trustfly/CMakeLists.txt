@@ -1,4 +1,4 @@
-add_executable(trustfly main.cpp cmd_topics.cpp cmd_sim.cpp cmd_up.cpp cmd_status.cpp supervisor.cpp run_monitor.cpp)
+add_executable(trustfly main.cpp cmd_topics.cpp cmd_sim.cpp sim_fleet.cpp cmd_up.cpp cmd_status.cpp supervisor.cpp run_monitor.cpp)
 target_link_libraries(trustfly PRIVATE trustfly::core trustfly::dds trustfly::idl_text trustfly::scenario trustfly::deploy trustfly::bridge CLI11::CLI11)
 trustfly_warnings(trustfly)
 target_sources(trustfly PRIVATE cmd_replay.cpp replay_plan.cpp replay_player.cpp)  # trustfly replay

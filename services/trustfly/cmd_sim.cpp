@@ -16,6 +16,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
+#include "sim_fleet.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/service/run_log.hpp"
 #include "tf/sim/embedded_run.hpp"
@@ -43,6 +44,7 @@ struct SimOptions {
   std::string model_path;  ///< --model: the `fnn` controller's model file
   std::string state_source;  ///< --state-source: truth | measured | estimated
   std::string readout_model_path;  ///< --readout-model: the `esn-offline` controller's frozen readout
+  std::string fleet_manifest;  ///< --fleet: fly this manifest's vehicles instead (sim_fleet.hpp)
 };
 
 /// Where the MCAP log of one run goes (empty: none).
@@ -83,6 +85,12 @@ std::vector<sim::RunResult> run_seeds(const sim::ScenarioSpec& spec, const std::
 }
 
 int run(const SimOptions& o) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (!o.fleet_manifest.empty() && !o.scenario.empty())
+    throw std::invalid_argument("trustfly sim --fleet flies the manifest's scenario; give no scenario file");
+  if (!o.fleet_manifest.empty())
+    return run_fleet_sim({o.fleet_manifest, o.duration_s, o.out_dir, o.json, o.jobs > 0 ? o.jobs : cores});
+  if (o.scenario.empty()) throw std::invalid_argument("trustfly sim: give a scenario file (or --fleet MANIFEST)");
   sim::ScenarioSpec spec = scenario::load_scenario(o.scenario);
   if (o.duration_s) spec.duration_s = *o.duration_s;
   if (!o.model_path.empty()) spec.controllers.residual_model_path = o.model_path;
@@ -157,7 +165,11 @@ int run(const SimOptions& o) {
 void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
   auto options = std::make_shared<SimOptions>();
   auto* cmd = app.add_subcommand("sim", "fly a scenario in one process (no DDS) and print tracking metrics");
-  cmd->add_option("scenario", options->scenario, "scenario file (configs/scenarios/*.yaml)")->required();
+  cmd->add_option("scenario", options->scenario, "scenario file (configs/scenarios/*.yaml); not with --fleet");
+  cmd->add_option("--fleet", options->fleet_manifest,
+                  "fly the fleet of this deploy manifest (its `vehicles:`, scenario and controller), each vehicle "
+                  "as its `trustfly up` services fly it, and print per-vehicle and fleet metrics")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--controller", options->controllers,
                   "controller(s) to fly, comma separated: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn, esn-offline "
                   "(default: the scenario's)")

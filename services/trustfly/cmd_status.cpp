@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <thread>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -41,14 +42,15 @@ int run(const StatusOptions& o) {
   participant_options.security = service::security_files(o.security, o.domain);
   dds::Participant participant(participant_options);
   dds::Reader<trustfly_ServiceHeartbeat> reader(participant, dds::topic_spec("heartbeat"));
-  // Keyed by (name, pid): a restarted service shows once, with its new pid.
-  std::map<std::pair<std::string, std::int32_t>, Row> rows;
+  // Keyed by (vehicle, name, pid): listed vehicle by vehicle; a restarted service shows
+  // once, with its new pid.
+  std::map<std::tuple<std::uint32_t, std::string, std::int32_t>, Row> rows;
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.wait_s);
   while (std::chrono::steady_clock::now() < until) {
     reader.wait(std::chrono::milliseconds(50));
     reader.take_each([&](const trustfly_ServiceHeartbeat& b, const dds_sample_info_t& info) {
       if (info.instance_state != DDS_IST_ALIVE) return;
-      Row& r = rows[{b.service_name, b.pid}];
+      Row& r = rows[{b.vehicle_id, b.service_name, b.pid}];
       r = Row{b.service_name, b.pid, b.vehicle_id, b.state, b.step, b.sim_time_s, b.uptime_s, 0.0, b.detail};
       r.age_s = static_cast<double>(core::wall_time_ns() - b.source_wall_time_ns) * 1e-9;
     });

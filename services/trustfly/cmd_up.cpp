@@ -24,6 +24,7 @@
 #include "tf/core/json_text.hpp"
 #include "tf/dds/participant.hpp"
 #include "tf/deploy/executables.hpp"
+#include "tf/deploy/fleet_run.hpp"
 #include "tf/deploy/manifest_loader.hpp"
 #include "tf/deploy/start_order.hpp"
 #include "tf/scenario/scenario_loader.hpp"
@@ -149,12 +150,15 @@ class Launcher {
     if (!options_.security_dir.empty())
       manifest_.security_dir = fs::absolute(options_.security_dir).lexically_normal().string();
     check_security_files();
+    std::optional<deploy::ExpandedFleet> fleet;
+    if (manifest_.fleet) fleet = expand_fleet();
     // The launcher loads the scenario too: a bad scenario fails here, before any process
-    // starts, and its trajectory is the reference of the metrics.
-    spec_ = scenario::load_scenario(manifest_.scenario_path);
+    // starts, and its trajectory is the reference of the metrics (a fleet's: vehicle 1's).
+    spec_ = scenario::load_scenario(fleet ? fleet->scenarios.front().path : manifest_.scenario_path);
     if (manifest_.duration_s) spec_.duration_s = *manifest_.duration_s;
     if (manifest_.peer_timeout_s) spec_.peer_timeout_s = *manifest_.peer_timeout_s;
     seed_ = manifest_.seed.value_or(spec_.seed);
+    if (fleet) seed_ = manifest_.fleet->vehicles.front().seed.value_or(seed_);
     order_ = deploy::start_order(manifest_);
     std::error_code ec;
     fs::path self = fs::read_symlink("/proc/self/exe", ec);
@@ -173,16 +177,30 @@ class Launcher {
       services_.push_back(t);
     }
     plant_ = manifest_.plant_index();
+    plants_ = manifest_.plant_indexes();
     // Recording services (the logger) write into the run directory, handed to every
     // service as TRUSTFLY_RUN_DIR; made only when the set records and not for --dry-run.
     const bool records = std::any_of(manifest_.services.begin(), manifest_.services.end(),
                                      [](const deploy::ServiceSpec& s) { return s.executable == "trustfly-logger"; });
     if (records && !options_.dry_run) {
-      run_dir_ = options_.run_dir.empty() ? new_run_directory("runs") : fs::path(options_.run_dir);
+      if (run_dir_.empty()) run_dir_ = options_.run_dir.empty() ? new_run_directory("runs") : fs::path(options_.run_dir);
       fs::create_directories(run_dir_);
       for (auto& c : children_) c.env.push_back({"TRUSTFLY_RUN_DIR", run_dir_.string()});
       spdlog::info("recording into {}", (run_dir_ / "run.mcap").string());
     }
+  }
+
+  // A fleet (tf/deploy/fleet_expansion.hpp): the vehicles' scenario files go into the run
+  // directory (made now, also without a logger) and the manifest becomes the expanded set.
+  deploy::ExpandedFleet expand_fleet() {
+    run_dir_ = options_.run_dir.empty() ? new_run_directory("runs") : fs::path(options_.run_dir);
+    fs::create_directories(run_dir_);
+    deploy::ExpandedFleet fleet = deploy::expand_fleet(manifest_, fs::absolute(run_dir_).string());
+    deploy::write_scenario_files(fleet.scenarios);
+    manifest_ = fleet.manifest;
+    spdlog::info("fleet of {} vehicles: {} services, vehicle scenarios in {}", manifest_.fleet->vehicles.size(),
+                 manifest_.services.size(), run_dir_.string());
+    return fleet;
   }
 
   // runs/<UTC time>, or runs/<UTC time>-2, -3 ... when two launchers start in one second.
@@ -206,6 +224,8 @@ class Launcher {
   dds::ParticipantOptions participant_options() const {
     dds::ParticipantOptions p{manifest_.domain_id, dds_config()};
     p.security = launcher_security_;
+    // A fleet: the launcher's state reader (its metrics) follows vehicle 1; heartbeats are fleet-wide.
+    if (manifest_.fleet) p.vehicle_scope = manifest_.fleet->vehicles.front().vehicle_id;
     return p;
   }
 
@@ -294,11 +314,14 @@ class Launcher {
     const bool before_ready = t.life == Life::kStarting;
     const std::string killed_for = std::exchange(t.killed_for, {});
     t.ended(e);
-    const bool is_plant = plant_ && &t == &services_[*plant_];
+    const bool is_plant = std::any_of(plants_.begin(), plants_.end(), [&](std::size_t i) { return &t == &services_[i]; });
     if (e.status.success()) {
       t.life = Life::kFinished;
       if (is_plant) {
         spdlog::info("{} (pid {}) ended the scenario", t.spec->name, e.pid);
+        // A fleet's run ends when every vehicle's plant has.
+        if (!std::all_of(plants_.begin(), plants_.end(), [&](std::size_t i) { return services_[i].life == Life::kFinished; }))
+          return false;
         outcome_ = Outcome::kFinished;
         return true;
       }
@@ -497,6 +520,11 @@ class Launcher {
                                   monitor.deadline_misses(), 1e6 * latency.p50_s, 1e6 * latency.p99_s,
                                   1e6 * latency.max_s));
     }
+    if (manifest_.fleet)
+      notes.push_back("a fleet of " + std::to_string(manifest_.fleet->vehicles.size()) + " vehicles: the summary is vehicle " +
+                      std::to_string(manifest_.fleet->vehicles.front().vehicle_id) +
+                      "'s; every vehicle's and the fleet's metrics (minimum separation, near-misses): trustfly sim --fleet " +
+                      options_.manifest + (manifest_.mode == deploy::RunMode::kLockstep ? " (the same numbers)" : ""));
     if (monitor.plant_restarts() > 0)
       notes.push_back("the plant restarted the scenario " + std::to_string(monitor.plant_restarts()) +
                       " time(s); the metrics are of its last run");
@@ -558,6 +586,7 @@ class Launcher {
   fs::path run_dir_;
   std::vector<Tracked> services_;
   std::optional<std::size_t> plant_;
+  std::vector<std::size_t> plants_;  ///< every vehicle's plant (one without a fleet)
   bool plant_started_logged_ = false;  ///< "the scenario started" said once
   Outcome outcome_ = Outcome::kFailed;
   std::string failure_;

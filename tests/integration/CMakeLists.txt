@@ -40,3 +40,6 @@ set_tests_properties(two_hosts_test PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 L
 trustfly_test(NAME fleet_isolation_test SOURCES fleet_isolation_test.cpp DEPS trustfly::scenario trustfly::deploy trustfly::dds
               LABELS integration TIMEOUT 120)
 add_dependencies(fleet_isolation_test trustfly-plant trustfly-disturbance trustfly-controller)
+# `trustfly up` on a fleet manifest: two vehicles, one logger, the embedded fleet's numbers.
+trustfly_test(NAME fleet_up_test SOURCES fleet_up_test.cpp DEPS nlohmann_json::nlohmann_json LABELS integration TIMEOUT 200)
+add_dependencies(fleet_up_test trustfly trustfly-plant trustfly-disturbance trustfly-controller trustfly-logger)
