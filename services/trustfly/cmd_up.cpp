@@ -533,7 +533,10 @@ class Launcher {
       core::Json services = core::Json::array();
       for (const std::size_t n : order_) {
         const auto& t = services_[n];
+        // What the service said last (its FINISHED heartbeat carries its refusals and drops).
+        const HeartbeatSeen* hb = t.pids.empty() ? nullptr : monitor.heartbeat(t.pids.back());
         services.push_back({{"name", t.spec->name},
+                            {"last_heartbeat_detail", hb ? hb->detail : std::string()},
                             {"executable", t.spec->executable},
                             {"pids", t.pids},
                             {"restarts", t.restarts},

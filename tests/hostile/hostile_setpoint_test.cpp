@@ -145,6 +145,20 @@ void expect_finished_cleanly(const Flight& run) {
   }
 }
 
+/// "N samples of other vehicles dropped" from a service's last heartbeat (`up --json`).
+std::uint64_t foreign_vehicle_samples_dropped(const Flight& run, const std::string& service) {
+  const auto up = nlohmann::json::parse(run.up_out, nullptr, /*allow_exceptions=*/false);
+  if (!up.is_object()) return 0;
+  for (const auto& s : up["services"]) {
+    if (s["name"] != service) continue;
+    const std::string detail = s.value("last_heartbeat_detail", std::string());
+    std::smatch m;
+    if (std::regex_search(detail, m, std::regex(R"(([0-9]+) samples of other vehicles dropped)")))
+      return std::stoull(m[1]);
+  }
+  return 0;
+}
+
 const trustfly_ControllerStatus& newest(const Flight& run) {
   const trustfly_ControllerStatus* n = &run.statuses.front();
   for (const auto& s : run.statuses)
@@ -171,6 +185,13 @@ TEST(HostileSetpoints, AttacksAreRefusedCountedAndDoNotSteerTheVehicle) {
   EXPECT_TRUE(std::regex_search(attacked.attacker_out, std::regex("undeliverable [1-9]"))) << attacked.attacker_out;
   std::uint64_t total = 0;
   for (const auto& [reason, count] : attacked.sent) {
+    if (reason == static_cast<std::size_t>(SetpointReject::kWrongVehicle)) {
+      // The controller serves one vehicle: DDS drops other vehicles' samples before they
+      // reach it (libs/dds vehicle scope), and its FINISHED heartbeat counts them.
+      EXPECT_EQ(s.setpoints_rejected_by_reason[reason], 0u);
+      EXPECT_GE(foreign_vehicle_samples_dropped(attacked, "controller"), count) << attacked.up_out;
+      continue;
+    }
     EXPECT_EQ(s.setpoints_rejected_by_reason[reason], count) << "reason " << reason << "\n" << attacked.attacker_out;
     total += count;
   }
