@@ -6,5 +6,6 @@ trustfly_library(NAME estimation
     src/nav_state.cpp
     src/aiding_model.cpp
     src/eskf.cpp
+    src/state_estimator.cpp
     src/onboard_estimator.cpp
   DEPS trustfly::sensors trustfly::dynamics trustfly::math trustfly::params Eigen3::Eigen)

@@ -2,6 +2,6 @@
 trustfly_library(NAME sim
   SOURCES src/scenario.cpp src/roles.cpp src/run_record.cpp src/embedded_run.cpp src/summary.cpp src/learning_controller.cpp
           src/residual_model_controller.cpp src/span_metrics.cpp src/exact_sum.cpp src/tracking_accumulator.cpp src/latency_histogram.cpp
-          src/external_reference.cpp src/plant_inputs.cpp src/received_inputs.cpp src/fleet_metrics.cpp
+          src/external_reference.cpp src/plant_inputs.cpp src/received_inputs.cpp src/fleet_metrics.cpp src/estimator_role.cpp
   DEPS trustfly::core trustfly::dynamics trustfly::disturbance trustfly::control trustfly::trajectory trustfly::bridge trustfly::math trustfly::esn trustfly::fnn
        trustfly::sensors trustfly::estimation)

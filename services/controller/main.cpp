@@ -42,6 +42,7 @@
 #include "tf/service/step_messages.hpp"
 #include "tf/sim/external_reference.hpp"
 #include "tf/sim/latency_histogram.hpp"
+#include "tf/sim/estimator_role.hpp"
 #include "tf/sim/received_inputs.hpp"
 #include "tf/sim/roles.hpp"
 
@@ -81,7 +82,11 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   auto command_qos = qos;
   auto status_qos = service::lockstep_qos();
   if (in_listener) command_qos.max_blocking = status_qos.max_blocking = dds::kNeverBlock;
-  dds::Reader<trustfly_VehicleState> state_reader(participant, dds::topic_spec("state_measured"), qos);
+  dds::Reader<trustfly_VehicleState> state_reader(participant,
+                                                  dds::topic_spec(sim::flown_state_topic_id(spec.state_source)), qos);
+  const std::string silent_state = "no sample on topic '" + std::string(state_reader.spec().name) + "' (" +
+                                   (spec.state_source == sim::StateSource::kEstimated ? "the estimator" : "the plant") +
+                                   ") for ";
   dds::Writer<trustfly_ActuatorCommand> command_writer(participant, dds::topic_spec("actuator_command"), command_qos);
   dds::Writer<trustfly_ControllerStatus> status_writer(participant, dds::topic_spec("controller_status"), status_qos);
   // Deeper than the table's 4: every setpoint of a burst is checked and counted (memory
@@ -397,7 +402,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     loop.keep_going = [&] {
       if (service::stop_requested()) throw std::runtime_error("stopped by signal");
       if (!held && Clock::now() - last_sample > timeout)
-        throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
+        throw std::runtime_error(silent_state +
                                  std::to_string(spec.peer_timeout_s + 5.0) + " s");
       return true;
     };
@@ -455,7 +460,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     }
     if (!got) {
       if (Clock::now() - last_sample > timeout)
-        throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
+        throw std::runtime_error(silent_state +
                                  std::to_string(spec.peer_timeout_s + 5.0) + " s");
       continue;
     }

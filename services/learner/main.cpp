@@ -34,6 +34,7 @@
 #include "tf/esn/learner.hpp"
 #include "tf/service/listener_steps.hpp"
 #include "tf/service/service_runtime.hpp"
+#include "tf/sim/estimator_role.hpp"
 #include "tf/sim/received_inputs.hpp"
 #include "tf/sim/roles.hpp"
 
@@ -52,9 +53,9 @@ esn::StateSample sample_of(const trustfly_VehicleState& m) {
 }
 
 struct LearnerEndpoints {
-  LearnerEndpoints(const dds::Participant& p, const dds::QosOverrides& stream, const dds::QosOverrides& weights_qos,
-                   const dds::QosOverrides& residual_qos)
-      : states(p, dds::topic_spec("state_measured"), stream),
+  LearnerEndpoints(const dds::Participant& p, const char* state_topic_id, const dds::QosOverrides& stream,
+                   const dds::QosOverrides& weights_qos, const dds::QosOverrides& residual_qos)
+      : states(p, dds::topic_spec(state_topic_id), stream),
         commands(p, dds::topic_spec("actuator_command"), stream),
         weights(p, dds::topic_spec("esn_weights"), weights_qos),
         residuals(p, dds::topic_spec("residual_estimate"), residual_qos) {}
@@ -64,7 +65,7 @@ struct LearnerEndpoints {
   // (service::lockstep_qos), and a real-time learner starts with whatever comes.
   void wait_for_peers(nanoseconds timeout) {
     if (!states.wait_for_writers(1, timeout))
-      throw std::runtime_error("no writer of 'trustfly/state/measured' (the plant) appeared within the peer timeout");
+      throw std::runtime_error("no writer of '" + std::string(states.spec().name) + "' appeared within the peer timeout");
     // An asynchronous lockstep controller reads the snapshots only, not the reports.
     if (!weights.wait_for_readers(1, timeout)) spdlog::warn("nobody reads the snapshots yet; training anyway");
   }
@@ -102,7 +103,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   // whose writes must never block (dds::OrderedWrites).
   const bool in_listener = !realtime && answer_in_listener;
   if (in_listener) weights_qos.max_blocking = residual_qos.max_blocking = dds::kNeverBlock;
-  LearnerEndpoints io(participant, stream, weights_qos, residual_qos);
+  LearnerEndpoints io(participant, sim::flown_state_topic_id(spec.state_source), stream, weights_qos, residual_qos);
   spdlog::info("scenario '{}', seed {}, reservoir {} x {} ({} features, fingerprint {:016x}), window {}, {} mode, "
                "DDS domain {}",
                spec.name, seed, params.reservoir.layer_count, params.reservoir.units_per_layer,
@@ -231,7 +232,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
         return false;
       }
       if (!pairing.has_state() && now - last_input > silence_limit)
-        throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
+        throw std::runtime_error("no sample on topic '" + std::string(io.states.spec().name) + "' for " +
                                  std::to_string(spec.peer_timeout_s + 5.0) + " s, after " + std::to_string(processed) +
                                  " states");
       if (pairing.has_state() && pairing.front_step() == front_step && now - front_since > command_patience)
@@ -263,7 +264,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
     if (drain() > 0) last_input = Clock::now();
     if (!pairing.has_state()) {
       if (Clock::now() - last_input > silence_limit)
-        throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
+        throw std::runtime_error("no sample on topic '" + std::string(io.states.spec().name) + "' for " +
                                  std::to_string(spec.peer_timeout_s + 5.0) + " s, after " +
                                  std::to_string(processed) + " states");
       io.states.wait(std::chrono::milliseconds(20));

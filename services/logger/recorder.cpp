@@ -42,7 +42,8 @@ void RecorderOptions::validate() const {
 
 bool is_per_step_topic(const dds::TopicSpec& spec) {
   static const std::set<std::string_view> kPerStep{"state_true",         "state_measured",    "actuator_command",
-                                                   "disturbance_wrench", "residual_estimate", "controller_status"};
+                                                   "disturbance_wrench", "residual_estimate", "controller_status",
+                                                   "sensor_samples",     "state_estimated"};
   return kPerStep.count(spec.id) > 0;
 }
 

@@ -20,6 +20,7 @@
 #include <spdlog/spdlog.h>
 
 #include "tf/bridge/messages.hpp"
+#include "tf/bridge/sensor_samples.hpp"
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/matched.hpp"
@@ -44,16 +45,37 @@ void require(bool ok, const std::string& what) {
 }
 
 struct PlantEndpoints {
-  PlantEndpoints(const dds::Participant& p, const dds::QosOverrides& qos, const dds::QosOverrides& writer_qos)
+  /// estimated (state_source: estimated): the sensor samples go out instead of a
+  /// measured state, for trustfly-estimator.
+  PlantEndpoints(const dds::Participant& p, const dds::QosOverrides& qos, const dds::QosOverrides& writer_qos,
+                 bool estimated)
       : truth(p, dds::topic_spec("state_true"), writer_qos),
         measured(p, dds::topic_spec("state_measured"), writer_qos),
         command(p, dds::topic_spec("actuator_command"), qos),
-        wrench(p, dds::topic_spec("disturbance_wrench"), qos) {}
+        wrench(p, dds::topic_spec("disturbance_wrench"), qos) {
+    if (estimated) {
+      samples.emplace(p, dds::topic_spec("sensor_samples"), writer_qos);
+      // Never read: its matches tell which participant writes the estimate (the stream's
+      // QoS, so that it matches; one sample kept).
+      auto newest = qos;
+      newest.history_depth = 1;
+      estimate_probe.emplace(p, dds::topic_spec("state_estimated"), newest);
+    }
+  }
 
   void publish(const sim::PlantRole& plant, std::uint32_t vehicle_id) {
     const bridge::Stamp stamp{vehicle_id, plant.step(), plant.time_s(), core::wall_time_ns()};
     truth.write(bridge::to_message(stamp, plant.truth(), plant.truth_extras()));
-    measured.write(bridge::to_message(stamp, plant.measured(), plant.measured_extras()));
+    write_measured(plant, stamp, [](auto& writer, const auto& m) { writer.write(m); });
+  }
+  /// The measured state, or with the estimator the sensor samples.
+  template <class Write>
+  void write_measured(const sim::PlantRole& plant, const bridge::Stamp& stamp, Write&& write) {
+    if (samples) {
+      write(*samples, bridge::to_message(stamp, *plant.sensor_batch(), imu_storage, aiding_storage));
+    } else {
+      write(measured, bridge::to_message(stamp, plant.measured(), plant.measured_extras()));
+    }
   }
   /// The same through `out` (from a listener: never blocks). The measured state first:
   /// its readers (controller, learner) run on the other core, while the disturbance
@@ -61,7 +83,7 @@ struct PlantEndpoints {
   /// preempt the plant before the controller's state is out.
   void publish(const sim::PlantRole& plant, std::uint32_t vehicle_id, dds::OrderedWrites& out) {
     const bridge::Stamp stamp{vehicle_id, plant.step(), plant.time_s(), core::wall_time_ns()};
-    out.write(measured, bridge::to_message(stamp, plant.measured(), plant.measured_extras()));
+    write_measured(plant, stamp, [&](auto& writer, const auto& m) { out.write(writer, m); });
     out.write(truth, bridge::to_message(stamp, plant.truth(), plant.truth_extras()));
   }
 
@@ -83,6 +105,18 @@ struct PlantEndpoints {
       require(Clock::now() < give_up,
               "the disturbance service's reader of 'trustfly/state/true' did not appear within the peer timeout");
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (samples) {
+      // The estimator's own estimate reaches a late controller (lockstep streams keep
+      // their first steps for late joiners); the plant needs the estimator listening.
+      require(estimate_probe->wait_for_writers(1, timeout),
+              "no writer of 'trustfly/state/estimated' (trustfly-estimator) appeared within the peer timeout");
+      while (!listening(*samples, *estimate_probe)) {
+        require(Clock::now() < give_up,
+                "the estimator's reader of 'trustfly/sensors/samples' did not appear within the peer timeout");
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      return;
     }
     while (!listening(measured, command)) {
       require(Clock::now() < give_up,
@@ -133,6 +167,10 @@ struct PlantEndpoints {
   dds::Writer<trustfly_VehicleState> measured;
   dds::Reader<trustfly_ActuatorCommand> command;
   dds::Reader<trustfly_DisturbanceWrench> wrench;
+  std::optional<dds::Writer<trustfly_SensorSamples>> samples;
+  std::optional<dds::Reader<trustfly_VehicleState>> estimate_probe;
+  std::vector<trustfly_ImuSample> imu_storage;        // a queued write holds them until it is sent
+  std::vector<trustfly_AidingSample> aiding_storage;
 };
 
 // The exact trace, streamed a row per step as the run goes (the plant keeps no rows:
@@ -467,13 +505,15 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
   const auto qos = service::stream_qos(common, spec);
   auto writer_qos = qos;
   if (listeners) writer_qos.max_blocking = dds::kNeverBlock;  // see run_lockstep_in_listeners
-  PlantEndpoints io(participant, qos, writer_qos);
+  const bool estimated = spec.state_source == sim::StateSource::kEstimated;
+  PlantEndpoints io(participant, qos, writer_qos, estimated);
   const auto timeout = duration_cast<nanoseconds>(std::chrono::duration<double>(spec.peer_timeout_s));
   io.wait_for_peers(timeout);
   io.wait_for_recorders(participant, recorders, timeout);
   heartbeat.set_state(trustfly_SERVICE_STATE_RUNNING, common.mode);
 
-  sim::PlantRole plant(spec, seed);
+  // With state_source: estimated the filter runs in trustfly-estimator.
+  sim::PlantRole plant(spec, seed, estimated ? sim::EstimatorPlacement::kExternal : sim::EstimatorPlacement::kInPlant);
   InputWatch watch(spec.vehicle.rotor, heartbeat, common.mode);
   TraceStream trace(trace_path);
   const auto wall_start = Clock::now();
@@ -513,6 +553,7 @@ int run(const service::CommonOptions& common, const std::string& trace_path, con
   // Let the peers see the final state before the writers go away.
   dds_wait_for_acks(io.truth.handle(), DDS_SECS(2));
   dds_wait_for_acks(io.measured.handle(), DDS_SECS(2));
+  if (io.samples) dds_wait_for_acks(io.samples->handle(), DDS_SECS(2));
   return 0;
 }
 

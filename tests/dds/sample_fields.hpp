@@ -149,8 +149,49 @@ void for_each_field(trustfly_GroundEffectSelection& a, trustfly_GroundEffectSele
   TF_STAMP_FIELDS;
   TF_FIELD(model);
 }
+template <class F>
+void for_each_field(trustfly_ImuSample& a, trustfly_ImuSample& b, F&& f) {
+  TF_FIELD(tick);
+  TF_FIELD(angular_velocity_body_radps);
+  TF_FIELD(specific_force_body_mps2);
+}
+template <class F>
+void for_each_field(trustfly_AidingSample& a, trustfly_AidingSample& b, F&& f) {
+  TF_FIELD(kind);
+  TF_FIELD(sample_tick);
+  TF_FIELD(delivery_tick);
+  TF_FIELD(value);
+  TF_FIELD(noise_std);
+}
+template <class F>
+void for_each_field(trustfly_SensorSamples& a, trustfly_SensorSamples& b, F&& f) {
+  TF_STAMP_FIELDS;
+  TF_FIELD(imu);
+  TF_FIELD(aiding);
+  TF_FIELD(rotor_speed_radps);
+  TF_FIELD(on_ground);
+}
 #undef TF_FIELD
 #undef TF_STAMP_FIELDS
+
+/// A bounded sequence of nested structs (its element type and IDL bound).
+template <class T>
+struct NestedSequence : std::false_type {};
+template <>
+struct NestedSequence<dds_sequence_trustfly_WrenchComponent> : std::true_type {
+  using element = trustfly_WrenchComponent;
+  static constexpr std::uint32_t bound = 8;
+};
+template <>
+struct NestedSequence<dds_sequence_trustfly_ImuSample> : std::true_type {
+  using element = trustfly_ImuSample;
+  static constexpr std::uint32_t bound = 100;
+};
+template <>
+struct NestedSequence<dds_sequence_trustfly_AidingSample> : std::true_type {
+  using element = trustfly_AidingSample;
+  static constexpr std::uint32_t bound = 32;
+};
 
 /// Fills every field with seeded pseudo-random content (full-range doubles, strings of
 /// random length, sequences of random length).
@@ -187,10 +228,10 @@ class Filler {
       x._buffer = static_cast<double*>(dds_alloc(sizeof(double) * (x._length + 1)));
       x._release = true;
       for (std::uint32_t i = 0; i < x._length; ++i) fill(x._buffer[i]);
-    } else if constexpr (std::is_same_v<T, dds_sequence_trustfly_WrenchComponent>) {
-      x._length = x._maximum = static_cast<std::uint32_t>(1 + rng_() % 8);
-      x._buffer = static_cast<trustfly_WrenchComponent*>(
-          dds_alloc(sizeof(trustfly_WrenchComponent) * x._length));
+    } else if constexpr (NestedSequence<T>::value) {
+      using E = typename NestedSequence<T>::element;
+      x._length = x._maximum = static_cast<std::uint32_t>(1 + rng_() % NestedSequence<T>::bound);
+      x._buffer = static_cast<E*>(dds_alloc(sizeof(E) * x._length));
       x._release = true;
       for (std::uint32_t i = 0; i < x._length; ++i) for_each_field(x._buffer[i], x._buffer[i], *this);
     } else {
@@ -226,7 +267,7 @@ class Comparer {
       for (std::uint32_t i = 0; i < a._length; ++i)
         if (!equal(a._buffer[i], b._buffer[i])) return false;
       return true;
-    } else if constexpr (std::is_same_v<T, dds_sequence_trustfly_WrenchComponent>) {
+    } else if constexpr (NestedSequence<T>::value) {
       if (a._length != b._length) return false;
       for (std::uint32_t i = 0; i < a._length; ++i) {
         Comparer inner;

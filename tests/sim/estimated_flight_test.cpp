@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "sim_test_support.hpp"
+#include "tf/bridge/sensor_samples.hpp"
 #include "tf/math/so3.hpp"
+#include "tf/sim/roles.hpp"
 
 namespace tf::sim {
 namespace {
@@ -87,6 +89,85 @@ TEST(EstimatedFlight, EsnKeepsFiveTimesOverNominalOnTable52AWithTheEstimator) {
     EXPECT_LT(5.0 * esn.metrics.mae_m[1], nominal.metrics.mae_m[1]);
     EXPECT_LT(esn.metrics.mae_m[2], nominal.metrics.mae_m[2]);
   }
+}
+
+// The split the distributed stack flies: the plant role samples the sensors only
+// (kExternal), its batches cross the wire format (tf::bridge, as trustfly/sensors/samples)
+// and a separate EstimatorRole fuses them. Step for step it gives the estimate, the extras
+// and the flight of the plant role that keeps the estimator inside (the embedded runner).
+TEST(EstimatedFlight, EstimatorRoleOnThePlantsWireBatchesEqualsTheInPlantEstimator) {
+  ScenarioSpec spec = test::load_shipped_scenario("thesis-5.6.3-sensors");
+  spec.duration_s = 3.0;
+  PlantRole inside(spec, 2);
+  PlantRole sensors_only(spec, 2, EstimatorPlacement::kExternal);
+  EstimatorRole estimator(spec, 2);
+  ControllerRole control_a(spec, "nominal", 2), control_b(spec, "nominal", 2);
+  DisturbanceRole disturbance_a(spec, 2), disturbance_b(spec, 2);
+  std::vector<trustfly_ImuSample> imu_storage;
+  std::vector<trustfly_AidingSample> aiding_storage;
+  sensors::SensorBatch received;
+  std::size_t fixes = 0;
+  for (std::uint64_t k = 0; k <= spec.step_count(); ++k) {
+    const trustfly_SensorSamples m =
+        bridge::to_message({spec.vehicle_id, k, sensors_only.time_s(), 0}, *sensors_only.sensor_batch(), imu_storage,
+                           aiding_storage);
+    bridge::sensor_batch(m, received);
+    ASSERT_EQ(estimator.batch_problem(received), "") << "step " << k;
+    estimator.consume(received);
+    fixes += received.aiding.size();
+    ASSERT_EQ(estimator.estimate().position_ned_m, inside.measured().position_ned_m) << "step " << k;
+    ASSERT_EQ(estimator.estimate().R_ned_from_body, inside.measured().R_ned_from_body) << "step " << k;
+    ASSERT_EQ(estimator.estimate().angular_velocity_body_radps, inside.measured().angular_velocity_body_radps);
+    ASSERT_EQ(estimator.extras().acceleration_ned_mps2, inside.measured_extras().acceleration_ned_mps2);
+    ASSERT_EQ(estimator.extras().rotor_speed_radps, inside.measured_extras().rotor_speed_radps);
+    ASSERT_EQ(estimator.extras().mass_kg, inside.measured_extras().mass_kg);
+    if (k == spec.step_count()) break;
+    const auto& a = control_a.compute(inside.time_s(), inside.measured());
+    const auto& b = control_b.compute(sensors_only.time_s(), estimator.estimate());
+    ASSERT_EQ(a.rotor_speed_cmd_radps, b.rotor_speed_cmd_radps) << "step " << k;
+    inside.advance(a.rotor_speed_cmd_radps, disturbance_a.compute(inside.time_s(), inside.truth()).total);
+    sensors_only.advance(b.rotor_speed_cmd_radps, disturbance_b.compute(sensors_only.time_s(), sensors_only.truth()).total);
+  }
+  EXPECT_EQ(inside.truth().position_ned_m, sensors_only.truth().position_ned_m);
+  EXPECT_GT(fixes, 0u);  // RTK, barometer and magnetometer fixes crossed the wire format
+}
+
+// What the estimator service refuses from the wire, before anything is fused.
+TEST(EstimatedFlight, EstimatorRoleRefusesBatchesThatAreNotTheNextStepsNamingWhy) {
+  ScenarioSpec spec = test::load_shipped_scenario("thesis-5.6.3-sensors");
+  PlantRole plant(spec, 1, EstimatorPlacement::kExternal);
+  EstimatorRole estimator(spec, 1);
+  const sensors::SensorBatch first = *plant.sensor_batch();
+  estimator.consume(first);
+  plant.advance(dynamics::RotorSpeeds{}, {});
+  const sensors::SensorBatch good = *plant.sensor_batch();
+  ASSERT_EQ(estimator.batch_problem(good), "");
+
+  auto refused = [&](sensors::SensorBatch bad, const std::string& expected) {
+    const std::string problem = estimator.batch_problem(bad);
+    EXPECT_NE(problem.find(expected), std::string::npos) << problem;
+  };
+  refused(first, "IMU samples, expected");                   // a replayed step-0 batch
+  sensors::SensorBatch b = good;
+  b.imu[3].tick += 1;
+  refused(b, "has tick");
+  b = good;
+  b.imu[0].specific_force_body_mps2.x() = std::nan("");
+  refused(b, "not finite");
+  b = good;
+  ASSERT_FALSE(b.aiding.empty());
+  b.aiding[0].measurement.kind = static_cast<sensors::AidingKind>(7);
+  refused(b, "unknown kind");
+  b = good;
+  b.aiding[0].measurement.sample_tick = b.aiding[0].delivery_tick + 1;
+  refused(b, "after its delivery");
+  b = good;
+  b.aiding[0].delivery_tick = b.imu.back().tick + 5;
+  refused(b, "outside ticks");
+  EXPECT_THROW(estimator.consume(b), std::invalid_argument);
+  // Nothing refused was fused: the genuine batch is still the next one.
+  EXPECT_EQ(estimator.steps(), 1u);
+  EXPECT_EQ(estimator.batch_problem(good), "");
 }
 
 }  // namespace

@@ -30,6 +30,20 @@ constexpr std::array kTopics{
               DestinationOrder::kBySourceTimestamp,
               "plant replay",
               "controller learner logger viewer operator tools replay"},
+    TopicSpec{"sensor_samples", "trustfly/sensors/samples", "trustfly::SensorSamples", Reliability::kReliable,
+              Durability::kVolatile, 16, milliseconds(10), seconds(1), "plant",
+              "every plant step (state_source: estimated)",
+              "IMU samples and aiding fixes of the control period, rotor speeds, ground contact",
+              DestinationOrder::kBySourceTimestamp,
+              "plant replay",
+              "estimator logger tools replay"},
+    TopicSpec{"state_estimated", "trustfly/state/estimated", "trustfly::VehicleState",
+              Reliability::kReliable, Durability::kVolatile, 16, milliseconds(10), seconds(1),
+              "estimator", "once per sensor batch (same step)",
+              "the error-state Kalman filter's estimate; drives controller and learner (state_source: estimated)",
+              DestinationOrder::kBySourceTimestamp,
+              "estimator replay",
+              "controller learner logger viewer operator tools replay"},
     TopicSpec{"actuator_command", "trustfly/actuator/command", "trustfly::ActuatorCommand",
               Reliability::kReliable, Durability::kVolatile, 16, milliseconds(10), seconds(1),
               "controller", "once per measured state (same step)",
@@ -99,8 +113,9 @@ std::string format_duration(nanoseconds d) {
 std::span<const TopicSpec> topic_table() { return kTopics; }
 
 std::span<const std::string_view> security_roles() {
-  static constexpr std::array<std::string_view, 10> kRoles{"plant",  "disturbance", "controller", "learner", "logger",
-                                                           "launcher", "replay",    "viewer",     "operator", "tools"};
+  static constexpr std::array<std::string_view, 11> kRoles{"plant",  "disturbance", "controller", "learner",
+                                                           "logger", "launcher",    "replay",     "viewer",
+                                                           "operator", "tools",     "estimator"};
   return kRoles;
 }
 

@@ -8,8 +8,9 @@
 namespace tf::deploy {
 
 const std::vector<std::string>& known_executables() {
-  static const std::vector<std::string> names{"trustfly-plant", "trustfly-disturbance", "trustfly-controller",
-                                              "trustfly-learner", "trustfly-logger", "trustfly-viewer"};
+  static const std::vector<std::string> names{"trustfly-plant",   "trustfly-disturbance", "trustfly-controller",
+                                              "trustfly-learner", "trustfly-logger",      "trustfly-viewer",
+                                              "trustfly-estimator"};
   return names;
 }
 

@@ -11,45 +11,38 @@ namespace tf::sim {
 
 // --- plant ---------------------------------------------------------------------------
 
-namespace {
 
-std::uint64_t imu_ticks_per_control_period(const ScenarioSpec& spec) {
-  const double ratio = spec.control_period_s * spec.sensor_suite->imu.sample_rate_hz;
-  const auto n = std::llround(ratio);
-  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
-    throw std::invalid_argument("scenario '" + spec.name + "': control_period_s " +
-                                std::to_string(spec.control_period_s) + " s is not a whole number of IMU periods (" +
-                                std::to_string(spec.sensor_suite->imu.sample_rate_hz) + " Hz)");
-  }
-  return static_cast<std::uint64_t>(n);
-}
-
-}  // namespace
-
-PlantRole::PlantRole(const ScenarioSpec& spec, std::uint64_t run_seed)
+PlantRole::PlantRole(const ScenarioSpec& spec, std::uint64_t run_seed, EstimatorPlacement estimator_placement)
     : control_period_s_(spec.control_period_s),
       nominal_mass_kg_(spec.vehicle.mass_kg),
       plant_(spec.vehicle, spec.initial_state, spec.plant),
       state_source_(spec.state_source) {
   if (spec.sensors) sensors_.emplace(*spec.sensors, sensor_seed(run_seed));
   if (state_source_ == StateSource::kEstimated) {
-    if (!spec.sensor_suite) {
-      throw std::invalid_argument("scenario '" + spec.name + "': state_source estimated needs a sensor_suite");
-    }
     imu_ticks_per_step_ = imu_ticks_per_control_period(spec);
-    estimator_.emplace(*spec.sensor_suite, spec.vehicle.gravity_mps2, plant_.state(), plant_.specific_force_body_mps2(),
-                       sensor_suite_seed(run_seed), estimator_seed(run_seed), spec.estimator_initial);
-    estimated_mean_acceleration_ned_mps2_ = estimator_->filter().acceleration_ned_mps2();
+    sensor_suite_.emplace(*spec.sensor_suite, sensor_suite_seed(run_seed));
+    batch_.imu.reserve(imu_ticks_per_step_);
+    if (estimator_placement == EstimatorPlacement::kInPlant) estimator_.emplace(spec, run_seed);
+    sample_sensors(0);
+    batch_.rotor_speed_radps = plant_.rotor_speed_radps();
+    batch_.on_ground = plant_.on_ground();
+    if (estimator_) estimator_->consume(batch_);
   }
   measure();
+}
+
+void PlantRole::sample_sensors(std::uint64_t tick) {
+  sensor_suite_->sample(tick, plant_.state(), plant_.specific_force_body_mps2());
+  batch_.imu.push_back(sensor_suite_->imu());
+  for (const auto& z : sensor_suite_->delivered()) batch_.aiding.push_back({tick, z});
 }
 
 void PlantRole::measure() {
   if (state_source_ == StateSource::kTruth) {
     measured_ = plant_.state();
     measured_specific_force_ = plant_.specific_force_body_mps2();
-  } else if (estimator_) {
-    measured_ = estimator_->estimate();
+  } else if (state_source_ == StateSource::kEstimated) {
+    measured_ = estimator_ ? estimator_->estimate() : dynamics::RigidBodyState{};
   } else if (sensors_) {
     const auto m = sensors_->measure(plant_.state(), plant_.specific_force_body_mps2());
     measured_ = m.state;
@@ -74,8 +67,8 @@ bridge::VehicleStateExtras PlantRole::truth_extras() const {
 bridge::VehicleStateExtras PlantRole::measured_extras() const {
   bridge::VehicleStateExtras e;
   const auto& g = plant_.vehicle().gravity_mps2;
-  e.acceleration_ned_mps2 = estimator_ ? estimated_mean_acceleration_ned_mps2_
-                                       : measured_.R_ned_from_body * measured_specific_force_ + Eigen::Vector3d(0, 0, g);
+  if (estimator_) return estimator_->extras();
+  e.acceleration_ned_mps2 = measured_.R_ned_from_body * measured_specific_force_ + Eigen::Vector3d(0, 0, g);
   e.rotor_speed_radps = plant_.rotor_speed_radps();
   e.mass_kg = nominal_mass_kg_;  // what the vehicle believes, not the scheduled truth
   e.on_ground = plant_.on_ground();
@@ -83,16 +76,16 @@ bridge::VehicleStateExtras PlantRole::measured_extras() const {
 }
 
 void PlantRole::advance(const dynamics::RotorSpeeds& command_radps, const dynamics::DisturbanceInput& disturbance) {
-  if (estimator_) {
+  if (sensor_suite_) {
     const double imu_period_s = control_period_s_ / static_cast<double>(imu_ticks_per_step_);
-    Eigen::Vector3d acceleration_sum = Eigen::Vector3d::Zero();
+    batch_.clear();
     for (std::uint64_t i = 0; i < imu_ticks_per_step_; ++i) {
-      // The acceleration held over this IMU period comes from the sample at its start.
-      acceleration_sum += estimator_->filter().acceleration_ned_mps2();
       plant_.step(imu_period_s, command_radps, disturbance);
-      estimator_->tick(plant_.state(), plant_.specific_force_body_mps2());
+      sample_sensors(++imu_tick_);
     }
-    estimated_mean_acceleration_ned_mps2_ = acceleration_sum / static_cast<double>(imu_ticks_per_step_);
+    batch_.rotor_speed_radps = plant_.rotor_speed_radps();
+    batch_.on_ground = plant_.on_ground();
+    if (estimator_) estimator_->consume(batch_);
   } else {
     plant_.step(control_period_s_, command_radps, disturbance);
   }

@@ -28,6 +28,7 @@ decltype(auto) dispatch_by_type(std::string_view scoped_name, F&& f) {
   TF_DISPATCH(ControllerStatus)
   TF_DISPATCH(ServiceHeartbeat)
   TF_DISPATCH(GroundEffectSelection)
+  TF_DISPATCH(SensorSamples)
 #undef TF_DISPATCH
   throw std::invalid_argument("type " + std::string(scoped_name) + " is not in idl/trustfly.idl");
 }

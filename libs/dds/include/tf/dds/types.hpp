@@ -27,6 +27,7 @@ TF_DDS_TOPIC_TYPE(ResidualEstimate, "trustfly::ResidualEstimate")
 TF_DDS_TOPIC_TYPE(ControllerStatus, "trustfly::ControllerStatus")
 TF_DDS_TOPIC_TYPE(ServiceHeartbeat, "trustfly::ServiceHeartbeat")
 TF_DDS_TOPIC_TYPE(GroundEffectSelection, "trustfly::GroundEffectSelection")
+TF_DDS_TOPIC_TYPE(SensorSamples, "trustfly::SensorSamples")
 #undef TF_DDS_TOPIC_TYPE
 
 /// Descriptor of a topic type by its scoped IDL name (for the raw-CDR logger and replay),

@@ -1,37 +1,15 @@
 #pragma once
-// The sensors and the filter of one vehicle, driven once per IMU tick from the truth:
-// what a flight computer computes, as one object the plant role (libs/sim) owns.
-//
-// The filter starts at the truth plus an error drawn from its own initial covariance
-// (so the initial error is consistent with P0), and its tuning is the sensor suite's
-// own noise figures: the filter is told the truth about its sensors.
-#include <array>
+// The sensors and the filter of one vehicle in one object, driven once per IMU tick from
+// the truth: what a flight computer beside the vehicle computes (tests, benchmarks).
+// The lockstep roles (libs/sim) keep the two halves apart, so the filter can run in its
+// own service; both feed StateEstimator the same samples in the same order.
 #include <cstdint>
 
 #include "tf/dynamics/types.hpp"
-#include "tf/estimation/eskf.hpp"
+#include "tf/estimation/state_estimator.hpp"
 #include "tf/sensors/sensor_suite.hpp"
 
 namespace tf::estimation {
-
-/// Initial uncertainty of the filter, 1-sigma per axis.
-struct InitialUncertainty {
-  double position_m = 0.02;
-  double velocity_mps = 0.02;
-  double tilt_rad = 0.01;
-  double yaw_rad = 0.02;
-};
-
-EskfParams eskf_params_for(const sensors::SensorSuiteParams& suite, double gravity_mps2);
-ErrorMatrix initial_covariance(const sensors::SensorSuiteParams& suite, const InitialUncertainty& initial);
-
-/// Sum of the NIS of the fused measurements per kind (index: sensors::AidingKind); a
-/// consistent filter has sum / dof near 1.
-struct NisTally {
-  std::array<double, 4> nis_sum{};
-  std::array<double, 4> dof_sum{};
-  std::array<std::uint64_t, 4> count{};
-};
 
 class OnboardEstimator {
  public:
@@ -43,20 +21,17 @@ class OnboardEstimator {
   /// One IMU tick (the next one): sample the sensors at the truth, propagate, fuse.
   void tick(const dynamics::RigidBodyState& truth, const Eigen::Vector3d& specific_force_body_mps2);
 
-  /// The estimate as the controllers read it: p, v, R of the filter, gyro minus bias.
-  dynamics::RigidBodyState estimate() const;
-  const ErrorStateKalmanFilter& filter() const { return filter_; }
+  dynamics::RigidBodyState estimate() const { return estimator_.estimate(); }
+  const ErrorStateKalmanFilter& filter() const { return estimator_.filter(); }
   const sensors::SensorSuite& sensors() const { return suite_; }
-  const NisTally& nis() const { return nis_; }
+  const NisTally& nis() const { return estimator_.nis(); }
   double imu_period_s() const { return suite_.imu_period_s(); }
 
  private:
+  void feed();
   sensors::SensorSuite suite_;
-  ErrorStateKalmanFilter filter_;
-  void fuse_delivered();
-
+  StateEstimator estimator_;
   std::uint64_t tick_ = 0;
-  NisTally nis_;
 };
 
 }  // namespace tf::estimation

@@ -9,9 +9,10 @@
 //     PlantRole        integrates [t_k, t_k + Ts] with command_k and wrench_k
 //
 // "measured" is what the controllers fly on (ScenarioSpec::state_source): the truth, the
-// `sensors` model's output, or the onboard estimator's estimate. With the estimator the
-// plant integrates Ts in IMU periods and feeds the sensors and the filter after each,
-// as a flight computer beside the vehicle would.
+// `sensors` model's output, or the estimator's estimate. With the estimator the plant
+// integrates Ts in IMU periods and samples the sensor suite after each; the batch of a
+// period goes to the EstimatorRole (estimator_role.hpp), inside the plant role (embedded
+// runner) or in the trustfly-estimator service (EstimatorPlacement::kExternal).
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -23,16 +24,24 @@
 #include "tf/disturbance/disturbance_set.hpp"
 #include "tf/dynamics/plant.hpp"
 #include "tf/dynamics/sensors.hpp"
-#include "tf/estimation/onboard_estimator.hpp"
+#include "tf/sensors/sensor_suite.hpp"
+#include "tf/sim/estimator_role.hpp"
 #include "tf/sim/learning_controller.hpp"
 #include "tf/sim/residual_model_controller.hpp"
 #include "tf/sim/scenario.hpp"
 
 namespace tf::sim {
 
+/// Where the filter of `state_source: estimated` runs.
+enum class EstimatorPlacement {
+  kInPlant,   ///< the plant role owns the EstimatorRole: measured() is the estimate
+  kExternal,  ///< another process (trustfly-estimator) consumes sensor_batch()
+};
+
 class PlantRole {
  public:
-  PlantRole(const ScenarioSpec& spec, std::uint64_t run_seed);
+  PlantRole(const ScenarioSpec& spec, std::uint64_t run_seed,
+            EstimatorPlacement estimator_placement = EstimatorPlacement::kInPlant);
 
   std::uint64_t step() const { return step_; }
   double time_s() const { return plant_.time_s(); }
@@ -44,23 +53,29 @@ class PlantRole {
   /// specific-force labels of the learner use.
   bridge::VehicleStateExtras measured_extras() const;
   const dynamics::Plant& plant() const { return plant_; }
-  /// The onboard estimator (`state_source: estimated`), or nullptr.
-  const estimation::OnboardEstimator* estimator() const { return estimator_ ? &*estimator_ : nullptr; }
+  /// The in-plant estimator (`state_source: estimated`, kInPlant), or nullptr.
+  const EstimatorRole* estimator() const { return estimator_ ? &*estimator_ : nullptr; }
+  /// The sensor batch of the current step (`state_source: estimated`), or nullptr. With
+  /// kExternal it is what the plant publishes instead of a measured state, and
+  /// measured() is a zero state.
+  const sensors::SensorBatch* sensor_batch() const { return sensor_suite_ ? &batch_ : nullptr; }
 
   /// Integrates one control period with the command and the disturbance of this step.
   void advance(const dynamics::RotorSpeeds& command_radps, const dynamics::DisturbanceInput& disturbance);
 
  private:
   void measure();
+  void sample_sensors(std::uint64_t tick);
   double control_period_s_;
   double nominal_mass_kg_;
   dynamics::Plant plant_;
   StateSource state_source_;
   std::optional<dynamics::SensorModel> sensors_;
-  std::optional<estimation::OnboardEstimator> estimator_;
+  std::optional<sensors::SensorSuite> sensor_suite_;
+  sensors::SensorBatch batch_;
+  std::uint64_t imu_tick_ = 0;
+  std::optional<EstimatorRole> estimator_;
   std::uint64_t imu_ticks_per_step_ = 0;
-  /// Mean of the estimator's acceleration over the last control period (NED, m/s^2).
-  Eigen::Vector3d estimated_mean_acceleration_ned_mps2_ = Eigen::Vector3d::Zero();
   dynamics::RigidBodyState measured_;
   Eigen::Vector3d measured_specific_force_ = Eigen::Vector3d::Zero();
   std::uint64_t step_ = 0;
