@@ -27,6 +27,7 @@
 #include "tf/core/logging.hpp"
 #include "tf/service/node.hpp"
 #include "tf/service/peer_waits.hpp"
+#include "tf/sim/estimator_role.hpp"
 
 namespace {
 
@@ -62,8 +63,9 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   sim::LearningController* learning = control.learning();
   std::optional<controller::LearnerSession> learner;
   if (external_learner) learner.emplace(node, *learning, sync, lopt.silence_steps);
-  dds::Reader<trustfly_VehicleState> state_reader(node.participant(), dds::topic_spec("state_measured"),
-                                                  node.stream_qos());
+  dds::Reader<trustfly_VehicleState> state_reader(
+      node.participant(), dds::topic_spec(sim::flown_state_topic_id(spec.state_source)),
+      node.stream_qos());
   controller::ControlStep step(node, control, learner ? &*learner : nullptr);
   spdlog::info("scenario '{}', controller {}{}, {} mode, DDS domain {}", spec.name, name,
                learning ? " (learner: " + lopt.mode + ")" : std::string(), common.mode, common.domain_id);
@@ -143,7 +145,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       }
     }
     if (!input && !held && Clock::now() - last_sample > timeout)
-      throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
+      throw std::runtime_error("no sample on topic '" + std::string(state_reader.spec().name) + "' for " +
                                std::to_string(spec.peer_timeout_s + 5.0) + " s");
     return true;
   };

@@ -1,15 +1,16 @@
 #pragma once
-// The learner's topics: it reads the measured states and the commands, writes the
+// The learner's topics: it reads the measured (or estimated) states and the commands, writes the
 // readout snapshots and the residual reports.
 #include <spdlog/spdlog.h>
 
 #include "tf/service/node.hpp"
+#include "tf/sim/estimator_role.hpp"
 
 namespace tf::learner {
 
 struct LearnerEndpoints {
   explicit LearnerEndpoints(const service::Node& node)
-      : states(node.participant(), dds::topic_spec("state_measured"), node.stream_qos()),
+      : states(node.participant(), dds::topic_spec(sim::flown_state_topic_id(node.spec().state_source)), node.stream_qos()),
         commands(node.participant(), dds::topic_spec("actuator_command"), node.stream_qos()),
         weights(node.participant(), dds::topic_spec("esn_weights"), node.step_writer_qos(weights_qos(node))),
         residuals(node.participant(), dds::topic_spec("residual_estimate"), node.step_writer_qos(residual_qos(node))) {}
@@ -40,7 +41,7 @@ struct LearnerEndpoints {
   // (service::lockstep_qos), and a real-time learner starts with whatever comes.
   void wait_for_peers(std::chrono::nanoseconds timeout) {
     if (!states.wait_for_writers(1, timeout))
-      throw std::runtime_error("no writer of 'trustfly/state/measured' (the plant) appeared within the peer timeout");
+      throw std::runtime_error("no writer of '" + std::string(states.spec().name) + "' appeared within the peer timeout");
     // An asynchronous lockstep controller reads the snapshots only, not the reports.
     if (!weights.wait_for_readers(1, timeout)) spdlog::warn("nobody reads the snapshots yet; training anyway");
   }

@@ -150,7 +150,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
   role.watch = [&](bool) {
     const auto now = Clock::now();
     if (!pairing.has_state() && now - last_input > node.silence_timeout())
-      throw std::runtime_error("no sample on topic 'trustfly/state/measured' (the plant) for " +
+      throw std::runtime_error("no sample on topic '" + std::string(io.states.spec().name) + "' for " +
                                std::to_string(spec.peer_timeout_s + 5.0) + " s, after " + std::to_string(processed) +
                                " states");
     if (!realtime && pairing.has_state() && pairing.front_step() == front_step && now - front_since > command_patience)

@@ -95,7 +95,9 @@ int run(const service::CommonOptions& common, const Options& options) {
   io.wait_for_peers(node, options.recorders);
   node.running();
 
-  sim::PlantRole plant(spec, node.seed());
+  // With state_source: estimated the filter runs in trustfly-estimator.
+  sim::PlantRole plant(spec, node.seed(),
+                       io.samples ? sim::EstimatorPlacement::kExternal : sim::EstimatorPlacement::kInPlant);
   plant::InputWatch watch(node);
   plant::TraceStream trace(options.trace_path);
   const auto wall_start = Clock::now();
@@ -116,7 +118,12 @@ int run(const service::CommonOptions& common, const Options& options) {
   spdlog::info("scenario finished: {} steps in {:.3f} s wall ({:.0f} steps/s, {:.1f}x real time)", spec.step_count(),
                wall_s, static_cast<double>(spec.step_count()) / wall_s, spec.duration_s / wall_s);
   trace.finish();
-  node.finish(finished, io.truth, io.measured);  // the peers see the final state first
+  // The peers see the final state first.
+  if (io.samples) {
+    node.finish(finished, io.truth, *io.samples);
+  } else {
+    node.finish(finished, io.truth, io.measured);
+  }
   return 0;
 }
 
