@@ -152,7 +152,8 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   std::uint64_t next_step = 0;
   std::uint32_t deadline_misses = 0;
   std::uint32_t states_rejected = 0;
-  sim::ReceivedInputs state_checks(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor);
+  sim::ReceivedInputs state_checks(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor,
+                                   !realtime);
   std::optional<trustfly_VehicleState> last_state;
   auto last_sample = Clock::now();
   const auto run_start = last_sample;

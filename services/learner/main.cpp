@@ -133,7 +133,7 @@ int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, b
     }
   };
 
-  sim::ReceivedInputs inputs(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor);
+  sim::ReceivedInputs inputs(spec.vehicle_id, spec.control_period_s, last_step, spec.vehicle.rotor, !realtime);
   std::array<char, 512> refusals{};  // the heartbeat carries its first 127 characters
   auto refused = [&](sim::InputReject reason, const char* what, std::uint64_t step) {
     const std::uint64_t n = inputs.refused();

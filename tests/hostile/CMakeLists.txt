@@ -27,3 +27,14 @@ trustfly_test(NAME snapshot_receiver_test
               SOURCES snapshot_receiver_test.cpp ../../services/controller/snapshot_receiver.cpp
                       ../../services/controller/learner_adoption.cpp
               DEPS trustfly::dds trustfly::bridge spdlog::spdlog LABELS hostile TIMEOUT 120)
+
+add_executable(state-attacker state_attacker.cpp)
+target_link_libraries(state-attacker PRIVATE trustfly::scenario trustfly::dds trustfly::sim CLI11::CLI11)
+trustfly_warnings(state-attacker)
+if(TARGET trustfly-learner)
+  # Synchronous lockstep: deterministic, so the attacked run must equal the embedded one.
+  trustfly_test(NAME hostile_learner_test SOURCES hostile_learner_test.cpp
+                DEPS trustfly::scenario trustfly::dds trustfly::sim LABELS integration hostile TIMEOUT 200)
+  add_dependencies(hostile_learner_test state-attacker trustfly-plant trustfly-disturbance trustfly-controller
+                   trustfly-learner)
+endif()

@@ -1,6 +1,6 @@
-// What trustfly-learner accepts from the wire (sim::ReceivedInputs): every refusal reason
-// on states and commands, with valid samples around it still accepted, the resync after
-// a genuine gap, and the report text.
+// What trustfly-learner and trustfly-controller accept from the wire (sim::ReceivedInputs):
+// every refusal reason on states and commands, with valid samples around it still
+// accepted, the step jump of each mode, the resync after a genuine gap, and the report.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,8 +20,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::uint32_t kVehicle = 3;
 
 struct Fixture {
+  explicit Fixture(bool lockstep = false)
+      : inputs(kVehicle, spec.control_period_s, spec.step_count(), spec.vehicle.rotor, lockstep) {}
   ScenarioSpec spec = test::load_shipped_scenario("hover");
-  ReceivedInputs inputs{kVehicle, spec.control_period_s, spec.step_count(), spec.vehicle.rotor};
+  ReceivedInputs inputs;
 
   trustfly_VehicleState state(std::uint64_t step) const {
     dynamics::RigidBodyState s;
@@ -109,8 +111,8 @@ TEST(ReceivedInputs, EveryBadStateIsRefusedWithItsReasonAndTheStreamGoesOn) {
 }
 
 TEST(ReceivedInputs, AForgedFutureStateDoesNotStallTheLearner) {
-  Fixture f;
-  const std::uint64_t jump = ReceivedInputLimits{}.max_step_jump;
+  Fixture f;  // real time
+  const std::uint64_t jump = ReceivedInputLimits{}.max_step_jump_realtime;
   ASSERT_GT(f.spec.step_count(), 5 * jump) << "the scenario is long enough for the jump";
   ASSERT_EQ(f.inputs.accept(f.state(100)), R::kNone);
   // One forged state far ahead, repeated: refused every time, genuine ones go on.
@@ -122,16 +124,35 @@ TEST(ReceivedInputs, AForgedFutureStateDoesNotStallTheLearner) {
   EXPECT_EQ(f.inputs.accept(f.state(109 + jump)), R::kNone);
 }
 
+TEST(ReceivedInputs, InLockstepOnlyTheNextStepIsAccepted) {
+  Fixture f(true);
+  ASSERT_EQ(f.inputs.accept(f.state(100)), R::kNone);
+  // A plausible state two steps ahead would make the learner wait for a command that
+  // does not exist yet; refused, and the genuine stream goes on.
+  EXPECT_EQ(f.inputs.accept(f.state(102)), R::kStepJump);
+  EXPECT_EQ(f.inputs.accept(f.state(101)), R::kNone);
+  EXPECT_EQ(f.inputs.accept(f.state(102)), R::kNone);
+}
+
 TEST(ReceivedInputs, ARealGapIsFollowedAfterResyncStatesInARow) {
-  Fixture f;
-  const ReceivedInputLimits limits;
-  ASSERT_EQ(f.inputs.accept(f.state(63)), R::kNone);  // the late joiner's history ends...
-  const std::uint64_t live = 63 + limits.max_step_jump + 500;  // ...and the live states are far ahead
-  for (std::uint64_t i = 0; i + 1 < limits.resync_states; ++i)
-    EXPECT_EQ(f.inputs.accept(f.state(live + i)), R::kStepJump) << i;
-  EXPECT_EQ(f.inputs.accept(f.state(live + limits.resync_states - 1)), R::kNone);
-  EXPECT_EQ(f.inputs.accept(f.state(live + limits.resync_states)), R::kNone);
-  EXPECT_EQ(f.inputs.accept(f.state(70)), R::kOutOfOrder);
+  for (const bool lockstep : {true, false}) {
+    Fixture f(lockstep);
+    const ReceivedInputLimits limits;
+    ASSERT_EQ(f.inputs.accept(f.state(63)), R::kNone);  // the late joiner's history ends...
+    const std::uint64_t live = 63 + limits.max_step_jump_realtime + 500;  // ...and the live states are far ahead
+    for (std::uint64_t i = 0; i + 1 < limits.resync_states; ++i)
+      EXPECT_EQ(f.inputs.accept(f.state(live + i)), R::kStepJump) << i;
+    EXPECT_EQ(f.inputs.accept(f.state(live + limits.resync_states - 1)), R::kNone);
+    EXPECT_EQ(f.inputs.accept(f.state(live + limits.resync_states)), R::kNone);
+    EXPECT_EQ(f.inputs.accept(f.state(70)), R::kOutOfOrder);
+    // A genuine state between two forged ones ends their run: no resync.
+    const std::uint64_t now = live + limits.resync_states;
+    EXPECT_EQ(f.inputs.accept(f.state(now + 1000)), R::kStepJump);
+    EXPECT_EQ(f.inputs.accept(f.state(now + 1)), R::kNone);
+    EXPECT_EQ(f.inputs.accept(f.state(now + 1001)), R::kStepJump);
+    EXPECT_EQ(f.inputs.accept(f.state(now + 2)), R::kNone);
+    EXPECT_EQ(f.inputs.accept(f.state(now + 1002)), R::kStepJump);
+  }
 }
 
 TEST(ReceivedInputs, EveryBadCommandIsRefusedWithItsReason) {
@@ -178,7 +199,7 @@ TEST(ReceivedInputs, EveryBadCommandIsRefusedWithItsReason) {
 
 TEST(ReceivedInputs, NeedsAPositivePeriod) {
   const ScenarioSpec spec = test::load_shipped_scenario("hover");
-  EXPECT_THROW(ReceivedInputs(1, 0.0, 10, spec.vehicle.rotor), std::invalid_argument);
+  EXPECT_THROW(ReceivedInputs(1, 0.0, 10, spec.vehicle.rotor, true), std::invalid_argument);
 }
 
 }  // namespace

@@ -56,4 +56,10 @@ Qos make_qos(const TopicSpec& spec, const QosOverrides& overrides) {
   return qos;
 }
 
+Qos make_reader_qos(const TopicSpec& spec, const QosOverrides& overrides) {
+  QosOverrides reader = overrides;
+  if (!reader.destination_order) reader.destination_order = DestinationOrder::kByReceptionTimestamp;
+  return make_qos(spec, reader);
+}
+
 }  // namespace tf::dds

@@ -101,7 +101,7 @@ ddsi_sertype* opaque_sertype() {
 
 RawReader::RawReader(const Participant& participant, const TopicSpec& spec, const QosOverrides& overrides)
     : EndpointBase(participant, spec, table_descriptor(spec)) {
-  const Qos qos = make_qos(spec, overrides);
+  const Qos qos = make_reader_qos(spec, overrides);
   endpoint_ = Entity(check(dds_create_reader(participant.handle(), topic_.handle(), qos.get(), nullptr),
                            what("creating raw reader")));
   watch_compatibility(false);

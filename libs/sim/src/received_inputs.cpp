@@ -43,12 +43,13 @@ const char* to_string(InputReject reason) {
 }
 
 ReceivedInputs::ReceivedInputs(std::uint32_t vehicle_id, double control_period_s, std::uint64_t last_step,
-                             const dynamics::RotorParams& rotor, const ReceivedInputLimits& limits)
+                               const dynamics::RotorParams& rotor, bool lockstep, const ReceivedInputLimits& limits)
     : vehicle_id_(vehicle_id),
       control_period_s_(control_period_s),
       last_step_(last_step),
       rotor_(rotor),
-      limits_(limits) {
+      limits_(limits),
+      max_step_jump_(lockstep ? limits.max_step_jump_lockstep : limits.max_step_jump_realtime) {
   if (!(control_period_s > 0.0)) throw std::invalid_argument("ReceivedInputs: control_period_s must be > 0");
 }
 
@@ -86,7 +87,7 @@ InputReject ReceivedInputs::check_state(const trustfly_VehicleState& m) {
       std::abs(m.sim_time_s - static_cast<double>(m.step) * control_period_s_) > 0.5 * control_period_s_)
     return R::kStepTime;
   if (any_state_ && m.step <= newest_step_) return R::kOutOfOrder;
-  if (any_state_ && m.step - newest_step_ > limits_.max_step_jump) {
+  if (any_state_ && m.step - newest_step_ > max_step_jump_) {
     jump_run_ = (jump_run_ > 0 && m.step == jump_next_step_) ? jump_run_ + 1 : 1;
     jump_next_step_ = m.step + 1;
     if (jump_run_ < limits_.resync_states) return R::kStepJump;

@@ -148,7 +148,7 @@ class Reader : public EndpointBase {
       : EndpointBase(participant, spec, TypeTraits<T>::descriptor()) {
     check_topic_type(spec, TypeTraits<T>::scoped_name);
     if (filter != nullptr) check(dds_set_topic_filter_extended(topic_.handle(), filter), what("setting topic filter"));
-    const Qos qos = make_qos(spec, overrides);
+    const Qos qos = make_reader_qos(spec, overrides);
     endpoint_ = Entity(check(dds_create_reader(participant.handle(), topic_.handle(), qos.get(), nullptr),
                              what("creating reader")));
     waitset_ = Entity(check(dds_create_waitset(participant.handle()), what("creating waitset")));

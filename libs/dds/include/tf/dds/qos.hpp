@@ -50,4 +50,14 @@ struct QosOverrides {
 /// so that what one offers the other can request.
 Qos make_qos(const TopicSpec& spec, const QosOverrides& overrides = {});
 
+/// What our readers request: make_qos, except that the destination order is by
+/// reception unless the overrides say otherwise. Writers still offer the table's order
+/// (a reader asking for by-source still matches them), and a reader asking for
+/// by-reception matches either. With by-source order a single sample stamped in the
+/// future by any writer of the instance (forged, or a wrong clock) makes Cyclone drop
+/// every later genuine sample of it as "older": one sample would starve the reader
+/// (issue 16, docs/trust.md). Each instance of our streams has one genuine writer, whose
+/// samples arrive in the order written, so by-reception changes nothing else.
+Qos make_reader_qos(const TopicSpec& spec, const QosOverrides& overrides = {});
+
 }  // namespace tf::dds

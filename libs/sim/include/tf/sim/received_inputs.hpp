@@ -14,10 +14,12 @@
 //   - its step is within the scenario and its time is that step's (step x period, within
 //     half a period), so step and time advance together;
 //   - its step is newer than the newest state accepted (a replayed or duplicated step is
-//     refused), and at most max_step_jump newer. A larger jump is refused unless
-//     resync_states states in a row continue from it (a learner that joins late, or
-//     states lost in real time, see such a gap once; a single forged future state does
-//     not stall the consumer).
+//     refused), and at most max_step_jump newer: 1 in lockstep, where the plant publishes
+//     every step in order, so that a forged future state cannot be accepted and leave the
+//     learner waiting for a command that does not exist yet. A larger jump is refused
+//     unless resync_states states in a row continue from it (a learner that joins late,
+//     or states lost in real time, see such a gap once; a single forged future state
+//     does not stall the consumer).
 // A command is accepted when it is of the consumer's vehicle, every double is finite, its
 // rotor speeds are within the rotor limits (what the plant accepts, sim::PlantInputs),
 // its time is its step's, and its step is neither older than the newest state accepted by
@@ -50,7 +52,8 @@ struct ReceivedInputLimits {
   double mass_max_kg = 1000.0;        ///< and > 0
   /// A genuine gap larger than this (a late joiner, states lost in real time) costs
   /// resync_states states.
-  std::uint64_t max_step_jump = 100;
+  std::uint64_t max_step_jump_lockstep = 1;
+  std::uint64_t max_step_jump_realtime = 100;
   std::uint64_t resync_states = 3;
   /// A command's step against the newest accepted state: states are taken before
   /// commands, in batches of 64, so a genuine command is at most a batch ahead; a learner
@@ -81,10 +84,11 @@ struct InputCounts {
 
 class ReceivedInputs {
  public:
-  /// `last_step`: the scenario's last step (ScenarioSpec::step_count()). Throws
-  /// std::invalid_argument if control_period_s <= 0.
+  /// `last_step`: the scenario's last step (ScenarioSpec::step_count()); `lockstep`: the
+  /// run's mode (it sets the step jump). Throws std::invalid_argument if
+  /// control_period_s <= 0.
   ReceivedInputs(std::uint32_t vehicle_id, double control_period_s, std::uint64_t last_step,
-                const dynamics::RotorParams& rotor, const ReceivedInputLimits& limits = {});
+                 const dynamics::RotorParams& rotor, bool lockstep, const ReceivedInputLimits& limits = {});
 
   /// kNone when the state may be learned from; otherwise counts the refusal.
   InputReject accept(const trustfly_VehicleState& m);
@@ -109,6 +113,7 @@ class ReceivedInputs {
   std::uint64_t last_step_;
   dynamics::RotorParams rotor_;
   ReceivedInputLimits limits_;
+  std::uint64_t max_step_jump_;
   bool any_state_ = false;
   std::uint64_t newest_step_ = 0;  ///< of the newest accepted state
   // A run of states continuing a refused jump (see the file comment).

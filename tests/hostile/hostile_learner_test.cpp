@@ -1,0 +1,165 @@
+// A hostile participant against the learner: Table 5.2 scenario A in synchronous lockstep
+// (plant + disturbance + controller(esn, sync) + learner, four processes over DDS) while
+// tests/hostile/state_attacker.cpp publishes forged measured states and commands (NaN,
+// Inf, 1e300, 10^6 m away, no rotation, rotors beyond their limit, another vehicle,
+// replayed and out-of-order steps, the time of another step, steps past the end and far
+// ahead, a sample stamped an hour ahead, stale and future commands) in bursts from 1 s to
+// 10 s of the 12 s flight.
+// Synchronous lockstep makes the run deterministic, so the assertion is exact: every
+// forged sample is refused by the learner (and every forged state by the controller),
+// counted under the reason the attacker aimed at, and the flight, the learner's
+// snapshots and the version the controller flew at each step are the embedded run's bit
+// for bit, as without the attacker (learner_test).
+// Plant and disturbance on core 0, controller and learner on core 1, the attacker on 0.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "../integration/exact_trace.hpp"
+#include "../support/child_process.hpp"
+#include "../support/keep_all_qos.hpp"
+#include "../support/paths.hpp"
+#include "tf/dds/endpoint.hpp"
+#include "tf/scenario/scenario_loader.hpp"
+#include "tf/sim/embedded_run.hpp"
+#include "tf/sim/received_inputs.hpp"
+
+using namespace std::chrono_literals;
+using tf::testing::ChildProcess;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kScenario = "configs/scenarios/thesis-5.6.3.yaml";
+constexpr double kDurationS = 12.0;
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// argv of one process with its stdout and stderr in dir/name.{out,err}, pinned to `core`.
+std::vector<std::string> logged(const fs::path& dir, const std::string& name, const std::string& core,
+                                std::vector<std::string> argv) {
+  std::vector<std::string> args{"/bin/sh", "-c",
+                                "exec /usr/bin/taskset -c " + core + " \"$0\" \"$@\" >" +
+                                    (dir / (name + ".out")).string() + " 2>" + (dir / (name + ".err")).string()};
+  args.insert(args.end(), argv.begin(), argv.end());
+  return args;
+}
+
+std::vector<std::string> service(const std::string& name, std::uint32_t domain, std::vector<std::string> extra) {
+  std::vector<std::string> args = {tf::testing::binary_path("services/" + name + "/trustfly-" + name), "--scenario",
+                                   tf::testing::source_path(kScenario), "--domain", std::to_string(domain),
+                                   "--duration", std::to_string(kDurationS), "--mode", "lockstep"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+// "states 12 (not finite 4, out of order 8)": how sim::ReceivedInputs::describe reports
+// these counts (reason number -> samples).
+std::string described(const char* what, const std::map<std::size_t, std::uint64_t>& counts) {
+  std::uint64_t total = 0;
+  std::string reasons;
+  for (const auto& [reason, n] : counts) {
+    total += n;
+    reasons += (reasons.empty() ? "" : ", ") + std::string(tf::sim::to_string(static_cast<tf::sim::InputReject>(reason))) +
+               " " + std::to_string(n);
+  }
+  return std::string(what) + " " + std::to_string(total) + " (" + reasons + ")";
+}
+
+TEST(HostileLearner, ForgedStatesAndCommandsAreRefusedCountedAndChangeNothing) {
+  const auto domain = tf::testing::test_domain_id(64);
+  const fs::path dir = fs::temp_directory_path() / ("tf-hostile-learner-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string trace = (dir / "plant.trace").string();
+  std::vector<trustfly_ControllerStatus> rows;
+  {
+    tf::dds::Participant participant({domain, {}});
+    auto qos = tf::testing::keep_all_no_deadline();
+    qos.late_joiner_depth = 64;  // the status writer's late-joiner history: a fast run outruns discovery
+    tf::dds::Reader<trustfly_ControllerStatus> statuses(participant, tf::dds::topic_spec("controller_status"), qos);
+    auto drain = [&] {
+      statuses.take_each([&](const trustfly_ControllerStatus& s, const dds_sample_info_t&) { rows.push_back(s); });
+    };
+    ChildProcess learner(logged(dir, "learner", "1", service("learner", domain, {"--log-level", "info"})));
+    ChildProcess controller(logged(dir, "controller", "1",
+                                   service("controller", domain, {"--controller", "esn", "--learner", "sync"})));
+    ChildProcess disturbance(logged(dir, "disturbance", "0", service("disturbance", domain, {})));
+    ChildProcess attacker(logged(dir, "attacker", "0",
+                                 {tf::testing::binary_path("tests/hostile/state-attacker"), "--domain",
+                                  std::to_string(domain), "--scenario", tf::testing::source_path(kScenario),
+                                  "--duration", std::to_string(kDurationS), "--start-s", "1", "--stop-s", "10",
+                                  "--every-s", "0.5", "--burst", "2", "--timeout-s", "150"}));
+    ChildProcess plant(logged(dir, "plant", "0", service("plant", domain, {"--trace", trace})));
+    const auto give_up = std::chrono::steady_clock::now() + 150s;
+    while (!plant.wait(0ms) && std::chrono::steady_clock::now() < give_up) {
+      statuses.wait(20ms);
+      drain();
+    }
+    // No service died, and the run finished.
+    EXPECT_EQ(plant.wait(30s), 0) << read_file(dir / "plant.err");
+    EXPECT_EQ(controller.wait(30s), 0) << read_file(dir / "controller.err");
+    EXPECT_EQ(learner.wait(30s), 0) << read_file(dir / "learner.err");
+    EXPECT_EQ(disturbance.wait(30s), 0) << read_file(dir / "disturbance.err");
+    EXPECT_EQ(attacker.wait(30s), 0) << read_file(dir / "attacker.err");
+    const auto until = std::chrono::steady_clock::now() + 300ms;
+    while (std::chrono::steady_clock::now() < until) {
+      statuses.wait(20ms);
+      drain();
+    }
+  }
+  const std::string learner_log = read_file(dir / "learner.err");
+  const std::string attacker_out = read_file(dir / "attacker.out");
+  std::map<std::size_t, std::uint64_t> states, commands;
+  {
+    std::istringstream in(attacker_out);
+    std::string topic;
+    std::size_t reason = 0;
+    std::uint64_t n = 0;
+    while (in >> topic >> reason >> n) (topic == "state" ? states : commands)[reason] = n;
+  }
+  // Every reason the attacker aims at was provoked.
+  using R = tf::sim::InputReject;
+  for (const R r : {R::kWrongVehicle, R::kNotFinite, R::kOutOfRange, R::kStepTime, R::kOutOfOrder, R::kStepJump}) {
+    EXPECT_TRUE(states.contains(static_cast<std::size_t>(r))) << tf::sim::to_string(r) << "\n" << attacker_out;
+    EXPECT_TRUE(commands.contains(static_cast<std::size_t>(r))) << tf::sim::to_string(r) << "\n" << attacker_out;
+  }
+
+  // The learner refused every forged sample under its reason, and nothing else.
+  const std::string expected = "refused " + described("states", states) + ", " + described("commands", commands);
+  const auto last_line = learner_log.rfind("learned from");
+  ASSERT_NE(last_line, std::string::npos) << learner_log;
+  EXPECT_NE(learner_log.find(expected, last_line), std::string::npos)
+      << "expected '" << expected << "' in\n" << learner_log.substr(last_line);
+
+  // The controller refused every forged state, never a genuine one.
+  const auto spec = [] {
+    auto s = tf::scenario::load_scenario(tf::testing::source_path(kScenario));
+    s.duration_s = kDurationS;
+    return s;
+  }();
+  ASSERT_EQ(rows.size(), spec.step_count() + 1);
+  std::uint64_t forged_states = 0;
+  for (const auto& [reason, n] : states) forged_states += n;
+  EXPECT_EQ(rows.back().states_rejected, forged_states);
+  EXPECT_EQ(rows.back().snapshots_rejected, 0u);
+
+  // The flight, and the snapshot flown at each step, are the embedded run's bit for bit.
+  const auto embedded = tf::sim::run_embedded(spec, "esn", spec.seed);
+  ASSERT_NO_FATAL_FAILURE(tf::testing::expect_trace_equals_embedded(trace, embedded.rows, spec.step_count()));
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    ASSERT_EQ(rows[k].snapshot_version_applied, embedded.rows[k].esn_version) << "step " << k;
+  std::printf("forged: %s; %s\n", described("states", states).c_str(), described("commands", commands).c_str());
+  fs::remove_all(dir);
+}
+
+}  // namespace
