@@ -71,6 +71,7 @@ bool LearnerAdoption::poll(Clock::time_point now) {
       } else {
         spdlog::info("the learner ({}) stopped (state {}): the next learner to announce itself is adopted",
                      learner_->str(), static_cast<int>(h.state));
+        if (h.state == trustfly_SERVICE_STATE_FINISHED) finished_at_ = now;
         learner_.reset();
         changed = true;
       }
@@ -87,9 +88,16 @@ bool LearnerAdoption::poll(Clock::time_point now) {
     spdlog::info("adopted the learner of participant {} (pid {})", from->str(), h.pid);
     learner_ = *from;
     last_heard_ = now;
+    finished_at_.reset();
+    ever_adopted_ = true;
     changed = true;
   });
   return changed;
+}
+
+bool LearnerAdoption::learner_alive(Clock::time_point now) const {
+  if (learner_) return now - last_heard_ <= lease_;
+  return finished_at_ && now - *finished_at_ <= lease_;
 }
 
 }  // namespace tf::controller

@@ -42,6 +42,15 @@ class LearnerAdoption {
   /// Announcements of other participants while a learner was adopted.
   std::uint64_t foreign_claims() const { return foreign_claims_; }
 
+  /// The learner is alive: the adopted one was heard within the heartbeat's lease, or
+  /// it finished less than a lease ago (the weights it last published are still its
+  /// own). This follows the adopted learner only: writers of other participants on the
+  /// learner's topics, alive or not, do not count (a forger's snapshot writer must not
+  /// make a dead learner look alive, nor keep a synchronous controller waiting for it).
+  bool learner_alive(Clock::time_point now = Clock::now()) const;
+  /// A learner was adopted at some point (before that, none can be lost).
+  bool ever_adopted() const { return ever_adopted_; }
+
   dds::Reader<trustfly_ServiceHeartbeat>& reader() { return reader_; }
 
  private:
@@ -55,6 +64,8 @@ class LearnerAdoption {
   dds::Reader<trustfly_ServiceHeartbeat> reader_;
   std::optional<dds::Guid> learner_;
   Clock::time_point last_heard_{};
+  std::optional<Clock::time_point> finished_at_;  // the adopted learner said FINISHED
+  bool ever_adopted_ = false;
   std::uint64_t foreign_claims_ = 0;
   // The heartbeat writer last looked up (one lookup per writer, not per heartbeat).
   dds_instance_handle_t cached_writer_ = 0;

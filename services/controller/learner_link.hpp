@@ -1,7 +1,8 @@
 #pragma once
 // The controller's view of a trustfly-learner: what it last heard (residual reports,
 // announced readout versions) and whether it is still there. The learner counts as lost
-// when its snapshot writer's DDS liveliness is gone after having been alive, when the
+// when the adopted learner is no longer alive (LearnerAdoption::learner_alive: its
+// heartbeats, not any writer's liveliness) after one was adopted, when the
 // synchronous mode waited in vain for it, or (real time) when it has not reported the
 // previous `silence_steps` control steps. A new report revives it; the learning
 // controller's hysteresis then decides when its weights are used again.
@@ -44,10 +45,10 @@ class LearnerLink {
     return heard_ && newest_report_step_ >= step && received_version_ >= announced_version_;
   }
 
-  /// Judged at control step `step`; `alive_writers` and `ever_alive` from the snapshot
-  /// reader's liveliness. Sets reason() when lost.
-  bool alive(std::uint64_t step, std::int32_t alive_writers, bool ever_alive) {
-    if (ever_alive && alive_writers == 0) {
+  /// Judged at control step `step`; `adopted_alive` and `ever_adopted` from
+  /// LearnerAdoption. Sets reason() when lost.
+  bool alive(std::uint64_t step, bool adopted_alive, bool ever_adopted) {
+    if (ever_adopted && !adopted_alive) {
       reason_ = "learner liveliness lost";
       return false;
     }

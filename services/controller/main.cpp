@@ -27,6 +27,7 @@
 #include <optional>
 
 #include "learner_adoption.hpp"
+#include "residual_reports.hpp"
 #include "learner_link.hpp"
 #include "snapshot_receiver.hpp"
 #include "wire_limits.hpp"
@@ -98,7 +99,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // The learner's streams, with the QoS its writers use (trustfly-learner).
   std::optional<controller::SnapshotReceiver> snapshots;
   std::optional<controller::LearnerAdoption> adoption;  // whose snapshots are genuine
-  std::optional<dds::Reader<trustfly_ResidualEstimate>> residuals;
+  std::optional<controller::ResidualReports> residuals;  // the adopted learner's only
   controller::LearnerLink link(realtime ? lopt.silence_steps : 0);
   if (external_learner) {
     dds::QosOverrides weights_qos, residual_qos = service::lockstep_qos();
@@ -115,7 +116,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     // one whether the learner keeps up (LearnerLink). An asynchronous lockstep controller
     // uses neither (the learner's liveliness is the snapshot writer's), so it does not
     // subscribe: one sample per step less to receive on the controller's core.
-    if (sync || realtime) residuals.emplace(participant, dds::topic_spec("residual_estimate"), residual_qos);
+    if (sync || realtime) residuals.emplace(participant, residual_qos);
   }
   spdlog::info("scenario '{}', controller {}{}, {} mode, DDS domain {}", spec.name, name,
                learns ? " (learner: " + lopt.mode + ")" : std::string(), common.mode, common.domain_id);
@@ -164,6 +165,10 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   // A learner restarted by its supervisor has new writers and counts versions from 1.
   dds_instance_handle_t report_writer = 0, snapshot_writer = 0;
   auto take_learner = [&] {
+    if (adoption->poll()) {
+      snapshots->adopt(adoption->learner());
+      if (residuals) residuals->adopt(adoption->learner());
+    }
     if (residuals) residuals->take_each([&](const trustfly_ResidualEstimate& r, const dds_sample_info_t& info) {
       if (info.publication_handle != report_writer) {
         if (report_writer != 0) {
@@ -174,7 +179,6 @@ int run(const service::CommonOptions& common, const std::string& controller_name
       }
       link.on_report(r.step, r.snapshot_version);
     });
-    if (adoption->poll()) snapshots->adopt(adoption->learner());
     snapshots->take_each([&](const esn::SnapshotView& view, const bridge::SnapshotStats&) {
       if (snapshots->writer_of_last_snapshot() != snapshot_writer) {
         if (snapshot_writer != 0) {
@@ -197,12 +201,12 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     while (true) {
       take_learner();
       if (link.caught_up_with(k)) return;
-      if (snapshots->ever_alive() && snapshots->alive_writers() == 0) return;  // lost: fly on
+      if (adoption->ever_adopted() && !adoption->learner_alive()) return;  // lost: fly on
       if (Clock::now() > give_up) {
         link.on_wait_timeout();
         return;
       }
-      residuals->wait(std::chrono::microseconds(500));
+      residuals->reader().wait(std::chrono::microseconds(500));
     }
   };
   // The step whose learner output was last waited for (each step waits at most once).
@@ -305,7 +309,8 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     status.loop_latency_p50_s = latency.p50_s;
     status.loop_latency_p99_s = latency.p99_s;
     status.loop_latency_max_s = latency.max_s;
-    controller::add_refusals(status, snapshots ? &*snapshots : nullptr, adoption ? &*adoption : nullptr);
+    controller::add_refusals(status, snapshots ? &*snapshots : nullptr, adoption ? &*adoption : nullptr,
+                             residuals ? &*residuals : nullptr);
     emit(status_writer, status);
   };
   // Checked as it is taken, before a synchronous controller waits for the learner's
@@ -324,7 +329,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   auto answer_state = [&](const trustfly_VehicleState& m, Clock::time_point received) {
     last_state = m;
     if (external_learner) {
-      learning->set_learner_alive(link.alive(m.step, snapshots->alive_writers(), snapshots->ever_alive()));
+      learning->set_learner_alive(link.alive(m.step, adoption->learner_alive(), adoption->ever_adopted()));
     }
     publish(m, m.sim_time_s, received);
     if (learning) report_fallback();
@@ -381,7 +386,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
           learning->set_step(held->step);
           take_learner();
           if (sync && !link.caught_up_with(held->step)) {
-            const bool lost = snapshots->ever_alive() && snapshots->alive_writers() == 0;  // fly on
+            const bool lost = adoption->ever_adopted() && !adoption->learner_alive();  // fly on
             if (!lost) {
               if (!on_main || Clock::now() - held_at <= timeout) break;  // its answer is not in yet
               link.on_wait_timeout();
@@ -412,7 +417,7 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     auto attach = [&](bool on) {
       listen(state_reader, on);
       if (sync) {
-        listen(*residuals, on);
+        listen(residuals->reader(), on);
         listen(snapshots->reader(), on);
       }
     };
@@ -488,7 +493,8 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     spdlog::info("answered {} states; {} deadline misses; snapshots: {} applied, {} rejected, {} fallbacks; "
                  "scenario ended",
                  next_step, deadline_misses, ls.snapshots_applied, ls.snapshots_rejected, ls.fallbacks);
-    controller::log_refusals(ls, snapshots ? &*snapshots : nullptr, adoption ? &*adoption : nullptr);
+    controller::log_refusals(ls, snapshots ? &*snapshots : nullptr, adoption ? &*adoption : nullptr,
+                             residuals ? &*residuals : nullptr);
   } else {
     spdlog::info("answered {} states; {} deadline misses; scenario ended", next_step, deadline_misses);
   }

@@ -24,6 +24,7 @@
 #include <optional>
 #include <vector>
 
+#include "adopted_writers.hpp"
 #include "tf/bridge/snapshot.hpp"
 #include "tf/bridge/snapshot_cdr.hpp"
 #include "tf/dds/discovery.hpp"
@@ -50,9 +51,9 @@ class SnapshotReceiver {
   /// its snapshots refused from its bytes. Returns how many were delivered to f.
   template <class F, class Refused>
   std::size_t take_each(F&& f, Refused&& refused) {
-    refresh_writers();
+    writers_.refresh(reader_.handle());
     std::size_t delivered = 0;
-    if (!learner_) return delivered;  // they wait in the history until a learner is adopted
+    if (!writers_.adopted()) return delivered;  // they wait in the history until a learner is adopted
     while (true) {
       const Taken t = take_one();
       if (t == Taken::kNone) break;
@@ -67,12 +68,7 @@ class SnapshotReceiver {
   }
 
   /// Snapshots of other writers, dropped by the filter or when taken.
-  std::uint64_t foreign() const { return foreign_filtered_.load(std::memory_order_relaxed) + foreign_taken_; }
-
-  /// Writers of the topic currently alive (DDS liveliness; the table's lease), and
-  /// whether one ever was.
-  std::int32_t alive_writers() const;
-  bool ever_alive() const { return ever_alive_; }
+  std::uint64_t foreign() const { return writers_.filtered() + foreign_taken_; }
 
   /// The DDS writer of the snapshot last delivered (a restarted learner has a new one).
   dds_instance_handle_t writer_of_last_snapshot() const { return last_writer_; }
@@ -83,40 +79,20 @@ class SnapshotReceiver {
 
  private:
   enum class Taken { kNone, kDelivered, kRefused };
-  enum class Verdict : std::uint8_t { kUnknown, kGenuine, kForeign };
-  // One writer seen on the topic: the filter reads writer and verdict (atomics); the
-  // participant is the control thread's.
-  struct WriterSlot {
-    std::atomic<dds_instance_handle_t> writer{0};
-    std::atomic<Verdict> verdict{Verdict::kUnknown};
-    dds::Guid participant;
-  };
-  static constexpr std::size_t kWriterSlots = 32;
 
   Taken take_one();
-  Verdict classify(dds_instance_handle_t writer);
-  Verdict verdict_for(const dds::Guid& participant) const;
-  void refresh_writers();
-  static bool filter(const dds_sample_info_t* info, void* self);
-
-  dds_topic_filter writer_filter();
 
   std::uint32_t feature_count_;
   std::uint32_t output_count_;
   // What the filter reads, declared before the reader so that it outlives it.
-  std::array<WriterSlot, kWriterSlots> slots_;
-  std::atomic<std::uint64_t> foreign_filtered_{0};
+  AdoptedWriters writers_;
   dds_topic_filter filter_;
   dds::Reader<trustfly_EsnWeightSnapshot> reader_;
   std::vector<double> weights_;
   trustfly_EsnWeightSnapshot sample_{};
-  std::optional<dds::Guid> learner_;
-  std::size_t next_slot_ = 0;
-  std::uint32_t matched_total_ = 0;
   std::uint64_t foreign_taken_ = 0;
   esn::SnapshotDecision last_refusal_ = esn::SnapshotDecision::kAccept;
   dds_instance_handle_t last_writer_ = 0;
-  mutable bool ever_alive_ = false;
 };
 
 }  // namespace tf::controller

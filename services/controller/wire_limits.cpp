@@ -27,7 +27,8 @@ dds::ParticipantOptions participant_options(const service::CommonOptions& common
 }
 
 void add_refusals(trustfly_ControllerStatus& status, const SnapshotReceiver* snapshots,
-                  const LearnerAdoption* adoption) {
+                  const LearnerAdoption* adoption, const ResidualReports* reports) {
+  if (reports != nullptr) status.reports_foreign = static_cast<std::uint32_t>(reports->foreign());
   if (snapshots != nullptr) status.snapshots_foreign = static_cast<std::uint32_t>(snapshots->foreign());
   if (adoption != nullptr) status.learner_claims_foreign = static_cast<std::uint32_t>(adoption->foreign_claims());
   status.wire_samples_refused = static_cast<std::uint32_t>(dds::wire_refusals::all().total());
@@ -36,7 +37,7 @@ void add_refusals(trustfly_ControllerStatus& status, const SnapshotReceiver* sna
 }
 
 void log_refusals(const sim::LearningStatus& learning, const SnapshotReceiver* snapshots,
-                  const LearnerAdoption* adoption) {
+                  const LearnerAdoption* adoption, const ResidualReports* reports) {
   std::string rejected;
   for (std::size_t d = 1; d < learning.rejected_by_reason.size(); ++d) {
     if (learning.rejected_by_reason[d] == 0) continue;
@@ -50,9 +51,9 @@ void log_refusals(const sim::LearningStatus& learning, const SnapshotReceiver* s
     wire += (wire.empty() ? "" : ", ") + std::string(topic.name) + ": oversize " + std::to_string(c.oversize) +
             ", malformed " + std::to_string(c.malformed);
   }
-  spdlog::info("refused input: snapshots rejected [{}]; snapshots foreign {}; learner claims foreign {}; "
-               "refused on the wire {} [{}]",
-               rejected, snapshots != nullptr ? snapshots->foreign() : 0,
+  spdlog::info("refused input: snapshots rejected [{}]; snapshots foreign {}; reports foreign {}; learner claims "
+               "foreign {}; refused on the wire {} [{}]",
+               rejected, snapshots != nullptr ? snapshots->foreign() : 0, reports != nullptr ? reports->foreign() : 0,
                adoption != nullptr ? adoption->foreign_claims() : 0, dds::wire_refusals::all().total(), wire);
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "learner_adoption.hpp"
+#include "residual_reports.hpp"
 #include "snapshot_receiver.hpp"
 #include "tf/dds/participant.hpp"
 #include "tf/service/service_runtime.hpp"
@@ -30,12 +31,12 @@ dds::ParticipantOptions participant_options(const service::CommonOptions& common
 /// The status fields about refused input (idl ControllerStatus, last four fields);
 /// receiver and adoption may be null (no learner process). Allocation-free.
 void add_refusals(trustfly_ControllerStatus& status, const SnapshotReceiver* snapshots,
-                  const LearnerAdoption* adoption);
+                  const LearnerAdoption* adoption, const ResidualReports* reports = nullptr);
 
 /// One log line at the end of the run: snapshot rejections per reason, foreign
 /// snapshots and learner claims, and the samples refused on the wire per topic. The
 /// hostile-participant test reads it.
 void log_refusals(const sim::LearningStatus& learning, const SnapshotReceiver* snapshots,
-                  const LearnerAdoption* adoption);
+                  const LearnerAdoption* adoption, const ResidualReports* reports = nullptr);
 
 }  // namespace tf::controller

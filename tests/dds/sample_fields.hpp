@@ -134,6 +134,7 @@ void for_each_field(trustfly_ControllerStatus& a, trustfly_ControllerStatus& b, 
   TF_FIELD(learner_claims_foreign);
   TF_FIELD(wire_samples_refused);
   TF_FIELD(last_wire_refusal);
+  TF_FIELD(reports_foreign);
 }
 template <class F>
 void for_each_field(trustfly_ServiceHeartbeat& a, trustfly_ServiceHeartbeat& b, F&& f) {

@@ -25,6 +25,7 @@ endif()
 # The controller's receiver and learner adoption against bad samples, in one process.
 trustfly_test(NAME snapshot_receiver_test
               SOURCES snapshot_receiver_test.cpp ../../services/controller/snapshot_receiver.cpp
+                      ../../services/controller/adopted_writers.cpp
                       ../../services/controller/learner_adoption.cpp
               DEPS trustfly::dds trustfly::bridge spdlog::spdlog LABELS hostile TIMEOUT 120)
 

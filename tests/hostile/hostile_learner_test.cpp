@@ -3,19 +3,25 @@
 // tests/hostile/state_attacker.cpp publishes forged measured states and commands (NaN,
 // Inf, 1e300, 10^6 m away, no rotation, rotors beyond their limit, another vehicle,
 // replayed and out-of-order steps, the time of another step, steps past the end and far
-// ahead, a sample stamped an hour ahead, stale and future commands) in bursts from 1 s to
-// 10 s of the 12 s flight.
+// ahead, a sample stamped an hour ahead, stale and future commands) and residual reports
+// as if from the learner (announcing a snapshot version that never comes), in bursts from
+// 1 s to 10 s of the 12 s flight, while holding a snapshot writer of its own.
 // Synchronous lockstep makes the run deterministic, so the assertion is exact: every
 // forged sample is refused by the learner (and every forged state by the controller),
-// counted under the reason the attacker aimed at, and the flight, the learner's
-// snapshots and the version the controller flew at each step are the embedded run's bit
-// for bit, as without the attacker (learner_test).
+// counted under the reason the attacker aimed at, every forged report is counted as
+// foreign by the controller, and the flight, the learner's snapshots and the version the
+// controller flew at each step are the embedded run's bit for bit, as without the
+// attacker (learner_test). A second flight SIGKILLs the learner half way while the
+// attacker's snapshot writer is alive: the synchronous controller flies on with the base
+// law (the learner's liveliness is its own, not any snapshot writer's) and the run ends.
 // Plant and disturbance on core 0, controller and learner on core 1, the attacker on 0.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -75,13 +81,18 @@ std::string described(const char* what, const std::map<std::size_t, std::uint64_
   return std::string(what) + " " + std::to_string(total) + " (" + reasons + ")";
 }
 
-TEST(HostileLearner, ForgedStatesAndCommandsAreRefusedCountedAndChangeNothing) {
-  const auto domain = tf::testing::test_domain_id(64);
-  const fs::path dir = fs::temp_directory_path() / ("tf-hostile-learner-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string trace = (dir / "plant.trace").string();
+struct Flight {
   std::vector<trustfly_ControllerStatus> rows;
+  std::string learner_log, attacker_out;
+  int learner_exit = -1;
+};
+
+// One synchronous lockstep flight beside the attacker (its extra arguments); with
+// `kill_at_step`, the learner is SIGKILLed once the controller has answered that step.
+Flight fly(const fs::path& dir, std::uint32_t domain, const std::string& trace,
+           const std::vector<std::string>& attacker_args, std::optional<std::uint64_t> kill_at_step = {}) {
+  Flight flight;
+  auto& rows = flight.rows;
   {
     tf::dds::Participant participant({domain, {}});
     auto qos = tf::testing::keep_all_no_deadline();
@@ -94,21 +105,33 @@ TEST(HostileLearner, ForgedStatesAndCommandsAreRefusedCountedAndChangeNothing) {
     ChildProcess controller(logged(dir, "controller", "1",
                                    service("controller", domain, {"--controller", "esn", "--learner", "sync"})));
     ChildProcess disturbance(logged(dir, "disturbance", "0", service("disturbance", domain, {})));
-    ChildProcess attacker(logged(dir, "attacker", "0",
-                                 {tf::testing::binary_path("tests/hostile/state-attacker"), "--domain",
-                                  std::to_string(domain), "--scenario", tf::testing::source_path(kScenario),
-                                  "--duration", std::to_string(kDurationS), "--start-s", "1", "--stop-s", "10",
-                                  "--every-s", "0.5", "--burst", "2", "--timeout-s", "150"}));
-    ChildProcess plant(logged(dir, "plant", "0", service("plant", domain, {"--trace", trace})));
+    std::vector<std::string> attacker_argv{tf::testing::binary_path("tests/hostile/state-attacker"),
+                                           "--domain",
+                                           std::to_string(domain),
+                                           "--scenario",
+                                           tf::testing::source_path(kScenario),
+                                           "--duration",
+                                           std::to_string(kDurationS),
+                                           "--timeout-s",
+                                           "150"};
+    attacker_argv.insert(attacker_argv.end(), attacker_args.begin(), attacker_args.end());
+    ChildProcess attacker(logged(dir, "attacker", "0", attacker_argv));
+    std::vector<std::string> plant_args;
+    if (!trace.empty()) plant_args = {"--trace", trace};
+    ChildProcess plant(logged(dir, "plant", "0", service("plant", domain, plant_args)));
     const auto give_up = std::chrono::steady_clock::now() + 150s;
     while (!plant.wait(0ms) && std::chrono::steady_clock::now() < give_up) {
       statuses.wait(20ms);
       drain();
+      if (kill_at_step && !rows.empty() && rows.back().step >= *kill_at_step && !learner.wait(0ms)) {
+        ::kill(learner.pid(), SIGKILL);
+        kill_at_step.reset();
+      }
     }
-    // No service died, and the run finished.
+    // No service died (but the one we killed), and the run finished.
     EXPECT_EQ(plant.wait(30s), 0) << read_file(dir / "plant.err");
     EXPECT_EQ(controller.wait(30s), 0) << read_file(dir / "controller.err");
-    EXPECT_EQ(learner.wait(30s), 0) << read_file(dir / "learner.err");
+    flight.learner_exit = learner.wait(30s).value_or(-1);
     EXPECT_EQ(disturbance.wait(30s), 0) << read_file(dir / "disturbance.err");
     EXPECT_EQ(attacker.wait(30s), 0) << read_file(dir / "attacker.err");
     const auto until = std::chrono::steady_clock::now() + 300ms;
@@ -117,15 +140,42 @@ TEST(HostileLearner, ForgedStatesAndCommandsAreRefusedCountedAndChangeNothing) {
       drain();
     }
   }
-  const std::string learner_log = read_file(dir / "learner.err");
-  const std::string attacker_out = read_file(dir / "attacker.out");
+  flight.learner_log = read_file(dir / "learner.err");
+  flight.attacker_out = read_file(dir / "attacker.out");
+  return flight;
+}
+
+tf::sim::ScenarioSpec scenario() {
+  auto s = tf::scenario::load_scenario(tf::testing::source_path(kScenario));
+  s.duration_s = kDurationS;
+  return s;
+}
+
+TEST(HostileLearner, ForgedStatesAndCommandsAreRefusedCountedAndChangeNothing) {
+  const auto domain = tf::testing::test_domain_id(64);
+  const fs::path dir = fs::temp_directory_path() / ("tf-hostile-learner-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string trace = (dir / "plant.trace").string();
+  const Flight flight = fly(dir, domain, trace,
+                            {"--start-s", "1", "--stop-s", "10", "--every-s", "0.5", "--burst", "2", "--reports",
+                             "--foreign-snapshot-writer"});
+  EXPECT_EQ(flight.learner_exit, 0) << flight.learner_log;
+  const auto& rows = flight.rows;
+  const std::string& learner_log = flight.learner_log;
+  const std::string& attacker_out = flight.attacker_out;
   std::map<std::size_t, std::uint64_t> states, commands;
+  std::uint64_t reports = 0;
   {
     std::istringstream in(attacker_out);
     std::string topic;
     std::size_t reason = 0;
     std::uint64_t n = 0;
-    while (in >> topic >> reason >> n) (topic == "state" ? states : commands)[reason] = n;
+    while (in >> topic >> reason >> n) {
+      if (topic == "state") states[reason] = n;
+      if (topic == "command") commands[reason] = n;
+      if (topic == "report") reports = n;
+    }
   }
   // Every reason the attacker aims at was provoked.
   using R = tf::sim::InputReject;
@@ -141,24 +191,46 @@ TEST(HostileLearner, ForgedStatesAndCommandsAreRefusedCountedAndChangeNothing) {
   EXPECT_NE(learner_log.find(expected, last_line), std::string::npos)
       << "expected '" << expected << "' in\n" << learner_log.substr(last_line);
 
-  // The controller refused every forged state, never a genuine one.
-  const auto spec = [] {
-    auto s = tf::scenario::load_scenario(tf::testing::source_path(kScenario));
-    s.duration_s = kDurationS;
-    return s;
-  }();
+  // The controller refused every forged state, never a genuine one, and took no forged
+  // report.
+  const auto spec = scenario();
   ASSERT_EQ(rows.size(), spec.step_count() + 1);
   std::uint64_t forged_states = 0;
   for (const auto& [reason, n] : states) forged_states += n;
   EXPECT_EQ(rows.back().states_rejected, forged_states);
   EXPECT_EQ(rows.back().snapshots_rejected, 0u);
+  EXPECT_GT(reports, 0u) << attacker_out;
+  EXPECT_EQ(rows.back().reports_foreign, reports);
 
   // The flight, and the snapshot flown at each step, are the embedded run's bit for bit.
   const auto embedded = tf::sim::run_embedded(spec, "esn", spec.seed);
   ASSERT_NO_FATAL_FAILURE(tf::testing::expect_trace_equals_embedded(trace, embedded.rows, spec.step_count()));
   for (std::size_t k = 0; k < rows.size(); ++k)
     ASSERT_EQ(rows[k].snapshot_version_applied, embedded.rows[k].esn_version) << "step " << k;
-  std::printf("forged: %s; %s\n", described("states", states).c_str(), described("commands", commands).c_str());
+  std::printf("forged: %s; %s; reports %llu\n", described("states", states).c_str(),
+              described("commands", commands).c_str(), static_cast<unsigned long long>(reports));
+  fs::remove_all(dir);
+}
+
+TEST(HostileLearner, ADeadLearnerIsLostThoughAForeignSnapshotWriterLives) {
+  const auto domain = tf::testing::test_domain_id(65);
+  const fs::path dir = fs::temp_directory_path() / ("tf-hostile-learner-kill-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto spec = scenario();
+  const std::uint64_t kill_at = spec.step_count() / 2;
+  // No attack rounds: only the attacker's snapshot writer (alive, never writing).
+  const Flight flight = fly(dir, domain, "", {"--start-s", "1e9", "--foreign-snapshot-writer"}, kill_at);
+  EXPECT_NE(flight.learner_exit, 0) << "the learner was killed";
+  const auto& rows = flight.rows;
+  ASSERT_EQ(rows.size(), spec.step_count() + 1) << "every step was answered";
+  std::size_t compensated_before = 0, compensated_at_end = 0;
+  for (const auto& s : rows) {
+    if (s.step < kill_at) compensated_before += s.snapshot_version_applied > 0 ? 1u : 0u;
+    if (s.step + 10 > spec.step_count()) compensated_at_end += s.snapshot_version_applied > 0 ? 1u : 0u;
+  }
+  EXPECT_GT(compensated_before, kill_at / 2);
+  EXPECT_EQ(compensated_at_end, 0u) << "the controller kept waiting for or flying the dead learner";
   fs::remove_all(dir);
 }
 

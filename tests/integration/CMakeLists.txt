@@ -25,6 +25,7 @@ add_dependencies(up_test trustfly trustfly-plant trustfly-disturbance trustfly-c
 set_tests_properties(up_test PROPERTIES RUN_SERIAL TRUE)  # one flight is wall-clock paced
 
 trustfly_test(NAME learner_test SOURCES learner_test.cpp ../../services/controller/snapshot_receiver.cpp
+                      ../../services/controller/adopted_writers.cpp
               DEPS trustfly::scenario trustfly::dds trustfly::bridge trustfly::service LABELS integration TIMEOUT 400)
 add_dependencies(learner_test trustfly-plant trustfly-disturbance trustfly-controller trustfly-learner)
 set_tests_properties(learner_test PROPERTIES RUN_SERIAL TRUE)  # one flight is wall-clock paced
