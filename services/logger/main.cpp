@@ -118,10 +118,18 @@ int run(LoggerOptions o) {
   // from an earlier run, served by the transient-local history, does not count; a run
   // so short that it finished before the logger discovered it still does).
   std::map<std::int32_t, bool> seen_working;  // pid -> seen a state other than FINISHED
+  // Bounded: heartbeats under the watched name with ever new pids must not grow it.
+  constexpr std::size_t kMaxWatchedPids = 256;
+  std::uint64_t watched_refused = 0;
   std::optional<Clock::time_point> finished_at;
   const std::int64_t started_wall_ns = core::wall_time_ns();
   ro.on_heartbeat = [&](const logger::HeartbeatPeek& beat) {
     if (o.stop_on.empty() || beat.service_name != o.stop_on) return;
+    if (seen_working.size() >= kMaxWatchedPids && !seen_working.contains(beat.pid)) {
+      if (watched_refused++ == 0)
+        spdlog::warn("heartbeats of '{}' from more than {} pids: the others are ignored", o.stop_on, kMaxWatchedPids);
+      return;
+    }
     if (beat.state != trustfly_SERVICE_STATE_FINISHED) {
       seen_working[beat.pid] = true;
     } else if ((seen_working[beat.pid] || beat.source_wall_time_ns >= started_wall_ns) && !finished_at) {

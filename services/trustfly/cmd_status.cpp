@@ -13,6 +13,7 @@
 #include "tf/core/json_text.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/dds/endpoint.hpp"
+#include "tf/dds/heartbeat_cap.hpp"
 #include "tf/service/security_options.hpp"
 
 namespace tf::cli {
@@ -40,7 +41,10 @@ int run(const StatusOptions& o) {
   dds::ParticipantOptions participant_options{o.domain, o.dds_config};
   participant_options.security = service::security_files(o.security, o.domain);
   dds::Participant participant(participant_options);
-  dds::Reader<trustfly_ServiceHeartbeat> reader(participant, dds::topic_spec("heartbeat"));
+  // At most HeartbeatCap's services are tracked: invented names must not grow the list.
+  dds::HeartbeatCap cap;
+  const dds_topic_filter filter = cap.filter();
+  dds::Reader<trustfly_ServiceHeartbeat> reader(participant, dds::topic_spec("heartbeat"), {}, &filter);
   // Keyed by (name, pid): a restarted service shows once, with its new pid.
   std::map<std::pair<std::string, std::int32_t>, Row> rows;
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.wait_s);
@@ -53,6 +57,11 @@ int run(const StatusOptions& o) {
       r.age_s = static_cast<double>(core::wall_time_ns() - b.source_wall_time_ns) * 1e-9;
     });
   }
+  if (cap.refused() > 0)
+    std::fprintf(stderr,
+                 "trustfly status: heartbeats of more than %zu services (name, pid): %llu heartbeats of the others "
+                 "were refused and are not listed\n",
+                 cap.max_keys(), static_cast<unsigned long long>(cap.refused()));
   if (o.json) {
     core::Json list = core::Json::array();
     for (const auto& [key, r] : rows)

@@ -497,6 +497,9 @@ class Launcher {
                                   monitor.deadline_misses(), 1e6 * latency.p50_s, 1e6 * latency.p99_s,
                                   1e6 * latency.max_s));
     }
+    if (monitor.heartbeats_refused() > 0)
+      notes.push_back(fmt::format("{} heartbeats refused: more than {} services (name, pid) were heard on the domain",
+                                  monitor.heartbeats_refused(), dds::HeartbeatCap::kDefaultMaxKeys));
     if (monitor.plant_restarts() > 0)
       notes.push_back("the plant restarted the scenario " + std::to_string(monitor.plant_restarts()) +
                       " time(s); the metrics are of its last run");

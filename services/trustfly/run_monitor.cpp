@@ -51,7 +51,8 @@ RunMonitor::RunMonitor(const dds::Participant& participant, const sim::ScenarioS
       run_seed_(run_seed),
       truth_(participant, dds::topic_spec("state_true"), lockstep ? service::lockstep_qos() : keep_all()),
       status_(participant, dds::topic_spec("controller_status"), newest_few()),
-      heartbeats_(participant, dds::topic_spec("heartbeat")) {}
+      heartbeat_filter_(heartbeat_cap_.filter()),
+      heartbeats_(participant, dds::topic_spec("heartbeat"), {}, &heartbeat_filter_) {}
 
 void RunMonitor::poll() {
   heartbeats_.take_each([&](const trustfly_ServiceHeartbeat& b, const dds_sample_info_t&) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tf/dds/endpoint.hpp"
+#include "tf/dds/heartbeat_cap.hpp"
 #include "tf/sim/run_record.hpp"
 #include "tf/sim/tracking_accumulator.hpp"
 #include "tf/sim/scenario.hpp"
@@ -50,6 +51,8 @@ class RunMonitor {
 
   /// The newest heartbeat of the process `pid`, if one was seen.
   const HeartbeatSeen* heartbeat(pid_t pid) const;
+  /// Heartbeats refused because dds::HeartbeatCap's services were already tracked.
+  std::uint64_t heartbeats_refused() const { return heartbeat_cap_.refused(); }
 
   /// The tracking metrics of the plant's current run (steps 0..k) as the embedded runner
   /// computes them: the true state against the scenario's reference at its sim time,
@@ -100,6 +103,8 @@ class RunMonitor {
   std::uint64_t run_seed_;
   dds::Reader<trustfly_VehicleState> truth_;
   dds::Reader<trustfly_ControllerStatus> status_;
+  dds::HeartbeatCap heartbeat_cap_;  // read by the filter: declared before the reader
+  dds_topic_filter heartbeat_filter_;
   dds::Reader<trustfly_ServiceHeartbeat> heartbeats_;
   std::map<pid_t, HeartbeatSeen> beats_;
   sim::TrackingAccumulator tracking_;

@@ -6,7 +6,7 @@ trustfly_test(NAME dds_process_test SOURCES dds_process_test.cpp DEPS trustfly::
 target_compile_definitions(dds_process_test PRIVATE TRUSTFLY_ROUNDTRIP_PEER="$<TARGET_FILE:roundtrip_peer>")
 add_dependencies(dds_process_test roundtrip_peer)
 
-trustfly_test(NAME dds_unit_test SOURCES dds_unit_test.cpp DEPS trustfly::dds trustfly::idl_text)
+trustfly_test(NAME dds_unit_test SOURCES dds_unit_test.cpp heartbeat_cap_test.cpp DEPS trustfly::dds trustfly::idl_text)
 
 add_test(NAME dds_loopback_only_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/loopback_only_test.sh $<TARGET_FILE:roundtrip_peer>)
