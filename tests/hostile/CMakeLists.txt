@@ -39,3 +39,11 @@ if(TARGET trustfly-learner)
   add_dependencies(hostile_learner_test state-attacker trustfly-plant trustfly-disturbance trustfly-controller
                    trustfly-learner)
 endif()
+
+# Heartbeats under many invented service names: `trustfly status` tracks a bounded number.
+add_executable(heartbeat-flood heartbeat_flood.cpp)
+target_link_libraries(heartbeat-flood PRIVATE trustfly::dds CLI11::CLI11)
+trustfly_warnings(heartbeat-flood)
+trustfly_test(NAME hostile_heartbeat_test SOURCES hostile_heartbeat_test.cpp
+              DEPS trustfly::dds nlohmann_json::nlohmann_json LABELS integration hostile TIMEOUT 120)
+add_dependencies(hostile_heartbeat_test heartbeat-flood trustfly)
