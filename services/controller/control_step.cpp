@@ -40,7 +40,7 @@ ControlStep::ControlStep(service::Node& node, sim::ControllerRole& control, cons
       reference_reader_(node.participant(), dds::topic_spec("reference_setpoint"), reference_qos()),
       external_(node.spec().reference_envelope, node.spec().vehicle_id, node.spec().control_period_s),
       state_checks_(node.spec().vehicle_id, node.spec().control_period_s, node.spec().step_count(),
-                    node.spec().vehicle.rotor),
+                    node.spec().vehicle.rotor, !node.realtime()),
       state_deadline_(node.stream_qos().deadline.value_or(std::chrono::nanoseconds(0))) {}
 
 void ControlStep::take_reference() {
@@ -63,7 +63,7 @@ void ControlStep::take_reference() {
 
 bool ControlStep::accept(const trustfly_VehicleState& m) {
   const auto reason = state_checks_.accept(m);
-  if (reason == sim::InputReject::kNone) return true;
+  if (reason == bridge::InputReject::kNone) return true;
   ++states_rejected_;
   if (log_due(states_rejected_))
     spdlog::warn("step {}: measured state refused ({}; {} so far)", m.step, sim::to_string(reason), states_rejected_);
@@ -140,7 +140,8 @@ void ControlStep::publish(const trustfly_VehicleState& m, std::optional<Clock::t
   status.loop_latency_p50_s = latency.p50_s;
   status.loop_latency_p99_s = latency.p99_s;
   status.loop_latency_max_s = latency.max_s;
-  add_refusals(status, learner_ ? &learner_->snapshots() : nullptr, learner_ ? &learner_->adoption() : nullptr);
+  add_refusals(status, learner_ ? &learner_->snapshots() : nullptr, learner_ ? &learner_->adoption() : nullptr,
+               learner_ ? learner_->reports() : nullptr);
   node_.write(status_writer_, status);
 }
 

@@ -30,18 +30,22 @@ LearnerSession::LearnerSession(service::Node& node, sim::LearningController& lea
       link_(node.realtime() ? silence_steps : 0) {
   // The residual reports tell a synchronous controller what to wait for, and a real-time
   // one whether the learner keeps up. An asynchronous lockstep controller uses neither
-  // (the learner's liveliness is the snapshot writer's), so it does not subscribe: one
+  // (the learner's liveliness is its heartbeat's), so it does not subscribe: one
   // sample per step less to receive on the controller's core.
   if (sync || node.realtime())
-    residuals_.emplace(node.participant(), dds::topic_spec("residual_estimate"), residual_qos(node.realtime()));
+    residuals_.emplace(node.participant(), residual_qos(node.realtime()));
 }
 
 void LearnerSession::wake(service::Node& node) {
-  if (residuals_) node.wake_on(*residuals_);
+  if (residuals_) node.wake_on(residuals_->reader());
   node.wake_on(snapshots_.reader());
 }
 
 void LearnerSession::take() {
+  if (adoption_.poll()) {
+    snapshots_.adopt(adoption_.learner());
+    if (residuals_) residuals_->adopt(adoption_.learner());
+  }
   if (residuals_) residuals_->take_each([&](const trustfly_ResidualEstimate& r, const dds_sample_info_t& info) {
     if (info.publication_handle != report_writer_) {
       if (report_writer_ != 0) {
@@ -52,7 +56,6 @@ void LearnerSession::take() {
     }
     link_.on_report(r.step, r.snapshot_version);
   });
-  if (adoption_.poll()) snapshots_.adopt(adoption_.learner());
   snapshots_.take_each(
       [&](const esn::SnapshotView& view, const bridge::SnapshotStats&) {
         if (snapshots_.writer_of_last_snapshot() != snapshot_writer_) {

@@ -166,7 +166,8 @@ int run(const service::CommonOptions& common, const std::string& controller_name
     spdlog::info("answered {} states; {} deadline misses; snapshots: {} applied, {} rejected, {} fallbacks; "
                  "scenario ended",
                  next_step, step.deadline_misses(), ls.snapshots_applied, ls.snapshots_rejected, ls.fallbacks);
-    controller::log_refusals(ls, learner ? &learner->snapshots() : nullptr, learner ? &learner->adoption() : nullptr);
+    controller::log_refusals(ls, learner ? &learner->snapshots() : nullptr, learner ? &learner->adoption() : nullptr,
+                             learner ? learner->reports() : nullptr);
   } else {
     spdlog::info("answered {} states; {} deadline misses; scenario ended", next_step, step.deadline_misses());
   }

@@ -18,13 +18,13 @@ class InputChecks {
   explicit InputChecks(service::Node& node)
       : node_(node),
         inputs_(node.spec().vehicle_id, node.spec().control_period_s, node.spec().step_count(),
-                node.spec().vehicle.rotor) {}
+                node.spec().vehicle.rotor, !node.realtime()) {}
 
   /// `running`: the heartbeat says RUNNING (else READY).
   template <class Message>
   bool accept(const Message& m, const char* what, bool running) {
     const auto reason = inputs_.accept(m);
-    if (reason == sim::InputReject::kNone) return true;
+    if (reason == bridge::InputReject::kNone) return true;
     const std::uint64_t n = inputs_.refused();
     if ((n & (n - 1)) != 0) return false;
     inputs_.describe(refusals_);

@@ -525,6 +525,9 @@ class Launcher {
                       std::to_string(manifest_.fleet->vehicles.front().vehicle_id) +
                       "'s; every vehicle's and the fleet's metrics (minimum separation, near-misses): trustfly sim --fleet " +
                       options_.manifest + (manifest_.mode == deploy::RunMode::kLockstep ? " (the same numbers)" : ""));
+    if (monitor.heartbeats_refused() > 0)
+      notes.push_back(fmt::format("{} heartbeats refused: more than {} services (name, pid) were heard on the domain",
+                                  monitor.heartbeats_refused(), dds::HeartbeatCap::kDefaultMaxKeys));
     if (monitor.plant_restarts() > 0)
       notes.push_back("the plant restarted the scenario " + std::to_string(monitor.plant_restarts()) +
                       " time(s); the metrics are of its last run");
