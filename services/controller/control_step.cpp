@@ -66,7 +66,7 @@ bool ControlStep::accept(const trustfly_VehicleState& m) {
   if (reason == bridge::InputReject::kNone) return true;
   ++states_rejected_;
   if (log_due(states_rejected_))
-    spdlog::warn("step {}: measured state refused ({}; {} so far)", m.step, sim::to_string(reason), states_rejected_);
+    spdlog::warn("step {}: measured state refused ({}; {} so far)", m.step, bridge::to_string(reason), states_rejected_);
   return false;
 }
 

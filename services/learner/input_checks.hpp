@@ -28,7 +28,7 @@ class InputChecks {
     const std::uint64_t n = inputs_.refused();
     if ((n & (n - 1)) != 0) return false;
     inputs_.describe(refusals_);
-    spdlog::warn("{} of step {} refused ({}), not learned from; {}", what, m.step, sim::to_string(reason),
+    spdlog::warn("{} of step {} refused ({}), not learned from; {}", what, m.step, bridge::to_string(reason),
                  refusals_.data());
     const std::string detail = node_.common().mode + "; " + refusals_.data();
     if (running) {

@@ -30,7 +30,7 @@ trustfly_test(NAME snapshot_receiver_test
               DEPS trustfly::dds trustfly::bridge spdlog::spdlog LABELS hostile TIMEOUT 120)
 
 add_executable(state-attacker state_attacker.cpp)
-target_link_libraries(state-attacker PRIVATE trustfly::scenario trustfly::dds trustfly::sim CLI11::CLI11)
+target_link_libraries(state-attacker PRIVATE trustfly::scenario trustfly::dds trustfly::sim trustfly::bridge CLI11::CLI11)
 trustfly_warnings(state-attacker)
 if(TARGET trustfly-learner)
   # Synchronous lockstep: deterministic, so the attacked run must equal the embedded one.

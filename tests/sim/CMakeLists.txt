@@ -25,7 +25,7 @@ trustfly_test(NAME plant_step_alloc_test
 # controllers, determinism, and the ESN's gain over the nominal law on Table 5.2 A.
 trustfly_test(NAME estimated_flight_test
   SOURCES sim_test_support.cpp estimated_flight_test.cpp
-  DEPS trustfly::scenario)
+  DEPS trustfly::scenario trustfly::bridge)
 # The JSON form of the summary (trustfly sim / report / up --json).
 trustfly_test(NAME summary_json_test
   SOURCES summary_json_test.cpp
