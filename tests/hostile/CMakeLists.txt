@@ -35,7 +35,7 @@ trustfly_warnings(state-attacker)
 if(TARGET trustfly-learner)
   # Synchronous lockstep: deterministic, so the attacked run must equal the embedded one.
   trustfly_test(NAME hostile_learner_test SOURCES hostile_learner_test.cpp
-                DEPS trustfly::scenario trustfly::dds trustfly::sim LABELS integration hostile TIMEOUT 200)
+                DEPS trustfly::scenario trustfly::dds trustfly::sim trustfly::bridge LABELS integration hostile TIMEOUT 200)
   add_dependencies(hostile_learner_test state-attacker trustfly-plant trustfly-disturbance trustfly-controller
                    trustfly-learner)
 endif()

@@ -36,6 +36,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// control::SetpointReject::kWrongVehicle, as the attacker reports it.
+constexpr std::size_t kWrongVehicleReason = 1;
+
 /// The attacked run's MAE (norm over the three axes) may be at most this many times the
 /// clean run's, plus kErrorSlack_m: the attacks must not steer the vehicle.
 constexpr double kErrorFactor = 1.5;
@@ -185,7 +188,7 @@ TEST(HostileSetpoints, AttacksAreRefusedCountedAndDoNotSteerTheVehicle) {
   EXPECT_TRUE(std::regex_search(attacked.attacker_out, std::regex("undeliverable [1-9]"))) << attacked.attacker_out;
   std::uint64_t total = 0;
   for (const auto& [reason, count] : attacked.sent) {
-    if (reason == static_cast<std::size_t>(SetpointReject::kWrongVehicle)) {
+    if (reason == kWrongVehicleReason) {
       // The controller serves one vehicle: DDS drops other vehicles' samples before they
       // reach it (libs/dds vehicle scope), and its FINISHED heartbeat counts them.
       EXPECT_EQ(s.setpoints_rejected_by_reason[reason], 0u);

@@ -51,7 +51,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Counts {
-  std::array<std::uint64_t, sim::kInputRejectCount> states{}, commands{};
+  std::array<std::uint64_t, bridge::kInputRejectCount> states{}, commands{};
 };
 
 struct Options {
@@ -201,7 +201,7 @@ int run(const Options& o) {
   dds_wait_for_acks(state_writer.handle(), DDS_SECS(2));
   dds_wait_for_acks(command_writer.handle(), DDS_SECS(2));
   if (report_writer) dds_wait_for_acks(report_writer->handle(), DDS_SECS(2));
-  for (std::size_t r = 1; r < sim::kInputRejectCount; ++r) {
+  for (std::size_t r = 1; r < bridge::kInputRejectCount; ++r) {
     if (sent.states[r] > 0) std::printf("state %zu %llu\n", r, static_cast<unsigned long long>(sent.states[r]));
     if (sent.commands[r] > 0) std::printf("command %zu %llu\n", r, static_cast<unsigned long long>(sent.commands[r]));
   }
