@@ -8,7 +8,7 @@
 #   trustfly up deploy/estimated.yaml
 # Manifest keys: deploy/README.md.
 description: Table 5.2 A on the estimator (sensors in the plant, ESKF in its own service), ESN controller
-domain: 48
+domain: 54
 mode: lockstep
 scenario: ../configs/scenarios/thesis-5.6.3-sensors.yaml
 

@@ -111,7 +111,7 @@ TEST(CompatibilityWatch, BestEffortWriterOnAReliableTopicIsNamedInAWarning) {
   EXPECT_EQ(reader.matched_status().current_count, 0u);
 }
 
-TEST(CompatibilityWatch, SourceOrderedStreamRejectsAWriterWithTheDefaultOrder) {
+TEST(CompatibilityWatch, AWriterWithDefaultQosIsNamedForItsLivelinessLease) {
   auto ours = participant(44);
   auto theirs = participant(44, false);
   tf::dds::Reader<trustfly_VehicleState> reader(ours, tf::dds::topic_spec("state_true"));
@@ -119,10 +119,10 @@ TEST(CompatibilityWatch, SourceOrderedStreamRejectsAWriterWithTheDefaultOrder) {
   auto writer = raw_writer(theirs, &trustfly_VehicleState_desc, "trustfly/state/true", nullptr, topic);
   const auto warnings = wait_for_warnings(reader, 5s);
   ASSERT_EQ(warnings.size(), 1u);
-  // DDS defaults on the writer: infinite liveliness lease too, where the table asks 1 s.
-  EXPECT_EQ(warnings[0].mismatch,
-            "liveliness lease: offered inf, requested 1 s; "
-            "destination order: offered by-reception-timestamp, requested by-source-timestamp");
+  // DDS defaults on the writer: an infinite liveliness lease, where the table asks 1 s.
+  // Our readers order by reception (a forged future stamp must not push genuine samples
+  // out), so the writer's default destination order is no mismatch.
+  EXPECT_EQ(warnings[0].mismatch, "liveliness lease: offered inf, requested 1 s");
 }
 
 TEST(CompatibilityWatch, AnotherTypeOnOurTopicIsNamedEvenWhenThePeerCameFirst) {

@@ -184,8 +184,17 @@ TEST(HostileLearner, ForgedStatesAndCommandsAreRefusedCountedAndChangeNothing) {
     EXPECT_TRUE(commands.contains(static_cast<std::size_t>(r))) << tf::bridge::to_string(r) << "\n" << attacker_out;
   }
 
-  // The learner refused every forged sample under its reason, and nothing else.
-  const std::string expected = "refused " + described("states", states) + ", " + described("commands", commands);
+  // Another vehicle's samples never reach the checks: the services serve one vehicle and
+  // DDS drops the others before the reader's history (libs/dds vehicle scope; counted
+  // there, dds_vehicle_scope_test and fleet_isolation_test). The learner refused every
+  // other forged sample under its reason, and nothing else.
+  auto checked = [](std::map<std::size_t, std::uint64_t> counts) {
+    counts.erase(static_cast<std::size_t>(R::kWrongVehicle));
+    return counts;
+  };
+  const auto checked_states = checked(states), checked_commands = checked(commands);
+  const std::string expected =
+      "refused " + described("states", checked_states) + ", " + described("commands", checked_commands);
   const auto last_line = learner_log.rfind("learned from");
   ASSERT_NE(last_line, std::string::npos) << learner_log;
   EXPECT_NE(learner_log.find(expected, last_line), std::string::npos)
@@ -196,7 +205,7 @@ TEST(HostileLearner, ForgedStatesAndCommandsAreRefusedCountedAndChangeNothing) {
   const auto spec = scenario();
   ASSERT_EQ(rows.size(), spec.step_count() + 1);
   std::uint64_t forged_states = 0;
-  for (const auto& [reason, n] : states) forged_states += n;
+  for (const auto& [reason, n] : checked_states) forged_states += n;
   EXPECT_EQ(rows.back().states_rejected, forged_states);
   EXPECT_EQ(rows.back().snapshots_rejected, 0u);
   EXPECT_GT(reports, 0u) << attacker_out;

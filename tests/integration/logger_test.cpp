@@ -71,6 +71,13 @@ void send_seeded_states(tf::dds::Writer<trustfly_VehicleState>& writer, std::uin
 
 }  // namespace
 
+/// Topics the logger's trustfly/state/.* pattern matches (true, measured, estimated).
+std::size_t state_topic_count() {
+  std::size_t n = 0;
+  for (const auto& spec : tf::dds::topic_table()) n += std::string_view(spec.name).starts_with("trustfly/state/");
+  return n;
+}
+
 TEST(Logger, RecordsALockstepRunOfThreeServicesCompletely) {
   const std::string scenario = source_path("configs/scenarios/thesis-5.6.3.yaml");
   const double duration_s = 2.0;
@@ -94,7 +101,7 @@ TEST(Logger, RecordsALockstepRunOfThreeServicesCompletely) {
   const tf::mcap::ValidationReport valid = tf::mcap::validate(file);
   tf::mcap::Reader reader(file);
   const auto& summary = reader.summary();
-  EXPECT_EQ(summary.channels.size(), tf::dds::topic_table().size() - 2);
+  EXPECT_EQ(summary.channels.size(), tf::dds::topic_table().size() - state_topic_count());
   for (const auto& [id, channel] : summary.channels) {
     const auto* spec = tf::dds::find_topic_by_name(channel.topic);
     ASSERT_NE(spec, nullptr) << channel.topic;
@@ -166,7 +173,7 @@ TEST(Logger, SigtermFinalisesAValidFileWithEverySample) {
 
   tf::mcap::validate(file);
   tf::mcap::Reader reader(file);
-  EXPECT_EQ(reader.summary().channels.size(), 2u);  // state/true and state/measured only
+  EXPECT_EQ(reader.summary().channels.size(), state_topic_count());  // trustfly/state/* only
   std::size_t i = 0;
   reader.for_each_message([&](const tf::mcap::Channel& channel, const tf::mcap::MessageView& m) {
     ASSERT_EQ(channel.topic, "trustfly/state/true");
