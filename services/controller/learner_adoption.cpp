@@ -13,8 +13,8 @@ constexpr const char* kLearnerService = "learner";
 
 dds::QosOverrides heartbeat_reader_qos() {
   dds::QosOverrides qos;
-  // A heartbeat stamped in the future must not make the learner's own ones "older".
-  qos.destination_order = dds::DestinationOrder::kByReceptionTimestamp;
+  // By reception, as every reader of ours (dds::make_reader_qos): a heartbeat stamped in
+  // the future must not make the learner's own ones "older".
   // The genuine learner and a forger write the same instance (vehicle, "learner"): a few
   // samples of history, so that neither's heartbeat replaces the other's before it is
   // taken (the filter keeps the history to this one instance per vehicle).

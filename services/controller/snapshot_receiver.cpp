@@ -6,23 +6,13 @@
 #include "tf/dds/serialized.hpp"
 
 namespace tf::controller {
-namespace {
-
-// The controller's reader orders by reception: a writer's clock must not decide what the
-// history keeps (a sample stamped in the future would make the genuine ones "older").
-dds::QosOverrides reader_qos(dds::QosOverrides qos) {
-  qos.destination_order = dds::DestinationOrder::kByReceptionTimestamp;
-  return qos;
-}
-
-}  // namespace
 
 SnapshotReceiver::SnapshotReceiver(const dds::Participant& participant, const dds::QosOverrides& qos,
                                    std::uint32_t feature_count, std::uint32_t output_count)
     : feature_count_(feature_count),
       output_count_(output_count),
       filter_(writers_.filter()),
-      reader_(participant, dds::topic_spec("esn_weights"), reader_qos(qos), &filter_),
+      reader_(participant, dds::topic_spec("esn_weights"), qos, &filter_),
       weights_(std::size_t{feature_count} * output_count, 0.0) {
   sample_.readout_weights_rowmajor._buffer = weights_.data();
   sample_.readout_weights_rowmajor._maximum = static_cast<std::uint32_t>(weights_.size());

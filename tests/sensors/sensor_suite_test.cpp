@@ -11,22 +11,10 @@
 namespace tf::sensors {
 namespace {
 
-SensorSuiteParams full_suite() {
-  SensorSuiteParams p;
-  p.imu = icm42688_imu();
-  p.has_position = true;
-  p.position = rtk_gnss_position();
-  p.has_barometer = true;
-  p.barometer = bmp388_barometer();
-  p.has_yaw = true;
-  p.yaw = magnetometer_yaw();
-  return p;
-}
-
 const Eigen::Vector3d kHoverForce(0.0, 0.0, -9.81);
 
 TEST(SensorSuite, ImuWhiteNoiseStdIsDensityTimesSqrtRate) {
-  SensorSuiteParams p = full_suite();
+  SensorSuiteParams p = outdoor_rtk_suite();
   p.imu.gyro_bias_random_walk_radps_per_sqrt_s = 0.0;
   p.imu.accel_bias_random_walk_mps2_per_sqrt_s = 0.0;
   SensorSuite suite(p, 7);
@@ -58,7 +46,7 @@ TEST(SensorSuite, ImuWhiteNoiseStdIsDensityTimesSqrtRate) {
 }
 
 TEST(SensorSuite, BiasRandomWalkVarianceGrowsLinearlyInTime) {
-  SensorSuiteParams p = full_suite();
+  SensorSuiteParams p = outdoor_rtk_suite();
   p.imu.gyro_turn_on_bias_std_radps = 0.0;
   const int runs = 400;
   const int ticks = 1000;  // 1 s at 1 kHz
@@ -75,7 +63,7 @@ TEST(SensorSuite, BiasRandomWalkVarianceGrowsLinearlyInTime) {
 }
 
 TEST(SensorSuite, FixesArriveOneLatencyAfterTheirSampleAndNotInDropouts) {
-  SensorSuiteParams p = full_suite();
+  SensorSuiteParams p = outdoor_rtk_suite();
   p.position.dropouts = {{2.0, 3.0}};
   SensorSuite suite(p, 3);
   dynamics::RigidBodyState truth;
@@ -104,7 +92,7 @@ TEST(SensorSuite, FixesArriveOneLatencyAfterTheirSampleAndNotInDropouts) {
 }
 
 TEST(SensorSuite, SameSeedSameSamplesAndOtherSensorsDoNotShiftTheImuStream) {
-  SensorSuiteParams with_all = full_suite();
+  SensorSuiteParams with_all = outdoor_rtk_suite();
   SensorSuiteParams imu_only = with_all;
   imu_only.has_position = imu_only.has_barometer = imu_only.has_yaw = false;
   SensorSuite a(with_all, 11), b(with_all, 11), c(imu_only, 11);
@@ -119,7 +107,7 @@ TEST(SensorSuite, SameSeedSameSamplesAndOtherSensorsDoNotShiftTheImuStream) {
 }
 
 TEST(SensorSuite, ValidationNamesTheField) {
-  SensorSuiteParams p = full_suite();
+  SensorSuiteParams p = outdoor_rtk_suite();
   p.position.rate_hz = 7.0;  // 1000 / 7 is not an integer
   try {
     p.validate();
@@ -127,17 +115,17 @@ TEST(SensorSuite, ValidationNamesTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("position.rate_hz"), std::string::npos) << e.what();
   }
-  p = full_suite();
+  p = outdoor_rtk_suite();
   p.position.position_noise_std_m.y() = 0.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
-  p = full_suite();
+  p = outdoor_rtk_suite();
   p.imu.gyro_noise_density_radps_per_sqrt_hz = -1.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
   EXPECT_THROW(imu_preset("bmi088"), std::invalid_argument);
 }
 
 TEST(SensorSuite, RefusesSkippedTicks) {
-  SensorSuite suite(full_suite(), 1);
+  SensorSuite suite(outdoor_rtk_suite(), 1);
   dynamics::RigidBodyState truth;
   suite.sample(0, truth, kHoverForce);
   EXPECT_THROW(suite.sample(2, truth, kHoverForce), std::invalid_argument);

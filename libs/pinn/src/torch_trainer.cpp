@@ -18,10 +18,6 @@ namespace tf::pinn {
 
 const char* model_kind_name(ModelKind kind) { return kind == ModelKind::kDnn ? "dnn" : "pinn"; }
 
-const char* learning_rate_schedule_name(LearningRateSchedule s) {
-  return s == LearningRateSchedule::kConstant ? "constant" : "cosine";
-}
-
 void NetworkOptions::validate() const {
   params::require_int("NetworkOptions.hidden_layers", hidden_layers, 1, 100);
   params::require_int("NetworkOptions.width", width, 1, 4096);

@@ -90,17 +90,6 @@ dds::QosOverrides stream_qos(const CommonOptions& options, const sim::ScenarioSp
   return options.mode == "realtime" ? realtime_qos(spec.control_period_s) : lockstep_qos();
 }
 
-LatencyStats latency_stats(std::vector<double> samples_s) {
-  LatencyStats s;
-  s.count = samples_s.size();
-  if (samples_s.empty()) return s;
-  std::sort(samples_s.begin(), samples_s.end());
-  s.p50_s = samples_s[samples_s.size() / 2];
-  s.p99_s = samples_s[std::min(samples_s.size() - 1, samples_s.size() * 99 / 100)];
-  s.max_s = samples_s.back();
-  return s;
-}
-
 Heartbeat::Heartbeat(const dds::Participant& participant, std::string service_name, std::uint32_t vehicle_id)
     : writer_(participant, dds::topic_spec("heartbeat")), name_(std::move(service_name)), vehicle_id_(vehicle_id) {
   {

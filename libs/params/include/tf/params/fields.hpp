@@ -101,21 +101,6 @@ struct Field {
 template <class S>
 using Fields = std::span<const Field<S>>;
 
-/// The value of a scalar member as a double (integers and booleans converted).
-template <class S>
-double scalar_value(const S& s, const Field<S>& f) {
-  return std::visit(
-      [&](auto member) -> double {
-        using T = std::remove_cvref_t<decltype(s.*member)>;
-        if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
-          return 0.0;
-        } else {
-          return static_cast<double>(s.*member);
-        }
-      },
-      f.member);
-}
-
 /// Every field of s in its range, else std::invalid_argument("<prefix><key>: expected
 /// <range>, got <value>"); a vector names the element ("<key>[1]"). Allocates only on
 /// failure.

@@ -45,7 +45,6 @@ struct NetworkOptions {
 /// decay lr_k = lr (1 + cos(pi k / T)) / 2, which lets Adam settle into a minimum instead of
 /// hovering around it at the step size of a constant rate.
 enum class LearningRateSchedule { kConstant, kCosine };
-const char* learning_rate_schedule_name(LearningRateSchedule s);
 
 struct TrainOptions {
   ModelKind kind = ModelKind::kDnn;

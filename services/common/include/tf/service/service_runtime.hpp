@@ -60,13 +60,6 @@ dds::QosOverrides realtime_qos(double control_period_s, double deadline_periods 
 /// The QoS of a per-step stream in the given mode.
 dds::QosOverrides stream_qos(const CommonOptions& options, const sim::ScenarioSpec& spec);
 
-/// Percentiles of a sample of durations (seconds), for the run summaries.
-struct LatencyStats {
-  double p50_s = 0, p99_s = 0, max_s = 0;
-  std::size_t count = 0;
-};
-LatencyStats latency_stats(std::vector<double> samples_s);
-
 /// Publishes the service's heartbeat at 2 Hz from its own thread, and on each state change.
 class Heartbeat {
  public:
@@ -93,24 +86,9 @@ class Heartbeat {
   std::thread thread_;
 };
 
-/// Waits for the sample of `step` on `reader` and returns convert(sample) (the sample
-/// itself is loaned memory, valid only inside convert). Older steps are discarded; in
-/// lockstep a newer step cannot arrive before this one is answered. Throws
-/// std::runtime_error naming the topic and the step after `timeout`, or on a stop request.
-template <class T, class Convert>
-auto wait_for_step(dds::Reader<T>& reader, std::uint64_t step, std::chrono::nanoseconds timeout, Convert&& convert)
-    -> std::decay_t<decltype(convert(std::declval<const T&>()))>;
-
-/// The same, skipping samples of `step` for which accept(sample) is false (refused
-/// inputs: the caller counts them).
-template <class T, class Accept, class Convert>
-auto wait_for_step_if(dds::Reader<T>& reader, std::uint64_t step, std::chrono::nanoseconds timeout, Accept&& accept,
-                      Convert&& convert) -> std::decay_t<decltype(convert(std::declval<const T&>()))>;
-
 /// Runs `body` and turns exceptions into a logged error and exit code 1, after marking
 /// the heartbeat FAILED.
 int run_service(const std::string& name, const std::function<int()>& body);
 
 }  // namespace tf::service
 
-#include "tf/service/service_runtime_inl.hpp"
