@@ -15,15 +15,14 @@ struct LearnerEndpoints {
         weights(node.participant(), dds::topic_spec("esn_weights"), node.step_writer_qos(weights_qos(node))),
         residuals(node.participant(), dds::topic_spec("residual_estimate"), node.step_writer_qos(residual_qos(node))) {}
 
-  // Lockstep: keep every sample, no deadlines. Real time: the table (newest snapshot, 1 s
-  // deadline; a residual stream without deadline), never blocking on a slow reader.
+  // Lockstep: keep every sample and serve the first ones to late joiners, no deadlines (a
+  // logger whose match with this writer completes after the first retrains still records
+  // every snapshot). Real time: the table (newest snapshot, 1 s deadline; a residual stream
+  // without deadline), never blocking on a slow reader.
   static dds::QosOverrides weights_qos(const service::Node& node) {
+    if (!node.realtime()) return service::lockstep_qos();
     dds::QosOverrides q;
-    if (node.realtime()) {
-      q.max_blocking = std::chrono::milliseconds(1);
-    } else {
-      q.deadline = std::chrono::nanoseconds(0);
-    }
+    q.max_blocking = std::chrono::milliseconds(1);
     return q;
   }
   static dds::QosOverrides residual_qos(const service::Node& node) {
