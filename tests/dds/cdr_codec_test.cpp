@@ -127,3 +127,53 @@ TEST(CdrCodec, UnknownEncapsulationAndOversizedSequenceAreRefused) {
   }
   EXPECT_TRUE(patched);
 }
+
+// Cyclone 0.10.2's normaliser checks an XCDR2 double (4-byte aligned there) for 4 bytes
+// and a sequence of n for 4n, yet swaps and steps over 8 and 8n: big-endian, it wrote past
+// the payload (heap corruption before the fix); little-endian, the reader then read past
+// it (found by wire_decode_fuzz). Both byte orders, both shapes, must be refused.
+namespace {
+
+struct Xcdr2Snapshot {
+  bool big_endian;
+  std::vector<std::byte> cdr;
+  explicit Xcdr2Snapshot(bool be)
+      : big_endian(be), cdr{std::byte{0x00}, std::byte{be ? std::uint8_t{0x06} : std::uint8_t{0x07}}, std::byte{0x00},
+                            std::byte{0x00}} {}
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i)
+      cdr.push_back(static_cast<std::byte>((v >> (big_endian ? 8 * (3 - i) : 8 * i)) & 0xFFU));
+  }
+  void header_fields() {
+    u32(1);                                        // vehicle_id
+    for (int word = 0; word < 12; ++word) u32(0);  // step .. reservoir_fingerprint: six 8-byte fields
+    u32(20);                                       // feature_count
+    u32(5);                                        // output_count
+  }
+};
+
+}  // namespace
+
+TEST(CdrCodec, TruncatedXcdr2DoublesAreRefusedInBothByteOrders) {
+  for (const bool big_endian : {true, false}) {
+    const char* order = big_endian ? "big-endian" : "little-endian";
+    Xcdr2Snapshot sequence_short(big_endian);  // n doubles claimed, 4n bytes given
+    sequence_short.header_fields();
+    sequence_short.u32(100);
+    for (int k = 0; k < 100; ++k) sequence_short.u32(0x3FF00000U);
+    EXPECT_THROW((void)tfd::decode<trustfly_EsnWeightSnapshot>(sequence_short.cdr), tfd::CdrError) << order;
+
+    Xcdr2Snapshot last_double_short(big_endian);  // a complete sample but for train_time_s's last 4 bytes
+    last_double_short.header_fields();
+    last_double_short.u32(0);                                    // no weights
+    last_double_short.u32(7);                                    // window_samples
+    for (int word = 0; word < 4; ++word) last_double_short.u32(0);  // train_residual_rms, condition_number
+    last_double_short.u32(0x3FF00000U);                          // half of train_time_s
+    try {
+      (void)tfd::decode<trustfly_EsnWeightSnapshot>(last_double_short.cdr);
+      ADD_FAILURE() << order << " XCDR2 with 4 of a last double's 8 bytes was decoded";
+    } catch (const tfd::CdrError& e) {
+      EXPECT_NE(std::string(e.what()).find("past the payload"), std::string::npos) << e.what();
+    }
+  }
+}

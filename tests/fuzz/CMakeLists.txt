@@ -1,13 +1,9 @@
 # The fuzz targets run as CTest tests (label fuzz): run-fuzz.sh builds them with clang +
 # libFuzzer in its own directory and fuzzes one target for a bounded time with a fixed
 # seed. They share that build directory, hence the resource lock.
-# Not registered: `run-fuzz.sh --target wire` (decode-and-validate of every received
-# type) stops, after a long run with seed 1, on an AddressSanitizer heap-state CHECK
-# raised from uninstrumented code (Cyclone's libddsc decoding a sample); the input does not
-# reproduce it alone, so it would fail CTest for a reason outside our code.
 find_program(TRUSTFLY_FUZZ_CLANG NAMES clang++-14 clang++)
 if(TRUSTFLY_FUZZ_CLANG)
-  foreach(pair "mcap_reader_fuzz;mcap" "config_loader_fuzz;config")
+  foreach(pair "mcap_reader_fuzz;mcap" "config_loader_fuzz;config" "wire_decode_fuzz;wire")
     list(GET pair 0 name)
     list(GET pair 1 target)
     add_test(NAME ${name}

@@ -12,6 +12,7 @@
 // Built by tests/fuzz/run-fuzz.sh with clang -fsanitize=fuzzer,address,undefined.
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <span>
 #include <string_view>
 
@@ -32,12 +33,30 @@ constexpr std::uint32_t kOutputs = 6;
   std::abort();
 }
 
-// A decoded sample of any table type, freed on scope exit.
+// A decoded sample of any table type, freed on scope exit. Cyclone's decoder is not
+// instrumented, so a write past the sample would go unseen by AddressSanitizer until it
+// corrupted the heap much later: guard bytes after the sample catch it at once.
+constexpr std::size_t kGuardBytes = 64;
+constexpr unsigned char kGuardByte = 0xA5;
+
 struct AnySample {
-  explicit AnySample(const dds_topic_descriptor_t& d) : descriptor(d), storage(std::calloc(1, d.m_size)) {}
+  explicit AnySample(const dds_topic_descriptor_t& d)
+      : descriptor(d), storage(std::calloc(1, d.m_size + kGuardBytes)) {
+    std::memset(static_cast<unsigned char*>(storage) + d.m_size, kGuardByte, kGuardBytes);
+  }
   ~AnySample() {
+    check_guard();
     if (decoded) tf::dds::free_sample_contents(descriptor, storage);
     std::free(storage);
+  }
+  void check_guard() const {
+    const auto* guard = static_cast<const unsigned char*>(storage) + descriptor.m_size;
+    for (std::size_t i = 0; i < kGuardBytes; ++i)
+      if (guard[i] != kGuardByte) {
+        std::fprintf(stderr, "invariant broken: %s decoded past its %u bytes (guard byte %zu)\n",
+                     descriptor.m_typename, descriptor.m_size, i);
+        std::abort();
+      }
   }
   AnySample(const AnySample&) = delete;
   AnySample& operator=(const AnySample&) = delete;
@@ -60,6 +79,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     tf::dds::decode_cdr(*descriptor, cdr, sample.storage);
     sample.decoded = true;
+    sample.check_guard();
   } catch (const tf::dds::CdrError&) {
   }
   if (sample.decoded) {

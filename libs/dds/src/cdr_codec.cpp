@@ -64,15 +64,29 @@ void decode_cdr(const dds_topic_descriptor_t& descriptor, std::span<const std::b
 
   // The normaliser byte-swaps in place and checks every length against the buffer, so
   // it works on a private copy; a failure means truncated or inconsistent data.
-  std::vector<char> payload(payload_bytes);
-  if (payload_bytes > 0) std::memcpy(payload.data(), cdr.data() + kHeaderBytes, payload_bytes);
+  //
+  // Cyclone 0.10.2's normaliser checks an XCDR2 8-byte value (4-byte aligned there) for
+  // 4 bytes only, and an array or sequence of n of them for 4n bytes, yet swaps and steps
+  // over 8 or 8n: a crafted big-endian sample makes it write up to 4n bytes past the
+  // buffer (found by tests/fuzz/wire_decode_fuzz; the upstream normaliser was rewritten
+  // since). So the copy carries that much slack, never read as data, and a normalised
+  // length past the payload refuses the sample.
+  const std::size_t slack_bytes = payload_bytes + 8;
+  std::vector<char> payload(payload_bytes + slack_bytes);
+  std::memcpy(payload.data(), cdr.data() + kHeaderBytes, payload_bytes);
   std::uint32_t consumed = 0;
   const bool swap = encapsulation.big_endian != host_is_big_endian();
   if (dds_stream_normalize_data(payload.data(), &consumed, static_cast<std::uint32_t>(payload_bytes), swap,
                                 encapsulation.xcdr_version, descriptor.m_ops) == nullptr)
     throw CdrError("CDR of " + type_name(descriptor) + ": payload of " + std::to_string(payload_bytes) +
-                   " bytes is truncated or malformed (invalid at or before byte " +
-                   std::to_string(consumed + kHeaderBytes) + ")");
+                   " bytes is truncated or malformed" +
+                   (consumed <= payload_bytes
+                        ? " (invalid at or before byte " + std::to_string(consumed + kHeaderBytes) + ")"
+                        : std::string{}));
+  if (consumed > payload_bytes)
+    throw CdrError("CDR of " + type_name(descriptor) + ": 8-byte members run " +
+                   std::to_string(consumed - payload_bytes) + " bytes past the payload of " +
+                   std::to_string(payload_bytes) + " bytes (truncated XCDR2)");
 
   std::memset(sample, 0, descriptor.m_size);
   dds_istream_t stream;
