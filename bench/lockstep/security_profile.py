@@ -73,8 +73,8 @@ def category(comm, frames):
 
 
 def profile(path):
-    counts = collections.Counter(c for c in (category(*s) for s in perf_samples(path)) if c is not None)
-    return counts
+    """Samples per category of one perf script output, start-up left out."""
+    return collections.Counter(c for c in (category(*s) for s in perf_samples(path)) if c is not None)
 
 
 def stat_counts(path):
