@@ -36,6 +36,10 @@ add_dependencies(logger_test trustfly-logger trustfly trustfly-plant trustfly-di
 add_test(NAME two_hosts_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_hosts_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(two_hosts_test PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS integration)
+# A fleet over three "hosts" (namespaces on a bridge): deploy/three-hosts, lockstep, bit for bit.
+add_test(NAME three_hosts_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/three_hosts_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(three_hosts_test PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS integration)
 
 # Two vehicles' service sets on one domain, each isolated by the vehicle scope (issue 18).
 trustfly_test(NAME fleet_isolation_test SOURCES fleet_isolation_test.cpp DEPS trustfly::scenario trustfly::deploy trustfly::dds

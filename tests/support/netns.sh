@@ -9,6 +9,11 @@
 #                                  two namespaces ("hosts") joined by a veth pair, vA in
 #                                  NS_A and vB in NS_B, each with its address and the
 #                                  multicast route: DDS discovery works between them
+#   tf_netns_star SWITCH NS ADDR [NS ADDR ...]
+#                                  a switch namespace SWITCH holding a bridge, and one
+#                                  namespace ("host") per NS with an interface veth0 at ADDR,
+#                                  its veth peer a port of the bridge (multicast flooded to
+#                                  every port: DDS discovery works between all hosts)
 #   tf_cyclone_config_on IFACE     prints a Cyclone XML config bound to IFACE with
 #                                  multicast discovery
 #   tf_netns_cleanup               deletes every namespace made by these functions
@@ -51,6 +56,28 @@ tf_netns_pair() {  # NS_A ADDR_A NS_B ADDR_B
   ip netns exec "$b" ip link set vB up
   ip netns exec "$a" ip route add 224.0.0.0/4 dev vA
   ip netns exec "$b" ip route add 224.0.0.0/4 dev vB
+  sleep 0.5
+}
+
+tf_netns_star() {  # SWITCH NS ADDR [NS ADDR ...]
+  local switch="$1" port=0
+  shift
+  _tf_netns_new "$switch"
+  ip netns exec "$switch" ip link add br0 type bridge mcast_snooping 0
+  ip netns exec "$switch" ip link set br0 up
+  while (( $# >= 2 )); do
+    local ns="$1" addr="$2"
+    shift 2
+    _tf_netns_new "$ns"
+    ip link add "vh$port-$$" type veth peer name "vs$port-$$"
+    ip link set "vh$port-$$" netns "$ns" name veth0
+    ip link set "vs$port-$$" netns "$switch" name "port$port"
+    ip netns exec "$switch" ip link set "port$port" master br0 up
+    ip netns exec "$ns" ip addr add "$addr/24" dev veth0
+    ip netns exec "$ns" ip link set veth0 up
+    ip netns exec "$ns" ip route add 224.0.0.0/4 dev veth0
+    port=$((port + 1))
+  done
   sleep 0.5
 }
 
