@@ -22,6 +22,21 @@ sim::ControlMode failsafe_mode(control::FailsafePhase phase) {
 
 // Deeper than the table's 4: every setpoint of a burst is checked and counted (memory
 // stays bounded: 64 samples of 300 bytes).
+// Lockstep: every status, and the first ones to late joiners. Real time: the newest
+// (the table's keep-last depth, also served to late joiners) and never a wait: a keep-all
+// writer blocked the control loop while a reliable reader of the status (a launcher's
+// monitor on another host) was unreachable, until its acknowledgements came back, and the
+// vehicle crashed (fleet_faults_test).
+dds::QosOverrides status_qos(const service::Node& node) {
+  dds::QosOverrides q = service::lockstep_qos();
+  if (node.realtime()) {
+    q.history_depth.reset();
+    q.late_joiner_depth = dds::topic_spec("controller_status").history_depth;
+    q.max_blocking = std::chrono::milliseconds(1);
+  }
+  return q;
+}
+
 dds::QosOverrides reference_qos() {
   dds::QosOverrides q;
   q.history_depth = 64;
@@ -35,8 +50,7 @@ ControlStep::ControlStep(service::Node& node, sim::ControllerRole& control, cons
       control_(control),
       learner_(learner),
       command_writer_(node.participant(), dds::topic_spec("actuator_command"), node.step_writer_qos(node.stream_qos())),
-      status_writer_(node.participant(), dds::topic_spec("controller_status"),
-                     node.step_writer_qos(service::lockstep_qos())),
+      status_writer_(node.participant(), dds::topic_spec("controller_status"), node.step_writer_qos(status_qos(node))),
       reference_reader_(node.participant(), dds::topic_spec("reference_setpoint"), reference_qos()),
       external_(node.spec().reference_envelope, node.spec().vehicle_id, node.spec().control_period_s),
       state_checks_(node.spec().vehicle_id, node.spec().control_period_s, node.spec().step_count(),

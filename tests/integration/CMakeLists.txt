@@ -48,3 +48,26 @@ add_dependencies(fleet_isolation_test trustfly-plant trustfly-disturbance trustf
 # `trustfly up` on a fleet manifest: two vehicles, one logger, the embedded fleet's numbers.
 trustfly_test(NAME fleet_up_test SOURCES fleet_up_test.cpp DEPS nlohmann_json::nlohmann_json LABELS integration TIMEOUT 200)
 add_dependencies(fleet_up_test trustfly trustfly-plant trustfly-disturbance trustfly-controller trustfly-logger)
+
+# The three-host fleet in real time with network faults on the learners' host (loss,
+# delay with jitter, reordering, a partition): netfault gives NFQUEUE'd packets their
+# fates (this kernel has no sch_netem), fleet_faults_check reads the fleet's recording.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(NETFILTER_QUEUE QUIET IMPORTED_TARGET libnetfilter_queue)
+endif()
+if(NETFILTER_QUEUE_FOUND)
+  add_executable(netfault ../support/netfault.cpp)
+  target_link_libraries(netfault PRIVATE PkgConfig::NETFILTER_QUEUE)
+  trustfly_warnings(netfault)
+  add_executable(fleet_faults_check fleet_faults_check.cpp)
+  target_link_libraries(fleet_faults_check PRIVATE trustfly::mcap trustfly::dds trustfly::bridge nlohmann_json::nlohmann_json)
+  trustfly_warnings(fleet_faults_check)
+  add_test(NAME fleet_faults_test
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fleet_faults_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(fleet_faults_test PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS integration RUN_SERIAL TRUE)
+  add_dependencies(fleet_faults_check trustfly trustfly-plant trustfly-disturbance trustfly-controller trustfly-learner
+                   trustfly-logger netfault)
+else()
+  message(STATUS "libnetfilter_queue not found (scripts/install-deps): fleet_faults_test not built")
+endif()
