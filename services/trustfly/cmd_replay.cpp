@@ -1,7 +1,8 @@
-// `trustfly replay FILE [--topics REGEX] [--rate X | --fast] [--loop] [--start-offset S]`:
-// republishes a log written by trustfly-logger on the live topics, each with the QoS its
-// channel metadata records, in log-time order and with the recorded source timestamps
-// (so readers ordering by source timestamp see the original order). docs/replay.md.
+// `trustfly replay FILE [--topics REGEX] [--vehicle N[,M]] [--rate X | --fast] [--loop]
+// [--start-offset S]`: republishes a log written by trustfly-logger on the live topics,
+// each with the QoS its channel metadata records, in log-time order and with the recorded
+// source timestamps (so readers ordering by source timestamp see the original order);
+// --vehicle keeps only those vehicles' samples of a fleet's log. docs/replay.md.
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -59,6 +60,8 @@ void print_summary(const ReplayOptions& o, const ReplayResult& r, const std::vec
                             {"mb_per_s", mb_per_s},
                             {"speed", speed},
                             {"stopped_by_signal", r.stopped},
+                            {"vehicles", o.player.vehicles},
+                            {"other_vehicles_skipped", r.other_vehicles_skipped},
                             {"topics", std::move(topics)},
                             {"without_readers", without_readers}});
   } else {
@@ -77,6 +80,13 @@ void print_summary(const ReplayOptions& o, const ReplayResult& r, const std::vec
                   mode_text(o.player).c_str(), per_s, mb_per_s, speed, r.log_span_s, r.loops,
                   r.stopped ? "; stopped by signal" : "");
     out << line;
+    if (!o.player.vehicles.empty()) {
+      std::string ids;
+      for (const auto id : o.player.vehicles) ids += (ids.empty() ? "" : ",") + std::to_string(id);
+      std::snprintf(line, sizeof line, "vehicles %s only: %llu sample(s) of other vehicles left out\n", ids.c_str(),
+                    static_cast<unsigned long long>(r.other_vehicles_skipped));
+      out << line;
+    }
   }
   std::fputs(out.str().c_str(), stdout);
   std::fflush(stdout);
@@ -95,6 +105,7 @@ int replay(const ReplayOptions& o) {
       spdlog::info("skipping '{}': not selected by --topics", topic);
     }
   }
+  check_vehicles_present(reader, plan, o.file, o.player.vehicles);
   const double span_s = static_cast<double>(plan.log_end_ns - plan.log_start_ns) * 1e-9;
   if (reader.summary().statistics && o.player.start_offset_s > span_s)
     throw std::invalid_argument("--start-offset " + std::to_string(o.player.start_offset_s) + " s is past the end of " +
@@ -122,6 +133,9 @@ void register_replay(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("replay", "republish a recorded MCAP log on the live topics with its recorded QoS");
   cmd->add_option("file", o->file, "MCAP file written by trustfly-logger")->required();
   cmd->add_option("--topics", o->topics, "replay only topics whose whole name matches this regex (ECMAScript)");
+  cmd->add_option("--vehicle", o->player.vehicles,
+                  "replay only these vehicles' samples (N or N,M,...: by each sample's vehicle_id key)")
+      ->delimiter(',');
   cmd->add_option("--rate", o->player.rate, "playback speed, x recorded time")->capture_default_str();
   cmd->add_flag("--fast", o->player.fast,
                 "as fast as reliable delivery allows (keep-all writers block while the readers' acknowledgements lag)");

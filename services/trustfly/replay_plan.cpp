@@ -1,6 +1,8 @@
 #include "replay_plan.hpp"
 
+#include <algorithm>
 #include <regex>
+#include <set>
 #include <stdexcept>
 
 #include "tf/dds/qos_metadata.hpp"
@@ -59,6 +61,37 @@ ReplayPlan plan_replay(const mcap::Summary& summary, const std::string& file, co
     throw std::invalid_argument(file + ": --topics '" + topics_regex + "' selects none of the file's " +
                                 std::to_string(summary.channels.size()) + " channels");
   return plan;
+}
+
+std::optional<std::uint32_t> sample_vehicle_id(std::span<const std::byte> cdr) {
+  constexpr std::size_t kAt = 4;
+  if (cdr.size() < kAt + 4) return std::nullopt;
+  const bool little_endian = cdr[1] == std::byte{1};
+  std::uint32_t v = 0;
+  for (std::size_t i = 0; i < 4; ++i)
+    v |= static_cast<std::uint32_t>(cdr[kAt + i]) << (8 * (little_endian ? i : 3 - i));
+  return v;
+}
+
+void check_vehicles_present(const mcap::Reader& reader, const ReplayPlan& plan, const std::string& file,
+                            const std::vector<std::uint32_t>& wanted) {
+  if (wanted.empty()) return;
+  std::set<std::uint16_t> channels;
+  for (const auto& c : plan.channels)
+    if (c.spec.id != "heartbeat") channels.insert(c.channel_id);
+  std::set<std::uint32_t> present;
+  reader.for_each_message([&](const mcap::Channel& channel, const mcap::MessageView& m) {
+    if (channels.count(channel.id) == 0) return;
+    if (const auto id = sample_vehicle_id(m.data)) present.insert(*id);
+  });
+  for (const auto id : wanted) {
+    if (present.count(id) > 0) continue;
+    std::string listed;
+    for (const auto p : present) listed += (listed.empty() ? "" : ", ") + std::to_string(p);
+    throw std::invalid_argument("--vehicle " + std::to_string(id) + ": " + file +
+                                " has no samples of that vehicle on the replayed topics (vehicles in the file: " +
+                                (listed.empty() ? std::string("none") : listed) + ")");
+  }
 }
 
 }  // namespace tf::cli

@@ -1,7 +1,10 @@
 #pragma once
 // What `trustfly replay` will publish: each selected channel of the file mapped to its
 // topic-table row, with the QoS recorded in the channel's metadata. No DDS here.
+#include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -33,5 +36,16 @@ struct ReplayPlan {
 /// channel that is not a trustfly topic, whose type or message encoding differs from the
 /// table's, or whose QoS metadata is malformed; and when nothing is selected.
 ReplayPlan plan_replay(const mcap::Summary& summary, const std::string& file, const std::string& topics_regex);
+
+/// The vehicle_id of a trustfly sample's raw CDR: every trustfly type starts with its
+/// @key uint32 vehicle_id (idl/trustfly.idl), payload offset 0 after the 4-byte
+/// encapsulation header, in the sample's byte order. nullopt for a sample too short.
+std::optional<std::uint32_t> sample_vehicle_id(std::span<const std::byte> cdr);
+
+/// `--vehicle N[,M]`: checks that every wanted vehicle has samples on the plan's
+/// channels other than the heartbeat (which the fleet-wide logger sends as vehicle 0);
+/// throws std::invalid_argument naming the file, the vehicle and the vehicles it has.
+void check_vehicles_present(const mcap::Reader& reader, const ReplayPlan& plan, const std::string& file,
+                            const std::vector<std::uint32_t>& wanted);
 
 }  // namespace tf::cli

@@ -266,6 +266,13 @@ ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>
     }
     Slot* slot = slot_of(m->channel_id);
     if (slot == nullptr) continue;  // filtered out by --topics
+    if (!options_.vehicles.empty()) {  // --vehicle: by the sample's key, before any pacing
+      const auto id = sample_vehicle_id(m->data);
+      if (!id || std::find(options_.vehicles.begin(), options_.vehicles.end(), *id) == options_.vehicles.end()) {
+        ++out.other_vehicles_skipped;
+        continue;
+      }
+    }
     if (!pass_started) {
       pass_started = true;
       pass_first_log_ns = m->log_time_ns;

@@ -43,6 +43,8 @@ struct PlayerOptions {
   double ack_timeout_s = 30.0;         ///< longest wait for acknowledgements (or a blocked write, or pacing)
   std::string pace_topic;              ///< pace by this topic's step stamps ("" : no pacing)
   std::uint32_t pace_lag = 1;          ///< steps the replay may run ahead of the pace topic
+  /// Only these vehicles' samples (by each sample's vehicle_id key); empty: every vehicle.
+  std::vector<std::uint32_t> vehicles;
   /// Throws std::invalid_argument naming the option and the accepted range.
   void validate() const;
 };
@@ -58,6 +60,8 @@ struct ReplayResult {
   std::vector<TopicResult> topics;   ///< in plan order
   std::uint64_t messages = 0;
   std::uint64_t bytes = 0;
+  /// Samples of the selected topics left out by --vehicle (other vehicles'), over the loops.
+  std::uint64_t other_vehicles_skipped = 0;
   double wall_s = 0.0;               ///< first write to the last acknowledgement
   double log_span_s = 0.0;           ///< log time covered, summed over the loops
   std::uint32_t loops = 0;           ///< complete passes over the file

@@ -13,3 +13,9 @@ set_tests_properties(report_browser_test PROPERTIES LABELS integration TIMEOUT 3
 
 trustfly_test(NAME report_logger_test SOURCES report_logger_test.cpp DEPS trustfly::dds LABELS integration TIMEOUT 300)
 add_dependencies(report_logger_test trustfly trustfly-logger trustfly-plant trustfly-disturbance trustfly-controller)
+
+# A fleet's recording (`trustfly up`, two vehicles, one logger): the fleet report, --vehicle,
+# and `trustfly replay --vehicle` into a fresh logger.
+trustfly_test(NAME fleet_report_test SOURCES fleet_report_test.cpp DEPS trustfly::mcap trustfly::dds nlohmann_json::nlohmann_json
+              LABELS integration TIMEOUT 300)
+add_dependencies(fleet_report_test trustfly trustfly-logger trustfly-plant trustfly-disturbance trustfly-controller)

@@ -1,5 +1,7 @@
 #include "tf/runlog/reader.hpp"
 
+#include <functional>
+#include <set>
 #include <stdexcept>
 
 #include "tf/bridge/messages.hpp"
@@ -127,82 +129,155 @@ std::optional<RunDescription> read_run_description(const std::string& file) {
   return run_description_of(mcap::Reader(file), file);
 }
 
-LoggedRun read_run_log(const std::string& file, std::optional<std::uint32_t> vehicle_id) {
+namespace {
+
+/// What one vehicle's samples decoded into, before its rows are assembled.
+struct VehicleSamples {
+  std::map<std::uint64_t, StepSamples> steps;
+  std::vector<analysis::LoggedSnapshot> snapshots;
+  std::string command_controller;
+  std::uint64_t sample_count = 0;  ///< every sample of the vehicle that was decoded
+};
+
+struct DecodedLog {
+  std::optional<RunDescription> run;
+  std::map<std::string, std::uint64_t> topic_counts;
+  std::map<std::uint32_t, VehicleSamples> vehicles;  ///< the kept vehicles
+  std::uint64_t samples_not_kept = 0;
+  std::set<std::uint32_t> with_states;  ///< every vehicle with a state sample, kept or not
+};
+
+/// One pass over the file. `keep(id)` says whether vehicle id's samples are decoded into
+/// rows (a skipped vehicle's samples are only counted).
+DecodedLog decode_log(const std::string& file, const std::function<bool(std::uint32_t)>& keep) {
+  DecodedLog out;
+  const mcap::Reader reader(file);
+  out.run = run_description_of(reader, file);
+  reader.for_each_message([&](const mcap::Channel& channel, const mcap::MessageView& m) {
+    ++out.topic_counts[channel.topic];
+    const std::string& topic = channel.topic;
+    // Each decode validates the bytes against the type; a damaged sample names its place.
+    auto decode = [&](auto tag) {
+      using T = decltype(tag);
+      try {
+        return dds::decode<T>(m.data);
+      } catch (const dds::CdrError& e) {
+        throw std::runtime_error(file + ": " + topic + " message " + std::to_string(m.sequence) + " (log time " +
+                                 std::to_string(m.log_time_ns) + " ns): " + e.what());
+      }
+    };
+    auto mine = [&](std::uint32_t id) -> VehicleSamples* {
+      if (keep(id)) {
+        VehicleSamples& v = out.vehicles[id];
+        ++v.sample_count;
+        return &v;
+      }
+      ++out.samples_not_kept;
+      return nullptr;
+    };
+    // A field the conversion refuses (an enum outside the IDL's) names its place too.
+    auto convert = [&](auto&& f) {
+      try {
+        return f();
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(file + ": " + topic + " message " + std::to_string(m.sequence) + ": " + e.what());
+      }
+    };
+    if (topic == "trustfly/state/true" || topic == "trustfly/state/measured") {
+      auto s = decode(trustfly_VehicleState{});
+      out.with_states.insert(s->vehicle_id);
+      VehicleSamples* v = mine(s->vehicle_id);
+      if (v == nullptr) return;
+      (topic == "trustfly/state/true" ? v->steps[s->step].truth : v->steps[s->step].measured) = s.get();
+    } else if (topic == "trustfly/reference/setpoint") {
+      auto s = decode(trustfly_ReferenceSetpoint{});
+      if (VehicleSamples* v = mine(s->vehicle_id))
+        v->steps[s->step].reference = convert([&] { return bridge::reference_point(s.get()); });
+    } else if (topic == "trustfly/actuator/command") {
+      auto s = decode(trustfly_ActuatorCommand{});
+      if (VehicleSamples* v = mine(s->vehicle_id)) {
+        v->steps[s->step].command = convert([&] { return bridge::actuator_command(s.get()); });
+        v->command_controller = s->controller_id;
+      }
+    } else if (topic == "trustfly/disturbance/wrench") {
+      auto s = decode(trustfly_DisturbanceWrench{});
+      if (VehicleSamples* v = mine(s->vehicle_id))
+        v->steps[s->step].wrench = convert([&] { return bridge::disturbance_wrench(s.get()); });
+    } else if (topic == "trustfly/controller/status") {
+      auto s = decode(trustfly_ControllerStatus{});
+      if (VehicleSamples* v = mine(s->vehicle_id)) v->steps[s->step].status = s.get();
+    } else if (topic == "trustfly/learner/residual") {
+      auto s = decode(trustfly_ResidualEstimate{});
+      if (VehicleSamples* v = mine(s->vehicle_id)) v->steps[s->step].residual = s.get();
+    } else if (topic == "trustfly/learner/esn_weights") {
+      auto s = decode(trustfly_EsnWeightSnapshot{});
+      if (VehicleSamples* v = mine(s->vehicle_id)) v->snapshots.push_back(logged_snapshot(s.get()));
+    }
+  });
+  return out;
+}
+
+/// Vehicle `id`'s run out of a decoded log (its samples move out of `log`).
+LoggedRun vehicle_run(const std::string& file, DecodedLog& log, std::uint32_t id) {
   LoggedRun out;
   out.file = file;
-  std::map<std::uint64_t, StepSamples> steps;
-  std::optional<std::uint32_t> vehicle = vehicle_id;
-  std::string command_controller;
-  {
-    const mcap::Reader reader(file);
-    out.run = run_description_of(reader, file);
-    reader.for_each_message([&](const mcap::Channel& channel, const mcap::MessageView& m) {
-      ++out.topic_counts[channel.topic];
-      const std::string& topic = channel.topic;
-      // Each decode validates the bytes against the type; a damaged sample names its place.
-      auto decode = [&](auto tag) {
-        using T = decltype(tag);
-        try {
-          return dds::decode<T>(m.data);
-        } catch (const dds::CdrError& e) {
-          throw std::runtime_error(file + ": " + topic + " message " + std::to_string(m.sequence) + " (log time " +
-                                   std::to_string(m.log_time_ns) + " ns): " + e.what());
-        }
-      };
-      auto mine = [&](std::uint32_t id) {
-        if (!vehicle) vehicle = id;
-        if (id == *vehicle) return true;
-        ++out.other_vehicle_samples;
-        return false;
-      };
-      // A field the conversion refuses (an enum outside the IDL's) names its place too.
-      auto convert = [&](auto&& f) {
-        try {
-          return f();
-        } catch (const std::invalid_argument& e) {
-          throw std::runtime_error(file + ": " + topic + " message " + std::to_string(m.sequence) + ": " + e.what());
-        }
-      };
-      if (topic == "trustfly/state/true" || topic == "trustfly/state/measured") {
-        auto s = decode(trustfly_VehicleState{});
-        if (!mine(s->vehicle_id)) return;
-        (topic == "trustfly/state/true" ? steps[s->step].truth : steps[s->step].measured) = s.get();
-      } else if (topic == "trustfly/reference/setpoint") {
-        auto s = decode(trustfly_ReferenceSetpoint{});
-        if (!mine(s->vehicle_id)) return;
-        steps[s->step].reference = convert([&] { return bridge::reference_point(s.get()); });
-      } else if (topic == "trustfly/actuator/command") {
-        auto s = decode(trustfly_ActuatorCommand{});
-        if (!mine(s->vehicle_id)) return;
-        steps[s->step].command = convert([&] { return bridge::actuator_command(s.get()); });
-        command_controller = s->controller_id;
-      } else if (topic == "trustfly/disturbance/wrench") {
-        auto s = decode(trustfly_DisturbanceWrench{});
-        if (!mine(s->vehicle_id)) return;
-        steps[s->step].wrench = convert([&] { return bridge::disturbance_wrench(s.get()); });
-      } else if (topic == "trustfly/controller/status") {
-        auto s = decode(trustfly_ControllerStatus{});
-        if (!mine(s->vehicle_id)) return;
-        steps[s->step].status = s.get();
-      } else if (topic == "trustfly/learner/residual") {
-        auto s = decode(trustfly_ResidualEstimate{});
-        if (!mine(s->vehicle_id)) return;
-        steps[s->step].residual = s.get();
-      } else if (topic == "trustfly/learner/esn_weights") {
-        auto s = decode(trustfly_EsnWeightSnapshot{});
-        if (mine(s->vehicle_id)) out.snapshots.push_back(logged_snapshot(s.get()));
-      }
-    });
-  }
-  out.vehicle_id = vehicle.value_or(0);
-  out.controller = out.run ? out.run->controller : command_controller;
-  assemble_rows(steps, out);
+  out.run = log.run;
+  out.vehicle_id = id;
+  out.topic_counts = log.topic_counts;
+  out.vehicles_in_file.assign(log.with_states.begin(), log.with_states.end());
+  VehicleSamples& mine = log.vehicles[id];
+  out.snapshots = std::move(mine.snapshots);
+  // The metadata names the controller of the vehicle it describes; a fleet's other
+  // vehicles may fly another law (a manifest's per-vehicle `controller:`): their commands say.
+  const bool described = out.run && out.run->vehicle_id == id;
+  out.controller = described || mine.command_controller.empty() ? (out.run ? out.run->controller : "")
+                                                                 : mine.command_controller;
+  // Every sample of the file that is not this vehicle's (decoded for another run or not).
+  out.other_vehicle_samples = log.samples_not_kept;
+  for (const auto& [other, v] : log.vehicles)
+    if (other != id) out.other_vehicle_samples += v.sample_count;
+  assemble_rows(mine.steps, out);
   if (out.rows.empty())
-    throw std::runtime_error(file + ": no samples of vehicle " + std::to_string(out.vehicle_id) +
+    throw std::runtime_error(file + ": no samples of vehicle " + std::to_string(id) +
                              " on trustfly/state/true or trustfly/state/measured: not a run log (topics in the file: " +
                              out.topics_in_file() + ")");
   out.missing_steps = out.rows.back().step - out.rows.front().step + 1 - out.rows.size();
   return out;
+}
+
+}  // namespace
+
+std::string vehicle_list(const std::vector<std::uint32_t>& ids) {
+  std::string listed;
+  for (const auto id : ids) listed += (listed.empty() ? "" : ", ") + std::to_string(id);
+  return listed.empty() ? "none" : listed;
+}
+
+LoggedRun read_run_log(const std::string& file, std::optional<std::uint32_t> vehicle_id) {
+  std::optional<std::uint32_t> vehicle = vehicle_id;
+  DecodedLog log = decode_log(file, [&](std::uint32_t id) {
+    if (!vehicle) vehicle = id;  // the first vehicle seen
+    return id == *vehicle;
+  });
+  if (vehicle_id && log.with_states.count(*vehicle_id) == 0 && !log.with_states.empty())
+    throw std::runtime_error(file + ": no vehicle " + std::to_string(*vehicle_id) +
+                             " in the log (vehicles in the file: " +
+                             vehicle_list({log.with_states.begin(), log.with_states.end()}) + ")");
+  return vehicle_run(file, log, vehicle.value_or(0));
+}
+
+std::vector<LoggedRun> read_fleet_log(const std::string& file) {
+  DecodedLog log = decode_log(file, [](std::uint32_t) { return true; });
+  if (log.with_states.empty()) {
+    LoggedRun named;
+    named.topic_counts = log.topic_counts;
+    throw std::runtime_error(file + ": no samples on trustfly/state/true or trustfly/state/measured: not a run log "
+                                    "(topics in the file: " +
+                             named.topics_in_file() + ")");
+  }
+  std::vector<LoggedRun> runs;
+  for (const auto id : log.with_states) runs.push_back(vehicle_run(file, log, id));
+  return runs;
 }
 
 }  // namespace tf::runlog

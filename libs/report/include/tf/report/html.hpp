@@ -19,6 +19,23 @@ struct ReportPage {
 
 std::string index_html(const ReportPage& page, const ReportPlan& plan);
 
+/// The fleet page (a log with several vehicles): the per-vehicle error table, the fleet
+/// metrics, the top view of every track and a link to each vehicle's own page.
+struct FleetPage {
+  std::string title;
+  std::string source_file;
+  std::string errors_table;   ///< one row per vehicle
+  std::string fleet_metrics;  ///< sim::format_fleet_metrics
+  std::vector<std::string> notes;
+  struct VehicleLink {
+    std::string href;  ///< "vehicle-2/index.html"
+    std::string text;
+  };
+  std::vector<VehicleLink> vehicles;
+};
+
+std::string fleet_index_html(const FleetPage& page, const ReportPlan& plan);
+
 /// Text with &, <, >, " escaped.
 std::string html_escape(const std::string& text);
 

@@ -4,7 +4,8 @@
 // runner (sim::StepRecord), so every tool computes its metrics with the code `trustfly
 // sim` uses. The report reads the rows; model training and the analysis read their
 // views of them (training_log.hpp, analysis_log.hpp). One vehicle: the one asked for, or
-// the first vehicle_id seen; other vehicles' samples are counted and skipped.
+// the first vehicle_id seen; other vehicles' samples are counted and skipped. A fleet's
+// log (one file, every vehicle): read_fleet_log gives each vehicle's run.
 //
 // Rows follow trustfly/state/true (one per step, in step order; a repeated step keeps
 // the last sample), or trustfly/state/measured in a log without the truth (has_truth
@@ -58,6 +59,8 @@ struct LoggedRun {
        has_residual = false;
   ReferenceSource reference = ReferenceSource::kNone;
   std::uint64_t other_vehicle_samples = 0;
+  /// Every vehicle_id with samples on trustfly/state/true or /measured, ascending.
+  std::vector<std::uint32_t> vehicles_in_file;
   /// Steps between the first and the last row with no sample (a logger that joined late
   /// or lost samples); the first row's step tells a late start.
   std::uint64_t missing_steps = 0;
@@ -69,10 +72,18 @@ struct LoggedRun {
 };
 
 /// Reads and decodes the whole log, for `vehicle_id` or the first vehicle seen. Errors
-/// (format, CDR, a log with neither trustfly/state/true nor trustfly/state/measured)
-/// throw std::runtime_error naming the file and, for a damaged sample, its topic and
-/// sequence number.
+/// (format, CDR, a log with neither trustfly/state/true nor trustfly/state/measured, a
+/// `vehicle_id` the file has no states of: the error lists the vehicles it has) throw
+/// std::runtime_error naming the file and, for a damaged sample, its topic and sequence
+/// number.
 LoggedRun read_run_log(const std::string& file, std::optional<std::uint32_t> vehicle_id = std::nullopt);
+
+/// Every vehicle's run of the log (each vehicle with state samples, ascending id), in one
+/// pass over the file; errors as read_run_log.
+std::vector<LoggedRun> read_fleet_log(const std::string& file);
+
+/// "1, 2, 5" (or "none").
+std::string vehicle_list(const std::vector<std::uint32_t>& ids);
 
 /// Only the "trustfly_run" metadata of a log (none when it was not recorded).
 std::optional<RunDescription> read_run_description(const std::string& file);
