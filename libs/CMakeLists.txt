@@ -4,6 +4,7 @@ add_subdirectory(params)
 add_subdirectory(math)
 add_subdirectory(config)
 add_subdirectory(deploy)
+add_subdirectory(launch)  # trustfly up: supervision state machine, process groups
 add_subdirectory(security)
 add_subdirectory(dynamics)
 add_subdirectory(sensors)

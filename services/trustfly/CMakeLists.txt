@@ -1,4 +1,6 @@
-add_executable(trustfly main.cpp cmd_topics.cpp cmd_sim.cpp sim_fleet.cpp cmd_up.cpp cmd_status.cpp supervisor.cpp run_monitor.cpp)
+add_executable(trustfly main.cpp cmd_topics.cpp cmd_sim.cpp sim_fleet.cpp cmd_status.cpp)
+target_sources(trustfly PRIVATE cmd_up.cpp up_setup.cpp up_run.cpp up_summary.cpp run_monitor.cpp)  # trustfly up
+target_link_libraries(trustfly PRIVATE trustfly::launch)
 target_link_libraries(trustfly PRIVATE trustfly::core trustfly::dds trustfly::idl_text trustfly::scenario trustfly::deploy trustfly::bridge CLI11::CLI11)
 trustfly_warnings(trustfly)
 target_sources(trustfly PRIVATE cmd_replay.cpp replay_plan.cpp replay_player.cpp)  # trustfly replay

@@ -1,5 +1,6 @@
 #pragma once
-// Process supervision for `trustfly up`: starts service processes (each the leader of
+// Process supervision for `trustfly up` (the process side of the launcher; the decisions
+// are tf/launch/supervision.hpp's): starts service processes (each the leader of
 // its own process group, pinned and prioritised best effort, killed with the launcher
 // by PR_SET_PDEATHSIG), forwards their output line by line prefixed with the service
 // name (and into <log dir>/<name>.log), reaps them, and stops whole process groups
@@ -16,7 +17,7 @@
 
 #include "tf/deploy/manifest.hpp"
 
-namespace tf::cli {
+namespace tf::launch {
 
 /// Everything needed to start one service process.
 struct ChildSpec {
@@ -40,7 +41,7 @@ struct ExitStatus {
 };
 
 /// Resident set of a running child, sampled about once a second: the first sample taken
-/// once it has run Supervisor::kRssSettle, and the newest. A service whose memory is
+/// once it has run Processes::kRssSettle, and the newest. A service whose memory is
 /// bounded shows (almost) no growth between the two over a long run.
 struct RssTrend {
   double settled_mb = 0.0;
@@ -50,7 +51,7 @@ struct RssTrend {
   double high_water_mb = 0.0;  ///< VmHWM at the last look (every poll, from the start)
 };
 
-class Supervisor {
+class Processes {
  public:
   struct Exit {
     std::size_t id;
@@ -61,11 +62,11 @@ class Supervisor {
 
   /// `log_dir`: when set, each service's lines also go to <log_dir>/<name>.log (created,
   /// truncated at the first start). Installs the SIGINT/SIGTERM handlers.
-  explicit Supervisor(std::optional<std::filesystem::path> log_dir);
+  explicit Processes(std::optional<std::filesystem::path> log_dir);
   /// Kills (SIGKILL) and reaps every process group still alive.
-  ~Supervisor();
-  Supervisor(const Supervisor&) = delete;
-  Supervisor& operator=(const Supervisor&) = delete;
+  ~Processes();
+  Processes(const Processes&) = delete;
+  Processes& operator=(const Processes&) = delete;
 
   std::size_t add(ChildSpec spec);
   const ChildSpec& spec(std::size_t id) const { return children_.at(id).spec; }
@@ -122,4 +123,4 @@ class Supervisor {
   int stop_signal_ = 0;
 };
 
-}  // namespace tf::cli
+}  // namespace tf::launch

@@ -1,4 +1,4 @@
-#include "supervisor.hpp"
+#include "tf/launch/processes.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -21,7 +21,7 @@
 
 extern char** environ;
 
-namespace tf::cli {
+namespace tf::launch {
 namespace {
 
 // Self-pipe: the signal handler only writes the signal number; poll() wakes on it.
@@ -87,12 +87,12 @@ std::string ExitStatus::describe() const {
   return "was killed by signal " + std::to_string(signal) + (abbrev ? std::string(" (SIG") + abbrev + ")" : "");
 }
 
-Supervisor::Supervisor(std::optional<std::filesystem::path> log_dir) : log_dir_(std::move(log_dir)) {
+Processes::Processes(std::optional<std::filesystem::path> log_dir) : log_dir_(std::move(log_dir)) {
   install_signal_pipe();
   if (log_dir_) std::filesystem::create_directories(*log_dir_);
 }
 
-Supervisor::~Supervisor() {
+Processes::~Processes() {
   for (auto& c : children_) {
     if (c.pid > 0) {
       ::kill(-c.pid, SIGKILL);
@@ -104,14 +104,14 @@ Supervisor::~Supervisor() {
   }
 }
 
-std::size_t Supervisor::add(ChildSpec spec) {
+std::size_t Processes::add(ChildSpec spec) {
   Child child;
   child.spec = std::move(spec);
   children_.push_back(std::move(child));
   return children_.size() - 1;
 }
 
-pid_t Supervisor::start(std::size_t id) {
+pid_t Processes::start(std::size_t id) {
   Child& c = children_.at(id);
   if (c.pid > 0) throw std::logic_error("service '" + c.spec.name + "' is already running");
   if (c.output_fd >= 0) {
@@ -235,13 +235,13 @@ pid_t Supervisor::start(std::size_t id) {
   return pid;
 }
 
-void Supervisor::emit(Child& c, const std::string& line) {
+void Processes::emit(Child& c, const std::string& line) {
   std::string out = "[" + c.spec.name + "] " + line + "\n";
   std::fwrite(out.data(), 1, out.size(), stderr);
   if (c.log.is_open()) c.log << line << '\n';
 }
 
-void Supervisor::drain(Child& c, bool to_eof) {
+void Processes::drain(Child& c, bool to_eof) {
   if (c.output_fd < 0) return;
   char buffer[4096];
   while (true) {
@@ -295,7 +295,7 @@ bool read_memory_mb(pid_t pid, double& high_water_mb, double& resident_mb) {
 }
 }  // namespace
 
-void Supervisor::sample_rss(Child& c) {
+void Processes::sample_rss(Child& c) {
   const auto now = std::chrono::steady_clock::now();
   if (now < c.next_high_water_look) return;
   c.next_high_water_look = now + std::chrono::milliseconds(50);
@@ -310,7 +310,7 @@ void Supervisor::sample_rss(Child& c) {
   c.rss.sampled = true;
 }
 
-std::vector<Supervisor::Exit> Supervisor::reap() {
+std::vector<Processes::Exit> Processes::reap() {
   std::vector<Exit> exits;
   for (std::size_t id = 0; id < children_.size(); ++id) {
     Child& c = children_[id];
@@ -339,7 +339,7 @@ std::vector<Supervisor::Exit> Supervisor::reap() {
   return exits;
 }
 
-std::vector<Supervisor::Exit> Supervisor::poll(std::chrono::milliseconds timeout) {
+std::vector<Processes::Exit> Processes::poll(std::chrono::milliseconds timeout) {
   std::vector<pollfd> fds{{g_signal_pipe[0], POLLIN, 0}};
   std::vector<std::size_t> owner{children_.size()};
   for (std::size_t id = 0; id < children_.size(); ++id) {
@@ -365,11 +365,11 @@ std::vector<Supervisor::Exit> Supervisor::poll(std::chrono::milliseconds timeout
   return reap();
 }
 
-void Supervisor::kill(std::size_t id) {
+void Processes::kill(std::size_t id) {
   if (children_.at(id).pid > 0) ::kill(-children_[id].pid, SIGKILL);
 }
 
-std::vector<Supervisor::Exit> Supervisor::stop_all(const std::vector<std::size_t>& order,
+std::vector<Processes::Exit> Processes::stop_all(const std::vector<std::size_t>& order,
                                                    std::chrono::nanoseconds grace) {
   std::vector<Exit> exits;
   for (std::size_t id : order) {
@@ -396,4 +396,4 @@ std::vector<Supervisor::Exit> Supervisor::stop_all(const std::vector<std::size_t
   return exits;
 }
 
-}  // namespace tf::cli
+}  // namespace tf::launch
