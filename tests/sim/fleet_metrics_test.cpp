@@ -81,3 +81,55 @@ TEST(FleetMetrics, BadInputIsRefusedWithTheVehicle) {
     EXPECT_NE(std::string(e.what()).find("vehicle 3"), std::string::npos);
   }
 }
+
+namespace {
+
+bool same(const tf::sim::FleetMetrics& a, const tf::sim::FleetMetrics& b) {
+  return tf::sim::fleet_metrics_json(a) == tf::sim::fleet_metrics_json(b);
+}
+
+}  // namespace
+
+TEST(FleetSeparation, StatesInAnyOrderAndPaceGiveTheTracksNumbers) {
+  // The launcher's case: vehicle 2 runs ahead, vehicle 3's states come backwards, vehicle
+  // 1's first steps come last (flown again after the run).
+  const std::vector<VehicleTrack> tracks{line(1, {-5, 0, 0}, {5, 0, 0}), line(2, {5, 0, 1}, {-5, 0, 0}),
+                                         line(3, {0, 0, 0}, {0, 0, 0})};
+  const auto batch = tf::sim::fleet_metrics(tracks, 1.5);
+  tf::sim::FleetSeparation stream({1, 2, 3}, 1.5);
+  for (std::size_t k = 0; k < 21; ++k) stream.add(1, k, tracks[1].time_s[k], tracks[1].position_ned_m[k]);
+  for (std::size_t k = 21; k-- > 0;) stream.add(2, k, tracks[2].time_s[k], tracks[2].position_ned_m[k]);
+  for (std::size_t k = 5; k < 21; ++k) stream.add(0, k, tracks[0].time_s[k], tracks[0].position_ned_m[k]);
+  for (std::size_t k = 0; k < 5; ++k) stream.add(0, k, tracks[0].time_s[k], tracks[0].position_ned_m[k]);
+  EXPECT_TRUE(same(stream.metrics(), batch)) << tf::sim::fleet_metrics_json(stream.metrics()).dump() << "\n"
+                                             << tf::sim::fleet_metrics_json(batch).dump();
+  ASSERT_TRUE(batch.min_separation);
+  EXPECT_EQ(batch.near_misses.size(), 3u);  // 1-2 cross, 1-3 and 2-3 pass vehicle 3 at the origin
+}
+
+TEST(FleetSeparation, StepsAVehicleHasNotSentAreComparedAmongTheOthers) {
+  tf::sim::FleetSeparation stream({1, 2, 3}, 0.5);
+  stream.add(0, 0, 0.0, {0, 0, 0});
+  stream.add(1, 0, 0.0, {0.2, 0, 0});  // vehicle 3 never sends step 0
+  const auto m = stream.metrics();
+  ASSERT_TRUE(m.min_separation);
+  EXPECT_EQ(m.min_separation->distance_m, 0.2);
+  ASSERT_EQ(m.near_misses.size(), 1u);
+  EXPECT_EQ(m.near_misses[0].vehicle_b, 2u);
+}
+
+TEST(FleetSeparation, DivergedVehicleEndsItsTrackWhereItStoppedBeingFinite) {
+  tf::sim::FleetSeparation stream({1, 2}, 10.0);
+  stream.add(0, 0, 0.0, {0, 0, 0});
+  stream.add(1, 0, 0.0, {3, 0, 0});
+  stream.add(1, 1, 0.1, {std::nan(""), 0, 0});
+  stream.add(1, 2, 0.2, {0, 0, 0});  // after its end: not compared
+  stream.add(0, 1, 0.1, {0, 0, 0});
+  stream.add(0, 2, 0.2, {0, 0, 0});
+  const auto m = stream.metrics();
+  ASSERT_TRUE(m.min_separation);
+  EXPECT_EQ(m.min_separation->distance_m, 3.0);
+  EXPECT_EQ(m.near_misses.at(0).steps_inside_radius, 1u);
+  EXPECT_THROW(tf::sim::FleetSeparation({1, 1}, 1.0), std::invalid_argument);
+  EXPECT_THROW(tf::sim::FleetSeparation({1}, std::nan("")), std::invalid_argument);
+}
