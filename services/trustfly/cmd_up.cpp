@@ -33,7 +33,9 @@ int run_up(const UpOptions& options) {
   const deploy::Manifest& m = setup.manifest;
   const UpVehicle& vehicle = setup.vehicles.front();
   dds::Participant participant(setup.participant_options());
-  RunMonitor monitor(participant, vehicle.spec, vehicle.seed, setup.lockstep());
+  std::vector<MonitoredVehicle> vehicles;
+  for (const auto& v : setup.vehicles) vehicles.push_back({v.vehicle_id, &v.spec, v.seed});
+  RunMonitor monitor(participant, vehicles, setup.lockstep(), m.fleet ? m.fleet->near_miss_radius_m : 0.0);
   ForeignWriterWatch foreign(participant, m.foreign_roles);
   launch::Processes processes(options.log_dir.empty() ? std::nullopt
                                                       : std::optional<std::filesystem::path>(options.log_dir));

@@ -3,13 +3,12 @@
 #include <dds/dds.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <spdlog/spdlog.h>
 
 #include "tf/bridge/messages.hpp"
 #include "tf/service/service_runtime.hpp"
-#include "tf/sim/embedded_run.hpp"
-#include "tf/sim/roles.hpp"
 
 namespace tf::cli {
 namespace {
@@ -31,6 +30,41 @@ dds::QosOverrides newest_few() {
   return o;
 }
 
+launch::ControllerReport report_of(const trustfly_ControllerStatus& s) {
+  launch::ControllerReport r;
+  r.controller_id = s.controller_id;
+  r.external_reference_active = s.external_reference_active;
+  r.deadline_misses = s.deadline_misses;
+  r.loop_latency_p50_s = s.loop_latency_p50_s;
+  r.loop_latency_p99_s = s.loop_latency_p99_s;
+  r.loop_latency_max_s = s.loop_latency_max_s;
+  r.setpoints_accepted = s.setpoints_accepted;
+  r.setpoints_rejected = s.setpoints_rejected;
+  r.last_setpoint_reject_reason = s.last_setpoint_reject_reason;
+  r.reference_failsafe_active = s.reference_failsafe_active;
+  r.snapshots_applied = s.snapshots_applied;
+  r.snapshots_rejected = s.snapshots_rejected;
+  r.last_snapshot_reject_reason = s.last_reject_reason;
+  r.snapshots_foreign = s.snapshots_foreign;
+  r.reports_foreign = s.reports_foreign;
+  r.learner_claims_foreign = s.learner_claims_foreign;
+  r.wire_samples_refused = s.wire_samples_refused;
+  r.last_wire_refusal = s.last_wire_refusal;
+  r.commands_replaced = s.commands_replaced;
+  r.states_rejected = s.states_rejected;
+  return r;
+}
+
+std::vector<std::uint32_t> ids_of(const std::vector<MonitoredVehicle>& vehicles) {
+  std::vector<std::uint32_t> ids;
+  for (const auto& v : vehicles) ids.push_back(v.vehicle_id);
+  return ids;
+}
+
+double seconds_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 }  // namespace
 
 const char* to_string(trustfly_ServiceState state) {
@@ -45,14 +79,22 @@ const char* to_string(trustfly_ServiceState state) {
   return "?";
 }
 
-RunMonitor::RunMonitor(const dds::Participant& participant, const sim::ScenarioSpec& spec, std::uint64_t run_seed,
-                       bool lockstep)
-    : spec_(spec),
-      run_seed_(run_seed),
-      truth_(participant, dds::topic_spec("state_true"), lockstep ? service::lockstep_qos() : keep_all()),
+RunMonitor::RunMonitor(const dds::Participant& participant, const std::vector<MonitoredVehicle>& vehicles,
+                       bool lockstep, double near_miss_radius_m)
+    : truth_(participant, dds::topic_spec("state_true"), lockstep ? service::lockstep_qos() : keep_all()),
       status_(participant, dds::topic_spec("controller_status"), newest_few()),
       heartbeat_filter_(heartbeat_cap_.filter()),
-      heartbeats_(participant, dds::topic_spec("heartbeat"), {}, &heartbeat_filter_) {}
+      heartbeats_(participant, dds::topic_spec("heartbeat"), {}, &heartbeat_filter_),
+      vehicle_ids_(ids_of(vehicles)),
+      separation_(vehicle_ids_, near_miss_radius_m) {
+  for (const auto& v : vehicles) trackers_.push_back(std::make_unique<launch::VehicleTracker>(*v.spec, v.seed));
+}
+
+std::optional<std::size_t> RunMonitor::index_of(std::uint32_t vehicle_id) const {
+  const auto it = std::find(vehicle_ids_.begin(), vehicle_ids_.end(), vehicle_id);
+  if (it == vehicle_ids_.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - vehicle_ids_.begin());
+}
 
 void RunMonitor::poll() {
   heartbeats_.take_each([&](const trustfly_ServiceHeartbeat& b, const dds_sample_info_t&) {
@@ -64,44 +106,18 @@ void RunMonitor::poll() {
     seen.sim_time_s = b.sim_time_s;
     seen.uptime_s = b.uptime_s;
     seen.received_at = std::chrono::steady_clock::now();
+    if (const auto v = index_of(b.vehicle_id)) trackers_[*v]->add_heartbeat_detail(b.pid, seen.detail);
   });
   status_.take_each([&](const trustfly_ControllerStatus& s, const dds_sample_info_t&) {
-    if (s.vehicle_id != spec_.vehicle_id) return;
-    if (controller_id_.empty()) controller_id_ = s.controller_id;
-    external_reference_active_ = external_reference_active_ || s.external_reference_active;
-    deadline_misses_ = std::max(deadline_misses_, s.deadline_misses);
-    controller_loop_latency_ = {s.loop_latency_p50_s, s.loop_latency_p99_s, s.loop_latency_max_s};
-    setpoints_.accepted = std::max(setpoints_.accepted, s.setpoints_accepted);
-    if (s.setpoints_rejected > setpoints_.rejected) {
-      setpoints_.rejected = s.setpoints_rejected;
-      setpoints_.last_reason = s.last_setpoint_reject_reason;
-    }
-    setpoints_.failsafe = setpoints_.failsafe || s.reference_failsafe_active;
+    if (const auto v = index_of(s.vehicle_id)) trackers_[*v]->add_status(report_of(s));
   });
   truth_.take_each(
       [&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
-        if (m.vehicle_id != spec_.vehicle_id) return;
-        const auto now = std::chrono::steady_clock::now();
-        if (tracking_.samples() > 0 && m.step <= tracking_.last_step()) {
-          // The plant started the scenario over (a restart): measure its latest run.
-          ++plant_restarts_;
-          tracking_.reset();
-          first_received_.reset();
-          missing_states_ = 0;
-          first_state_.reset();
-        }
-        const std::uint64_t expected = tracking_.samples() == 0 ? 0 : tracking_.last_step() + 1;
-        if (m.step != expected) missing_states_ += m.step - expected;
-        if (!first_state_) first_state_ = now;
-        last_state_ = now;
-        // Exactly what the embedded runner records for the metrics: the true state and the
-        // scenario's reference sampled at the state's time (the controller samples the
-        // same trajectory at the same double).
-        const dynamics::RigidBodyState truth = bridge::rigid_body_state(m);
-        const sim::StepRecord row =
-            sim::make_step_record(m.step, m.sim_time_s, truth, truth, spec_.trajectory->sample(m.sim_time_s));
-        if (!first_received_) first_received_ = row;
-        tracking_.add(row);
+        const auto v = index_of(m.vehicle_id);
+        if (!v) return;  // not a vehicle of this set
+        const sim::StepRecord& row =
+            trackers_[*v]->add_state(m.step, m.sim_time_s, bridge::rigid_body_state(m), seconds_now());
+        separation_.add(*v, row.step, row.time_s, row.truth.position_ned_m);
       },
       1u << 20);
 }
@@ -111,62 +127,12 @@ const HeartbeatSeen* RunMonitor::heartbeat(pid_t pid) const {
   return it == beats_.end() ? nullptr : &it->second;
 }
 
-namespace {
-bool same_bits(const dynamics::RigidBodyState& a, const dynamics::RigidBodyState& b) {
-  // Exact comparison on purpose: the check is that the two runs are the same run.
-  return a.position_ned_m == b.position_ned_m && a.velocity_ned_mps == b.velocity_ned_mps &&
-         a.R_ned_from_body == b.R_ned_from_body && a.angular_velocity_body_radps == b.angular_velocity_body_radps;
-}
-}  // namespace
-
-std::uint64_t RunMonitor::complete_prefix(const std::string& controller, bool lockstep) {
-  if (!first_received_ || first_received_->step == 0) return 0;
-  const std::uint64_t first = first_received_->step;
-  if (!lockstep && first != 1) return 0;
-  // Added only once the check below passed (the sums are exact: order does not matter).
-  std::vector<sim::StepRecord> prefix;
-  sim::PlantRole plant(spec_, run_seed_);
-  sim::DisturbanceRole disturbance(spec_, run_seed_);
-  std::optional<sim::ControllerRole> control;
-  if (first > 1) control.emplace(spec_, controller);
-  for (std::uint64_t k = 0; k < first; ++k) {
-    const double t = plant.time_s();
-    prefix.push_back(sim::make_step_record(k, t, plant.truth(), plant.truth(), spec_.trajectory->sample(t)));
-    if (k + 1 == first) break;
-    // The order of the embedded runner: disturbance and command from state k, then advance.
-    const auto& wrench = disturbance.compute(t, plant.truth());
-    const auto& command = control->compute(t, plant.measured());
-    plant.advance(command.rotor_speed_cmd_radps, wrench.total);
-  }
-  if (first > 1) {
-    // Advance to step `first` and check it against the state the plant published.
-    const double t = plant.time_s();
-    const auto& wrench = disturbance.compute(t, plant.truth());
-    const auto& command = control->compute(t, plant.measured());
-    plant.advance(command.rotor_speed_cmd_radps, wrench.total);
-    if (plant.time_s() != first_received_->time_s || !same_bits(plant.truth(), first_received_->truth)) {
-      spdlog::warn("states 0..{} were published before the launcher's reader matched, and flying them here does "
-                   "not reproduce state {} exactly: the metrics cover steps {}..{} only",
-                   first - 1, first, first, tracking_.last_step());
-      return 0;
-    }
-  }
-  if (first == 1) {
-    spdlog::info("state 0 was published before the launcher's reader matched; it is the scenario's initial state");
-  } else {
-    spdlog::info("states 0..{} were published before the launcher's reader matched; flown again here from the "
-                 "scenario (checked: state {} is reproduced bit for bit)",
-                 first - 1, first);
-  }
-  for (const auto& row : prefix) tracking_.add(row);
-  missing_states_ -= first;
-  reconstructed_states_ = first;
-  return first;
-}
-
-double RunMonitor::wall_s() const {
-  if (!first_state_ || !last_state_) return 0.0;
-  return std::chrono::duration<double>(*last_state_ - *first_state_).count();
+void RunMonitor::complete_prefixes(const std::vector<std::string>& controllers, bool lockstep) {
+  if (controllers.size() != trackers_.size())
+    throw std::logic_error("complete_prefixes: one controller per vehicle");
+  for (std::size_t v = 0; v < trackers_.size(); ++v)
+    for (const auto& row : trackers_[v]->complete_prefix(controllers[v], lockstep))
+      separation_.add(v, row.step, row.time_s, row.truth.position_ned_m);
 }
 
 ForeignWriterWatch::ForeignWriterWatch(const dds::Participant& participant, std::vector<std::string> topics)

@@ -19,15 +19,19 @@
 #include "tf/sim/summary.hpp"
 
 namespace tf::cli {
-namespace {
 
-std::string vehicle_heading(const deploy::VehicleRun& v) {
-  const auto& o = v.vehicle.offset_ned_m;
-  return fmt::format("vehicle {} (controller {}, seed {}, offset [{}, {}, {}] m):\n", v.vehicle.vehicle_id,
-                     v.controller, v.seed, o[0], o[1], o[2]);
+std::string fleet_vehicle_heading(const deploy::FleetVehicle& v, const std::string& controller, std::uint64_t seed) {
+  const auto& o = v.offset_ned_m;
+  return fmt::format("vehicle {} (controller {}, seed {}, offset [{}, {}, {}] m):\n", v.vehicle_id, controller, seed,
+                     o[0], o[1], o[2]);
 }
 
-}  // namespace
+core::Json fleet_vehicle_json(const deploy::FleetVehicle& v, const std::string& controller, std::uint64_t seed,
+                              const sim::ScenarioSpec& spec, const sim::ControllerSummary* summary) {
+  core::Json j{{"vehicle_id", v.vehicle_id}, {"controller", controller}, {"seed", seed}, {"offset_ned_m", v.offset_ned_m}};
+  j["summary"] = summary ? sim::summary_json(spec, {*summary}).at(0) : core::Json(nullptr);
+  return j;
+}
 
 int run_fleet_sim(const FleetSimOptions& o) {
   deploy::LoadOptions lo;
@@ -55,13 +59,8 @@ int run_fleet_sim(const FleetSimOptions& o) {
   for (const auto& v : run.vehicles) {
     const sim::ControllerSummary s = sim::summarize(v.spec, v.controller, {v.result});
     all_finite = all_finite && s.all_finite;
-    text += vehicle_heading(v) + sim::format_table(v.spec, {s});
-    core::Json j{{"vehicle_id", v.vehicle.vehicle_id},
-                 {"controller", v.controller},
-                 {"seed", v.seed},
-                 {"offset_ned_m", v.vehicle.offset_ned_m}};
-    j["summary"] = sim::summary_json(v.spec, {s}).at(0);
-    vehicles.push_back(j);
+    text += fleet_vehicle_heading(v.vehicle, v.controller, v.seed) + sim::format_table(v.spec, {s});
+    vehicles.push_back(fleet_vehicle_json(v.vehicle, v.controller, v.seed, v.spec, &s));
   }
   text += sim::format_fleet_metrics(run.metrics);
   const core::Json json{{"vehicles", vehicles}, {"fleet", sim::fleet_metrics_json(run.metrics)}};

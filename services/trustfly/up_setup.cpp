@@ -79,8 +79,7 @@ dds::ParticipantOptions UpSetup::participant_options() const {
   dds::ParticipantOptions p{manifest.domain_id,
                             manifest.cyclonedds_config.empty() ? std::string() : "file://" + manifest.cyclonedds_config};
   p.security = launcher_security;
-  // A fleet: the launcher's state reader (its metrics) follows vehicle 1; heartbeats are fleet-wide.
-  if (manifest.fleet) p.vehicle_scope = manifest.fleet->vehicles.front().vehicle_id;
+  // Not scoped to a vehicle: the launcher measures every vehicle of a fleet.
   return p;
 }
 

@@ -28,7 +28,8 @@ struct UpOptions {
   std::string security_dir;  // overrides the manifest's `security:`
 };
 
-/// One vehicle the launcher measures: its scenario (the reference of its metrics) and seed.
+/// One vehicle the launcher measures: its scenario (the reference of its metrics) and seed
+/// (a fleet's: its own, else the manifest's, else the scenario's, as `trustfly sim --fleet`).
 struct UpVehicle {
   std::uint32_t vehicle_id = 0;
   sim::ScenarioSpec spec;
