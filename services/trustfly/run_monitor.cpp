@@ -67,17 +67,19 @@ double seconds_now() {
 
 }  // namespace
 
-const char* to_string(trustfly_ServiceState state) {
-  switch (state) {
-    case trustfly_SERVICE_STATE_STARTING: return "STARTING";
-    case trustfly_SERVICE_STATE_READY: return "READY";
-    case trustfly_SERVICE_STATE_RUNNING: return "RUNNING";
-    case trustfly_SERVICE_STATE_STOPPING: return "STOPPING";
-    case trustfly_SERVICE_STATE_FINISHED: return "FINISHED";
-    case trustfly_SERVICE_STATE_FAILED: return "FAILED";
+launch::BeatState beat_state(trustfly_ServiceState s) {
+  switch (s) {
+    case trustfly_SERVICE_STATE_STARTING: return launch::BeatState::kStarting;
+    case trustfly_SERVICE_STATE_READY: return launch::BeatState::kReady;
+    case trustfly_SERVICE_STATE_RUNNING: return launch::BeatState::kRunning;
+    case trustfly_SERVICE_STATE_STOPPING: return launch::BeatState::kStopping;
+    case trustfly_SERVICE_STATE_FINISHED: return launch::BeatState::kFinished;
+    case trustfly_SERVICE_STATE_FAILED: return launch::BeatState::kFailed;
   }
-  return "?";
+  return launch::BeatState::kStarting;
 }
+
+const char* to_string(trustfly_ServiceState state) { return launch::to_string(beat_state(state)); }
 
 RunMonitor::RunMonitor(const dds::Participant& participant, const std::vector<MonitoredVehicle>& vehicles,
                        bool lockstep, double near_miss_radius_m)

@@ -16,6 +16,7 @@
 
 #include "tf/dds/endpoint.hpp"
 #include "tf/dds/heartbeat_cap.hpp"
+#include "tf/launch/supervision.hpp"
 #include "tf/launch/vehicle_tracker.hpp"
 #include "tf/sim/fleet_metrics.hpp"
 #include "tf/sim/scenario.hpp"
@@ -32,6 +33,8 @@ struct HeartbeatSeen {
   std::chrono::steady_clock::time_point received_at{};  ///< of the newest beat, launcher's clock
 };
 
+/// The heartbeat's state as the launcher's state machine knows it, and its name.
+launch::BeatState beat_state(trustfly_ServiceState state);
 const char* to_string(trustfly_ServiceState state);
 
 /// A vehicle to measure: its id, its scenario (kept by reference) and its run seed.

@@ -19,18 +19,6 @@ using std::chrono::milliseconds;
 double seconds_of(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
 double now_s() { return seconds_of(Clock::now()); }
 
-launch::BeatState beat_state(trustfly_ServiceState s) {
-  switch (s) {
-    case trustfly_SERVICE_STATE_STARTING: return launch::BeatState::kStarting;
-    case trustfly_SERVICE_STATE_READY: return launch::BeatState::kReady;
-    case trustfly_SERVICE_STATE_RUNNING: return launch::BeatState::kRunning;
-    case trustfly_SERVICE_STATE_STOPPING: return launch::BeatState::kStopping;
-    case trustfly_SERVICE_STATE_FINISHED: return launch::BeatState::kFinished;
-    case trustfly_SERVICE_STATE_FAILED: return launch::BeatState::kFailed;
-  }
-  return launch::BeatState::kStarting;
-}
-
 class Driver {
  public:
   Driver(const deploy::Manifest& m, launch::Supervision& machine, launch::Processes& processes)
@@ -48,7 +36,9 @@ class Driver {
           if (a.level == launch::Action::Level::kWarn) spdlog::warn("{}", a.text);
           if (a.level == launch::Action::Level::kError) spdlog::error("{}", a.text);
           break;
-        case launch::Action::Kind::kStart: more = start(a.service); break;
+        case launch::Action::Kind::kStart:
+          if (!machine_.over()) more = start(a.service);  // not after a start in the same batch failed
+          break;
         case launch::Action::Kind::kKill: processes_.kill(a.service); break;
         case launch::Action::Kind::kStopAll: break;  // supervise_run stops them once the machine is over
       }
