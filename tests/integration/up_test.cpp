@@ -323,11 +323,14 @@ TEST(Up, KilledLearnerIsRestartedAndItsSnapshotsReadopted) {
   const auto learner = std::find_if(services.begin(), services.end(), [](const auto& t) { return t.at("name") == "learner"; });
   ASSERT_NE(learner, services.end()) << out;
   EXPECT_EQ(learner->at("restarts"), 1) << out;
-  // Off when the learner went silent, back on with the new run's snapshots.
-  const auto off = err.find("[controller]", err.find("ESN compensation off, flying the base law (learner"));
-  ASSERT_NE(off, std::string::npos) << err;
-  EXPECT_NE(err.find("reports from a new learner run", off), std::string::npos) << err;
-  EXPECT_NE(err.find("ESN compensation back on", off), std::string::npos) << err;
+  // The base law while the learner was silent; the new run's reports, then its snapshots
+  // back in use. (Whether the silence is logged before the new run's first report depends
+  // on where the kill found the controller: already on the base law, in a state-deadline
+  // failsafe of a loaded machine, it says nothing new until the new run is in.)
+  EXPECT_NE(err.find("ESN compensation off, flying the base law (learner"), std::string::npos) << err;
+  const auto new_run = err.find("reports from a new learner run");
+  ASSERT_NE(new_run, std::string::npos) << err;
+  EXPECT_NE(err.find("ESN compensation back on", new_run), std::string::npos) << err;
   expect_gone(started_pids(err));
   // The summary's notes carry the plant's and the controller's measured loop latency
   // (state -> command, p50 <= p99 <= max, positive: zeros mean nobody measured).
