@@ -1,5 +1,5 @@
 # Unit tests per library, then multi-process integration tests (real DDS, real processes).
-foreach(area core math config deploy dynamics sensors estimation disturbance control trajectory esn fnn dds bridge sim scenario integration hostile mcap node foreign report plot foxglove_ws security)
+foreach(area core math config deploy logger dynamics sensors estimation disturbance control trajectory esn fnn dds bridge sim scenario integration hostile mcap node foreign report plot foxglove_ws security)
   add_subdirectory(${area})
 endforeach()
 # Post-hoc analysis: t-SNE (libs/tsne) and `trustfly analyze` (libs/analysis).

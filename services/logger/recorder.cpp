@@ -1,10 +1,6 @@
 #include "recorder.hpp"
 
-#include <malloc.h>
-
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include <spdlog/spdlog.h>
@@ -170,33 +166,6 @@ std::vector<std::pair<const dds::TopicSpec*, TopicCounters>> Recorder::counters(
     out.emplace_back(t->spec, c);
   }
   return out;
-}
-
-MemoryUse memory_use() {
-  MemoryUse m;
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::string key;
-    std::uint64_t kib = 0;
-    fields >> key >> kib;
-    if (key == "VmHWM:") m.peak_rss_bytes = kib * 1024;
-    if (key == "VmRSS:") m.rss_bytes = kib * 1024;
-    if (key == "RssAnon:") m.rss_anon_bytes = kib * 1024;
-    if (key == "RssFile:") m.rss_file_bytes = kib * 1024;
-  }
-  const struct mallinfo2 heap = ::mallinfo2();
-  m.heap_in_use_bytes = heap.uordblks + heap.hblkhd;
-  m.heap_free_bytes = heap.fordblks;
-  m.heap_arenas_bytes = heap.arena;
-  return m;
-}
-
-std::int64_t trim_heap() {
-  const auto before = memory_use().rss_bytes;
-  ::malloc_trim(0);
-  return static_cast<std::int64_t>(before) - static_cast<std::int64_t>(memory_use().rss_bytes);
 }
 
 }  // namespace tf::logger

@@ -93,22 +93,4 @@ class Recorder {
   bool finished_ = false;
 };
 
-/// Peak and current resident set size of this process, in bytes (from /proc/self/status),
-/// and glibc's heap accounting (mallinfo2), which tells growth apart: heap in use grows
-/// with live allocations (ours or Cyclone's); heap free grows with fragmentation (freed
-/// but not returned; malloc_trim gives it back); RSS beyond both is code, stacks, mapped
-/// files and page cache of the output.
-struct MemoryUse {
-  std::uint64_t peak_rss_bytes = 0;
-  std::uint64_t rss_bytes = 0;
-  std::uint64_t rss_anon_bytes = 0;  ///< RssAnon: heap, stacks
-  std::uint64_t rss_file_bytes = 0;  ///< RssFile: executable and shared libraries' pages
-  std::uint64_t heap_in_use_bytes = 0;  ///< uordblks + hblkhd (mmapped blocks)
-  std::uint64_t heap_free_bytes = 0;    ///< fordblks: free in the arenas
-  std::uint64_t heap_arenas_bytes = 0;  ///< arena: sbrk'd + mmapped arena memory
-};
-MemoryUse memory_use();
-/// Returns the heaps' free pages to the system (malloc_trim(0)); the RSS it saves.
-std::int64_t trim_heap();
-
 }  // namespace tf::logger
