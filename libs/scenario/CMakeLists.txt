@@ -6,5 +6,5 @@ trustfly_library(NAME scenario
   DEPS trustfly::sim trustfly::config)
 # docs/parameters.md from the parameter declarations (parameters_doc_test checks it is current).
 add_executable(trustfly-param-doc tools/param_doc.cpp)
-target_link_libraries(trustfly-param-doc PRIVATE trustfly::scenario)
+target_link_libraries(trustfly-param-doc PRIVATE trustfly::scenario trustfly::deploy)
 trustfly_warnings(trustfly-param-doc)

@@ -55,9 +55,7 @@ void AdaptiveGeometricParams::validate() const {
   params::require_spd(p + "Kv_per_s", Kv_per_s);
   params::require_spd(p + "Kr_Nm_per_rad", Kr_Nm_per_rad);
   params::require_spd(p + "Kw_Nms_per_rad", Kw_Nms_per_rad);
-  params::require_positive(p + "gamma_mass", gamma_mass);
-  params::require_positive(p + "gamma_inertia", gamma_inertia);
-  params::require_positive(p + "c_per_s (gain condition 4.19)", c_per_s);
+  params::check_fields<AdaptiveGeometricParams>(*this, kAdaptiveFields, p);
   params::require_positive(p + "mass_projection_center_kg", mass_projection_center_kg);
   mass_projection.validate((p + "mass_projection").c_str());
   const double mass_lower = mass_projection_center_kg - mass_projection.radius - mass_projection.epsilon;
@@ -105,16 +103,16 @@ void AdaptiveGeometricParams::validate() const {
                                     "0 < start < end <= pi, got " + std::to_string(thrust_axis_error_blend_start_rad) +
                                 " / " + std::to_string(thrust_axis_error_blend_end_rad));
   }
-  if (!(attitude_error_saturation_rad > 0.0) || !(attitude_error_saturation_rad <= std::numbers::pi)) {
-    throw std::invalid_argument(p + "attitude_error_saturation_rad: expected in (0, pi] (pi = off), got " +
-                                std::to_string(attitude_error_saturation_rad));
-  }
   if (scale_attitude_gains_with_inertia_estimate) {
     if (!is_diagonal(Kr_Nm_per_rad) || !is_diagonal(Kw_Nms_per_rad)) {
       throw std::invalid_argument(p + "Kr_Nm_per_rad, Kw_Nms_per_rad: expected diagonal matrices when "
                                       "scale_attitude_gains_with_inertia_estimate is on (per-axis scheduling)");
     }
   }
+}
+
+void AdaptiveGainDesign::validate() const {
+  params::check_fields<AdaptiveGainDesign>(*this, kAdaptiveGainDesignFields, "AdaptiveGainDesign.");
 }
 
 AdaptiveGeometricParams AdaptiveGeometricParams::for_vehicle(double mass_kg, const Mat3& inertia_kgm2,

@@ -26,9 +26,11 @@ void NominalGeometricParams::validate() const {
   params::require_spd(p + "Kw_Nms_per_rad", Kw_Nms_per_rad);
   detail::require_thrust_limits(min_thrust_N, max_thrust_N, p);
   params::require_positive(p + "min_force_N", min_force_N);
-  if (!(compensation_rate_filter_s >= 0.0) || !std::isfinite(compensation_rate_filter_s)) {
-    throw std::invalid_argument(p + "compensation_rate_filter_s: expected finite >= 0 s");
-  }
+  params::check_fields<NominalGeometricParams>(*this, kNominalFields, p);
+}
+
+void NominalGainDesign::validate() const {
+  params::check_fields<NominalGainDesign>(*this, kNominalGainDesignFields, "NominalGainDesign.");
 }
 
 NominalGeometricParams NominalGeometricParams::for_vehicle(double mass_kg, const Mat3& inertia_kgm2,

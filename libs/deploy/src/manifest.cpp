@@ -12,17 +12,20 @@ const char* to_string(RunMode mode) { return mode == RunMode::kLockstep ? "locks
 const char* to_string(RestartPolicy policy) { return policy == RestartPolicy::kNever ? "never" : "on-failure"; }
 const char* to_string(Readiness readiness) { return readiness == Readiness::kHeartbeat ? "heartbeat" : "started"; }
 
-void RestartSpec::validate() const {
-  if (!(backoff_s >= 0.0 && backoff_s <= 600.0))
-    throw std::invalid_argument("restart.backoff_s: expected a number of seconds in [0, 600]");
-  if (max_restarts > 100) throw std::invalid_argument("restart.max_restarts: expected an integer in [0, 100]");
+void RestartSpec::validate() const { params::check_fields<RestartSpec>(*this, kRestartFields, "restart."); }
+
+void ServiceSpec::validate() const {
+  params::check_fields<ServiceSpec>(*this, kServiceFields);
+  if (silence_timeout_s > 0.0 && silence_timeout_s < 1.0)
+    params::fail_range("silence_timeout_s", "0 (never) or at least 1 s (the heartbeat comes every 0.5 s)",
+                       silence_timeout_s);
 }
 
 void Priority::validate() const {
-  if (kind == Kind::kFifo && (value < 1 || value > 99))
-    throw std::invalid_argument("priority.fifo: expected a SCHED_FIFO priority in [1, 99]");
-  if (kind == Kind::kNice && (value < -20 || value > 19))
-    throw std::invalid_argument("priority.nice: expected a nice value in [-20, 19]");
+  const bool fifo = kind == Kind::kFifo;
+  const params::Range& range = fifo ? kFifoPriorityRange : kNiceRange;
+  if (!range.contains(value))
+    params::fail_range(fifo ? "priority.fifo" : "priority.nice", range.expected_number("an integer"), value);
 }
 
 const ServiceSpec* Manifest::find(const std::string& name) const {

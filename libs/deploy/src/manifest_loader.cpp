@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tf/config/fields.hpp"
 #include "tf/deploy/executables.hpp"
 #include "tf/deploy/fleet_expansion.hpp"
 #include "tf/deploy/start_order.hpp"
@@ -41,16 +42,8 @@ std::string existing_file(const Node& node, const std::string& base_dir, const s
   return resolved.string();
 }
 
-// An integer-valued number in [min, max] (returned as a double: callers cast it).
-double whole_number(const Node& node, double min, double max) {
-  const double v = node.as<double>();
-  if (!(v >= min && v <= max) || std::floor(v) != v) {
-    std::ostringstream range;
-    range << "expected an integer in [" << min << ", " << max << "], got '" << node.yaml().Scalar() << "'";
-    node.fail(range.str());
-  }
-  return v;
-}
+// An integer in `range` (returned as a double: callers cast it).
+double whole_number(const Node& node, const params::Range& range) { return config::number_in(node, range, true); }
 
 std::vector<Node> one_or_many(const Node& node) {
   if (node.is_sequence()) return node.elements();
@@ -80,7 +73,7 @@ Priority parse_priority(const Node& node) {
   Priority p;
   p.kind = node.has("fifo") ? Priority::Kind::kFifo : Priority::Kind::kNice;
   const Node value = node.child(p.kind == Priority::Kind::kFifo ? "fifo" : "nice");
-  p.value = static_cast<int>(p.kind == Priority::Kind::kFifo ? whole_number(value, 1, 99) : whole_number(value, -20, 19));
+  p.value = static_cast<int>(whole_number(value, p.kind == Priority::Kind::kFifo ? kFifoPriorityRange : kNiceRange));
   p.validate();
   return p;
 }
@@ -95,12 +88,11 @@ RestartSpec parse_restart(const Node& node) {
   if (!node.is_map()) {  // shorthand: `restart: on-failure`
     r.policy = policy(node.as<std::string>(), node);
   } else {
-    node.expect_keys({"policy", "backoff_s", "max_restarts"});
+    node.expect_keys(config::field_keys<RestartSpec>(kRestartFields, {"policy"}));
     r.policy = policy(node.get<std::string>("policy"), node.child("policy"));
-    r.backoff_s = node.number_or("backoff_s", r.backoff_s, 0.0, 600.0);
-    if (node.has("max_restarts")) r.max_restarts = static_cast<std::uint32_t>(whole_number(node.child("max_restarts"), 0, 100));
+    config::read_fields<RestartSpec>(node, kRestartFields, r);
   }
-  r.validate();
+  config::validate_at(node, r);
   return r;
 }
 
@@ -163,10 +155,8 @@ ServiceSpec parse_service(const Node& node, std::string name, const std::string&
   if (const auto restart = node.optional_child("restart")) s.restart = parse_restart(*restart);
   const std::string ready = node.choice_or("ready", "heartbeat", {"heartbeat", "started"});
   s.ready = ready == "heartbeat" ? Readiness::kHeartbeat : Readiness::kStarted;
-  s.ready_timeout_s = node.number_or("ready_timeout_s", s.ready_timeout_s, 0.1, 3600.0);
-  s.silence_timeout_s = node.number_or("silence_timeout_s", s.silence_timeout_s, 0.0, 3600.0);
-  if (s.silence_timeout_s > 0.0 && s.silence_timeout_s < 1.0)
-    node.child("silence_timeout_s").fail("expected 0 (never) or at least 1 s (the heartbeat comes every 0.5 s)");
+  config::read_fields<ServiceSpec>(node, kServiceFields, s);
+  config::validate_at(node.has("silence_timeout_s") ? node.child("silence_timeout_s") : node, s);
   if (const auto after = node.optional_child("after")) {
     s.after_where = after->where();
     for (const auto& a : one_or_many(*after)) s.after.push_back(a.as<std::string>());
@@ -185,8 +175,8 @@ FleetVehicle parse_vehicle(const Node& e, const LoadOptions& options) {
   e.expect_keys({"id", "seed", "offset_ned_m", "controller", "cpu"});
   FleetVehicle v;
   v.where = e.where();
-  v.vehicle_id = static_cast<std::uint32_t>(whole_number(e.child("id"), 0, 4294967295.0));
-  if (e.has("seed")) v.seed = static_cast<std::uint64_t>(whole_number(e.child("seed"), 0, 9007199254740992.0));
+  v.vehicle_id = static_cast<std::uint32_t>(whole_number(e.child("id"), params::closed(0.0, 4294967295.0)));
+  if (e.has("seed")) v.seed = static_cast<std::uint64_t>(whole_number(e.child("seed"), kSeedRange));
   if (e.has("offset_ned_m")) v.offset_ned_m = three_numbers(e, "offset_ned_m", 1e5);
   if (e.has("controller")) {
     v.controller = e.get<std::string>("controller");
@@ -219,7 +209,7 @@ Fleet parse_fleet(const Node& root, const LoadOptions& options) {
     }
     if (f.vehicles.empty()) vehicles.fail("expected at least one vehicle");
   } else {
-    const auto count = static_cast<std::uint32_t>(whole_number(vehicles, 1, 64));
+    const auto count = static_cast<std::uint32_t>(whole_number(vehicles, kFleetSizeRange));
     const std::array<double, 3> spacing = root.has("vehicle_spacing_ned_m")
                                               ? three_numbers(root, "vehicle_spacing_ned_m", 1e4)
                                               : kDefaultVehicleSpacing_ned_m;
@@ -231,7 +221,7 @@ Fleet parse_fleet(const Node& root, const LoadOptions& options) {
       f.vehicles.push_back(v);
     }
   }
-  f.near_miss_radius_m = root.number_or("near_miss_radius_m", f.near_miss_radius_m, 0.0, 1e4);
+  config::read_fields<Fleet>(root, kFleetFields, f);
   return f;
 }
 
@@ -240,7 +230,6 @@ Manifest parse(const Node& root, const std::string& base_dir, const LoadOptions&
   Manifest m;
   m.source_file = root.file();
   m.description = root.get_or<std::string>("description", "");
-  m.domain_id = static_cast<std::uint32_t>(whole_number(root.child("domain"), 0, 232));
   if (const auto c = root.optional_child("cyclonedds_config"))
     m.cyclonedds_config = existing_file(*c, base_dir, "Cyclone DDS configuration");
   if (const auto sec = root.optional_child("security")) {
@@ -253,11 +242,11 @@ Manifest parse(const Node& root, const std::string& base_dir, const LoadOptions&
   m.mode = root.choice_or("mode", "lockstep", {"lockstep", "realtime"}) == "lockstep" ? RunMode::kLockstep
                                                                                          : RunMode::kRealtime;
   m.scenario_path = existing_file(root.child("scenario"), base_dir, "scenario file");
-  if (root.has("seed")) m.seed = static_cast<std::uint64_t>(whole_number(root.child("seed"), 0, 9007199254740992.0));
-  if (root.has("duration_s")) m.duration_s = root.number("duration_s", 1e-6, 1e6);
-  if (root.has("peer_timeout_s")) m.peer_timeout_s = root.number("peer_timeout_s", 0.1, 3600.0);
-  m.foreign_timeout_s = root.number_or("foreign_timeout_s", m.foreign_timeout_s, 0.1, 3600.0);
-  m.stop_timeout_s = root.number_or("stop_timeout_s", m.stop_timeout_s, 0.1, 600.0);
+  config::read_fields<Manifest>(root, kManifestFields, m);
+  if (root.has("seed")) m.seed = static_cast<std::uint64_t>(whole_number(root.child("seed"), kSeedRange));
+  if (root.has("duration_s")) m.duration_s = config::number_in(root.child("duration_s"), kManifestDurationRange);
+  if (root.has("peer_timeout_s"))
+    m.peer_timeout_s = config::number_in(root.child("peer_timeout_s"), kManifestPeerTimeoutRange);
 
   if (const auto roles = root.optional_child("foreign_roles")) {
     for (const auto& r : one_or_many(*roles)) {

@@ -1,6 +1,7 @@
 #include "tf/disturbance/ground_effect.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -68,12 +69,10 @@ void GroundEffectParams::validate() const {
   if (id < 0 || id > 2) {
     detail::fail("GroundEffectParams.model", "0, 1 or 2", static_cast<double>(id));
   }
-  detail::require_positive("GroundEffectParams.prop_radius_m", prop_radius_m);
-  detail::require_positive("GroundEffectParams.prop_spacing_m", prop_spacing_m);
-  detail::require_finite("GroundEffectParams.rotor_height_above_com_m",
-                         rotor_height_above_com_m);
-  if (!(max_thrust_ratio >= 1.0)) {
-    detail::fail("GroundEffectParams.max_thrust_ratio", ">= 1 (or +inf)", max_thrust_ratio);
+  params::check_fields<GroundEffectParams>(*this, kGroundEffectFields, "GroundEffectParams.");
+  if (!(std::isinf(max_thrust_ratio) && max_thrust_ratio > 0.0) && !kMaxThrustRatioRange.contains(max_thrust_ratio)) {
+    params::fail_range("GroundEffectParams.max_thrust_ratio", kMaxThrustRatioRange.expected_value() + " (or +inf)",
+                       max_thrust_ratio);
   }
 }
 

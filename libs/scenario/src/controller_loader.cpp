@@ -2,7 +2,10 @@
 // vehicle file's nominal mass and inertia as their model (the truth may change through
 // mass_schedule; the controllers are not told).
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "tf/config/fields.hpp"
 #include "tf/control/adaptive_geometric_controller.hpp"
 #include "tf/control/nominal_geometric_controller.hpp"
 #include "tf/dynamics/mixer.hpp"
@@ -31,94 +34,90 @@ Eigen::Matrix3d diag3(const config::Node& node, std::string_view key) {
 
 control::NominalGeometricParams load_nominal(const std::optional<config::Node>& node,
                                              const dynamics::VehicleParams& vehicle) {
-  control::NominalGeometricParams p = control::NominalGeometricParams::for_vehicle(
-      vehicle.mass_kg, vehicle.inertia_kgm2, 1.84, 10.0);
+  using control::NominalGeometricParams;
+  control::NominalGainDesign design;
+  bool preset = false;
   if (node) {
-    node->expect_keys({"preset", "position_bandwidth_radps", "attitude_bandwidth_radps", "Kp_N_per_m",
-                       "Kv_N_per_mps", "Kr_Nm_per_rad", "Kw_Nms_per_rad", "compensation_rate_filter_s"});
-    if (node->has("preset")) {
-      node->choice("preset", {"thesis_ch5"});
-      p = control::NominalGeometricParams::thesis_ch5();
-    }
-    if (node->has("position_bandwidth_radps") || node->has("attitude_bandwidth_radps")) {
-      p = control::NominalGeometricParams::for_vehicle(vehicle.mass_kg, vehicle.inertia_kgm2,
-                                                       node->number_or("position_bandwidth_radps", 1.84, 0.01, 100),
-                                                       node->number_or("attitude_bandwidth_radps", 10, 0.1, 1000));
-    }
+    std::vector<std::string> keys = config::field_keys<NominalGeometricParams>(
+        control::kNominalFields, {"preset", "Kp_N_per_m", "Kv_N_per_mps", "Kr_Nm_per_rad", "Kw_Nms_per_rad"});
+    config::add_field_keys<control::NominalGainDesign>(keys, control::kNominalGainDesignFields);
+    node->expect_keys(keys);
+    if (node->has("preset")) node->choice("preset", {"thesis_ch5"});
+    config::read_fields<control::NominalGainDesign>(*node, control::kNominalGainDesignFields, design);
+    config::validate_at(*node, design);
+    // Bandwidths given with a preset design the gains anew.
+    preset = node->has("preset") && !node->has("position_bandwidth_radps") && !node->has("attitude_bandwidth_radps");
+  }
+  NominalGeometricParams p = preset ? NominalGeometricParams::thesis_ch5()
+                                    : NominalGeometricParams::for_vehicle(vehicle.mass_kg, vehicle.inertia_kgm2,
+                                                                          design.position_bandwidth_radps,
+                                                                          design.attitude_bandwidth_radps);
+  if (node) {
     if (node->has("Kp_N_per_m")) p.Kp_N_per_m = diag3(*node, "Kp_N_per_m");
     if (node->has("Kv_N_per_mps")) p.Kv_N_per_mps = diag3(*node, "Kv_N_per_mps");
     if (node->has("Kr_Nm_per_rad")) p.Kr_Nm_per_rad = diag3(*node, "Kr_Nm_per_rad");
     if (node->has("Kw_Nms_per_rad")) p.Kw_Nms_per_rad = diag3(*node, "Kw_Nms_per_rad");
+    config::read_fields<NominalGeometricParams>(*node, control::kNominalFields, p);
     // Present: feed the compensation's rate forward into w_ref, filtered with this
     // time constant (NominalGeometricParams::feed_forward_compensation_rate).
-    if (node->has("compensation_rate_filter_s")) {
-      p.feed_forward_compensation_rate = true;
-      p.compensation_rate_filter_s = node->number_or("compensation_rate_filter_s", 0.0, 0.0, 10.0);
-    }
+    p.feed_forward_compensation_rate = node->has("compensation_rate_filter_s");
   }
   // The model is the vehicle's nominal one, whatever preset the gains came from.
   p.gravity_mps2 = vehicle.gravity_mps2;
   p.mass_kg = vehicle.mass_kg;
   p.inertia_kgm2 = vehicle.inertia_kgm2;
   p.max_thrust_N = thrust_cap_N(vehicle);
-  if (node) validated_at(*node, [&] { p.validate(); });
+  if (node) config::validate_at(*node, p);
   return p;
 }
 
 control::AdaptiveGeometricParams load_adaptive(const std::optional<config::Node>& node,
                                                const dynamics::VehicleParams& vehicle, double control_period_s) {
+  using control::AdaptiveGeometricParams;
   double mass_min = 0.5 * vehicle.mass_kg, mass_max = 2.0 * vehicle.mass_kg;
-  Eigen::Vector3d inertia_max = 2.0 * vehicle.inertia_kgm2.diagonal();
+  control::AdaptiveGainDesign design;
+  design.inertia_max_diag_kgm2 = 2.0 * vehicle.inertia_kgm2.diagonal();
   // Defaults scale with the control rate (a 50 Hz loop cannot hold a 20 rad/s attitude
   // bandwidth within the rotors' torque): see AdaptiveGeometricParams::recommended_*.
-  double attitude_bw = control::AdaptiveGeometricParams::recommended_attitude_bandwidth_radps(control_period_s);
-  double position_gain = control::AdaptiveGeometricParams::recommended_position_gain_per_s(attitude_bw);
-  double yaw_bw = 0.0;  // 0: the attitude bandwidth
+  design.attitude_bandwidth_radps = AdaptiveGeometricParams::recommended_attitude_bandwidth_radps(control_period_s);
+  const bool preset = node && node->has("preset");
   if (node) {
-    node->expect_keys({"preset", "mass_bounds_kg", "inertia_max_diag_kgm2", "attitude_bandwidth_radps",
-                       "position_gain_per_s", "gamma_mass", "gamma_inertia", "c_per_s",
-                       "scale_attitude_gains_with_inertia_estimate", "yaw_bandwidth_radps",
-                       "attitude_error_saturation_rad"});
+    std::vector<std::string> keys =
+        config::field_keys<AdaptiveGeometricParams>(control::kAdaptiveFields, {"preset", "mass_bounds_kg"});
+    config::add_field_keys<control::AdaptiveGainDesign>(keys, control::kAdaptiveGainDesignFields);
+    node->expect_keys(keys);
     if (node->has("mass_bounds_kg")) {
       const auto b = node->numbers("mass_bounds_kg", 2);
       if (!(b[0] > 0 && b[0] < b[1])) node->child("mass_bounds_kg").fail("expected 0 < min < max");
       mass_min = b[0];
       mass_max = b[1];
     }
-    if (node->has("inertia_max_diag_kgm2")) {
-      const auto v = node->numbers("inertia_max_diag_kgm2", 3);
-      inertia_max = {v[0], v[1], v[2]};
-    }
-    attitude_bw = node->number_or("attitude_bandwidth_radps", attitude_bw, 0.1, 1000);
-    position_gain = node->number_or(
-        "position_gain_per_s", control::AdaptiveGeometricParams::recommended_position_gain_per_s(attitude_bw), 0.01,
-        100);
-    yaw_bw = node->number_or("yaw_bandwidth_radps", 0.0, 0.0, 1000);
+    config::read_fields<control::AdaptiveGainDesign>(*node, control::kAdaptiveGainDesignFields, design);
+    if (!node->has("position_gain_per_s"))
+      design.position_gain_per_s =
+          AdaptiveGeometricParams::recommended_position_gain_per_s(design.attitude_bandwidth_radps);
+    config::validate_at(*node, design);
+    if (preset) node->choice("preset", {"thesis_parrot_mini"});
+  } else {
+    design.position_gain_per_s =
+        AdaptiveGeometricParams::recommended_position_gain_per_s(design.attitude_bandwidth_radps);
   }
-  control::AdaptiveGeometricParams p;
-  if (node && node->has("preset")) {
-    node->choice("preset", {"thesis_parrot_mini"});
-    p = control::AdaptiveGeometricParams::thesis_parrot_mini();
+  AdaptiveGeometricParams p;
+  if (preset) {
+    p = AdaptiveGeometricParams::thesis_parrot_mini();
   } else {
     const config::Node where = node ? *node : config::Node::load_string("{}", "(defaults)");
     p = validated_at(where, [&] {
-      return control::AdaptiveGeometricParams::for_vehicle(vehicle.mass_kg, vehicle.inertia_kgm2, mass_min, mass_max,
-                                                           inertia_max, attitude_bw, position_gain, yaw_bw);
+      return AdaptiveGeometricParams::for_vehicle(vehicle.mass_kg, vehicle.inertia_kgm2, mass_min, mass_max,
+                                                  design.inertia_max_diag_kgm2, design.attitude_bandwidth_radps,
+                                                  design.position_gain_per_s, design.yaw_bandwidth_radps);
     });
   }
-  if (node) {
-    p.gamma_mass = node->number_or("gamma_mass", p.gamma_mass, 0, 1e6);
-    p.gamma_inertia = node->number_or("gamma_inertia", p.gamma_inertia, 0, 1e6);
-    p.c_per_s = node->number_or("c_per_s", p.c_per_s, 0, 1e3);
-    // Deviations from (4.17) documented in libs/control/README.md; both off by default.
-    if (node->has("scale_attitude_gains_with_inertia_estimate"))
-      p.scale_attitude_gains_with_inertia_estimate = node->get<bool>("scale_attitude_gains_with_inertia_estimate");
-    p.attitude_error_saturation_rad =
-        node->number_or("attitude_error_saturation_rad", p.attitude_error_saturation_rad, 1e-3, 3.141592653589793);
-  }
+  // Deviations from (4.17) (libs/control/README.md) are off unless the file turns them on.
+  if (node) config::read_fields<AdaptiveGeometricParams>(*node, control::kAdaptiveFields, p);
   p.gravity_mps2 = vehicle.gravity_mps2;
-  if (!(node && node->has("preset"))) p.max_thrust_N = thrust_cap_N(vehicle);
-  if (node) validated_at(*node, [&] { p.validate(); });
+  if (!preset) p.max_thrust_N = thrust_cap_N(vehicle);
+  if (node) config::validate_at(*node, p);
   return p;
 }
 

@@ -24,22 +24,8 @@ namespace {
 using config::Node;
 namespace dist = tf::disturbance;
 
-// The ranges of the disturbance keys are declared with their structs
-// (tf/disturbance/scenario_ranges.hpp); only the ground-effect ones are local.
-struct Range {
-  double min;
-  double max;
-};
-constexpr Range kTimeS{0.0, 86400.0};  // instants after the start of the run (switch times)
-constexpr Range kRotorHeightM{-1.0, 1.0};
-constexpr Range kMaxThrustRatio{1.0, 100.0};
-constexpr Range kPropRadiusM{0.005, 2.0};
-constexpr Range kPropSpacingM{0.01, 10.0};
-
-double number(const Node& map, std::string_view key, Range r) { return map.number(key, r.min, r.max); }
-double number_or(const Node& map, std::string_view key, double fallback, Range r) {
-  return map.number_or(key, fallback, r.min, r.max);
-}
+// The ranges of the disturbance and ground-effect keys are declared with their structs
+// (tf/disturbance/scenario_ranges.hpp, ground_effect.hpp).
 
 std::vector<std::string> keys_with_common(std::initializer_list<std::string_view> type_keys) {
   std::vector<std::string> keys = {"name", "type"};
@@ -219,22 +205,23 @@ std::vector<sim::DisturbanceSourceSpec> load_disturbances(const config::Node& li
 }
 
 GroundEffectConfig load_ground_effect(const config::Node& node, double prop_radius_m, double prop_spacing_m) {
-  node.expect_keys(
-      {"model", "rotor_height_above_com_m", "max_thrust_ratio", "prop_radius_m", "prop_spacing_m", "switches"});
+  node.expect_keys(config::field_keys<dist::GroundEffectParams>(dist::kGroundEffectFields,
+                                                                 {"model", "max_thrust_ratio", "switches"}));
   GroundEffectConfig out;
   dist::GroundEffectParams& p = out.params;
   p.model = model_at(node);
-  p.rotor_height_above_com_m = number_or(node, "rotor_height_above_com_m", 0.0, kRotorHeightM);
-  p.max_thrust_ratio = number_or(node, "max_thrust_ratio", std::numeric_limits<double>::infinity(), kMaxThrustRatio);
-  p.prop_radius_m = number_or(node, "prop_radius_m", prop_radius_m, kPropRadiusM);
-  p.prop_spacing_m = number_or(node, "prop_spacing_m", prop_spacing_m, kPropSpacingM);
+  p.prop_radius_m = prop_radius_m;
+  p.prop_spacing_m = prop_spacing_m;
+  config::read_fields<dist::GroundEffectParams>(node, dist::kGroundEffectFields, p);
+  if (node.has("max_thrust_ratio"))
+    p.max_thrust_ratio = config::number_in(node.child("max_thrust_ratio"), dist::kMaxThrustRatioRange);
   config::validate_at(node, p);
 
   if (const auto switches = node.optional_child("switches")) {
     for (const config::Node& s : switches->elements()) {
       s.expect_keys({"time_s", "model"});
       sim::GroundEffectSwitch sw;
-      sw.time_s = number(s, "time_s", kTimeS);
+      sw.time_s = config::number_in(s.child("time_s"), dist::ranges::kTimeS);
       sw.model = model_at(s);
       // The runner applies switches in order as time passes; out-of-order or equal
       // times would make the file's meaning depend on list order, so they are errors.

@@ -10,10 +10,14 @@
 #include <string>
 #include <string_view>
 
+#include "tf/control/adaptive_geometric_controller.hpp"
+#include "tf/control/nominal_geometric_controller.hpp"
 #include "tf/control/reference_envelope.hpp"
+#include "tf/deploy/manifest.hpp"
 #include "tf/disturbance/constant_wind.hpp"
 #include "tf/disturbance/constant_wrench.hpp"
 #include "tf/disturbance/dryden_turbulence.hpp"
+#include "tf/disturbance/ground_effect.hpp"
 #include "tf/disturbance/gaussian_force.hpp"
 #include "tf/disturbance/periodic_wind.hpp"
 #include "tf/disturbance/sinusoidal_wrench.hpp"
@@ -94,8 +98,8 @@ std::string document() {
          "the structs' validate() checks the same ranges, so this table is what a file may\n"
          "contain. Regenerate with `build/libs/scenario/trustfly-param-doc > docs/parameters.md`\n"
          "(the test `parameters_doc_test` fails while it is stale). Keys that are not plain\n"
-         "numbers (trajectories, controllers' gains, ground effect, choices) are described in\n"
-         "docs/scenarios.md and libs/disturbance/README.md.\n\n";
+         "numbers (trajectories, gain matrices, choices, lists) are described in\n"
+         "docs/scenarios.md, libs/disturbance/README.md and deploy/README.md.\n\n";
   section<tf::sim::ScenarioSpec>(out, "Scenario file: top level", "libs/sim/include/tf/sim/scenario.hpp",
                                  "Also `name`, `vehicle` and the sections of docs/scenarios.md.",
                                  tf::sim::kScenarioFields);
@@ -163,6 +167,31 @@ std::string document() {
                                "libs/disturbance/include/tf/disturbance/gaussian_force.hpp",
                                "`pulses_ned: {x: [pulses], y: [...], z: [...]}`, at least one pulse.",
                                dist::kGaussianPulseFields);
+  section<dist::GroundEffectParams>(out, "Scenario file: `ground_effect`",
+                                    "libs/disturbance/include/tf/disturbance/ground_effect.hpp",
+                                    "Also `model` (none, cheeseman_bennett or conyers), `max_thrust_ratio` (a cap on "
+                                    "the ratio in " + dist::kMaxThrustRatioRange.bounds() +
+                                        "; default none) and `switches: [{time_s, model}]`.",
+                                    dist::kGroundEffectFields);
+  namespace control = tf::control;
+  section<control::NominalGainDesign>(out, "Scenario file: `controllers.nominal`, the gains' design",
+                                      "libs/control/include/tf/control/nominal_geometric_controller.hpp",
+                                      "Also `preset: thesis_ch5` (its gains, unless a bandwidth is given) and "
+                                      "`Kp_N_per_m`, `Kv_N_per_mps`, `Kr_Nm_per_rad`, `Kw_Nms_per_rad` (3 numbers: "
+                                      "a diagonal gain matrix, replacing the designed one).",
+                                      control::kNominalGainDesignFields);
+  section<control::NominalGeometricParams>(out, "Scenario file: `controllers.nominal`",
+                                           "libs/control/include/tf/control/nominal_geometric_controller.hpp", "",
+                                           control::kNominalFields);
+  section<control::AdaptiveGainDesign>(out, "Scenario file: `controllers.adaptive`, the gains' design",
+                                       "libs/control/include/tf/control/adaptive_geometric_controller.hpp",
+                                       "Also `preset: thesis_parrot_mini` (its gains instead of the design) and "
+                                       "`mass_bounds_kg: [min, max]` (0 < min < max; default half and twice the "
+                                       "vehicle's mass).",
+                                       control::kAdaptiveGainDesignFields);
+  section<control::AdaptiveGeometricParams>(out, "Scenario file: `controllers.adaptive`",
+                                            "libs/control/include/tf/control/adaptive_geometric_controller.hpp",
+                                            "Replace what the design (or the preset) gave.", control::kAdaptiveFields);
   section<tf::control::ReferenceEnvelopeParams>(
       out, "Vehicle or scenario file: `reference_envelope`", "libs/control/include/tf/control/reference_envelope.hpp",
       "A scenario's keys replace the vehicle file's. Also: max > min on every axis of the flight volume.",
@@ -179,6 +208,24 @@ std::string document() {
   section<tf::dynamics::GroundContactParams>(out, "Vehicle file: `crash`",
                                              "libs/dynamics/include/tf/dynamics/ground_contact.hpp", "",
                                              tf::dynamics::kCrashFields);
+  namespace deploy = tf::deploy;
+  section<deploy::Manifest>(out, "Deploy manifest: top level", "libs/deploy/include/tf/deploy/manifest.hpp",
+                            "Also `seed` (an integer in [0, 2^53]), `duration_s` (in " +
+                                deploy::kManifestDurationRange.bounds() + ") and `peer_timeout_s` (in " +
+                                deploy::kManifestPeerTimeoutRange.bounds() +
+                                "), which replace the scenario's, and the keys of deploy/README.md.",
+                            deploy::kManifestFields);
+  section<deploy::Fleet>(out, "Deploy manifest: top level of a fleet", "libs/deploy/include/tf/deploy/manifest.hpp",
+                         "Also `vehicles` (a count in " + deploy::kFleetSizeRange.bounds() +
+                             ", or a list of entries) and `vehicle_spacing_ned_m`.",
+                         deploy::kFleetFields);
+  section<deploy::ServiceSpec>(out, "Deploy manifest: each service", "libs/deploy/include/tf/deploy/manifest.hpp",
+                               "Also `executable`, `args`, `config`, `cpu`, `priority`, `env`, `restart`, `ready`, "
+                               "`after`.",
+                               deploy::kServiceFields);
+  section<deploy::RestartSpec>(out, "Deploy manifest: a service's `restart`",
+                               "libs/deploy/include/tf/deploy/manifest.hpp", "Also `policy`: never or on-failure.",
+                               deploy::kRestartFields);
   return out.str();
 }
 

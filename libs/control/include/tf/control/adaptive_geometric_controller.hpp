@@ -39,6 +39,7 @@
 
 #include "tf/control/controller.hpp"
 #include "tf/control/projection.hpp"
+#include "tf/params/fields.hpp"
 
 namespace tf::control {
 
@@ -184,6 +185,43 @@ struct AdaptiveGeometricParams {
   static AdaptiveGeometricParams thesis_parrot_mini();
   /// The same parameters with both adaptations off: the log-map baseline [95].
   AdaptiveGeometricParams without_adaptation() const;
+};
+
+/// controllers.adaptive: the members a scenario file sets directly, after for_vehicle (or
+/// the preset) gave them. Also the gains' design (kAdaptiveGainDesignFields),
+/// `mass_bounds_kg` ([min, max], 0 < min < max; default half and twice the vehicle's mass)
+/// and a preset.
+inline constexpr params::Field<AdaptiveGeometricParams> kAdaptiveFields[] = {
+    {"gamma_mass", "kg s^2/m^2", &AdaptiveGeometricParams::gamma_mass, params::open_closed(0.0, 1e6),
+     "gamma_m, the mass adaptation rate (4.2)", false, "0.2 m (k^2 + 1) / g^2"},
+    {"gamma_inertia", "kg m^2 s^2", &AdaptiveGeometricParams::gamma_inertia, params::open_closed(0.0, 1e6),
+     "gamma_J, the inertia adaptation rate (4.18)", false, "0.1 lambda_min(J)"},
+    {"c_per_s", "1/s", &AdaptiveGeometricParams::c_per_s, params::open_closed(0.0, 1e3),
+     "c of e = w~ + c r~ (Thm 4.5.1); must satisfy the gain condition (4.19)", false, "half the (4.19) bound"},
+    {"scale_attitude_gains_with_inertia_estimate", "", &AdaptiveGeometricParams::scale_attitude_gains_with_inertia_estimate,
+     {}, "deviation: K_r, K_w follow the inertia estimate per axis (libs/control/README.md)"},
+    {"attitude_error_saturation_rad", "rad", &AdaptiveGeometricParams::attitude_error_saturation_rad,
+     params::closed(1e-3, 3.141592653589793), "deviation: K_r r~ saturated at this |r~| (pi: off)"},
+};
+
+/// What AdaptiveGeometricParams::for_vehicle designs the gains from (with the mass bounds).
+struct AdaptiveGainDesign {
+  double attitude_bandwidth_radps = AdaptiveGeometricParams::kDefaultAttitudeBandwidthRadps;
+  double position_gain_per_s = AdaptiveGeometricParams::kDefaultPositionGainPerS;
+  double yaw_bandwidth_radps = 0.0;  ///< 0: attitude_bandwidth_radps
+  Eigen::Vector3d inertia_max_diag_kgm2 = Eigen::Vector3d::Ones();
+  void validate() const;
+};
+inline constexpr params::Field<AdaptiveGainDesign> kAdaptiveGainDesignFields[] = {
+    {"attitude_bandwidth_radps", "rad/s", &AdaptiveGainDesign::attitude_bandwidth_radps, params::closed(0.1, 1000.0),
+     "w_n: K_r = w_n^2 J, K_w = 1.8 w_n J", false, "min(20, 0.2 / control_period_s)"},
+    {"position_gain_per_s", "1/s", &AdaptiveGainDesign::position_gain_per_s, params::closed(0.01, 100.0),
+     "k: K_p = K_v = k I", false, "min(3, 0.15 attitude_bandwidth_radps)"},
+    {"yaw_bandwidth_radps", "rad/s", &AdaptiveGainDesign::yaw_bandwidth_radps, params::closed(0.0, 1000.0),
+     "replaces w_n on the yaw axis (0: w_n)"},
+    {"inertia_max_diag_kgm2", "kg m^2", &AdaptiveGainDesign::inertia_max_diag_kgm2, params::positive(),
+     "largest true inertia per axis the projection sets and (4.19) cover (>= the vehicle's)", false,
+     "2 x the vehicle's diagonal"},
 };
 
 class AdaptiveGeometricController final : public Controller {

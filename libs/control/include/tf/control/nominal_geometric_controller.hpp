@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 
 #include "tf/control/controller.hpp"
+#include "tf/params/fields.hpp"
 
 namespace tf::control {
 
@@ -62,6 +63,28 @@ struct NominalGeometricParams {
   /// (w_a = 10 rad/s, zeta 0.9). K_p makes the steady offsets under the scenario A
   /// force [5, 3, 0] N about 0.47 / 0.28 m, the size of the thesis's nominal MAE.
   static NominalGeometricParams thesis_ch5();
+};
+
+/// controllers.nominal: the members a scenario file sets directly. Also the gains' design
+/// (kNominalGainDesignFields), a preset, and the diagonals of the gain matrices
+/// (Kp_N_per_m, Kv_N_per_mps, Kr_Nm_per_rad, Kw_Nms_per_rad: 3 numbers each).
+inline constexpr params::Field<NominalGeometricParams> kNominalFields[] = {
+    {"compensation_rate_filter_s", "s", &NominalGeometricParams::compensation_rate_filter_s, params::closed(0.0, 10.0),
+     "present: feed the compensation's rate forward into w_ref, filtered with this time constant (0: unfiltered)",
+     false, "absent: off"},
+};
+
+/// The bandwidths NominalGeometricParams::for_vehicle designs the gains from.
+struct NominalGainDesign {
+  double position_bandwidth_radps = 1.84;
+  double attitude_bandwidth_radps = 10.0;
+  void validate() const;
+};
+inline constexpr params::Field<NominalGainDesign> kNominalGainDesignFields[] = {
+    {"position_bandwidth_radps", "rad/s", &NominalGainDesign::position_bandwidth_radps, params::closed(0.01, 100.0),
+     "w_p: K_p = m w_p^2, K_v = 2 m w_p"},
+    {"attitude_bandwidth_radps", "rad/s", &NominalGainDesign::attitude_bandwidth_radps, params::closed(0.1, 1000.0),
+     "w_a: K_r = w_a^2 J, K_w = 1.8 w_a J"},
 };
 
 class NominalGeometricController final : public Controller {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tf/deploy/fleet.hpp"
+#include "tf/params/fields.hpp"
 
 namespace tf::deploy {
 
@@ -22,10 +23,15 @@ const char* to_string(RestartPolicy policy);
 /// launcher was not stopping it; a service that exits 0 has finished and is never restarted.
 struct RestartSpec {
   RestartPolicy policy = RestartPolicy::kNever;
-  double backoff_s = 1.0;          ///< wait before each restart, [0, 600] s
-  std::uint32_t max_restarts = 3;  ///< restarts allowed over the run, [0, 100]
+  double backoff_s = 1.0;
+  std::uint32_t max_restarts = 3;
   /// Throws std::invalid_argument naming the field and its range.
   void validate() const;
+};
+/// A service's `restart:` mapping; also `policy` (never or on-failure), or the policy alone.
+inline constexpr params::Field<RestartSpec> kRestartFields[] = {
+    {"backoff_s", "s", &RestartSpec::backoff_s, params::closed(0.0, 600.0), "wait before each restart"},
+    {"max_restarts", "", &RestartSpec::max_restarts, params::closed(0.0, 100.0), "restarts allowed over the run"},
 };
 
 /// When a started service counts as ready (its dependents start only then).
@@ -39,9 +45,11 @@ const char* to_string(Readiness readiness);
 struct Priority {
   enum class Kind { kFifo, kNice };
   Kind kind = Kind::kNice;
-  int value = 0;  ///< SCHED_FIFO priority in [1, 99], or nice value in [-20, 19]
+  int value = 0;  ///< SCHED_FIFO priority in kFifoPriorityRange, or nice value in kNiceRange
   void validate() const;
 };
+inline constexpr params::Range kFifoPriorityRange = params::closed(1.0, 99.0);
+inline constexpr params::Range kNiceRange = params::closed(-20.0, 19.0);
 
 /// A configuration file handed to a service as `--<option> <absolute path>`.
 struct ConfigFile {
@@ -67,7 +75,7 @@ struct ServiceSpec {
   double ready_timeout_s = 30.0;
   /// A ready service whose heartbeat (2 Hz, from its own thread) stops for this long is
   /// frozen (stopped, deadlocked as a whole, starved): the launcher kills it and its
-  /// restart policy applies. 0: never.
+  /// restart policy applies. 0: never; else at least 1 s (two heartbeats).
   double silence_timeout_s = 5.0;
   std::vector<std::string> after;  ///< names that must be ready before this one starts
   std::string where;        ///< "file:line:col" of the entry, for messages
@@ -79,6 +87,16 @@ struct ServiceSpec {
   std::string scenario_path;           ///< this vehicle's scenario file (absolute)
   std::optional<std::uint64_t> seed;   ///< this vehicle's seed
   std::string identity;                ///< DDS Security identity (empty: `name`)
+
+  /// The timeouts in their ranges; throws std::invalid_argument naming the field.
+  void validate() const;
+};
+/// The numbers of an entry of `services:`.
+inline constexpr params::Field<ServiceSpec> kServiceFields[] = {
+    {"ready_timeout_s", "s", &ServiceSpec::ready_timeout_s, params::closed(0.1, 3600.0),
+     "how long the service may take to become ready"},
+    {"silence_timeout_s", "s", &ServiceSpec::silence_timeout_s, params::closed(0.0, 3600.0),
+     "a ready service silent this long is killed (0: never; else at least 1 s)"},
 };
 
 struct Manifest {
@@ -114,6 +132,28 @@ struct Manifest {
   /// Indexes of every plant service (one per vehicle in an expanded fleet).
   std::vector<std::size_t> plant_indexes() const;
 };
+
+/// The numbers of a manifest's top level; also `seed` (kSeedRange), `duration_s`
+/// (kManifestDurationRange) and `peer_timeout_s` (kManifestPeerTimeoutRange), which
+/// replace the scenario's when present.
+inline constexpr params::Field<Manifest> kManifestFields[] = {
+    {"domain", "", &Manifest::domain_id, params::closed(0.0, 232.0), "DDS domain id", true},
+    {"foreign_timeout_s", "s", &Manifest::foreign_timeout_s, params::closed(0.1, 3600.0),
+     "how long to wait for a writer of each foreign role"},
+    {"stop_timeout_s", "s", &Manifest::stop_timeout_s, params::closed(0.1, 600.0),
+     "SIGKILL follows SIGTERM after this long"},
+};
+/// Seeds are integers that a double holds exactly (YAML numbers are read as doubles).
+inline constexpr params::Range kSeedRange = params::closed(0.0, 9007199254740992.0);
+inline constexpr params::Range kManifestDurationRange = params::closed(1e-6, 1e6);
+inline constexpr params::Range kManifestPeerTimeoutRange = params::closed(0.1, 3600.0);
+/// A fleet manifest's top level; also `vehicles` (a count in kFleetSizeRange, or a list)
+/// and `vehicle_spacing_ned_m` (3 numbers within +-1e4 m).
+inline constexpr params::Field<Fleet> kFleetFields[] = {
+    {"near_miss_radius_m", "m", &Fleet::near_miss_radius_m, params::closed(0.0, 1e4),
+     "two vehicles closer than this at some step are a near-miss"},
+};
+inline constexpr params::Range kFleetSizeRange = params::closed(1.0, 64.0);
 
 /// The arguments the launcher passes to a service after its executable path: the common
 /// service options from the manifest's top level (--scenario, --domain, --mode, --seed,

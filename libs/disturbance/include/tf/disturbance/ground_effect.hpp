@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "tf/dynamics/types.hpp"
+#include "tf/params/fields.hpp"
 
 namespace tf::disturbance {
 
@@ -42,14 +43,25 @@ struct ConyersCoefficients {
 struct GroundEffectParams {
   GroundEffectModel model = GroundEffectModel::kNone;
   /// Defaults: the AirSim quad of Table 3.1 (diameter 0.2286 m, spacing 2l = 0.690 m).
-  double prop_radius_m = 0.1143;        // > 0
-  double prop_spacing_m = 0.690;        // > 0, two times the arm
+  double prop_radius_m = 0.1143;
+  double prop_spacing_m = 0.690;  ///< two times the arm
   /// Height of the rotor plane above the centre of mass, m (Z = -p_z + this).
-  double rotor_height_above_com_m = 0.0;  // finite
-  /// Optional cap on the ratio (Cheeseman-Bennett diverges as Z/R -> 0.25+). The
-  /// default +inf reproduces the plugin; >= 1.
+  double rotor_height_above_com_m = 0.0;
+  /// Optional cap on the ratio (Cheeseman-Bennett diverges as Z/R -> 0.25+), in
+  /// kMaxThrustRatioRange; the default +inf (no cap) reproduces the plugin.
   double max_thrust_ratio = std::numeric_limits<double>::infinity();
   void validate() const;
+};
+/// The accepted caps (+inf, the default, also: no cap).
+inline constexpr params::Range kMaxThrustRatioRange = params::closed(1.0, 100.0);
+/// ground_effect: {model, ...}; also max_thrust_ratio (kMaxThrustRatioRange) and switches.
+inline constexpr params::Field<GroundEffectParams> kGroundEffectFields[] = {
+    {"rotor_height_above_com_m", "m", &GroundEffectParams::rotor_height_above_com_m, params::closed(-1.0, 1.0),
+     "height of the rotor plane above the centre of mass (Z = -p_z + this)"},
+    {"prop_radius_m", "m", &GroundEffectParams::prop_radius_m, params::closed(0.005, 2.0),
+     "propeller radius R of Z/R", false, "the vehicle's rotor.prop_radius_m"},
+    {"prop_spacing_m", "m", &GroundEffectParams::prop_spacing_m, params::closed(0.01, 10.0),
+     "propeller spacing L of the Conyers fit (A.2), two times the arm", false, "2 x the vehicle's moment_arm_m"},
 };
 
 class GroundEffect {
