@@ -16,6 +16,12 @@ if(TARGET trustfly-learner)  # the learner service (#5): replayed states and com
   set_tests_properties(replay_learner_test PROPERTIES RUN_SERIAL TRUE)
 endif()
 
+# trustfly-estimator in real time: lost sensor batches are coasted over and counted.
+trustfly_test(NAME estimator_loss_test SOURCES estimator_loss_test.cpp
+              DEPS trustfly::scenario trustfly::dds trustfly::bridge trustfly::service LABELS integration TIMEOUT 120)
+add_dependencies(estimator_loss_test trustfly-estimator)
+set_tests_properties(estimator_loss_test PROPERTIES RUN_SERIAL TRUE)  # paced like the plant
+
 trustfly_test(NAME realtime_failsafe_test SOURCES realtime_failsafe_test.cpp DEPS trustfly::dds
               LABELS integration TIMEOUT 120)
 add_dependencies(realtime_failsafe_test trustfly-plant trustfly-disturbance trustfly-controller)

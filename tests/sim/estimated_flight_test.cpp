@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "sim_test_support.hpp"
 #include "tf/bridge/sensor_samples.hpp"
@@ -168,6 +169,80 @@ TEST(EstimatedFlight, EstimatorRoleRefusesBatchesThatAreNotTheNextStepsNamingWhy
   // Nothing refused was fused: the genuine batch is still the next one.
   EXPECT_EQ(estimator.steps(), 1u);
   EXPECT_EQ(estimator.batch_problem(good), "");
+}
+
+// Real time loses batches on the wire: the estimator coasts over them on the last IMU
+// sample and goes on with the next batch it gets; the flight on the estimate stays as
+// good as the one that lost nothing (the next fixes pull the estimate back).
+TEST(EstimatedFlight, EstimatorRoleCoastsOverLostBatchesAndTakesTheNextOne) {
+  ScenarioSpec spec = test::load_shipped_scenario("thesis-5.6.3-sensors");
+  spec.duration_s = 6.0;
+  PlantRole plant(spec, 5, EstimatorPlacement::kExternal);
+  EstimatorRole estimator(spec, 5);
+  ControllerRole control(spec, "nominal", 5);
+  DisturbanceRole disturbance(spec, 5);
+  // Lost: step 0 (nothing consumed yet), one step, a run of 7 and one of 10 (0.2 s; the
+  // plant holds its last command meanwhile, as in real time, so much longer gaps would
+  // test the open-loop vehicle rather than the filter).
+  auto lost = [&](std::uint64_t k) { return k == 0 || k == 40 || (k >= 100 && k < 107) || (k >= 200 && k < 210); };
+  std::uint64_t bridged = 0, max_lost_run = 0;
+  double max_position_error_m = 0.0, max_error_after_short_gaps_m = 0.0;
+  std::optional<dynamics::RotorSpeeds> command;
+  for (std::uint64_t k = 0; k <= spec.step_count(); ++k) {
+    const sensors::SensorBatch batch = *plant.sensor_batch();
+    if (!lost(k)) {
+      ASSERT_EQ(estimator.batch_problem_after_loss(batch, k), "") << "step " << k;
+      const std::uint64_t n = estimator.consume_after_loss(batch, k);
+      bridged += n;
+      max_lost_run = std::max(max_lost_run, n);
+      ASSERT_EQ(estimator.steps(), k + 1);
+      ASSERT_TRUE(estimator.estimate().position_ned_m.allFinite()) << "step " << k;
+      const double error_m = (estimator.estimate().position_ned_m - plant.truth().position_ned_m).norm();
+      max_position_error_m = std::max(max_position_error_m, error_m);
+      if (k >= 120 && k < 200) max_error_after_short_gaps_m = std::max(max_error_after_short_gaps_m, error_m);
+      command = control.compute(plant.time_s(), estimator.estimate()).rotor_speed_cmd_radps;
+    }
+    if (k == spec.step_count()) break;
+    // The plant holds the last command it got, as it does in real time.
+    plant.advance(command ? *command : dynamics::RotorSpeeds{}, disturbance.compute(plant.time_s(), plant.truth()).total);
+  }
+  EXPECT_EQ(bridged, 1u + 1u + 7u + 10u);
+  EXPECT_EQ(max_lost_run, 10u);
+  // After the gaps of 1 and 7 steps the RTK fixes hold the estimate at centimetres.
+  // Coasting 0.2 s on a held sample while the vehicle flies on a held command costs
+  // decimetres, and the filter is then too sure of itself (its covariance grew by the
+  // sensor noise only), so that error decays slowly (docs/estimation.md).
+  EXPECT_LT(max_error_after_short_gaps_m, 0.05);
+  EXPECT_LT(max_position_error_m, 0.5);
+  EXPECT_FALSE(plant.plant().crash());
+}
+
+TEST(EstimatedFlight, EstimatorRoleRefusesStaleBatchesAndGapsLongerThanOneSecond) {
+  ScenarioSpec spec = test::load_shipped_scenario("thesis-5.6.3-sensors");
+  PlantRole plant(spec, 1, EstimatorPlacement::kExternal);
+  EstimatorRole estimator(spec, 1);
+  estimator.consume(*plant.sensor_batch());
+  plant.advance(dynamics::RotorSpeeds{}, {});
+  const sensors::SensorBatch step1 = *plant.sensor_batch();
+  estimator.consume(step1);
+  // Step 1 again (a late duplicate): older than the next step.
+  EXPECT_NE(estimator.batch_problem_after_loss(step1, 1).find("older"), std::string::npos);
+  // A step number far ahead (forged or after a long outage): refused, nothing coasted.
+  const std::uint64_t far = estimator.steps() + estimator.max_lost_steps() + 1;
+  EXPECT_NE(estimator.batch_problem_after_loss(step1, far).find("steps ahead"), std::string::npos);
+  EXPECT_THROW(estimator.consume_after_loss(step1, far), std::invalid_argument);
+  // Step 1's samples labelled step 3: their ticks are not step 3's.
+  EXPECT_NE(estimator.batch_problem_after_loss(step1, 3).find("has tick"), std::string::npos);
+  EXPECT_EQ(estimator.steps(), 2u);
+  // One second of lost steps is the longest gap bridged: the batch after it is taken.
+  ASSERT_EQ(estimator.max_lost_steps(), 50u);  // 1 kHz IMU, 20 ms control period
+  for (std::uint64_t i = 0; i <= estimator.max_lost_steps(); ++i) plant.advance(dynamics::RotorSpeeds{}, {});
+  ASSERT_EQ(plant.step(), estimator.steps() + estimator.max_lost_steps());
+  const sensors::SensorBatch after_gap = *plant.sensor_batch();
+  EXPECT_EQ(estimator.batch_problem_after_loss(after_gap, plant.step()), "");
+  EXPECT_EQ(estimator.consume_after_loss(after_gap, plant.step()), estimator.max_lost_steps());
+  EXPECT_EQ(estimator.steps(), plant.step() + 1);
+  EXPECT_TRUE(estimator.estimate().position_ned_m.allFinite());
 }
 
 }  // namespace

@@ -50,6 +50,22 @@ class EstimatorRole {
   /// if it is not).
   void consume(const sensors::SensorBatch& batch);
 
+  /// Real time: the batches of steps steps() .. step - 1 were lost on the wire (a
+  /// best-effort reader overwritten while this process was descheduled). Empty if `batch`
+  /// is step `step`'s (as batch_problem checks it, its ticks starting where step `step`'s
+  /// start) and step is ahead by at most max_lost_steps(); else what is wrong.
+  std::string batch_problem_after_loss(const sensors::SensorBatch& batch, std::uint64_t step) const;
+  /// Propagates the filter over the lost steps' IMU ticks holding the last IMU sample
+  /// consumed (the vehicle's last known rates and specific force; no aiding: the lost
+  /// fixes are gone, and the covariance grows by the process noise of every tick), then
+  /// fuses `batch` as step `step`. Throws std::invalid_argument with
+  /// batch_problem_after_loss's text unless it is empty. Returns the steps bridged.
+  std::uint64_t consume_after_loss(const sensors::SensorBatch& batch, std::uint64_t step);
+  /// The longest run of lost batches that is bridged: the ticks of one second. A batch
+  /// further ahead is refused (a forged step number must not make the filter coast
+  /// for minutes).
+  std::uint64_t max_lost_steps() const;
+
   /// Steps consumed so far (the estimate is that of step steps() - 1).
   std::uint64_t steps() const { return steps_; }
   const dynamics::RigidBodyState& estimate() const { return estimate_; }
@@ -62,11 +78,18 @@ class EstimatorRole {
   std::uint64_t imu_ticks_per_step() const { return imu_ticks_per_step_; }
 
  private:
+  std::uint64_t first_tick_of(std::uint64_t step) const {
+    return step == 0 ? 0 : 1 + (step - 1) * imu_ticks_per_step_;
+  }
+  std::string problem_at(const sensors::SensorBatch& batch, std::uint64_t step) const;
+
   std::uint64_t imu_ticks_per_step_;
+  double imu_rate_hz_;
   estimation::StateEstimator estimator_;
   std::uint64_t steps_ = 0;
   std::uint64_t next_tick_ = 0;
   dynamics::RigidBodyState estimate_;
+  sensors::ImuSample last_imu_;
   VehicleStateExtras extras_;
 };
 
