@@ -26,8 +26,12 @@ int run_model_train_fnn(const std::vector<std::string>& args) {
   auto o = std::make_shared<ModelTrainOptions>();
   o->kind = "fnn";
   CLI::App* train = &app;
-  train->add_option("--log", o->log_path, "MCAP recording (trustfly-logger, trustfly sim --out)")
+  train->add_option("--log", o->log_paths, "MCAP recording (trustfly-logger, trustfly sim --out); repeat --log "
+                 "to train on a mix of flights (each cut to the same span, all flown with --scenario)")
       ->required()
+      ->check(CLI::ExistingFile);
+  train->add_option("--evaluate-log", o->evaluate_log_paths,
+                    "MCAP the model is not trained on, only evaluated on (prediction RMS vs labels per span); repeatable")
       ->check(CLI::ExistingFile);
   train->add_option("--out", o->out_path, "model file to write")->required();
   train->add_option("--scenario", o->scenario_path,
@@ -65,8 +69,12 @@ int run_model_train_esn_offline(const std::vector<std::string>& args) {
                "trustfly model train --kind esn-offline"};
   auto o = std::make_shared<ModelTrainOptions>();
   o->kind = "esn-offline";
-  app.add_option("--log", o->log_path, "MCAP recording (trustfly-logger, trustfly sim --out)")
+  app.add_option("--log", o->log_paths, "MCAP recording (trustfly-logger, trustfly sim --out); repeat --log "
+                 "to train on a mix of flights (each cut to the same span, all flown with --scenario)")
       ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--evaluate-log", o->evaluate_log_paths,
+                 "MCAP the readout is not fitted on, only evaluated on (prediction RMS vs labels per span); repeatable")
       ->check(CLI::ExistingFile);
   app.add_option("--out", o->out_path, "readout file to write")->required();
   app.add_option("--scenario", o->scenario_path,

@@ -4,12 +4,18 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace tf::cli {
 
 struct ModelTrainOptions {
   std::string kind;           ///< fnn | esn-offline
-  std::string log_path;       ///< MCAP with trustfly/state/measured and trustfly/actuator/command
+  /// MCAPs with trustfly/state/measured and trustfly/actuator/command; several: a mix of
+  /// flights, each cut to the same training span, trained on together.
+  std::vector<std::string> log_paths;
+  /// Logs the model is only evaluated on (prediction RMS per span, open loop over their
+  /// states), e.g. the closed-loop flight of an earlier model.
+  std::vector<std::string> evaluate_log_paths;
   std::string out_path;       ///< model file to write
   std::string scenario_path;  ///< the scenario the log was flown with: vehicle (m, J, mixer) and T_s
   double train_from_s = 0.0;

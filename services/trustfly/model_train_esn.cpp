@@ -31,70 +31,107 @@ int train_esn_offline(const ModelTrainOptions& o) {
     throw std::invalid_argument("--train-until-s: expected > 0, got " + std::to_string(o.train_until_s));
   }
   const sim::ScenarioSpec spec = scenario::load_scenario(o.scenario_path);
-  const runlog::TrainingLog log = runlog::read_training_log(o.log_path);
   // The online ESN of run seed --seed: same reservoir, same labels' T_s.
   sim::LearningControllerParams p =
       sim::learning_params_for_run(spec.controllers, sim::ControllerContext{o.seed, spec.control_period_s});
   if (o.ridge_lambda) p.readout.ridge_lambda = *o.ridge_lambda;
-  const std::vector<esn::RecordedStep> steps = recorded_steps(log, spec.vehicle, o.train_until_s);
+  // One sequence per log (a mix of flights): each drives the reservoir from zero.
+  std::vector<runlog::TrainingLog> logs;
+  std::vector<std::vector<esn::RecordedStep>> sequences;
+  for (const std::string& path : o.log_paths) {
+    logs.push_back(runlog::read_training_log(path));
+    sequences.push_back(recorded_steps(logs.back(), spec.vehicle, o.train_until_s));
+  }
   const esn::LearnerConfig config{p.reservoir, p.readout, p.model};
-  esn::FrozenReadoutFit fit = esn::fit_frozen_readout(config, steps, 20);
+  esn::FrozenReadoutFit fit =
+      esn::fit_frozen_readout(config, std::span<const std::vector<esn::RecordedStep>>(sequences), 20);
   std::ostringstream provenance;
-  provenance << "trustfly model train --kind esn-offline; log " << o.log_path << " (vehicle " << log.vehicle_id
-             << "), scenario " << spec.name << ", t in [0, " << o.train_until_s << ") s, " << fit.model.trained_samples
+  provenance << "trustfly model train --kind esn-offline; log";
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    provenance << " " << o.log_paths[i] << " (vehicle " << logs[i].vehicle_id << ")";
+  }
+  provenance << ", scenario " << spec.name << ", t in [0, " << o.train_until_s << ") s, " << fit.model.trained_samples
              << " samples, reservoir of run seed " << o.seed << " (reservoir seed " << p.reservoir.seed
              << "), ridge lambda " << p.readout.ridge_lambda;
   fit.model.provenance = provenance.str();
   esn::write_frozen_readout_file(o.out_path, fit.model);
-  spdlog::info("{}: {} labelled samples in [0, {}) s, readout {} x {} fitted once", o.log_path,
+  spdlog::info("{} log(s): {} labelled samples in [0, {}) s, readout {} x {} fitted once", logs.size(),
                fit.model.trained_samples, o.train_until_s, fit.model.weights.rows(), fit.model.weights.cols());
 
   // Prediction error against the labels (5.5), in the span and after it: the model flown
-  // open loop over the logged states (its reservoir driven from zero, as in flight).
-  esn::Compensator compensator(fit.model.reservoir);
-  compensator.load_weights({fit.model.weights.data(), static_cast<std::size_t>(fit.model.weights.size())}, 1,
-                           fit.model.trained_through_step);
-  const ResidualDataset all = make_residual_dataset(log, p.model, spec.vehicle, -1e300, 1e300);
-  std::vector<esn::Wrench6> predictions;
-  std::vector<std::uint64_t> predicted_steps;
-  for (const runlog::TrainingSample& sample : log.samples) {
-    const auto& y = compensator.step(sample.state);
-    esn::Wrench6 w;
-    w << y.force_ned_N, y.torque_body_Nm;
-    predictions.push_back(w);
-    predicted_steps.push_back(sample.step);
-  }
+  // open loop over the logged states (its reservoir driven from zero, as in flight), per log.
   std::printf("readout %s: %lld x %lld weights fitted once over %llu samples (lambda %g), reservoir seed %llu\n",
               o.out_path.c_str(), static_cast<long long>(fit.model.weights.rows()),
               static_cast<long long>(fit.model.weights.cols()),
               static_cast<unsigned long long>(fit.model.trained_samples), p.readout.ridge_lambda,
               static_cast<unsigned long long>(p.reservoir.seed));
   std::printf("prediction RMS vs labels (5.5)                f_n [N]  f_e [N]  f_d [N]  tau_x    tau_y    tau_z [N m]\n");
-  std::printf("  %-44s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", "fit residual (training span)",
+  std::printf("  %-44s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", "fit residual (training span, every log)",
               fit.residual_rms_per_output[0], fit.residual_rms_per_output[1], fit.residual_rms_per_output[2],
               fit.residual_rms_per_output[3], fit.residual_rms_per_output[4], fit.residual_rms_per_output[5]);
-  const double end_s = log.samples.empty() ? o.train_until_s : log.samples.back().time_s;
-  // The training span, what follows it, and the scenario's report spans (Fig. 5.6's
-  // in- and out-of-distribution parts of the test period).
-  std::vector<std::tuple<double, double, std::string>> spans{{0.0, o.train_until_s, "training span, flown"},
-                                                             {o.train_until_s, end_s + 1.0, "after it"}};
-  for (const auto& r : spec.report_spans) spans.emplace_back(r.from_s, r.to_s, r.label);
-  for (const auto& [from, until, label] : spans) {
-    std::array<double, 6> sum{};
-    std::size_t n = 0, j = 0;
-    for (Eigen::Index i = 0; i < all.inputs.cols(); ++i) {
-      const double t = all.times_s[static_cast<std::size_t>(i)];
-      if (t < from - 1e-9 || t >= until - 1e-9) continue;
-      const std::uint64_t step = all.steps[static_cast<std::size_t>(i)];
-      while (j < predicted_steps.size() && predicted_steps[j] < step) ++j;
-      if (j == predicted_steps.size() || predicted_steps[j] != step) continue;
-      for (int c = 0; c < 6; ++c) sum[static_cast<std::size_t>(c)] += std::pow(predictions[j][c] - all.labels(c, i), 2);
-      ++n;
+  std::vector<std::string> reported = o.log_paths;
+  for (const std::string& path : o.evaluate_log_paths) {
+    logs.push_back(runlog::read_training_log(path));
+    reported.push_back(path + " (evaluated only)");
+  }
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    const runlog::TrainingLog& log = logs[k];
+    if (reported.size() > 1) std::printf(" %s\n", reported[k].c_str());
+    esn::Compensator compensator(fit.model.reservoir);
+    compensator.load_weights({fit.model.weights.data(), static_cast<std::size_t>(fit.model.weights.size())}, 1,
+                             fit.model.trained_through_step);
+    const ResidualDataset all = make_residual_dataset(log, p.model, spec.vehicle, -1e300, 1e300);
+    std::vector<esn::Wrench6> predictions;
+    std::vector<std::uint64_t> predicted_steps;
+    for (const runlog::TrainingSample& sample : log.samples) {
+      const auto& y = compensator.step(sample.state);
+      esn::Wrench6 w;
+      w << y.force_ned_N, y.torque_body_Nm;
+      predictions.push_back(w);
+      predicted_steps.push_back(sample.step);
     }
-    for (double& s : sum) s = n > 0 ? std::sqrt(s / static_cast<double>(n)) : NAN;
-    char span[96];
-    std::snprintf(span, sizeof span, "%g-%g s %s (%zu)", from, std::min(until, end_s), label.c_str(), n);
-    std::printf("  %-44s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", span, sum[0], sum[1], sum[2], sum[3], sum[4], sum[5]);
+    const double end_s = log.samples.empty() ? o.train_until_s : log.samples.back().time_s;
+    // The training span, what follows it, and the scenario's report spans (Fig. 5.6's
+    // in- and out-of-distribution parts of the test period).
+    std::vector<std::tuple<double, double, std::string>> spans{{0.0, o.train_until_s, "training span, flown"},
+                                                               {o.train_until_s, end_s + 1.0, "after it"}};
+    for (const auto& r : spec.report_spans) spans.emplace_back(r.from_s, r.to_s, r.label);
+    for (const auto& [from, until, label] : spans) {
+      std::array<double, 6> sum{};
+      std::size_t n = 0, j = 0;
+      for (Eigen::Index i = 0; i < all.inputs.cols(); ++i) {
+        const double t = all.times_s[static_cast<std::size_t>(i)];
+        if (t < from - 1e-9 || t >= until - 1e-9) continue;
+        const std::uint64_t step = all.steps[static_cast<std::size_t>(i)];
+        while (j < predicted_steps.size() && predicted_steps[j] < step) ++j;
+        if (j == predicted_steps.size() || predicted_steps[j] != step) continue;
+        for (int c = 0; c < 6; ++c) sum[static_cast<std::size_t>(c)] += std::pow(predictions[j][c] - all.labels(c, i), 2);
+        ++n;
+      }
+      for (double& s : sum) s = n > 0 ? std::sqrt(s / static_cast<double>(n)) : NAN;
+      char span[96];
+      std::snprintf(span, sizeof span, "%g-%g s %s (%zu)", from, std::min(until, end_s), label.c_str(), n);
+      std::printf("  %-44s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", span, sum[0], sum[1], sum[2], sum[3], sum[4], sum[5]);
+    }
+    // Reference: the previous step's label as the estimate. That is what a model given the
+    // measured acceleration and the applied wrench of the last interval can compute
+    // exactly (the label (5.5) is m a - m g e3 - f_u), i.e. a one-step disturbance
+    // observer; its error is only how far the disturbance moves in one step.
+    for (const auto& [from, until, label] : spans) {
+      std::array<double, 6> sum{};
+      std::size_t n = 0;
+      for (Eigen::Index i = 1; i < all.inputs.cols(); ++i) {
+        const double t = all.times_s[static_cast<std::size_t>(i)];
+        if (t < from - 1e-9 || t >= until - 1e-9) continue;
+        if (all.steps[static_cast<std::size_t>(i)] != all.steps[static_cast<std::size_t>(i - 1)] + 1) continue;
+        for (int c = 0; c < 6; ++c) sum[static_cast<std::size_t>(c)] += std::pow(all.labels(c, i - 1) - all.labels(c, i), 2);
+        ++n;
+      }
+      for (double& s : sum) s = n > 0 ? std::sqrt(s / static_cast<double>(n)) : NAN;
+      char span[96];
+      std::snprintf(span, sizeof span, "previous label, %g-%g s (%zu)", from, std::min(until, end_s), n);
+      std::printf("  %-44s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", span, sum[0], sum[1], sum[2], sum[3], sum[4], sum[5]);
+    }
   }
   return 0;
 }

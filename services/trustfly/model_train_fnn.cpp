@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
@@ -58,28 +59,44 @@ int train_fnn(const ModelTrainOptions& o) {
                                 "), got " + std::to_string(o.train_until_s));
   }
   const sim::ScenarioSpec spec = scenario::load_scenario(o.scenario_path);
-  const runlog::TrainingLog log = runlog::read_training_log(o.log_path);
-  const double period_s = logged_period_s(log);
-  if (std::abs(period_s - spec.control_period_s) > 1e-9 * spec.control_period_s) {
-    throw std::runtime_error(o.log_path + ": logged step period " + std::to_string(period_s) +
-                             " s does not match the scenario's control_period_s " +
-                             std::to_string(spec.control_period_s) + " s (" + o.scenario_path + ")");
-  }
   esn::NominalModel model;
   model.mass_kg = spec.vehicle.mass_kg;
   model.inertia_kgm2 = spec.vehicle.inertia_kgm2;
   model.gravity_mps2 = spec.vehicle.gravity_mps2;
   model.sample_time_s = spec.control_period_s;
 
-  const ResidualDataset train = make_residual_dataset(log, model, spec.vehicle, o.train_from_s, o.train_until_s);
-  if (train.inputs.cols() < 20) {
-    throw std::runtime_error(o.log_path + ": only " + std::to_string(train.inputs.cols()) +
-                             " labelled samples in [" + std::to_string(o.train_from_s) + ", " +
-                             std::to_string(o.train_until_s) + ") s; need at least 20");
+  // Every log's training span, side by side (a mix of flights trains one network).
+  std::vector<runlog::TrainingLog> logs;
+  std::vector<ResidualDataset> spans;
+  Eigen::Index sample_count = 0;
+  for (const std::string& path : o.log_paths) {
+    logs.push_back(runlog::read_training_log(path));
+    const runlog::TrainingLog& log = logs.back();
+    const double period_s = logged_period_s(log);
+    if (std::abs(period_s - spec.control_period_s) > 1e-9 * spec.control_period_s) {
+      throw std::runtime_error(path + ": logged step period " + std::to_string(period_s) +
+                               " s does not match the scenario's control_period_s " +
+                               std::to_string(spec.control_period_s) + " s (" + o.scenario_path + ")");
+    }
+    spans.push_back(make_residual_dataset(log, model, spec.vehicle, o.train_from_s, o.train_until_s));
+    sample_count += spans.back().inputs.cols();
+    spdlog::info("{}: {} states, {} commands of vehicle {}; {} labelled samples in [{}, {}) s ({} skipped)", path,
+                 log.samples.size(), log.command_count, log.vehicle_id, spans.back().inputs.cols(), o.train_from_s,
+                 o.train_until_s, spans.back().skipped);
   }
-  spdlog::info("{}: {} states, {} commands of vehicle {}; {} labelled samples in [{}, {}) s ({} skipped)",
-               o.log_path, log.samples.size(), log.command_count, log.vehicle_id, train.inputs.cols(),
-               o.train_from_s, o.train_until_s, train.skipped);
+  if (sample_count < 20) {
+    throw std::runtime_error("--log: only " + std::to_string(sample_count) + " labelled samples in [" +
+                             std::to_string(o.train_from_s) + ", " + std::to_string(o.train_until_s) +
+                             ") s; need at least 20");
+  }
+  ResidualDataset train;
+  train.inputs.resize(spans.front().inputs.rows(), sample_count);
+  train.labels.resize(spans.front().labels.rows(), sample_count);
+  for (Eigen::Index at = 0; const ResidualDataset& d : spans) {
+    train.inputs.middleCols(at, d.inputs.cols()) = d.inputs;
+    train.labels.middleCols(at, d.labels.cols()) = d.labels;
+    at += d.inputs.cols();
+  }
 
   fnn::TrainingOptions training;
   training.seed = o.seed;
@@ -107,8 +124,11 @@ int train_fnn(const ModelTrainOptions& o) {
   m.output_scaler = net.output_scaler;
   m.parameters = net.parameters;
   std::ostringstream provenance;
-  provenance << "trustfly model train --kind fnn; log " << o.log_path << " (vehicle " << log.vehicle_id
-             << "), scenario " << spec.name << ", t in [" << o.train_from_s << ", " << o.train_until_s << ") s, "
+  provenance << "trustfly model train --kind fnn; log";
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    provenance << " " << o.log_paths[i] << " (vehicle " << logs[i].vehicle_id << ")";
+  }
+  provenance << ", scenario " << spec.name << ", t in [" << o.train_from_s << ", " << o.train_until_s << ") s, "
              << train.inputs.cols() << " samples (train " << r.train_count << ", validation " << r.validation_count
              << ", test " << r.test_count << "), seed " << o.seed << "; Levenberg-Marquardt (Ceres): "
              << r.epochs.size() - 1 << " epochs, best " << r.best_epoch << ", stop: " << r.stop_reason
@@ -119,7 +139,6 @@ int train_fnn(const ModelTrainOptions& o) {
 
   // Prediction error against the labels, in the training span and after it (the test
   // period of 5.6.4; Fig. 5.6(b)).
-  const ResidualDataset all = make_residual_dataset(log, model, spec.vehicle, -1e300, 1e300);
   fnn::Predictor predictor(m);
   std::printf("model %s: %zu parameters, %zu epochs (best %d, %s), %.2f s training\n", o.out_path.c_str(),
               topology.parameter_count(), r.epochs.size() - 1, r.best_epoch, r.stop_reason.c_str(), r.wall_time_s);
@@ -131,15 +150,24 @@ int train_fnn(const ModelTrainOptions& o) {
                 m.input_scaler.max()[i]);
   }
   std::printf("prediction RMS vs labels (5.5)        f_n [N]  f_e [N]  f_d [N]  tau_x    tau_y    tau_z [N m]\n");
-  const double end_s = all.times_s.empty() ? o.train_until_s : all.times_s.back() + period_s;
-  for (const auto& [from, until, label] :
-       {std::tuple{o.train_from_s, o.train_until_s, "training span"}, std::tuple{o.train_until_s, end_s, "after it"}}) {
-    std::size_t n = 0;
-    const auto rms = prediction_rms(predictor, all, from, until, n);
-    char span[64];
-    std::snprintf(span, sizeof span, "%g-%g s %s (%zu)", from, until, label, n);
-    std::printf("  %-36s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", span, rms[0], rms[1], rms[2], rms[3], rms[4],
-                rms[5]);
+  std::vector<std::string> reported = o.log_paths;
+  for (const std::string& path : o.evaluate_log_paths) {
+    logs.push_back(runlog::read_training_log(path));
+    reported.push_back(path + " (evaluated only)");
+  }
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    const ResidualDataset all = make_residual_dataset(logs[k], model, spec.vehicle, -1e300, 1e300);
+    if (reported.size() > 1) std::printf(" %s\n", reported[k].c_str());
+    const double end_s = all.times_s.empty() ? o.train_until_s : all.times_s.back() + spec.control_period_s;
+    for (const auto& [from, until, label] : {std::tuple{o.train_from_s, o.train_until_s, "training span"},
+                                             std::tuple{o.train_until_s, end_s, "after it"}}) {
+      std::size_t n = 0;
+      const auto rms = prediction_rms(predictor, all, from, until, n);
+      char span[64];
+      std::snprintf(span, sizeof span, "%g-%g s %s (%zu)", from, until, label, n);
+      std::printf("  %-36s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", span, rms[0], rms[1], rms[2], rms[3], rms[4],
+                  rms[5]);
+    }
   }
   return 0;
 }

@@ -91,6 +91,39 @@ TEST(FrozenReadout, OneFitEqualsRidgeOverEveryLabelledSampleOfTheSpan) {
   EXPECT_LT(fit.residual_rms_per_output[1], 0.5);
 }
 
+// A mix of flights: each drives the reservoir from zero with its own washout, no label
+// spans the boundary, and the one solve is ridge over the samples of both.
+TEST(FrozenReadout, AMixOfFlightsIsOneRidgeOverEachFlightFromAZeroReservoir) {
+  const LearnerConfig config = thesis_learner(7);
+  const test::FlightLog a = scenario_a_flight(120);
+  const test::FlightLog b = test::fly_figure_eight(test::thesis_vehicle(), test::thesis_scenario_a(), 90);
+  const std::vector<std::vector<RecordedStep>> mix{recorded(a), recorded(b)};
+  const FrozenReadoutFit fit = fit_frozen_readout(config, std::span<const std::vector<RecordedStep>>(mix));
+  std::vector<Eigen::VectorXd> xs;
+  std::vector<Wrench6> ys;
+  for (const test::FlightLog* log : {&a, &b}) {
+    DeepReservoir reservoir(config.reservoir);  // from zero, as in flight
+    for (std::size_t j = 0; j + 1 < log->states.size(); ++j) {
+      Eigen::VectorXd u(10);
+      encode_input(log->states[j], u);
+      reservoir.update(u);
+      if (!reservoir.washed_out()) continue;
+      xs.push_back(reservoir.features());
+      ys.push_back(make_label(config.model, log->states[j], log->states[j + 1], log->wrenches[j]));
+    }
+  }
+  Eigen::MatrixXd X(101, static_cast<Eigen::Index>(xs.size())), Y(6, static_cast<Eigen::Index>(xs.size()));
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    X.col(static_cast<Eigen::Index>(i)) = xs[i];
+    Y.col(static_cast<Eigen::Index>(i)) = ys[i];
+  }
+  EXPECT_EQ(fit.model.trained_samples, xs.size());
+  EXPECT_EQ(fit.model.trained_samples, fit_frozen_readout(config, recorded(a)).model.trained_samples +
+                                           fit_frozen_readout(config, recorded(b)).model.trained_samples);
+  const ReadoutMatrix expected = test::ridge_by_qr(X, Y, Eigen::VectorXd::Ones(X.cols()), config.readout.ridge_lambda);
+  EXPECT_LT(test::relative_error(fit.model.weights, expected), 1e-8);
+}
+
 TEST(FrozenReadout, FittingIsDeterministicPerReservoirSeed) {
   const test::FlightLog log = scenario_a_flight(200);
   const FrozenReadoutFit a = fit_frozen_readout(thesis_learner(3), recorded(log));

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End to end through the CLI: record a flight, `trustfly model train --kind esn-offline`
-# on its first 2 s, fly `--controller esn-offline --readout-model` (twice: the same
+# on its first 2 s (and on a mix of two flights), fly `--controller esn-offline --readout-model` (twice: the same
 # bits), and refuse an FNN model given as a readout (non-zero exit, file and field named).
 set -euo pipefail
 bin=$1 source=$2
@@ -12,6 +12,17 @@ scenario=$source/configs/scenarios/thesis-5.6.4.yaml
 "$tf" model train --kind esn-offline --log "$tmp/flight/run.mcap" --scenario "$scenario" \
   --out "$tmp/esn.readout" --train-until-s 2 > "$tmp/train.txt"
 grep -q "fitted once over 98 samples" "$tmp/train.txt" || { cat "$tmp/train.txt" >&2; exit 1; }
+# A mix: each log's span, its own washout; twice the flight, twice the samples, and each
+# log reported (the second evaluated only when given as --evaluate-log).
+"$tf" sim "$scenario" --controller nominal --seeds 1 --duration 3 --out "$tmp/flight2" > /dev/null
+"$tf" model train --kind esn-offline --log "$tmp/flight/run.mcap" --log "$tmp/flight2/run.mcap" --scenario "$scenario" \
+  --out "$tmp/mix.readout" --train-until-s 2 > "$tmp/mix.txt"
+grep -q "fitted once over 196 samples" "$tmp/mix.txt" || { cat "$tmp/mix.txt" >&2; exit 1; }
+"$tf" model train --kind esn-offline --log "$tmp/flight/run.mcap" --evaluate-log "$tmp/flight2/run.mcap" \
+  --scenario "$scenario" --out "$tmp/eval.readout" --train-until-s 2 > "$tmp/eval.txt"
+grep -q "fitted once over 98 samples" "$tmp/eval.txt" && grep -q "flight2/run.mcap (evaluated only)" "$tmp/eval.txt" \
+  || { cat "$tmp/eval.txt" >&2; exit 1; }
+cmp "$tmp/eval.readout" "$tmp/esn.readout" || { echo "--evaluate-log changed the fit" >&2; exit 1; }
 for run in 1 2; do
   "$tf" sim "$scenario" --controller esn-offline --readout-model "$tmp/esn.readout" --seeds 1 --duration 2 \
     > "$tmp/sim$run.txt"

@@ -43,9 +43,17 @@ void FrozenReadout::validate() const {
 
 FrozenReadoutFit fit_frozen_readout(const LearnerConfig& config, std::span<const RecordedStep> steps,
                                     int min_samples) {
-  // Pass 1: how many labelled samples the span yields (washout and gaps excluded), with
-  // a window that can hold them all and never trains.
-  const int upper = std::max<int>(1, static_cast<int>(steps.size()));
+  const std::vector<std::vector<RecordedStep>> one{std::vector<RecordedStep>(steps.begin(), steps.end())};
+  return fit_frozen_readout(config, std::span<const std::vector<RecordedStep>>(one), min_samples);
+}
+
+FrozenReadoutFit fit_frozen_readout(const LearnerConfig& config,
+                                    std::span<const std::vector<RecordedStep>> sequences, int min_samples) {
+  std::size_t total_steps = 0;
+  for (const auto& steps : sequences) total_steps += steps.size();
+  // Pass 1: how many labelled samples the sequences yield (washout and gaps excluded),
+  // with a window that can hold them all and never trains.
+  const int upper = std::max<int>(1, static_cast<int>(total_steps));
   LearnerConfig counting = config;
   counting.readout.window_samples = upper;
   counting.readout.min_train_samples = upper;
@@ -53,13 +61,16 @@ FrozenReadoutFit fit_frozen_readout(const LearnerConfig& config, std::span<const
   int count = 0;
   {
     Learner learner(counting);
-    for (const RecordedStep& s : steps) {
-      if (learner.step(s.state, s.applied_over_previous_interval).sample_stored) ++count;
+    for (const auto& steps : sequences) {
+      learner.restart_sequence();
+      for (const RecordedStep& s : steps) {
+        if (learner.step(s.state, s.applied_over_previous_interval).sample_stored) ++count;
+      }
     }
   }
   if (count < std::max(1, min_samples)) {
     throw std::invalid_argument("fit_frozen_readout: " + std::to_string(count) + " labelled samples in " +
-                                std::to_string(steps.size()) + " steps; need at least " +
+                                std::to_string(total_steps) + " steps; need at least " +
                                 std::to_string(std::max(1, min_samples)));
   }
   // Pass 2: the window holds exactly those samples, so the one solve happens after the
@@ -69,7 +80,12 @@ FrozenReadoutFit fit_frozen_readout(const LearnerConfig& config, std::span<const
   fitting.readout.min_train_samples = count;
   Learner learner(fitting);
   bool trained = false;
-  for (const RecordedStep& s : steps) trained = learner.step(s.state, s.applied_over_previous_interval).trained || trained;
+  for (const auto& steps : sequences) {
+    learner.restart_sequence();
+    for (const RecordedStep& s : steps) {
+      trained = learner.step(s.state, s.applied_over_previous_interval).trained || trained;
+    }
+  }
   if (!trained || learner.version() != 1) {
     throw std::invalid_argument("fit_frozen_readout: the ridge solve over " + std::to_string(count) +
                                 " samples failed (non-finite data?)");

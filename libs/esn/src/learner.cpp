@@ -36,6 +36,12 @@ void Learner::reset() {
   result_ = LearnerStepResult{};
 }
 
+void Learner::restart_sequence() {
+  reservoir_.reset();
+  label_maker_.reset();
+  features_valid_ = false;
+}
+
 SnapshotView Learner::snapshot_view() const {
   SnapshotView view;
   view.version = version_;

@@ -89,6 +89,12 @@ struct FrozenReadoutFit {
 FrozenReadoutFit fit_frozen_readout(const LearnerConfig& config, std::span<const RecordedStep> steps,
                                     int min_samples = 1);
 
+/// The same over several recordings (a mix of flights): each sequence drives the
+/// reservoir from zero, as in flight, with its own washout and no label across a
+/// boundary; the one ridge solve is over the labelled samples of all of them.
+FrozenReadoutFit fit_frozen_readout(const LearnerConfig& config,
+                                    std::span<const std::vector<RecordedStep>> sequences, int min_samples = 1);
+
 std::vector<std::byte> encode_frozen_readout(const FrozenReadout& model);
 /// `source` names the bytes in errors (a path).
 FrozenReadout decode_frozen_readout(const std::vector<std::byte>& bytes, const std::string& source);

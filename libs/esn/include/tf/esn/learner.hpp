@@ -72,6 +72,11 @@ class Learner {
   /// so versions stay strictly increasing over the learner's lifetime.
   void reset();
 
+  /// A new recording starts: reservoir to zero (its washout again) and no label across
+  /// the boundary, but the buffer and readout are kept, so one fit can span several
+  /// flights (esn::fit_frozen_readout over a mix of logs).
+  void restart_sequence();
+
   const LearnerConfig& config() const { return config_; }
   const DeepReservoir& reservoir() const { return reservoir_; }
   const SlidingRidge& readout() const { return ridge_; }
