@@ -157,6 +157,13 @@ TEST(DatasetSpec, ShippedFilesLoadAndTyposAreNamed) {
     EXPECT_TRUE(spec.features.rotor_speed_feature) << name;
     EXPECT_EQ(spec.features.source == FeatureOptions::Source::kMeasured, std::string(name) == "d1-sensors") << name;
   }
+  {  // configs/datasets-long: the rotor-speed ablation's flight, 4x as long (docs/pinn.md, "More data")
+    const auto longer = load_dataset_spec(source_dir() + "/configs/datasets-long/d1.yaml");
+    const auto rotor = load_dataset_spec(source_dir() + "/configs/datasets-ablation/d1-rotor.yaml");
+    EXPECT_EQ(longer.name, "d1");
+    EXPECT_TRUE(longer.features.rotor_speed_feature);
+    EXPECT_DOUBLE_EQ(longer.duration_s(), 4.0 * rotor.duration_s());
+  }
   const auto dir = std::filesystem::temp_directory_path() / ("tf_dataset_spec_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "x.yaml") << "name: x\nscenario: nowhere.yaml\ngenerator: {seed: 1}\nsample_perod_s: 0.05\n";
