@@ -47,3 +47,15 @@ trustfly_warnings(heartbeat-flood)
 trustfly_test(NAME hostile_heartbeat_test SOURCES hostile_heartbeat_test.cpp
               DEPS trustfly::dds nlohmann_json::nlohmann_json LABELS integration hostile TIMEOUT 120)
 add_dependencies(hostile_heartbeat_test heartbeat-flood trustfly)
+
+# Truncated big-endian XCDR2 samples (Cyclone 0.10.2's normaliser overrun), as raw bytes.
+add_executable(xcdr2-attacker xcdr2_attacker.cpp)
+target_link_libraries(xcdr2-attacker PRIVATE trustfly::dds CLI11::CLI11)
+trustfly_warnings(xcdr2-attacker)
+# The attacker's two shapes, checked against our own decoder (no DDS), which refuses
+# them. Against a live Cyclone 0.10.2 reader they corrupt its heap (docs/trust.md): the
+# live receive path is not guarded yet.
+trustfly_test(NAME xcdr2_attack_shapes_test SOURCES xcdr2_attack_shapes_test.cpp DEPS trustfly::dds LABELS hostile
+              TIMEOUT 60)
+add_dependencies(xcdr2_attack_shapes_test xcdr2-attacker)
+
