@@ -38,9 +38,13 @@ TEST(DdsProcesses, RawCdrTakenAndRepublishedArrivesIntact) {
   ChildProcess writer({kPeer, "write-all", std::to_string(domain_a), "7", std::to_string(kCount)});
   tfd::Participant in({domain_a, {}});
   tfd::Participant out({domain_b, {}});
+  // As the peers' (roundtrip_peer.cpp): every sample, served to a reader that matches late.
+  tfd::QosOverrides every_sample = keep_all_no_deadline();
+  every_sample.late_joiner_depth = static_cast<std::int32_t>(kCount);
+  every_sample.max_blocking = std::chrono::seconds(10);
   for (const auto& spec : tfd::topic_table()) {
-    tfd::RawReader raw_in(in, spec, keep_all_no_deadline());
-    tfd::RawWriter raw_out(out, spec, keep_all_no_deadline());
+    tfd::RawReader raw_in(in, spec, every_sample);
+    tfd::RawWriter raw_out(out, spec, every_sample);
     ASSERT_TRUE(raw_out.wait_for_readers(1, 30s)) << spec.name;
     std::uint64_t forwarded = 0;
     const auto give_up = std::chrono::steady_clock::now() + 30s;

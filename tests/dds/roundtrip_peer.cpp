@@ -52,6 +52,18 @@ T make_sample(std::uint64_t seed, std::size_t topic_index, std::uint64_t i) {
   return sample;
 }
 
+// Keep-all; the writer serves its samples to a reader that matches it late (the writer's
+// match can complete before the reader's, and a volatile reader takes only what is written
+// after its own) and waits for acknowledgements as long as a lockstep stream does (a burst
+// of 12 kB SensorSamples filled Cyclone's writer history and a write gave up after the
+// default 100 ms while a lost fragment was resent).
+tfd::QosOverrides every_sample_qos(std::uint64_t count) {
+  tfd::QosOverrides o = tf::testing::keep_all_no_deadline();
+  o.late_joiner_depth = static_cast<std::int32_t>(count);
+  o.max_blocking = std::chrono::seconds(10);
+  return o;
+}
+
 int write_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
   tfd::Participant participant(participant_options(domain));
   const auto table = tfd::topic_table();
@@ -60,7 +72,7 @@ int write_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
   for (std::size_t t = 0; t < table.size(); ++t) {
     tfd::dispatch_by_type(table[t].type_name, [&](auto tag) {
       using T = typename decltype(tag)::type;
-      auto writer = std::make_shared<tfd::Writer<T>>(participant, table[t], tf::testing::keep_all_no_deadline());
+      auto writer = std::make_shared<tfd::Writer<T>>(participant, table[t], every_sample_qos(count));
       if (!writer->wait_for_readers(1, kMatchTimeout)) {
         std::fprintf(stderr, "no reader matched on %s\n", std::string(table[t].name).c_str());
         std::exit(3);
@@ -85,7 +97,7 @@ int read_all(std::uint32_t domain, std::uint64_t seed, std::uint64_t count) {
   for (std::size_t t = 0; t < table.size(); ++t) {
     tfd::dispatch_by_type(table[t].type_name, [&](auto tag) {
       using T = typename decltype(tag)::type;
-      tfd::Reader<T> reader(participant, table[t], tf::testing::keep_all_no_deadline());
+      tfd::Reader<T> reader(participant, table[t], every_sample_qos(count));
       std::map<std::uint64_t, int> seen;
       const auto give_up = std::chrono::steady_clock::now() + kMatchTimeout;
       while (seen.size() < count && std::chrono::steady_clock::now() < give_up) {
