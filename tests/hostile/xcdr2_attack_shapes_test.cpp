@@ -38,11 +38,13 @@ std::vector<std::byte> crafted(const std::vector<std::string>& shape_args) {
 
 template <class T>
 std::string refusal(const std::vector<std::byte>& cdr) {
+  T sample{};
   try {
-    tf::dds::decode_cdr(*tf::dds::TypeTraits<T>::descriptor(), cdr, nullptr);
+    tf::dds::decode_cdr(*tf::dds::TypeTraits<T>::descriptor(), cdr, &sample);
   } catch (const tf::dds::CdrError& e) {
     return e.what();
   }
+  tf::dds::free_sample_contents(*tf::dds::TypeTraits<T>::descriptor(), &sample);
   return "";
 }
 
