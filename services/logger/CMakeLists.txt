@@ -1,7 +1,7 @@
 # trustfly-logger: records trustfly topics as raw CDR into an indexed MCAP file.
 # The recorder and the rules of when a recording ends, apart from main() so that tests
 # link them (tests/logger).
-add_library(trustfly_logger_core STATIC recorder.cpp topic_filter.cpp cdr_peek.cpp run_end.cpp status_report.cpp)
+add_library(trustfly_logger_core STATIC recorder.cpp topic_filter.cpp run_end.cpp status_report.cpp)
 target_include_directories(trustfly_logger_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trustfly_logger_core PUBLIC trustfly::service trustfly::recording trustfly::mcap trustfly::idl_text
                       PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)

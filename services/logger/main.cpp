@@ -81,7 +81,7 @@ int run(LoggerOptions o) {
   ro.topics = logger::select_topics(o.include, o.exclude);
 
   logger::RunEnd run_end(o.end, Clock::now(), core::wall_time_ns());
-  ro.on_heartbeat = [&](const logger::HeartbeatPeek& beat) { run_end.on_heartbeat(beat, Clock::now()); };
+  ro.on_heartbeat = [&](const dds::HeartbeatPeek& beat) { run_end.on_heartbeat(beat, Clock::now()); };
 
   dds::ParticipantOptions participant_options{o.domain_id, o.dds_config};
   participant_options.security = service::security_files(o.security, o.domain_id);

@@ -124,10 +124,10 @@ std::size_t Recorder::drain(Topic& t) {
       ++t.counters.samples;
       t.counters.bytes += s.cdr.size();
       if (t.per_step) {
-        if (const auto stamp = peek_stamp(s.cdr)) track_step(t, s.publication_handle, stamp->step);
+        if (const auto stamp = dds::peek_stamp(s.cdr)) track_step(t, s.publication_handle, stamp->step);
       }
       if (t.heartbeat && options_.on_heartbeat) {
-        if (const auto beat = peek_heartbeat(s.cdr)) options_.on_heartbeat(*beat);
+        if (const auto beat = dds::peek_heartbeat(s.cdr)) options_.on_heartbeat(*beat);
       }
     });
     taken += n;

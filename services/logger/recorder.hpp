@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "cdr_peek.hpp"
+#include "tf/dds/cdr_peek.hpp"
 #include "tf/dds/raw.hpp"
 #include "tf/dds/waitset.hpp"
 #include "tf/mcap/writer.hpp"
@@ -31,7 +31,7 @@ struct RecorderOptions {
   double flush_interval_s = 1.0;
   std::vector<const dds::TopicSpec*> topics;
   /// Called for every heartbeat sample recorded (e.g. to stop when the plant finishes).
-  std::function<void(const HeartbeatPeek&)> on_heartbeat;
+  std::function<void(const dds::HeartbeatPeek&)> on_heartbeat;
   /// Lockstep run: its per-step streams are transient-local (service::lockstep_qos), so
   /// the logger requests their first steps too and the file starts at step 0 however
   /// late it matches. Off (real time, or unknown): volatile readers, which match any writer.

@@ -21,7 +21,7 @@ void add_run_end_options(CLI::App& app, RunEndRules& rules) {
 RunEnd::RunEnd(RunEndRules rules, Clock::time_point started, std::int64_t started_wall_ns)
     : rules_(std::move(rules)), started_(started), started_wall_ns_(started_wall_ns) {}
 
-bool RunEnd::on_heartbeat(const HeartbeatPeek& beat, Clock::time_point now) {
+bool RunEnd::on_heartbeat(const dds::HeartbeatPeek& beat, Clock::time_point now) {
   if (rules_.stop_on.empty() || beat.service_name != rules_.stop_on) return false;
   if (seen_working_.size() >= kMaxWatchedPids && !seen_working_.contains(beat.pid)) {
     if (refused_++ == 0)

@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cdr_peek.hpp"
+#include "tf/dds/cdr_peek.hpp"
 
 namespace tf::logger {
 
@@ -41,7 +41,7 @@ class RunEnd {
   /// when it was sent after the logger started (a FINISHED from an earlier run, served by
   /// the transient-local history, does not; a run so short that it finished before the
   /// logger discovered it still does). True when this beat completes the stop count.
-  bool on_heartbeat(const HeartbeatPeek& beat, Clock::time_point now);
+  bool on_heartbeat(const dds::HeartbeatPeek& beat, Clock::time_point now);
 
   /// After a poll that recorded `samples`: why the recording stops now ("signal",
   /// "<stop_on> finished", "max duration"; the later one wins), or "" to go on.

@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "tf/dds/cdr_peek.hpp"
 #include "tf/dds/qos_metadata.hpp"
 
 namespace tf::cli {
@@ -63,16 +64,6 @@ ReplayPlan plan_replay(const mcap::Summary& summary, const std::string& file, co
   return plan;
 }
 
-std::optional<std::uint32_t> sample_vehicle_id(std::span<const std::byte> cdr) {
-  constexpr std::size_t kAt = 4;
-  if (cdr.size() < kAt + 4) return std::nullopt;
-  const bool little_endian = cdr[1] == std::byte{1};
-  std::uint32_t v = 0;
-  for (std::size_t i = 0; i < 4; ++i)
-    v |= static_cast<std::uint32_t>(cdr[kAt + i]) << (8 * (little_endian ? i : 3 - i));
-  return v;
-}
-
 void check_vehicles_present(const mcap::Reader& reader, const ReplayPlan& plan, const std::string& file,
                             const std::vector<std::uint32_t>& wanted) {
   if (wanted.empty()) return;
@@ -82,7 +73,7 @@ void check_vehicles_present(const mcap::Reader& reader, const ReplayPlan& plan, 
   std::set<std::uint32_t> present;
   reader.for_each_message([&](const mcap::Channel& channel, const mcap::MessageView& m) {
     if (channels.count(channel.id) == 0) return;
-    if (const auto id = sample_vehicle_id(m.data)) present.insert(*id);
+    if (const auto stamp = dds::peek_stamp(m.data)) present.insert(stamp->vehicle_id);
   });
   for (const auto id : wanted) {
     if (present.count(id) > 0) continue;

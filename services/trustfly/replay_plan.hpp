@@ -37,11 +37,6 @@ struct ReplayPlan {
 /// table's, or whose QoS metadata is malformed; and when nothing is selected.
 ReplayPlan plan_replay(const mcap::Summary& summary, const std::string& file, const std::string& topics_regex);
 
-/// The vehicle_id of a trustfly sample's raw CDR: every trustfly type starts with its
-/// @key uint32 vehicle_id (idl/trustfly.idl), payload offset 0 after the 4-byte
-/// encapsulation header, in the sample's byte order. nullopt for a sample too short.
-std::optional<std::uint32_t> sample_vehicle_id(std::span<const std::byte> cdr);
-
 /// `--vehicle N[,M]`: checks that every wanted vehicle has samples on the plan's
 /// channels other than the heartbeat (which the fleet-wide logger sends as vehicle 0);
 /// throws std::invalid_argument naming the file, the vehicle and the vehicles it has.

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "tf/dds/cdr_peek.hpp"
 #include "tf/dds/raw.hpp"
 #include "tf/mcap/log_time_order.hpp"
 
@@ -267,8 +268,9 @@ ReplayResult Player::run(const mcap::Reader& reader, const std::function<bool()>
     Slot* slot = slot_of(m->channel_id);
     if (slot == nullptr) continue;  // filtered out by --topics
     if (!options_.vehicles.empty()) {  // --vehicle: by the sample's key, before any pacing
-      const auto id = sample_vehicle_id(m->data);
-      if (!id || std::find(options_.vehicles.begin(), options_.vehicles.end(), *id) == options_.vehicles.end()) {
+      const auto stamp = dds::peek_stamp(m->data);
+      if (!stamp || std::find(options_.vehicles.begin(), options_.vehicles.end(), stamp->vehicle_id) ==
+                        options_.vehicles.end()) {
         ++out.other_vehicles_skipped;
         continue;
       }

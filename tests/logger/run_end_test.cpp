@@ -8,7 +8,7 @@
 
 namespace {
 
-using tf::logger::HeartbeatPeek;
+using tf::dds::HeartbeatPeek;
 using tf::logger::RunEnd;
 using tf::logger::RunEndRules;
 using namespace std::chrono_literals;

@@ -1,6 +1,6 @@
-#include "cdr_peek.hpp"
+#include "tf/dds/cdr_peek.hpp"
 
-namespace tf::logger {
+namespace tf::dds {
 namespace {
 
 // A cursor over a CDR payload: primitives are aligned to their size from payload start.
@@ -72,4 +72,4 @@ std::optional<HeartbeatPeek> peek_heartbeat(std::span<const std::byte> cdr) {
   return h;
 }
 
-}  // namespace tf::logger
+}  // namespace tf::dds

@@ -1,15 +1,16 @@
 #pragma once
-// Reads the few fields the logger needs straight from a sample's XCDR1 bytes (4-byte
-// encapsulation header, then the payload aligned relative to its own start), without
-// the type's descriptor: the stamp every trustfly type starts with (idl/trustfly.idl)
-// and the heartbeat's service name and state.
+// Reads a few fields straight from a sample's XCDR1 bytes (4-byte encapsulation header,
+// then the payload aligned relative to its own start), without the type's descriptor:
+// the stamp every trustfly type starts with (idl/trustfly.idl) and the heartbeat's
+// service name and state. For the logger (per-step gaps, the end of a run) and replay's
+// vehicle selection, which handle raw samples of every type.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
 
-namespace tf::logger {
+namespace tf::dds {
 
 struct SampleStamp {
   std::uint32_t vehicle_id = 0;
@@ -30,4 +31,4 @@ struct HeartbeatPeek {
 /// The heartbeat fields after the stamp, or nullopt if the bytes do not hold them.
 std::optional<HeartbeatPeek> peek_heartbeat(std::span<const std::byte> cdr);
 
-}  // namespace tf::logger
+}  // namespace tf::dds
