@@ -155,9 +155,7 @@ int run(const SimOptions& o) {
     std::ofstream(std::filesystem::path(o.out_dir) / "summary.json") << json;
     std::ofstream(std::filesystem::path(o.out_dir) / "summary.txt") << format_table(spec, summaries) << span_text;
   }
-  for (const auto& s : summaries)
-    if (!s.all_finite) return 3;  // a run diverged: say so in the exit code too
-  return 0;
+  return sim::flight_exit_code(summaries);
 }
 
 }  // namespace

@@ -55,10 +55,9 @@ int run_fleet_sim(const FleetSimOptions& o) {
 
   std::string text;
   core::Json vehicles = core::Json::array();
-  bool all_finite = true;
+  std::vector<sim::ControllerSummary> flown;
   for (const auto& v : run.vehicles) {
-    const sim::ControllerSummary s = sim::summarize(v.spec, v.controller, {v.result});
-    all_finite = all_finite && s.all_finite;
+    const sim::ControllerSummary& s = flown.emplace_back(sim::summarize(v.spec, v.controller, {v.result}));
     text += fleet_vehicle_heading(v.vehicle, v.controller, v.seed) + sim::format_table(v.spec, {s});
     vehicles.push_back(fleet_vehicle_json(v.vehicle, v.controller, v.seed, v.spec, &s));
   }
@@ -69,7 +68,7 @@ int run_fleet_sim(const FleetSimOptions& o) {
     std::ofstream(dir / "summary.json") << core::json_text(json);
     std::ofstream(dir / "summary.txt") << text;
   }
-  return all_finite ? 0 : 3;  // a vehicle diverged: say so in the exit code too
+  return sim::flight_exit_code(flown);
 }
 
 }  // namespace tf::cli

@@ -72,9 +72,16 @@ VehicleSummary summarize_vehicle(const UpSetup& setup, const launch::Supervision
   const auto plant = plant_of(setup.manifest, machine, setup.vehicles[v].vehicle_id);
   VehicleSummary out;
   out.controller = controller;
+  // A crash travels in the plant's FINISHED heartbeat (its detail starts with it); the
+  // table prints it as `trustfly sim` does.
+  const HeartbeatSeen* plant_beat = plant ? last_beat(machine, monitor, *plant) : nullptr;
+  const bool plant_finished = plant_beat && plant_beat->state == trustfly_SERVICE_STATE_FINISHED;
+  const std::optional<dynamics::Crash> crash =
+      plant_finished ? sim::parse_crash_text(plant_beat->detail) : std::nullopt;
   if (t.states() > 0) {
     sim::RunResult run;
     run.controller = controller;
+    run.crash = crash;
     run.seed = setup.vehicles[v].seed;
     run.metrics = t.metrics();
     run.wall_time_s = t.wall_s();
@@ -87,10 +94,6 @@ VehicleSummary summarize_vehicle(const UpSetup& setup, const launch::Supervision
   } else if (plant) {  // a set without the plant (e.g. a learner host) has no states of its own to show
     out.notes.push_back("no state was received from the plant");
   }
-  // A crash travels in the plant's FINISHED heartbeat (its detail starts with it).
-  const HeartbeatSeen* plant_beat = plant ? last_beat(machine, monitor, *plant) : nullptr;
-  if (plant_beat && plant_beat->state == trustfly_SERVICE_STATE_FINISHED && plant_beat->detail.starts_with("crashed at"))
-    out.notes.push_back("the vehicle " + plant_beat->detail.substr(0, plant_beat->detail.find(';')));
   const launch::ControllerReport& s = t.newest_status();
   if (s.setpoints_accepted + s.setpoints_rejected > 0)
     out.notes.push_back(fmt::format("external setpoints: {} accepted, {} refused{}{}", s.setpoints_accepted,
@@ -104,7 +107,7 @@ VehicleSummary summarize_vehicle(const UpSetup& setup, const launch::Supervision
   if (!setup.lockstep() && plant && !machine.status(*plant).pids.empty()) {
     // The plant's loop figures travel in its FINISHED heartbeat; the controller's
     // deadline misses in its status.
-    if (plant_beat && plant_beat->state == trustfly_SERVICE_STATE_FINISHED) out.notes.push_back("plant " + plant_beat->detail);
+    if (plant_finished) out.notes.push_back("plant " + plant_beat->detail);
     out.notes.push_back(fmt::format("controller: {} deadline misses of the measured state; loop latency state->command "
                                     "p50/p99/max {:.1f}/{:.1f}/{:.1f} us",
                                     t.faults().deadline_misses, 1e6 * s.loop_latency_p50_s, 1e6 * s.loop_latency_p99_s,
@@ -142,11 +145,12 @@ int print_up_summary(const UpOptions& options, const UpSetup& setup, const launc
   }
   monitor.complete_prefixes(controllers, setup.lockstep());
   std::vector<VehicleSummary> vehicles;
+  std::vector<sim::ControllerSummary> flown;
   for (std::size_t v = 0; v < monitor.vehicle_count(); ++v) {
     vehicles.push_back(summarize_vehicle(setup, machine, monitor, v, controllers[v]));
-    if (vehicles.back().summary && !vehicles.back().summary->all_finite && exit_code == 0)
-      exit_code = 3;  // diverged, as `trustfly sim`
+    if (vehicles.back().summary) flown.push_back(*vehicles.back().summary);
   }
+  if (exit_code == 0) exit_code = sim::flight_exit_code(flown);  // diverged or crashed, as `trustfly sim`
   const sim::FleetMetrics fleet_metrics = monitor.fleet_metrics();
   // Notes of the run; a fleet's vehicle notes say their vehicle.
   std::vector<std::string> notes;

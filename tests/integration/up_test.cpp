@@ -210,6 +210,47 @@ TEST(Up, BadScenarioFailsBeforeAnythingStarts) {
   EXPECT_TRUE(started_pids(err).empty()) << err;
 }
 
+// A vehicle that hits the ground too fast: the plant finishes the scenario (it rests
+// where it hit), every service exits 0, and the launcher still says so in its table, its
+// JSON and its exit code (4, as `trustfly sim`), so a script sees the crash.
+TEST(Up, CrashedVehicleIsInTheSummaryAndTheExitCode) {
+  Scratch s("crash");
+  fs::create_directories(s.dir / "scenarios");
+  fs::create_directories(s.dir / "vehicles");
+  fs::copy_file(source("configs/vehicles/airsim-quad.yaml"), s.dir / "vehicles/airsim-quad.yaml");
+  // Falling at 15 m/s from 1 m: no law can stop that before the ground.
+  s.write("scenarios/falling.yaml",
+          "name: falling\nvehicle: airsim-quad\nseed: 1\nduration_s: 1\ncontrol_period_s: 0.002\n"
+          "physics_step_s: 0.001\ninitial_state: {position_ned_m: [0, 0, -1], velocity_ned_mps: [0, 0, 15]}\n"
+          "trajectory:\n  - {type: hover, position_ned_m: [0, 0, -1], duration_s: 1}\n"
+          "controllers: {default: nominal}\n");
+  const auto manifest = s.write("m.yaml", "domain: " + std::to_string(tf::testing::test_domain_id(44)) +
+                                              "\nmode: lockstep\nscenario: scenarios/falling.yaml\nservices:\n"
+                                              "  controller: {executable: trustfly-controller}\n"
+                                              "  disturbance: {executable: trustfly-disturbance}\n"
+                                              "  plant: {executable: trustfly-plant, after: [disturbance]}\n");
+  auto up = run_to_files({trustfly(), "up", manifest.string(), "--json"}, s);
+  const auto code = up->wait(120s);
+  ASSERT_TRUE(code.has_value()) << read_file(s.dir / "err");
+  EXPECT_EQ(*code, 4) << read_file(s.dir / "err");
+  const auto result = nlohmann::json::parse(read_file(s.dir / "out"));
+  EXPECT_EQ(result.at("result"), "finished");
+  EXPECT_EQ(result.at("exit_code"), 4);
+  const auto& flown = result.at("summary").at(0);
+  EXPECT_EQ(flown.at("crashes"), 1) << flown;
+  EXPECT_GT(flown.at("crash").at("impact_speed_mps").get<double>(), 10.0) << flown;
+  for (const auto& service : result.at("services")) EXPECT_EQ(service.at("exit"), "exited with code 0") << service;
+
+  // The embedded run crashed the same way and exits the same.
+  Scratch sim("crash-sim");
+  auto embedded = run_to_files({trustfly(), "sim", (s.dir / "scenarios/falling.yaml").string(), "--json"}, sim);
+  ASSERT_EQ(embedded->wait(60s), 4) << read_file(sim.dir / "err");
+  const auto sim_crash = nlohmann::json::parse(read_file(sim.dir / "out")).at(0).at("crash");
+  EXPECT_NEAR(flown.at("crash").at("time_s").get<double>(), sim_crash.at("time_s").get<double>(), 5e-4);
+  EXPECT_NEAR(flown.at("crash").at("impact_speed_mps").get<double>(), sim_crash.at("impact_speed_mps").get<double>(),
+              5e-3);
+}
+
 TEST(Up, ServiceThatCannotStartStopsTheOthers) {
   Scratch s("badargs");
   const auto manifest = s.write("m.yaml", "domain: " + std::to_string(tf::testing::test_domain_id(35)) +

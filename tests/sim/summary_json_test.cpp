@@ -4,6 +4,8 @@
 // names with control characters.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <nlohmann/json.hpp>
 
 #include "tf/sim/summary.hpp"
@@ -67,6 +69,30 @@ TEST(SummaryJson, ASpanWithoutStepsIsNullNotAnInvalidNumber) {
       format_json(spec, {summarize(spec, "esn", runs)}, {span_mae(spec.report_spans, "esn", runs)}));
   EXPECT_TRUE(list.at(0).at("spans").at(0).at("mae_m").at(0).is_null());
   EXPECT_TRUE(list.at(0).at("published").empty());
+}
+
+// The launcher learns of a crash only from the plant's heartbeat text: the text must
+// read back as the crash it was written from (to the precision printed).
+TEST(CrashText, ReadsBackWhatItWrote) {
+  const dynamics::Crash crash{12.3456, 9.876, 0.7};
+  const auto back = parse_crash_text(crash_text(crash) + "; 1001 steps, 0 overruns");
+  ASSERT_TRUE(back.has_value());
+  EXPECT_NEAR(back->time_s, 12.3456, 5e-4);
+  EXPECT_NEAR(back->impact_speed_mps, 9.876, 5e-3);
+  EXPECT_NEAR(back->tilt_rad, 0.7, 0.5 * std::numbers::pi / 180.0);
+  EXPECT_FALSE(parse_crash_text("1001 steps, 0 overruns").has_value());
+  EXPECT_FALSE(parse_crash_text("crashed at t = soon").has_value());
+  EXPECT_FALSE(parse_crash_text("").has_value());
+}
+
+TEST(FlightExitCode, DivergedBeforeCrashedBeforeClean) {
+  ControllerSummary clean, crashed, diverged;
+  crashed.crashes = 1;
+  diverged.all_finite = false;
+  EXPECT_EQ(flight_exit_code({clean, clean}), 0);
+  EXPECT_EQ(flight_exit_code({clean, crashed}), 4);
+  EXPECT_EQ(flight_exit_code({crashed, diverged}), 3);
+  EXPECT_EQ(flight_exit_code({}), 0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -46,8 +47,28 @@ ControllerSummary summarize(const ScenarioSpec& spec, const std::string& control
 std::string crash_text(const dynamics::Crash& crash) {
   char text[128];
   std::snprintf(text, sizeof text, "crashed at t = %.3f s, impact %.2f m/s (tilt %.0f deg)", crash.time_s,
-                crash.impact_speed_mps, crash.tilt_rad * 180.0 / 3.141592653589793);
+                crash.impact_speed_mps, crash.tilt_rad * 180.0 / std::numbers::pi);
   return text;
+}
+
+std::optional<dynamics::Crash> parse_crash_text(std::string_view text) {
+  const std::string head(text.substr(0, 128));
+  dynamics::Crash crash;
+  double tilt_deg = 0.0;
+  if (std::sscanf(head.c_str(), "crashed at t = %lf s, impact %lf m/s (tilt %lf deg)", &crash.time_s,
+                  &crash.impact_speed_mps, &tilt_deg) != 3)
+    return std::nullopt;
+  crash.tilt_rad = tilt_deg * std::numbers::pi / 180.0;
+  return crash;
+}
+
+int flight_exit_code(const std::vector<ControllerSummary>& summaries) {
+  bool crashed = false;
+  for (const auto& s : summaries) {
+    if (!s.all_finite) return 3;
+    crashed = crashed || s.crashes > 0;
+  }
+  return crashed ? 4 : 0;
 }
 
 std::string format_table(const ScenarioSpec& spec, const std::vector<ControllerSummary>& summaries) {

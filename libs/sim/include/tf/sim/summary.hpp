@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tf/core/json_text.hpp"
@@ -34,6 +35,14 @@ struct ControllerSummary {
 
 /// "crashed at t = <s> s, impact <m/s> m/s" (the wording `trustfly sim` and up use).
 std::string crash_text(const dynamics::Crash& crash);
+
+/// The crash a crash_text() starts `text` with (as the plant's FINISHED heartbeat
+/// carries it, rounded as printed), or nothing when `text` does not start with one.
+std::optional<dynamics::Crash> parse_crash_text(std::string_view text);
+
+/// Exit code of a command that flew these runs: 3 if a run diverged, else 4 if a run
+/// crashed, else 0 (docs/usage.md, "Exit codes").
+int flight_exit_code(const std::vector<ControllerSummary>& summaries);
 
 ControllerSummary summarize(const ScenarioSpec& spec, const std::string& controller,
                             const std::vector<RunResult>& runs);
