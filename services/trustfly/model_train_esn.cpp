@@ -8,10 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string>
 #include <stdexcept>
 #include <tuple>
 #include <vector>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "tf/runlog/training_log.hpp"
@@ -22,6 +24,31 @@
 #include "tf/scenario/scenario_loader.hpp"
 
 namespace tf::cli {
+namespace {
+
+/// One row of the span table: the RMS of each wrench component over the span's `n`
+/// squared errors `sum_sq`; a span with no samples (past the end of a short log) says so
+/// instead of printing nan.
+void print_span_rms(const std::string& span, const std::array<double, 6>& sum_sq, std::size_t n, double log_end_s) {
+  const std::string name = fmt::format("{} ({})", span, n);
+  if (n == 0) {
+    std::printf("  %-44s no samples (the log ends at %g s)\n", name.c_str(), log_end_s);
+    return;
+  }
+  std::array<double, 6> rms{};
+  for (std::size_t c = 0; c < 6; ++c) rms[c] = std::sqrt(sum_sq[c] / static_cast<double>(n));
+  std::printf("  %-44s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", name.c_str(), rms[0], rms[1], rms[2], rms[3], rms[4],
+              rms[5]);
+}
+
+/// A span's end as the table shows it: cut at the log's end when the span starts inside
+/// the log (the open-ended span after training ends past it), as declared otherwise.
+double shown_until(double from_s, double until_s, double log_end_s) {
+  return from_s < log_end_s ? std::min(until_s, log_end_s) : until_s;
+}
+
+}  // namespace
+
 int train_esn_offline(const ModelTrainOptions& o) {
   if (o.train_from_s != 0.0) {
     throw std::invalid_argument("--train-from-s: the frozen readout's reservoir runs from the start of the log, "
@@ -108,10 +135,7 @@ int train_esn_offline(const ModelTrainOptions& o) {
         for (int c = 0; c < 6; ++c) sum[static_cast<std::size_t>(c)] += std::pow(predictions[j][c] - all.labels(c, i), 2);
         ++n;
       }
-      for (double& s : sum) s = n > 0 ? std::sqrt(s / static_cast<double>(n)) : NAN;
-      char span[96];
-      std::snprintf(span, sizeof span, "%g-%g s %s (%zu)", from, std::min(until, end_s), label.c_str(), n);
-      std::printf("  %-44s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", span, sum[0], sum[1], sum[2], sum[3], sum[4], sum[5]);
+      print_span_rms(fmt::format("{:g}-{:g} s {}", from, shown_until(from, until, end_s), label), sum, n, end_s);
     }
     // Reference: the previous step's label as the estimate. That is what a model given the
     // measured acceleration and the applied wrench of the last interval can compute
@@ -127,10 +151,7 @@ int train_esn_offline(const ModelTrainOptions& o) {
         for (int c = 0; c < 6; ++c) sum[static_cast<std::size_t>(c)] += std::pow(all.labels(c, i - 1) - all.labels(c, i), 2);
         ++n;
       }
-      for (double& s : sum) s = n > 0 ? std::sqrt(s / static_cast<double>(n)) : NAN;
-      char span[96];
-      std::snprintf(span, sizeof span, "previous label, %g-%g s (%zu)", from, std::min(until, end_s), n);
-      std::printf("  %-44s %8.3f %8.3f %8.3f %8.4f %8.4f %8.4f\n", span, sum[0], sum[1], sum[2], sum[3], sum[4], sum[5]);
+      print_span_rms(fmt::format("previous label, {:g}-{:g} s", from, shown_until(from, until, end_s)), sum, n, end_s);
     }
   }
   return 0;
