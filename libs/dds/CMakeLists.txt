@@ -15,7 +15,7 @@ configure_file(src/builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_con
 trustfly_library(NAME dds
   SOURCES src/error.cpp src/qos.cpp src/participant.cpp src/topic_table.cpp src/types.cpp
           src/endpoint.cpp src/raw.cpp src/cdr_codec.cpp src/matched.cpp src/discovery.cpp src/compatibility.cpp
-          src/wire_refusals.cpp src/vehicle_scope.cpp src/waitset.cpp src/heartbeat_cap.cpp src/cdr_peek.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp
+          src/wire_refusals.cpp src/vehicle_scope.cpp src/waitset.cpp src/heartbeat_cap.cpp src/cdr_peek.cpp src/xcdr2_guard.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp
   DEPS trustfly::idl CycloneDDS::ddsc
   PRIVATE_DEPS spdlog::spdlog)
 target_sources(trustfly_dds PRIVATE src/qos_metadata.cpp)  # QoS <-> MCAP channel metadata (logger, replay)

@@ -53,9 +53,16 @@ add_executable(xcdr2-attacker xcdr2_attacker.cpp)
 target_link_libraries(xcdr2-attacker PRIVATE trustfly::dds CLI11::CLI11)
 trustfly_warnings(xcdr2-attacker)
 # The attacker's two shapes, checked against our own decoder (no DDS), which refuses
-# them. Against a live Cyclone 0.10.2 reader they corrupt its heap (docs/trust.md): the
-# live receive path is not guarded yet.
+# them. Against an unguarded Cyclone 0.10.2 reader they corrupt its heap (docs/trust.md).
 trustfly_test(NAME xcdr2_attack_shapes_test SOURCES xcdr2_attack_shapes_test.cpp DEPS trustfly::dds LABELS hostile
               TIMEOUT 60)
 add_dependencies(xcdr2_attack_shapes_test xcdr2-attacker)
 
+# The same shapes against the live stack: libs/dds's guard refuses them before Cyclone's
+# normaliser (tf/dds/xcdr2_guard.hpp); the flight must equal the embedded run.
+if(TARGET trustfly-learner)
+  trustfly_test(NAME hostile_xcdr2_test SOURCES hostile_xcdr2_test.cpp
+                DEPS trustfly::scenario trustfly::dds trustfly::sim LABELS integration hostile TIMEOUT 300)
+  add_dependencies(hostile_xcdr2_test xcdr2-attacker trustfly-plant trustfly-disturbance trustfly-controller
+                   trustfly-learner)
+endif()

@@ -146,13 +146,15 @@ int main(int argc, char** argv) {
   std::string shape = "snapshot";
   int count = 50;
   double every_s = 0.1, match_timeout_s = 60.0;
+  std::uint32_t readers = 1;
   app.add_option("--domain", domain)->required();
   app.add_option("--shape", shape, "state | snapshot")->check(CLI::IsMember({"state", "snapshot"}));
   app.add_option("--vehicle", vehicle);
   app.add_option("--weights", weights, "snapshot: doubles the sequence claims")->check(CLI::Range(6u, 1u << 20));
   app.add_option("--count", count, "samples to send")->check(CLI::Range(1, 1 << 20));
   app.add_option("--every-s", every_s, "wall time between samples")->check(CLI::NonNegativeNumber);
-  app.add_option("--match-timeout-s", match_timeout_s, "wait this long for a reader, then fail");
+  app.add_option("--match-timeout-s", match_timeout_s, "wait this long for the readers, then fail");
+  app.add_option("--readers", readers, "readers to wait for before sending")->check(CLI::Range(1u, 64u));
   std::string dump;
   app.add_option("--dump", dump, "write the crafted sample (header + payload) to this file and exit, no DDS");
   CLI11_PARSE(app, argc, argv);
@@ -195,9 +197,10 @@ int main(int argc, char** argv) {
   }
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(match_timeout_s);
   dds_publication_matched_status_t matched{};
-  while (dds_get_publication_matched_status(writer, &matched) == DDS_RETCODE_OK && matched.current_count == 0) {
+  while (dds_get_publication_matched_status(writer, &matched) == DDS_RETCODE_OK && matched.current_count < readers) {
     if (std::chrono::steady_clock::now() > give_up) {
-      std::fprintf(stderr, "xcdr2-attacker: no reader on %s\n", topic_name.c_str());
+      std::fprintf(stderr, "xcdr2-attacker: %u of %u readers on %s\n", matched.current_count, readers,
+                   topic_name.c_str());
       return 2;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

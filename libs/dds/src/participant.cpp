@@ -9,6 +9,8 @@
 
 #include "tf/dds/compatibility.hpp"
 #include "tf/dds/error.hpp"
+#include "tf/dds/wire_refusals.hpp"
+#include "tf/dds/xcdr2_guard.hpp"
 
 namespace tf::dds {
 namespace {
@@ -119,6 +121,11 @@ std::string describe_config_choice(const ParticipantOptions& options) {
 }
 
 Participant::Participant(const ParticipantOptions& options) : domain_id_(options.domain_id) {
+  // Before the first participant: every reader of the process is guarded, and what Cyclone
+  // refuses on receipt is counted and its log rate-limited (a flood of crafted samples
+  // must not become a flood of log lines).
+  xcdr2_guard::install();
+  wire_refusals::install();
   DomainRegistry::instance().acquire(domain_id_, effective_config(options));
   dds_qos_t* qos = nullptr;
   if (options.security.enabled()) {
