@@ -7,6 +7,7 @@
 
 #include "tf/bridge/snapshot_cdr.hpp"
 #include "tf/dds/wire_refusals.hpp"
+#include "tf/dds/xcdr2_guard.hpp"
 #include "tf/esn/types.hpp"
 
 namespace tf::controller {
@@ -52,9 +53,10 @@ void log_refusals(const sim::LearningStatus& learning, const SnapshotReceiver* s
             ", malformed " + std::to_string(c.malformed);
   }
   spdlog::info("refused input: snapshots rejected [{}]; snapshots foreign {}; reports foreign {}; learner claims "
-               "foreign {}; refused on the wire {} [{}]",
+               "foreign {}; refused on the wire {} [{}], of which truncated XCDR2 {}",
                rejected, snapshots != nullptr ? snapshots->foreign() : 0, reports != nullptr ? reports->foreign() : 0,
-               adoption != nullptr ? adoption->foreign_claims() : 0, dds::wire_refusals::all().total(), wire);
+               adoption != nullptr ? adoption->foreign_claims() : 0, dds::wire_refusals::all().total(), wire,
+               dds::xcdr2_guard::refused());
 }
 
 }  // namespace tf::controller

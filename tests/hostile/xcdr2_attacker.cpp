@@ -86,10 +86,11 @@ const ddsi_sertype_ops kBytesSertypeOps = [] {
   return ops;
 }();
 
-// Big-endian XCDR2 of a sample, payload only (no encapsulation header).
-std::vector<unsigned char> encode_xcdr2_be(const dds_topic_descriptor_t& descriptor, const void* sample) {
+// Big-endian XCDR2 (or XCDR1) of a sample, payload only (no encapsulation header).
+std::vector<unsigned char> encode_xcdr2_be(const dds_topic_descriptor_t& descriptor, const void* sample,
+                                           std::uint32_t xcdr_version = CDR_ENC_VERSION_2) {
   dds_ostreamBE_t os;
-  dds_ostreamBE_init(&os, 0, CDR_ENC_VERSION_2);
+  dds_ostreamBE_init(&os, 0, xcdr_version);
   if (dds_stream_writeBE(&os, static_cast<const char*>(sample), descriptor.m_ops) == nullptr)
     throw std::runtime_error("cannot serialise the sample");
   std::vector<unsigned char> payload(os.x.m_buffer, os.x.m_buffer + os.x.m_index);
@@ -97,14 +98,26 @@ std::vector<unsigned char> encode_xcdr2_be(const dds_topic_descriptor_t& descrip
   return payload;
 }
 
-// Header 00 06 (XCDR2, big endian), the options' low bits counting the padding appended.
-std::vector<unsigned char> with_header(std::vector<unsigned char> payload) {
+// Header 00 06 (XCDR2, big endian; 00 00 for XCDR1), the options' low bits counting the
+// padding appended.
+std::vector<unsigned char> with_header(std::vector<unsigned char> payload, unsigned char identifier = 0x06) {
   const std::size_t padding = (4 - payload.size() % 4) % 4;
   std::vector<unsigned char> cdr(4 + payload.size() + padding, 0);
-  cdr[1] = 0x06;
+  cdr[1] = identifier;
   cdr[3] = static_cast<unsigned char>(padding);
   std::memcpy(cdr.data() + 4, payload.data(), payload.size());
   return cdr;
+}
+
+// What a well-behaved big-endian writer would send (--form intact, intact-xcdr1): the
+// guard must let both through.
+std::vector<unsigned char> intact_state(std::uint32_t vehicle, bool xcdr1) {
+  trustfly_VehicleState s{};
+  s.vehicle_id = vehicle;
+  s.step = 7;
+  s.mass_kg = 1.25;
+  return with_header(encode_xcdr2_be(trustfly_VehicleState_desc, &s, xcdr1 ? CDR_ENC_VERSION_1 : CDR_ENC_VERSION_2),
+                     xcdr1 ? 0x00 : 0x06);
 }
 
 std::vector<unsigned char> crafted_state(std::uint32_t vehicle) {
@@ -155,12 +168,21 @@ int main(int argc, char** argv) {
   app.add_option("--every-s", every_s, "wall time between samples")->check(CLI::NonNegativeNumber);
   app.add_option("--match-timeout-s", match_timeout_s, "wait this long for the readers, then fail");
   app.add_option("--readers", readers, "readers to wait for before sending")->check(CLI::Range(1u, 64u));
+  std::string form = "truncated";
+  app.add_option("--form", form, "state: truncated (the attack) | intact | intact-xcdr1 (valid big-endian samples)")
+      ->check(CLI::IsMember({"truncated", "intact", "intact-xcdr1"}));
   std::string dump;
   app.add_option("--dump", dump, "write the crafted sample (header + payload) to this file and exit, no DDS");
   CLI11_PARSE(app, argc, argv);
 
   const tf::dds::TopicSpec& spec = tf::dds::topic_spec(shape == "state" ? "state_measured" : "esn_weights");
-  const std::vector<unsigned char> cdr = shape == "state" ? crafted_state(vehicle) : crafted_snapshot(vehicle, weights);
+  if (form != "truncated" && shape != "state") {
+    std::fprintf(stderr, "xcdr2-attacker: --form %s is for --shape state\n", form.c_str());
+    return 1;
+  }
+  const std::vector<unsigned char> cdr = shape == "snapshot"   ? crafted_snapshot(vehicle, weights)
+                                         : form == "truncated" ? crafted_state(vehicle)
+                                                               : intact_state(vehicle, form == "intact-xcdr1");
 
   if (!dump.empty()) {
     std::FILE* out = std::fopen(dump.c_str(), "wb");
