@@ -35,6 +35,7 @@ const char* kScenario = "configs/scenarios/thesis-5.6.3.yaml";
 constexpr double kDurationS = 12.0;
 constexpr int kSnapshots = 40;
 constexpr int kStates = 100;
+constexpr int kCommands = 50;
 
 std::string read_file(const fs::path& path) {
   std::ifstream in(path);
@@ -104,6 +105,9 @@ TEST(HostileXcdr2, TruncatedXcdr2IsRefusedBeforeCycloneAndChangesNothing) {
     ChildProcess states(logged(dir, "attacker-state", "0", attacker(domain, "state", kStates, 2, "0.02")));
     ASSERT_EQ(snapshots.wait(150s), 0) << read_file(dir / "attacker-snapshot.err");
     ASSERT_EQ(states.wait(150s), 0) << read_file(dir / "attacker-state.err");
+    // Commands at the plant (and the learner), from when the plant exists until after the
+    // flight has begun.
+    ChildProcess commands(logged(dir, "attacker-command", "0", attacker(domain, "command", kCommands, 2, "0.01")));
     ChildProcess in_flight(logged(dir, "attacker-in-flight", "0", attacker(domain, "state", 200, 2, "0.01", "20")));
     ChildProcess plant(logged(dir, "plant", "0", service("plant", domain, {"--trace", trace})));
     const auto give_up = std::chrono::steady_clock::now() + 150s;
@@ -113,6 +117,7 @@ TEST(HostileXcdr2, TruncatedXcdr2IsRefusedBeforeCycloneAndChangesNothing) {
     }
     // No service died, and the run finished.
     EXPECT_EQ(plant.wait(30s), 0) << read_file(dir / "plant.err");
+    EXPECT_EQ(commands.wait(30s), 0) << read_file(dir / "attacker-command.err");
     EXPECT_EQ(controller.wait(30s), 0) << read_file(dir / "controller.err");
     EXPECT_EQ(learner.wait(30s), 0) << read_file(dir / "learner.err");
     EXPECT_EQ(disturbance.wait(30s), 0) << read_file(dir / "disturbance.err");
@@ -138,6 +143,10 @@ TEST(HostileXcdr2, TruncatedXcdr2IsRefusedBeforeCycloneAndChangesNothing) {
   EXPECT_EQ(occurrences(controller_log, std::string(kRefusedLine) + "trustfly::EsnWeightSnapshot"), 1u)
       << controller_log;
   EXPECT_EQ(occurrences(learner_log, std::string(kRefusedLine) + "trustfly::VehicleState"), 1u) << learner_log;
+  const std::string plant_log = read_file(dir / "plant.err");
+  EXPECT_EQ(occurrences(plant_log, std::string(kRefusedLine) + "trustfly::ActuatorCommand"), 1u) << plant_log;
+  EXPECT_NE(read_file(dir / "attacker-command.out").find("sent " + std::to_string(kCommands) + " command samples"),
+            std::string::npos);
 
   // Counted: every forged snapshot and state reached the controller's readers before the
   // flight and was refused on the wire, as a malformed sample of its topic.

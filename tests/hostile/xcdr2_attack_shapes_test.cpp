@@ -1,8 +1,8 @@
 // The samples tests/hostile/xcdr2_attacker.cpp sends, as our own decoder sees them: big-
 // endian XCDR2 (00 06) that Cyclone 0.10.2's normaliser byte-swaps past a reader's receive
 // buffer (docs/trust.md, "Truncated XCDR2 doubles"): the cut state by 4 bytes (then it
-// steps over on_ground, 5 in all), the snapshot by 4n for n claimed weights (then the
-// next member fails its check, after the write). tf::dds::decode_cdr normalises a copy
+// steps over on_ground, 5 in all), the snapshot by 4n for n claimed weights and the cut
+// command by 16 (then the next member fails its check, after the write). tf::dds::decode_cdr normalises a copy
 // with slack and refuses both. And as a reader of this process receives them: libs/dds's
 // guard in front of Cyclone's normaliser (tf/dds/xcdr2_guard.hpp) refuses both, lets
 // valid big-endian XCDR2 and XCDR1 through, and keeps Cyclone's instances apart by key.
@@ -74,6 +74,13 @@ TEST(Xcdr2AttackShapes, SnapshotClaimingNDoublesInFourNBytesIsRefused) {
       << refusal<trustfly_EsnWeightSnapshot>(cdr);
 }
 
+TEST(Xcdr2AttackShapes, CommandCutInItsRotorSpeedsIsRefused) {
+  const auto cdr = crafted({"--shape", "command"});
+  ASSERT_GE(cdr.size(), 4u);
+  EXPECT_EQ(cdr[1], std::byte{0x06});
+  EXPECT_NE(refusal<trustfly_ActuatorCommand>(cdr), "");
+}
+
 // RawWriter hands the bytes to Cyclone, which converts them to the writer's type through
 // from_ser_iov (the guarded entry) before delivering them to the local reader: a refused
 // sample fails the write instead of corrupting this process's heap.
@@ -84,11 +91,13 @@ TEST(Xcdr2Guard, LocalReaderRefusesBothShapesAndTakesValidBigEndianSamples) {
   tf::dds::Reader<trustfly_VehicleState> states(participant, tf::dds::topic_spec("state_measured"), qos);
   tf::dds::RawWriter state_writer(participant, tf::dds::topic_spec("state_measured"), qos);
   tf::dds::RawWriter snapshot_writer(participant, tf::dds::topic_spec("esn_weights"));
+  tf::dds::RawWriter command_writer(participant, tf::dds::topic_spec("actuator_command"));
 
   const auto before = tf::dds::xcdr2_guard::refused();
   EXPECT_THROW(state_writer.write(crafted({"--shape", "state"}), 1), tf::dds::DdsError);
   EXPECT_THROW(snapshot_writer.write(crafted({"--shape", "snapshot", "--weights", "4096"}), 2), tf::dds::DdsError);
-  EXPECT_EQ(tf::dds::xcdr2_guard::refused(), before + 2);
+  EXPECT_THROW(command_writer.write(crafted({"--shape", "command"}), 2), tf::dds::DdsError);
+  EXPECT_EQ(tf::dds::xcdr2_guard::refused(), before + 3);
 
   // Two vehicles (two instances of the keyed topic), XCDR2 and XCDR1, both big endian.
   const auto xcdr2 = crafted({"--shape", "state", "--form", "intact", "--vehicle", "3"});
@@ -98,7 +107,7 @@ TEST(Xcdr2Guard, LocalReaderRefusesBothShapesAndTakesValidBigEndianSamples) {
   state_writer.write(xcdr2, 3);
   state_writer.write(xcdr1, 4);
   state_writer.write(xcdr2, 5);
-  EXPECT_EQ(tf::dds::xcdr2_guard::refused(), before + 2);
+  EXPECT_EQ(tf::dds::xcdr2_guard::refused(), before + 3);
 
   std::vector<trustfly_VehicleState> got;
   std::set<dds_instance_handle_t> instances;

@@ -3,11 +3,13 @@
 //
 // Cyclone 0.10.2's normaliser checks an XCDR2 8-byte value (4-byte aligned there) for 4
 // bytes and a sequence of n of them for 4n bytes, yet byte-swaps and steps over 8 and 8n
-// (docs/trust.md, "Truncated XCDR2 doubles"). Two shapes:
+// (docs/trust.md, "Truncated XCDR2 doubles"). Three shapes:
 //   state     a VehicleState cut 4 bytes into mass_kg: a reader's library swaps 4 bytes
 //             past its receive buffer;
 //   snapshot  an EsnWeightSnapshot whose weight sequence claims n doubles in 4n bytes:
-//             it swaps 4n bytes past the buffer.
+//             it swaps 4n bytes past the buffer;
+//   command   an ActuatorCommand cut 16 bytes into its 4 rotor speeds (at the plant):
+//             it swaps 16 bytes past the buffer.
 // The bytes must reach the wire unchanged: a writer of the real type would normalise them
 // (tf::dds::RawWriter converts through the topic's type), so this program registers a
 // type of its own that only hands out its bytes (the same idea as libs/dds/src/raw.cpp).
@@ -130,6 +132,18 @@ std::vector<unsigned char> crafted_state(std::uint32_t vehicle) {
   return with_header(std::move(payload));
 }
 
+std::vector<unsigned char> crafted_command(std::uint32_t vehicle) {
+  trustfly_ActuatorCommand c{};
+  c.vehicle_id = vehicle;
+  c.thrust_N = 1.0;
+  std::vector<unsigned char> payload = encode_xcdr2_be(trustfly_ActuatorCommand_desc, &c);
+  // ... rotor_speed_cmd_radps (4 doubles, 4-aligned), mode (4), controller_id (length 4,
+  // NUL): keep 16 bytes of the rotor speeds, which the normaliser checks for 4 doubles.
+  const std::size_t tail = 4 * 8 + 4 + 4 + 1;
+  payload.resize(payload.size() - tail + 16);
+  return with_header(std::move(payload));
+}
+
 std::vector<unsigned char> crafted_snapshot(std::uint32_t vehicle, std::uint32_t weights) {
   std::vector<double> w(weights, 0.0);
   trustfly_EsnWeightSnapshot s{};
@@ -161,7 +175,7 @@ int main(int argc, char** argv) {
   double every_s = 0.1, match_timeout_s = 60.0;
   std::uint32_t readers = 1;
   app.add_option("--domain", domain)->required();
-  app.add_option("--shape", shape, "state | snapshot")->check(CLI::IsMember({"state", "snapshot"}));
+  app.add_option("--shape", shape, "state | snapshot | command")->check(CLI::IsMember({"state", "snapshot", "command"}));
   app.add_option("--vehicle", vehicle);
   app.add_option("--weights", weights, "snapshot: doubles the sequence claims")->check(CLI::Range(6u, 1u << 20));
   app.add_option("--count", count, "samples to send")->check(CLI::Range(1, 1 << 20));
@@ -175,12 +189,15 @@ int main(int argc, char** argv) {
   app.add_option("--dump", dump, "write the crafted sample (header + payload) to this file and exit, no DDS");
   CLI11_PARSE(app, argc, argv);
 
-  const tf::dds::TopicSpec& spec = tf::dds::topic_spec(shape == "state" ? "state_measured" : "esn_weights");
+  const tf::dds::TopicSpec& spec = tf::dds::topic_spec(shape == "state"     ? "state_measured"
+                                                       : shape == "command" ? "actuator_command"
+                                                                            : "esn_weights");
   if (form != "truncated" && shape != "state") {
     std::fprintf(stderr, "xcdr2-attacker: --form %s is for --shape state\n", form.c_str());
     return 1;
   }
   const std::vector<unsigned char> cdr = shape == "snapshot"   ? crafted_snapshot(vehicle, weights)
+                                         : shape == "command"  ? crafted_command(vehicle)
                                          : form == "truncated" ? crafted_state(vehicle)
                                                                : intact_state(vehicle, form == "intact-xcdr1");
 
@@ -207,7 +224,7 @@ int main(int argc, char** argv) {
   }
   tf::dds::QosOverrides offered;
   offered.deadline = std::chrono::nanoseconds(0);
-  if (shape == "state") {  // what a lockstep reader of states asks for: every sample, late-joiner history
+  if (shape != "snapshot") {  // what a lockstep reader asks for: every sample, late-joiner history
     offered.history_depth = 0;
     offered.late_joiner_depth = 64;
   }
