@@ -3,11 +3,13 @@
 //
 // Cyclone 0.10.2's normaliser checks an XCDR2 8-byte value (4-byte aligned there) for 4
 // bytes and a sequence of n of them for 4n bytes, yet byte-swaps and steps over 8 and 8n
-// (docs/trust.md, "Truncated XCDR2 doubles"). Two shapes:
+// (docs/trust.md, "Truncated XCDR2 doubles"). Three shapes:
 //   state     a VehicleState cut 4 bytes into mass_kg: a reader's library swaps 4 bytes
 //             past its receive buffer;
 //   snapshot  an EsnWeightSnapshot whose weight sequence claims n doubles in 4n bytes:
-//             it swaps 4n bytes past the buffer.
+//             it swaps 4n bytes past the buffer;
+//   command   an ActuatorCommand cut 16 bytes into its 4 rotor speeds (at the plant):
+//             it swaps 16 bytes past the buffer.
 // The bytes must reach the wire unchanged: a writer of the real type would normalise them
 // (tf::dds::RawWriter converts through the topic's type), so this program registers a
 // type of its own that only hands out its bytes (the same idea as libs/dds/src/raw.cpp).
@@ -86,10 +88,11 @@ const ddsi_sertype_ops kBytesSertypeOps = [] {
   return ops;
 }();
 
-// Big-endian XCDR2 of a sample, payload only (no encapsulation header).
-std::vector<unsigned char> encode_xcdr2_be(const dds_topic_descriptor_t& descriptor, const void* sample) {
+// Big-endian XCDR2 (or XCDR1) of a sample, payload only (no encapsulation header).
+std::vector<unsigned char> encode_xcdr2_be(const dds_topic_descriptor_t& descriptor, const void* sample,
+                                           std::uint32_t xcdr_version = CDR_ENC_VERSION_2) {
   dds_ostreamBE_t os;
-  dds_ostreamBE_init(&os, 0, CDR_ENC_VERSION_2);
+  dds_ostreamBE_init(&os, 0, xcdr_version);
   if (dds_stream_writeBE(&os, static_cast<const char*>(sample), descriptor.m_ops) == nullptr)
     throw std::runtime_error("cannot serialise the sample");
   std::vector<unsigned char> payload(os.x.m_buffer, os.x.m_buffer + os.x.m_index);
@@ -97,14 +100,26 @@ std::vector<unsigned char> encode_xcdr2_be(const dds_topic_descriptor_t& descrip
   return payload;
 }
 
-// Header 00 06 (XCDR2, big endian), the options' low bits counting the padding appended.
-std::vector<unsigned char> with_header(std::vector<unsigned char> payload) {
+// Header 00 06 (XCDR2, big endian; 00 00 for XCDR1), the options' low bits counting the
+// padding appended.
+std::vector<unsigned char> with_header(std::vector<unsigned char> payload, unsigned char identifier = 0x06) {
   const std::size_t padding = (4 - payload.size() % 4) % 4;
   std::vector<unsigned char> cdr(4 + payload.size() + padding, 0);
-  cdr[1] = 0x06;
+  cdr[1] = identifier;
   cdr[3] = static_cast<unsigned char>(padding);
   std::memcpy(cdr.data() + 4, payload.data(), payload.size());
   return cdr;
+}
+
+// What a well-behaved big-endian writer would send (--form intact, intact-xcdr1): the
+// guard must let both through.
+std::vector<unsigned char> intact_state(std::uint32_t vehicle, bool xcdr1) {
+  trustfly_VehicleState s{};
+  s.vehicle_id = vehicle;
+  s.step = 7;
+  s.mass_kg = 1.25;
+  return with_header(encode_xcdr2_be(trustfly_VehicleState_desc, &s, xcdr1 ? CDR_ENC_VERSION_1 : CDR_ENC_VERSION_2),
+                     xcdr1 ? 0x00 : 0x06);
 }
 
 std::vector<unsigned char> crafted_state(std::uint32_t vehicle) {
@@ -114,6 +129,18 @@ std::vector<unsigned char> crafted_state(std::uint32_t vehicle) {
   std::vector<unsigned char> payload = encode_xcdr2_be(trustfly_VehicleState_desc, &s);
   // ... mass_kg (8 bytes, 4-aligned) then on_ground (1 byte): keep 4 bytes of mass_kg.
   payload.resize(payload.size() - 1 - 4);
+  return with_header(std::move(payload));
+}
+
+std::vector<unsigned char> crafted_command(std::uint32_t vehicle) {
+  trustfly_ActuatorCommand c{};
+  c.vehicle_id = vehicle;
+  c.thrust_N = 1.0;
+  std::vector<unsigned char> payload = encode_xcdr2_be(trustfly_ActuatorCommand_desc, &c);
+  // ... rotor_speed_cmd_radps (4 doubles, 4-aligned), mode (4), controller_id (length 4,
+  // NUL): keep 16 bytes of the rotor speeds, which the normaliser checks for 4 doubles.
+  const std::size_t tail = 4 * 8 + 4 + 4 + 1;
+  payload.resize(payload.size() - tail + 16);
   return with_header(std::move(payload));
 }
 
@@ -146,19 +173,33 @@ int main(int argc, char** argv) {
   std::string shape = "snapshot";
   int count = 50;
   double every_s = 0.1, match_timeout_s = 60.0;
+  std::uint32_t readers = 1;
   app.add_option("--domain", domain)->required();
-  app.add_option("--shape", shape, "state | snapshot")->check(CLI::IsMember({"state", "snapshot"}));
+  app.add_option("--shape", shape, "state | snapshot | command")->check(CLI::IsMember({"state", "snapshot", "command"}));
   app.add_option("--vehicle", vehicle);
   app.add_option("--weights", weights, "snapshot: doubles the sequence claims")->check(CLI::Range(6u, 1u << 20));
   app.add_option("--count", count, "samples to send")->check(CLI::Range(1, 1 << 20));
   app.add_option("--every-s", every_s, "wall time between samples")->check(CLI::NonNegativeNumber);
-  app.add_option("--match-timeout-s", match_timeout_s, "wait this long for a reader, then fail");
+  app.add_option("--match-timeout-s", match_timeout_s, "wait this long for the readers, then fail");
+  app.add_option("--readers", readers, "readers to wait for before sending")->check(CLI::Range(1u, 64u));
+  std::string form = "truncated";
+  app.add_option("--form", form, "state: truncated (the attack) | intact | intact-xcdr1 (valid big-endian samples)")
+      ->check(CLI::IsMember({"truncated", "intact", "intact-xcdr1"}));
   std::string dump;
   app.add_option("--dump", dump, "write the crafted sample (header + payload) to this file and exit, no DDS");
   CLI11_PARSE(app, argc, argv);
 
-  const tf::dds::TopicSpec& spec = tf::dds::topic_spec(shape == "state" ? "state_measured" : "esn_weights");
-  const std::vector<unsigned char> cdr = shape == "state" ? crafted_state(vehicle) : crafted_snapshot(vehicle, weights);
+  const tf::dds::TopicSpec& spec = tf::dds::topic_spec(shape == "state"     ? "state_measured"
+                                                       : shape == "command" ? "actuator_command"
+                                                                            : "esn_weights");
+  if (form != "truncated" && shape != "state") {
+    std::fprintf(stderr, "xcdr2-attacker: --form %s is for --shape state\n", form.c_str());
+    return 1;
+  }
+  const std::vector<unsigned char> cdr = shape == "snapshot"   ? crafted_snapshot(vehicle, weights)
+                                         : shape == "command"  ? crafted_command(vehicle)
+                                         : form == "truncated" ? crafted_state(vehicle)
+                                                               : intact_state(vehicle, form == "intact-xcdr1");
 
   if (!dump.empty()) {
     std::FILE* out = std::fopen(dump.c_str(), "wb");
@@ -183,7 +224,7 @@ int main(int argc, char** argv) {
   }
   tf::dds::QosOverrides offered;
   offered.deadline = std::chrono::nanoseconds(0);
-  if (shape == "state") {  // what a lockstep reader of states asks for: every sample, late-joiner history
+  if (shape != "snapshot") {  // what a lockstep reader asks for: every sample, late-joiner history
     offered.history_depth = 0;
     offered.late_joiner_depth = 64;
   }
@@ -195,9 +236,10 @@ int main(int argc, char** argv) {
   }
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(match_timeout_s);
   dds_publication_matched_status_t matched{};
-  while (dds_get_publication_matched_status(writer, &matched) == DDS_RETCODE_OK && matched.current_count == 0) {
+  while (dds_get_publication_matched_status(writer, &matched) == DDS_RETCODE_OK && matched.current_count < readers) {
     if (std::chrono::steady_clock::now() > give_up) {
-      std::fprintf(stderr, "xcdr2-attacker: no reader on %s\n", topic_name.c_str());
+      std::fprintf(stderr, "xcdr2-attacker: %u of %u readers on %s\n", matched.current_count, readers,
+                   topic_name.c_str());
       return 2;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
