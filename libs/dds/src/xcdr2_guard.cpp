@@ -62,6 +62,11 @@ void log_refusal(const ddsi_sertype* type, const char* why, std::uint32_t payloa
 // Plain, delimited and parameter-list XCDR2 in either byte order: 00 06 .. 00 0b.
 bool is_xcdr2(const unsigned char* header) { return header[0] == 0 && header[1] >= 0x06 && header[1] <= 0x0b; }
 
+// Whether a serialised sample (encapsulation header + payload), received for the default
+// sertype `type`, may be handed to Cyclone's deserialiser; `key_only` for a key-only
+// (dispose/unregister) sample. Counts and logs a refusal.
+bool acceptable(const ddsi_sertype* type, bool key_only, const unsigned char* cdr, std::uint32_t size);
+
 template <std::size_t T>
 ddsi_serdata* guarded_from_ser(const ddsi_sertype* type, ddsi_serdata_kind kind, const nn_rdata* fragchain,
                                std::size_t size) {
@@ -155,10 +160,9 @@ void patch_tables() {
     if ((prot & PROT_WRITE) == 0) (void)::mprotect(reinterpret_cast<void*>(p), page, prot);
 }
 
-}  // namespace
-
-bool acceptable(const void* type_void, bool key_only, const unsigned char* cdr, std::uint32_t size) {
-  const auto* type = static_cast<const ddsi_sertype_default*>(type_void);
+bool acceptable(const ddsi_sertype* type_common, bool key_only, const unsigned char* cdr, std::uint32_t size) {
+  // Only Cyclone's default types use these tables.
+  const auto* type = reinterpret_cast<const ddsi_sertype_default*>(type_common);
   if (size < 4 || !is_xcdr2(cdr)) return true;  // Cyclone refuses a short one itself; XCDR1 is checked right
   // As serdata_default_from_ser_common: the options' bit 1 says two bytes of padding end
   // the payload; a payload shorter than that Cyclone refuses without normalising.
@@ -184,6 +188,8 @@ bool acceptable(const void* type_void, bool key_only, const unsigned char* cdr, 
   log_refusal(&type->c, why, n, count);
   return false;
 }
+
+}  // namespace
 
 void install() {
   static std::once_flag once;

@@ -37,10 +37,4 @@ bool installed();
 /// not normalise), on every topic. The first of each type, then every 1000th, is logged.
 std::uint64_t refused();
 
-/// Whether a serialised sample (encapsulation header + payload), received for the
-/// default sertype `type`, may be handed to Cyclone's deserialiser; `key_only` for a
-/// key-only (dispose/unregister) sample. Counts and logs a refusal. For the wrappers and
-/// tests; `type` is a `const ddsi_sertype_default*`.
-bool acceptable(const void* type, bool key_only, const unsigned char* cdr, std::uint32_t size);
-
 }  // namespace tf::dds::xcdr2_guard
