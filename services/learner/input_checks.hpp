@@ -8,17 +8,20 @@
 
 #include <spdlog/spdlog.h>
 
-#include "tf/service/node.hpp"
 #include "tf/bridge/received_inputs.hpp"
+#include "tf/service/service_runtime.hpp"
 
 namespace tf::learner {
 
 class InputChecks {
  public:
-  explicit InputChecks(service::Node& node)
-      : node_(node),
-        inputs_(node.spec().vehicle_id, node.spec().control_period_s, node.spec().step_count(),
-                node.spec().vehicle.rotor, !node.realtime()) {}
+  /// `heartbeat`: the served vehicle's; `mode_detail` heads its detail (the run mode, and
+  /// for a shared learner the vehicles it serves).
+  InputChecks(const sim::ScenarioSpec& spec, bool realtime, service::Heartbeat& heartbeat, std::string mode_detail)
+      : heartbeat_(heartbeat),
+        mode_detail_(std::move(mode_detail)),
+        vehicle_id_(spec.vehicle_id),
+        inputs_(spec.vehicle_id, spec.control_period_s, spec.step_count(), spec.vehicle.rotor, !realtime) {}
 
   /// `running`: the heartbeat says RUNNING (else READY).
   template <class Message>
@@ -28,14 +31,10 @@ class InputChecks {
     const std::uint64_t n = inputs_.refused();
     if ((n & (n - 1)) != 0) return false;
     inputs_.describe(refusals_);
-    spdlog::warn("{} of step {} refused ({}), not learned from; {}", what, m.step, bridge::to_string(reason),
-                 refusals_.data());
-    const std::string detail = node_.common().mode + "; " + refusals_.data();
-    if (running) {
-      node_.running(detail);
-    } else {
-      node_.ready(detail);
-    }
+    spdlog::warn("vehicle {}: {} of step {} refused ({}), not learned from; {}", vehicle_id_, what, m.step,
+                 bridge::to_string(reason), refusals_.data());
+    heartbeat_.set_state(running ? trustfly_SERVICE_STATE_RUNNING : trustfly_SERVICE_STATE_READY,
+                         mode_detail_ + "; " + refusals_.data());
     return false;
   }
   /// "; <counts per reason>" once something was refused, else "".
@@ -51,7 +50,9 @@ class InputChecks {
   }
 
  private:
-  service::Node& node_;
+  service::Heartbeat& heartbeat_;
+  std::string mode_detail_;
+  std::uint32_t vehicle_id_;
   bridge::ReceivedInputs inputs_;
   std::array<char, 512> refusals_{};  // the heartbeat carries its first 127 characters
 };

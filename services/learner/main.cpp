@@ -20,160 +20,164 @@
 // learned from (bridge::ReceivedInputs: vehicle, finite, plausible, step and time); refused
 // ones are counted per reason, logged at powers of two and reported in the heartbeat's
 // detail and the last log line. Ends after the scenario's last state, or on SIGTERM.
-#include <chrono>
+//
+// --vehicles 1,2,3: one process serves several vehicles of a fleet (docs/fleets.md). Each
+// keeps its own learner (VehicleLearner: scenario, seed, reservoir, window, readout,
+// readers, writers, checks, counters) and its own heartbeat ("learner" of that vehicle,
+// which its controller adopts); they share the participant and the thread that steps
+// them. The participant is not scoped: each vehicle's readers carry the vehicle filter
+// themselves (the one a scoped participant sets, tf/dds/vehicle_scope.hpp), so no sample
+// is compared by id in the loop. The process ends once every vehicle's scenario has.
+#include <algorithm>
+#include <map>
+#include <sstream>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
-#include "endpoints.hpp"
-#include "input_checks.hpp"
-#include "pairing.hpp"
-#include "tf/bridge/messages.hpp"
-#include "tf/bridge/snapshot.hpp"
 #include "tf/core/logging.hpp"
-#include "tf/core/wall_clock.hpp"
-#include "tf/esn/learner.hpp"
 #include "tf/service/node.hpp"
-#include "tf/sim/roles.hpp"
+#include "vehicle_learner.hpp"
 
 namespace {
 
 using namespace tf;
-using Clock = std::chrono::steady_clock;
 
-esn::StateSample sample_of(const trustfly_VehicleState& m) {
-  const Eigen::Vector3d measured_acceleration_ned_mps2(m.acceleration_ned_mps2[0], m.acceleration_ned_mps2[1],
-                                                      m.acceleration_ned_mps2[2]);
-  return sim::esn_state_sample(m.step, bridge::rigid_body_state(m), measured_acceleration_ned_mps2);
+struct SharedOptions {
+  std::vector<std::uint32_t> vehicles;            ///< --vehicles; empty: the scenario's one
+  std::map<std::uint32_t, std::uint64_t> seeds;   ///< --vehicle-seed ID=SEED
+};
+
+constexpr const char* kVehicleIdToken = "{id}";
+
+// The options of one served vehicle: its scenario file (the pattern with {id} replaced)
+// and its seed (--vehicle-seed, else --seed, else its scenario's).
+service::CommonOptions vehicle_options(const service::CommonOptions& common, const SharedOptions& shared,
+                                       std::uint32_t id) {
+  service::CommonOptions o = common;
+  const auto at = o.scenario_path.find(kVehicleIdToken);
+  o.scenario_path.replace(at, std::string(kVehicleIdToken).size(), std::to_string(id));
+  if (const auto it = shared.seeds.find(id); it != shared.seeds.end()) o.seed = it->second;
+  return o;
 }
 
-int run(const service::CommonOptions& common, std::uint64_t snapshot_interval, bool answer_in_listener) {
-  service::Node node(common, "learner", answer_in_listener);
-  const sim::ScenarioSpec& spec = node.spec();
-  const bool realtime = node.realtime();
-  const sim::LearningControllerParams params = sim::learning_params_for_run(
-      spec.controllers, sim::ControllerContext{node.seed(), spec.control_period_s, true});
-  esn::Learner learner(esn::LearnerConfig{params.reservoir, params.readout, params.model});
-  const dynamics::Mixer mixer(spec.vehicle);
-  learner::LearnerEndpoints io(node);
-  spdlog::info("scenario '{}', seed {}, reservoir {} x {} ({} features, fingerprint {:016x}), window {}, {} mode, "
-               "DDS domain {}",
-               spec.name, node.seed(), params.reservoir.layer_count, params.reservoir.units_per_layer,
-               learner.feature_count(), learner.fingerprint(), params.readout.window_samples, common.mode,
-               common.domain_id);
-  io.wait_for_peers(node.peer_timeout());
-  node.ready("listening to the plant and the controller");
+std::string served_list(const std::vector<std::uint32_t>& ids) {
+  std::string out;
+  for (const auto id : ids) out += (out.empty() ? "" : ",") + std::to_string(id);
+  return out;
+}
 
-  const std::uint64_t last_step = spec.step_count();
-  // Real time: a state whose command is not in after one period is trained with the
-  // newest older command (the plant held it too). Lockstep: wait for it.
-  const auto command_patience = realtime ? std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                               std::chrono::duration<double>(spec.control_period_s))
-                                         : node.peer_timeout();
-  learner::StatePairing pairing;
-  learner::InputChecks checks(node);
-  std::uint64_t processed = 0, trained = 0, inexact = 0, published = 0;
-  std::uint64_t published_version = 0;  // newest readout version on the wire
-  double last_step_time_s = 0.0;         // duration of the step that trained it
-  bool running = false, finished = false;
-  auto last_input = Clock::now(), front_since = last_input;
-  std::uint64_t front_step = ~std::uint64_t{0};
-
-  // States first: a command is checked against the newest state (bridge::ReceivedInputs).
-  auto drain = [&] {
-    const std::size_t states = io.states.take_each([&](const trustfly_VehicleState& m, const dds_sample_info_t&) {
-      if (checks.accept(m, "state", running)) pairing.add_state(sample_of(m), m.sim_time_s);
-    });
-    io.commands.take_each([&](const trustfly_ActuatorCommand& m, const dds_sample_info_t&) {
-      if (!checks.accept(m, "command", running)) return;
-      const dynamics::ThrustTorque w = sim::applied_wrench(mixer, bridge::actuator_command(m).rotor_speed_cmd_radps);
-      pairing.add_command(m.step, esn::AppliedWrench{w.thrust_N, w.torque_body_Nm});
-    });
-    if (states > 0) last_input = Clock::now();
+// What the served vehicles must share (one participant, one schedule): the checks name the
+// file and the field.
+void check_same_run(const sim::ScenarioSpec& first, const std::string& first_path, const sim::ScenarioSpec& other,
+                    const std::string& other_path) {
+  auto differ = [&](const char* field, const std::string& a, const std::string& b) {
+    throw std::invalid_argument("--vehicles: " + other_path + " has " + field + " " + b + ", " + first_path +
+                                " has " + a + "; the vehicles of one learner fly one schedule");
   };
+  if (other.control_period_s != first.control_period_s)
+    differ("control_period_s", std::to_string(first.control_period_s), std::to_string(other.control_period_s));
+  if (other.step_count() != first.step_count())
+    differ("a step count of", std::to_string(first.step_count()), std::to_string(other.step_count()));
+  if (other.peer_timeout_s != first.peer_timeout_s)
+    differ("lockstep.peer_timeout_s", std::to_string(first.peer_timeout_s), std::to_string(other.peer_timeout_s));
+  if (other.state_source != first.state_source) differ("another state_source than", "", "");
+}
 
-  // Learns from one state and its command, publishes; true after the scenario's last state.
-  auto learn = [&](const learner::StatePairing::Pair& pair) {
-    if (!pair.exact && pair.state.step > 0) ++inexact;
-    const auto t0 = Clock::now();
-    const esn::LearnerStepResult& r = learner.step(pair.state, pair.applied);
-    const double step_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    const bridge::Stamp stamp{spec.vehicle_id, pair.state.step, pair.sim_time_s, core::wall_time_ns()};
-    if (r.trained) ++trained;
-    if (r.trained) last_step_time_s = step_time_s;
-    // Publish the newest readout unless the next state is already in (it retrains at once).
-    drain();
-    const bool due = learner.version() >= published_version + snapshot_interval ||
-                     (learner.version() > published_version && pair.state.step >= last_step);
-    if (due && !pairing.has_state()) {
-      const esn::SnapshotView snapshot = learner.snapshot_view();
-      const auto& report = learner.last_train_report();
-      const bridge::SnapshotStats stats{static_cast<std::uint32_t>(report.samples), report.residual_rms,
-                                        report.condition_number, last_step_time_s};
-      // The snapshot before the residual report that announces it (see the file comment).
-      node.write(io.weights, bridge::to_message(stamp, snapshot, stats));
-      published_version = learner.version();
-      ++published;
+int run(const service::CommonOptions& common, const SharedOptions& shared, std::uint64_t snapshot_interval,
+        bool answer_in_listener) {
+  const bool serves_several = !shared.vehicles.empty();
+  if (serves_several && common.scenario_path.find(kVehicleIdToken) == std::string::npos)
+    throw std::invalid_argument("--scenario: with --vehicles, give each vehicle's scenario file as a pattern with " +
+                                std::string(kVehicleIdToken) + " (e.g. run/vehicle-{id}.yaml), got '" +
+                                common.scenario_path + "'");
+  for (const auto& [id, seed] : shared.seeds)
+    if (std::find(shared.vehicles.begin(), shared.vehicles.end(), id) == shared.vehicles.end())
+      throw std::invalid_argument("--vehicle-seed " + std::to_string(id) + "=" + std::to_string(seed) +
+                                  ": vehicle " + std::to_string(id) + " is not in --vehicles " +
+                                  served_list(shared.vehicles));
+  // The node (participant, schedule, first heartbeat) runs on the first vehicle's scenario.
+  const service::CommonOptions first =
+      serves_several ? vehicle_options(common, shared, shared.vehicles.front()) : common;
+  service::Node node(first, "learner", answer_in_listener, {}, !serves_several);
+  const std::string mode_detail =
+      serves_several ? common.mode + "; serves vehicles " + served_list(shared.vehicles) : common.mode;
+
+  std::vector<std::unique_ptr<service::Heartbeat>> heartbeats;  // vehicles after the first
+  std::vector<std::unique_ptr<learner::VehicleLearner>> vehicles;
+  const std::vector<std::uint32_t> ids = serves_several ? shared.vehicles : std::vector{node.spec().vehicle_id};
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    learner::VehicleLearner::Setup setup;
+    if (i == 0) {
+      setup.spec = node.spec();
+      setup.seed = node.seed();
+      setup.heartbeat = &node.heartbeat();
+    } else {
+      const service::CommonOptions o = vehicle_options(common, shared, ids[i]);
+      setup.spec = service::load_scenario_for(o);
+      setup.seed = service::run_seed(o, setup.spec);
+      check_same_run(node.spec(), first.scenario_path, setup.spec, o.scenario_path);
+      heartbeats.push_back(std::make_unique<service::Heartbeat>(node.participant(), "learner", ids[i]));
+      setup.heartbeat = heartbeats.back().get();
     }
-    bridge::ResidualReport report;
-    report.prediction = r.prediction;
-    report.label_valid = r.label.valid;
-    report.label = r.label.label;
-    report.snapshot_version = published_version;
-    node.write(io.residuals, bridge::to_message(stamp, report));
-    ++processed;
-    node.progress(pair.state.step, pair.sim_time_s);
-    if (!running) {
-      spdlog::info("first state: step {}", pair.state.step);
-      running = true;
-      node.running(common.mode + checks.tail());
-    }
-    return pair.state.step >= last_step;
-  };
+    if (setup.spec.vehicle_id != ids[i])
+      throw std::invalid_argument("--vehicles: " + vehicle_options(common, shared, ids[i]).scenario_path +
+                                  " is the scenario of vehicle " + std::to_string(setup.spec.vehicle_id) +
+                                  ", expected vehicle " + std::to_string(ids[i]));
+    setup.mode_detail = mode_detail;
+    setup.own_filters = serves_several;
+    setup.snapshot_interval = snapshot_interval;
+    vehicles.push_back(std::make_unique<learner::VehicleLearner>(node, std::move(setup)));
+    vehicles.back()->log_start(common.mode, common.domain_id);
+  }
+  const auto plants = static_cast<std::uint32_t>(vehicles.size());
+  for (auto& v : vehicles) v->endpoints().wait_for_peers(node.peer_timeout(), plants);
+  for (auto& v : vehicles) v->heartbeat().set_state(trustfly_SERVICE_STATE_READY, serves_several
+                                                                                   ? mode_detail + "; listening"
+                                                                                   : "listening to the plant and the controller");
 
   service::Node::Steps role;
+  // The vehicles one after the other: each answers what it has (a shared learner
+  // serialises its vehicles on this one thread; that is its cost).
   role.step = [&](bool) {
-    while (!finished && !node.writes_pending()) {
-      drain();
-      if (!pairing.has_state()) break;
-      if (pairing.front_step() != front_step) {
-        front_step = pairing.front_step();
-        front_since = Clock::now();
-      }
-      // Real time: a state whose command is late is learned with the newest older one.
-      const bool give_up = realtime && Clock::now() - front_since > command_patience;
-      const auto pair = pairing.next(give_up);
-      if (!pair) break;  // its command is not in yet
-      finished = learn(*pair);
-    }
+    for (auto& v : vehicles) v->step();
   };
-  role.done = [&] { return finished; };
+  role.done = [&] {
+    return std::all_of(vehicles.begin(), vehicles.end(), [](const auto& v) { return v->finished(); });
+  };
   role.watch = [&](bool) {
-    const auto now = Clock::now();
-    if (!pairing.has_state() && now - last_input > node.silence_timeout())
-      throw std::runtime_error("no sample on topic '" + std::string(io.states.spec().name) + "' for " +
-                               std::to_string(spec.peer_timeout_s + 5.0) + " s, after " + std::to_string(processed) +
-                               " states");
-    if (!realtime && pairing.has_state() && pairing.front_step() == front_step && now - front_since > command_patience)
-      throw std::runtime_error("no command of step " + std::to_string(front_step - 1) +
-                               " on topic 'trustfly/actuator/command' (the controller) within the peer timeout");
+    for (auto& v : vehicles) v->watch();
     return true;
   };
   // In synchronous mode the learner is on the critical path (plant -> learner ->
   // controller -> plant): a wake-up lost to a race costs at most 20 ms.
   role.wake_interval = std::chrono::milliseconds(20);
   role.stop_quietly = true;
-  node.wake_on(io.states);
-  node.wake_on(io.commands);
+  for (auto& v : vehicles) {
+    node.wake_on(v->endpoints().states);
+    node.wake_on(v->endpoints().commands);
+  }
   node.run_steps(std::move(role));
-  if (node.stopped()) spdlog::info("stopped by signal after {} states", processed);
+  if (node.stopped()) spdlog::info("stopped by signal");
 
-  node.drain(io.weights, io.residuals);
-  node.finished(node.stopped() ? "stopped" : "scenario ended", checks.tail());
-  spdlog::info("learned from {} states ({} without their own command), {} retrains, {} snapshots published "
-               "(the others superseded before they were sent), last version {}; {} writes waited for the main thread; "
-               "{}",
-               processed, inexact, trained, published, learner.version(), node.writes_deferred(), checks.summary());
+  for (auto& v : vehicles) v->drain_writers();
+  for (auto& v : vehicles) v->finish(node.stopped(), node.writes_deferred());
   return 0;
+}
+
+// "ID=SEED" of --vehicle-seed.
+std::pair<std::uint32_t, std::uint64_t> parse_vehicle_seed(const std::string& text) {
+  const auto eq = text.find('=');
+  std::size_t used_id = 0, used_seed = 0;
+  try {
+    if (eq == std::string::npos) throw std::invalid_argument("no '='");
+    const unsigned long id = std::stoul(text.substr(0, eq), &used_id);
+    const unsigned long long seed = std::stoull(text.substr(eq + 1), &used_seed);
+    if (used_id != eq || used_seed != text.size() - eq - 1 || id > 0xffffffffUL) throw std::invalid_argument("");
+    return {static_cast<std::uint32_t>(id), seed};
+  } catch (const std::exception&) {
+    throw CLI::ValidationError("--vehicle-seed", "expected ID=SEED (e.g. 2=7), got '" + text + "'");
+  }
 }
 
 }  // namespace
@@ -193,8 +197,33 @@ int main(int argc, char** argv) {
                  "lockstep: learn and publish on Cyclone's receive thread (one wake-up less per state); "
                  "false: on the main thread")
       ->capture_default_str();
+  SharedOptions shared;
+  app.add_option("--vehicles", shared.vehicles,
+                 "serve these vehicles of a fleet in this one process (comma-separated ids), each with its own "
+                 "learner; --scenario is then a pattern with {id} (run/vehicle-{id}.yaml)")
+      ->delimiter(',')
+      ->check(CLI::Range(std::uint32_t{0}, std::uint32_t{4294967295u}));
+  std::vector<std::string> vehicle_seeds;
+  app.add_option("--vehicle-seed", vehicle_seeds,
+                 "with --vehicles: ID=SEED, that vehicle's run seed (repeatable; others: --seed, else their scenario's)");
   CLI11_PARSE(app, argc, argv);
+  try {
+    for (const auto& text : vehicle_seeds) {
+      const auto [id, seed] = parse_vehicle_seed(text);
+      if (!shared.seeds.emplace(id, seed).second)
+        throw CLI::ValidationError("--vehicle-seed", "vehicle " + std::to_string(id) + " given twice");
+    }
+    if (!vehicle_seeds.empty() && shared.vehicles.empty())
+      throw CLI::ValidationError("--vehicle-seed", "only with --vehicles");
+    for (std::size_t i = 0; i < shared.vehicles.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (shared.vehicles[i] == shared.vehicles[j])
+          throw CLI::ValidationError("--vehicles", "vehicle " + std::to_string(shared.vehicles[i]) + " listed twice");
+  } catch (const CLI::Error& e) {
+    return app.exit(e);
+  }
   tf::core::init_logging("learner", common.log_level);
   tf::service::install_stop_handlers();
-  return tf::service::run_service("learner", [&] { return run(common, snapshot_interval, answer_in_listener); });
+  return tf::service::run_service("learner",
+                                  [&] { return run(common, shared, snapshot_interval, answer_in_listener); });
 }

@@ -175,3 +175,48 @@ TEST(FleetExpansion, VehicleScenarioMovesTheWholeFlight) {
   }
   EXPECT_EQ(moved.step_count(), own.step_count());
 }
+
+TEST(FleetExpansion, SharedLearnerIsOneServiceServingEveryVehicle) {
+  const Manifest m = load(kSet +
+                          "learners: shared\n"
+                          "vehicles:\n"
+                          "  - id: 1\n"
+                          "  - id: 2\n"
+                          "    seed: 11\n"
+                          "  - id: 5\n");
+  ASSERT_EQ(m.fleet->learners, tf::deploy::LearnerPlacement::kShared);
+  const auto fleet = tf::deploy::expand_fleet(m, "/run/dir");
+  const Manifest& x = fleet.manifest;
+  std::vector<std::string> names;
+  for (const auto& s : x.services) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"controller-v1", "disturbance-v1", "plant-v1", "controller-v2",
+                                             "disturbance-v2", "plant-v2", "controller-v5", "disturbance-v5",
+                                             "plant-v5", "learner", "logger"}));
+  const ServiceSpec& learner = named(x, "learner");
+  EXPECT_FALSE(learner.vehicle_id);
+  EXPECT_EQ(learner.cpus, std::vector<int>{1});
+  const auto args = tf::deploy::service_arguments(x, learner);
+  EXPECT_EQ(arg_after(args, "--scenario"), "/run/dir/vehicle-{id}.yaml");
+  EXPECT_EQ(arg_after(args, "--vehicles"), "1,2,5");
+  EXPECT_EQ(arg_after(args, "--seed"), "3");  // the manifest's; vehicle 2 its own:
+  EXPECT_EQ(arg_after(args, "--vehicle-seed"), "2=11");
+  EXPECT_EQ(std::count(args.begin(), args.end(), "--vehicle-seed"), 1);
+  // The logger's `after: [learner]` is the one learner; the per-vehicle services are untouched.
+  EXPECT_EQ(named(x, "logger").after, std::vector<std::string>{"learner"});
+  EXPECT_EQ(named(x, "plant-v2").after, (std::vector<std::string>{"disturbance-v2", "logger"}));
+  EXPECT_NO_THROW(tf::deploy::start_order(x));
+
+  // per_vehicle (the default) is the learner-v<id> set.
+  EXPECT_EQ(load(kSet + "vehicles: 2\n").fleet->learners, tf::deploy::LearnerPlacement::kPerVehicle);
+  const Manifest per = load(kSet + "vehicles: 2\nlearners: per_vehicle\n");
+  EXPECT_NE(tf::deploy::expand_fleet(per, "/run/dir").manifest.find("learner-v2"), nullptr);
+}
+
+TEST(FleetManifest, BadLearnersNameTheKey) {
+  EXPECT_NE(error_of(kSet + "vehicles: 2\nlearners: pooled\n").find("learners"), std::string::npos);
+  EXPECT_NE(error_of(kSet + "vehicles: 2\nlearners: pooled\n").find("shared"), std::string::npos);
+  EXPECT_NE(error_of(kSet + "learners: shared\n").find("only with 'vehicles:'"), std::string::npos);
+  EXPECT_NE(error_of(kSet + "learners: shared\nvehicles: [{id: 1, cpu: {learner: 0}}]\n")
+                .find("one process serving every vehicle (learners: shared)"),
+            std::string::npos);
+}

@@ -77,3 +77,9 @@ if(NETFILTER_QUEUE_FOUND)
 else()
   message(STATUS "libnetfilter_queue not found (scripts/install-deps): fleet_faults_test not built")
 endif()
+# One learner process serving a fleet (`learners: shared`): each vehicle its embedded run
+# bit for bit in synchronous lockstep; killed, every vehicle it served flies its base law.
+trustfly_test(NAME fleet_shared_learner_test SOURCES fleet_shared_learner_test.cpp DEPS nlohmann_json::nlohmann_json
+              trustfly::dds LABELS integration TIMEOUT 300)
+add_dependencies(fleet_shared_learner_test trustfly trustfly-plant trustfly-disturbance trustfly-controller
+                 trustfly-learner)

@@ -31,6 +31,10 @@ bool is_fleet_wide(const ServiceSpec& service) {
   return service.executable == kLoggerExecutable || service.executable == kViewerExecutable;
 }
 
+bool is_shared_learner(const Manifest& m, const ServiceSpec& service) {
+  return m.fleet && m.fleet->learners == LearnerPlacement::kShared && service.executable == kLearnerExecutable;
+}
+
 std::string vehicle_service_name(const std::string& template_name, std::uint32_t vehicle_id) {
   return template_name + "-v" + std::to_string(vehicle_id);
 }
@@ -40,9 +44,24 @@ ExpandedFleet expand_fleet(const Manifest& m, const std::string& scenario_dir) {
   ExpandedFleet out;
   out.manifest = m;
   out.manifest.services.clear();
+  // Started once (under the template's name): the fleet-wide services and shared learners.
+  auto started_once = [&](const ServiceSpec& s) { return is_fleet_wide(s) || is_shared_learner(m, s); };
   auto per_vehicle_name = [&](const std::string& name, std::uint32_t id) {
     const ServiceSpec* s = m.find(name);
-    return s != nullptr && !is_fleet_wide(*s) ? vehicle_service_name(name, id) : name;
+    return s != nullptr && !started_once(*s) ? vehicle_service_name(name, id) : name;
+  };
+  // A service started once waits for every vehicle's copy of a per-vehicle one it names.
+  auto after_every_vehicle = [&](const ServiceSpec& t) {
+    std::vector<std::string> after;
+    for (const auto& a : t.after) {
+      const ServiceSpec* dep = m.find(a);
+      if (dep == nullptr || started_once(*dep)) {
+        after.push_back(a);
+        continue;
+      }
+      for (const FleetVehicle& v : m.fleet->vehicles) after.push_back(vehicle_service_name(a, v.vehicle_id));
+    }
+    return after;
   };
   for (const FleetVehicle& v : m.fleet->vehicles) {
     ScenarioFile file;
@@ -50,7 +69,7 @@ ExpandedFleet expand_fleet(const Manifest& m, const std::string& scenario_dir) {
     file.path = (std::filesystem::path(scenario_dir) / ("vehicle-" + std::to_string(v.vehicle_id) + ".yaml")).string();
     file.text = vehicle_scenario_yaml(m.scenario_path, {v.vehicle_id, v.offset_ned_m});
     for (const ServiceSpec& t : m.services) {
-      if (is_fleet_wide(t)) continue;
+      if (started_once(t)) continue;
       ServiceSpec s = t;
       s.name = vehicle_service_name(t.name, v.vehicle_id);
       s.identity = t.identity.empty() ? t.name : t.identity;
@@ -64,20 +83,25 @@ ExpandedFleet expand_fleet(const Manifest& m, const std::string& scenario_dir) {
     }
     out.scenarios.push_back(std::move(file));
   }
+  for (const ServiceSpec& t : m.services) {
+    if (!is_shared_learner(m, t)) continue;
+    ServiceSpec s = t;
+    s.identity = t.identity.empty() ? t.name : t.identity;
+    s.scenario_path = (std::filesystem::path(scenario_dir) / "vehicle-{id}.yaml").string();
+    s.after = after_every_vehicle(t);
+    std::string ids;
+    for (const FleetVehicle& v : m.fleet->vehicles) {
+      ids += (ids.empty() ? "" : ",") + std::to_string(v.vehicle_id);
+      if (v.seed) s.args.insert(s.args.end(), {"--vehicle-seed", std::to_string(v.vehicle_id) + "=" + std::to_string(*v.seed)});
+    }
+    set_option(s.args, "--vehicles", ids);
+    out.manifest.services.push_back(std::move(s));
+  }
   const std::string plants = std::to_string(m.fleet->vehicles.size());
   for (const ServiceSpec& t : m.services) {
     if (!is_fleet_wide(t)) continue;
     ServiceSpec s = t;
-    // A fleet-wide service's `after:` a per-vehicle one waits for every vehicle's copy.
-    s.after.clear();
-    for (const auto& a : t.after) {
-      const ServiceSpec* dep = m.find(a);
-      if (dep == nullptr || is_fleet_wide(*dep)) {
-        s.after.push_back(a);
-        continue;
-      }
-      for (const FleetVehicle& v : m.fleet->vehicles) s.after.push_back(vehicle_service_name(a, v.vehicle_id));
-    }
+    s.after = after_every_vehicle(t);
     if (t.executable == kLoggerExecutable) set_option(s.args, "--stop-count", plants);
     out.manifest.services.push_back(std::move(s));
   }

@@ -222,6 +222,9 @@ Fleet parse_fleet(const Node& root, const LoadOptions& options) {
     }
   }
   config::read_fields<Fleet>(root, kFleetFields, f);
+  const std::string learners =
+      root.choice_or("learners", kLearnerPlacementNames[0], {kLearnerPlacementNames[0], kLearnerPlacementNames[1]});
+  f.learners = learners == kLearnerPlacementNames[1] ? LearnerPlacement::kShared : LearnerPlacement::kPerVehicle;
   return f;
 }
 
@@ -293,12 +296,16 @@ Manifest parse(const Node& root, const std::string& base_dir, const LoadOptions&
         if (is_fleet_wide(*s))
           throw config::ConfigError(v.where + ": cpu: '" + service +
                                     "' serves every vehicle (started once); place it in its own entry");
+        if (is_shared_learner(m, *s))
+          throw config::ConfigError(v.where + ": cpu: '" + service +
+                                    "' is one process serving every vehicle (learners: shared); place it in its own "
+                                    "entry");
       }
     }
     if (!m.security_dir.empty())
       root.child("vehicles").fail("a fleet with DDS Security is not supported yet (identities are per service name)");
   } else {
-    for (const char* key : {"vehicle_spacing_ned_m", "near_miss_radius_m"})
+    for (const char* key : {"vehicle_spacing_ned_m", "near_miss_radius_m", "learners"})
       if (root.has(key)) root.child(key).fail("only with 'vehicles:' (a fleet manifest)");
   }
   return m;
@@ -310,7 +317,7 @@ const std::vector<std::string>& manifest_keys() {
   static const std::vector<std::string> keys{"description",   "domain",         "cyclonedds_config", "security",   "mode",
                                              "scenario",      "seed",           "duration_s",        "peer_timeout_s",
                                              "services",      "foreign_roles",  "foreign_timeout_s", "stop_timeout_s",
-                                             "vehicles",      "vehicle_spacing_ned_m", "near_miss_radius_m"};
+                                             "vehicles",      "vehicle_spacing_ned_m", "near_miss_radius_m", "learners"};
   return keys;
 }
 

@@ -217,7 +217,9 @@ std::string document() {
                             deploy::kManifestFields);
   section<deploy::Fleet>(out, "Deploy manifest: top level of a fleet", "libs/deploy/include/tf/deploy/manifest.hpp",
                          "Also `vehicles` (a count in " + deploy::kFleetSizeRange.bounds() +
-                             ", or a list of entries) and `vehicle_spacing_ned_m`.",
+                             ", or a list of entries), `vehicle_spacing_ned_m` and `learners` (" +
+                             std::string(deploy::kLearnerPlacementNames[0]) + ", the default: a learner process per "
+                             "vehicle, or " + deploy::kLearnerPlacementNames[1] + ": one serving every vehicle).",
                          deploy::kFleetFields);
   section<deploy::ServiceSpec>(out, "Deploy manifest: each service", "libs/deploy/include/tf/deploy/manifest.hpp",
                                "Also `executable`, `args`, `config`, `cpu`, `priority`, `env`, `restart`, `ready`, "

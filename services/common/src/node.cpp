@@ -31,14 +31,16 @@ void sleep_until(Node::Clock::time_point t, std::chrono::nanoseconds busy_wait) 
 
 }  // namespace
 
-Node::Node(const CommonOptions& common, std::string name, bool answer_in_listener, const ParticipantFor& options)
+Node::Node(const CommonOptions& common, std::string name, bool answer_in_listener, const ParticipantFor& options,
+           bool serve_scenario_vehicle)
     : common_(common),
       spec_(load_scenario_for(common)),
       seed_(run_seed(common, spec_)),
       in_listener_(answer_in_listener && common.mode != "realtime"),
       participant_(std::make_unique<dds::Participant>(options ? options(spec_, seed_) : participant_options(common))),
       heartbeat_(std::make_unique<Heartbeat>(*participant_, std::move(name), spec_.vehicle_id)) {
-  participant_->serve_vehicle(spec_.vehicle_id);  // other vehicles' samples never reach this service
+  // Other vehicles' samples never reach this service.
+  if (serve_scenario_vehicle) participant_->serve_vehicle(spec_.vehicle_id);
 }
 
 Node::~Node() = default;

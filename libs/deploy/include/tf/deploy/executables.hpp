@@ -20,6 +20,7 @@ inline constexpr std::string_view kPlantExecutable = "trustfly-plant";
 inline constexpr std::string_view kLoggerExecutable = "trustfly-logger";
 inline constexpr std::string_view kControllerExecutable = "trustfly-controller";
 inline constexpr std::string_view kViewerExecutable = "trustfly-viewer";
+inline constexpr std::string_view kLearnerExecutable = "trustfly-learner";
 
 /// The paths tried for `executable`, in order, given the launcher's own path:
 ///   1. <launcher dir>/<executable>                        (installed)

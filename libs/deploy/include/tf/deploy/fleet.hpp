@@ -6,10 +6,11 @@
 // services (the logger, the viewer: they serve every vehicle) once. Pure: no processes,
 // no files (the scenario texts are returned for the launcher to write).
 //
-// One learner per vehicle, not one for several: a learner's ESN state (reservoir, window,
-// readout) is one vehicle's, the synchronous lockstep mode pairs each learner with one
-// controller step by step, and a learner per vehicle keeps a vehicle's failure (or a
-// restart) from touching the others. The cost is one process per vehicle.
+// A learner per vehicle by default (`learners: per_vehicle`): a learner process's failure
+// or restart then touches one vehicle only. `learners: shared` starts each learner service
+// once for the whole fleet (trustfly-learner --vehicles): one process, each vehicle with
+// its own ESN state, fewer processes and participants, but its death is every vehicle's
+// (each controller falls back to its base law). docs/fleets.md has the figures.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -29,8 +30,17 @@ struct FleetVehicle {
   std::string where;  ///< "file:line:col" of the entry
 };
 
+/// `learners:` how a fleet's learner services are started.
+enum class LearnerPlacement {
+  kPerVehicle,  ///< `per_vehicle` (default): learner-v<id>, one process per vehicle
+  kShared,      ///< `shared`: one process serving every vehicle (--vehicles)
+};
+/// The YAML words of LearnerPlacement, in enum order.
+inline constexpr const char* kLearnerPlacementNames[] = {"per_vehicle", "shared"};
+
 struct Fleet {
   std::vector<FleetVehicle> vehicles;
+  LearnerPlacement learners = LearnerPlacement::kPerVehicle;
   /// Any two vehicles closer than this at some step are a near-miss in the summary, m.
   double near_miss_radius_m = 1.0;
 };

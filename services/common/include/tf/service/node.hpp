@@ -37,8 +37,11 @@ class Node {
 
   /// Loads the scenario (command-line overrides applied), joins the domain serving the
   /// scenario's vehicle only and starts the heartbeat of `name`. `answer_in_listener`: lockstep steps run in listeners
-  /// (real time always runs on the main thread).
-  Node(const CommonOptions& common, std::string name, bool answer_in_listener, const ParticipantFor& options = {});
+  /// (real time always runs on the main thread). `serve_scenario_vehicle` false: the
+  /// participant is not scoped to the scenario's vehicle (a service serving several
+  /// vehicles scopes each of its readers itself, e.g. the shared learner).
+  Node(const CommonOptions& common, std::string name, bool answer_in_listener, const ParticipantFor& options = {},
+       bool serve_scenario_vehicle = true);
   ~Node();
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
