@@ -125,6 +125,8 @@ int run(const service::CommonOptions& common, const SharedOptions& shared, std::
                                   " is the scenario of vehicle " + std::to_string(setup.spec.vehicle_id) +
                                   ", expected vehicle " + std::to_string(ids[i]));
     setup.mode_detail = mode_detail;
+    if (serves_several)
+      setup.finished_note = "; vehicle " + std::to_string(ids[i]) + " of " + served_list(shared.vehicles);
     setup.own_filters = serves_several;
     setup.snapshot_interval = snapshot_interval;
     vehicles.push_back(std::make_unique<learner::VehicleLearner>(node, std::move(setup)));

@@ -149,7 +149,8 @@ void VehicleLearner::finish(bool stopped, std::uint64_t writes_deferred) {
   const std::uint64_t foreign =
       filters_ ? filters_->foreign_dropped() : node_.participant().foreign_vehicle_samples_dropped();
   setup_.heartbeat->set_state(trustfly_SERVICE_STATE_FINISHED,
-                              std::string(stopped ? "stopped" : "scenario ended") + dds::foreign_vehicle_note(foreign) +
+                              std::string(stopped ? "stopped" : "scenario ended") + setup_.finished_note +
+                                  dds::foreign_vehicle_note(foreign) +
                                   checks_.tail());
   spdlog::info("vehicle {}: learned from {} states ({} without their own command), {} retrains, {} snapshots "
                "published (the others superseded before they were sent), last version {}; {} writes waited for the "

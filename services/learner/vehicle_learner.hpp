@@ -42,6 +42,9 @@ class VehicleLearner {
     service::Heartbeat* heartbeat = nullptr;
     /// Heads the heartbeat's detail: the mode, and which vehicles the process serves.
     std::string mode_detail;
+    /// After "scenario ended" in the FINISHED detail: "; vehicle 2 of 1,2,3" when the
+    /// process serves several, else empty.
+    std::string finished_note;
     /// Scope the readers with own filters (the participant serves several vehicles).
     bool own_filters = false;
     std::uint64_t snapshot_interval = 1;

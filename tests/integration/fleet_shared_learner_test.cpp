@@ -9,6 +9,7 @@
 #include <signal.h>
 
 #include <map>
+#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -78,6 +79,14 @@ TEST(FleetSharedLearner, OneLearnerProcessServesTwoVehiclesEachFliesItsEmbeddedR
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"controller-v1", "controller-v2", "disturbance-v1", "disturbance-v2",
                                              "learner", "plant-v1", "plant-v2"}));
+  // Its heartbeats (one per vehicle, which that vehicle's controller adopts) say what it
+  // serves; each vehicle's readers refused the other vehicle's samples in the filter.
+  for (const auto& service : up.at("services")) {
+    if (service.at("name") != "learner") continue;
+    const std::string detail = service.at("last_heartbeat_detail");
+    EXPECT_TRUE(std::regex_search(detail, std::regex(R"(^scenario ended; vehicle [12] of 1,2; \d+ samples of other vehicles dropped)")))
+        << detail;
+  }
   // One process, a learner per vehicle inside it (its own reservoir seed: learner_seed(run seed)).
   const std::string learner_log = read_file(s.dir / "logs" / "learner.log");
   EXPECT_NE(learner_log.find("vehicle 1: scenario"), std::string::npos) << learner_log;
@@ -213,4 +222,37 @@ TEST(FleetSharedLearner, WhenTheSharedLearnerDiesEveryVehicleItServedFliesOnWith
   }
   const std::string controllers = read_file(s.dir / "controller.err");
   EXPECT_NE(controllers.find("ESN compensation off"), std::string::npos) << controllers;
+}
+
+TEST(FleetSharedLearner, BadServedVehiclesAreRefusedNamingTheOption) {
+  const Scratch s("fleet-shared-learner-args");
+  ASSERT_EQ(run({trustfly(), "sim", "--fleet", s.write("fleet.yaml", manifest_text("shared")).string(), "--duration",
+                 "0.1", "--out", (s.dir / "fleet").string()},
+                s, "scenarios"),
+            0)
+      << read_file(s.dir / "scenarios.err");
+  const std::string domain = std::to_string(tf::testing::test_domain_id(46));
+  auto learner = [&](std::vector<std::string> args) {
+    std::vector<std::string> argv{tf::testing::binary_path("services/learner/trustfly-learner"), "--domain", domain,
+                                  "--peer-timeout", "1"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const auto rc = run(argv, s, "learner");
+    EXPECT_NE(rc.value_or(0), 0);
+    return read_file(s.dir / "learner.err") + read_file(s.dir / "learner.out");
+  };
+  const std::string one = (s.dir / "fleet" / "vehicle-1.yaml").string();
+  const std::string pattern = (s.dir / "fleet" / "vehicle-{id}.yaml").string();
+  EXPECT_NE(learner({"--scenario", one, "--vehicles", "1,2"}).find("--scenario: with --vehicles, give each vehicle's "
+                                                                   "scenario file as a pattern with {id}"),
+            std::string::npos);
+  EXPECT_NE(learner({"--scenario", pattern, "--vehicles", "1,2", "--vehicle-seed", "3=7"})
+                .find("--vehicle-seed 3=7: vehicle 3 is not in --vehicles 1,2"),
+            std::string::npos);
+  EXPECT_NE(learner({"--scenario", pattern, "--vehicles", "1,1"}).find("vehicle 1 listed twice"), std::string::npos);
+  EXPECT_NE(learner({"--scenario", pattern, "--vehicles", "1", "--vehicle-seed", "1:7"}).find("expected ID=SEED"),
+            std::string::npos);
+  // A file that is another vehicle's: the learner would stamp and filter the wrong id.
+  std::filesystem::copy_file(one, s.dir / "fleet" / "vehicle-9.yaml");
+  EXPECT_NE(learner({"--scenario", pattern, "--vehicles", "1,9"}).find("is the scenario of vehicle 1, expected vehicle 9"),
+            std::string::npos);
 }
