@@ -30,7 +30,6 @@
 // is compared by id in the loop. The process ends once every vehicle's scenario has.
 #include <algorithm>
 #include <map>
-#include <sstream>
 #include <vector>
 
 #include <spdlog/spdlog.h>
@@ -44,8 +43,8 @@ namespace {
 using namespace tf;
 
 struct SharedOptions {
-  std::vector<std::uint32_t> vehicles;            ///< --vehicles; empty: the scenario's one
-  std::map<std::uint32_t, std::uint64_t> seeds;   ///< --vehicle-seed ID=SEED
+  std::vector<std::uint32_t> vehicles;           ///< --vehicles; empty: the scenario's one
+  std::map<std::uint32_t, std::uint64_t> seeds;  ///< --vehicle-seed ID=SEED
 };
 
 constexpr const char* kVehicleIdToken = "{id}";
@@ -71,17 +70,18 @@ std::string served_list(const std::vector<std::uint32_t>& ids) {
 // file and the field.
 void check_same_run(const sim::ScenarioSpec& first, const std::string& first_path, const sim::ScenarioSpec& other,
                     const std::string& other_path) {
-  auto differ = [&](const char* field, const std::string& a, const std::string& b) {
-    throw std::invalid_argument("--vehicles: " + other_path + " has " + field + " " + b + ", " + first_path +
-                                " has " + a + "; the vehicles of one learner fly one schedule");
+  auto differ = [&](const std::string& what) {
+    throw std::invalid_argument("--vehicles: " + other_path + " and " + first_path + " differ in " + what +
+                                "; the vehicles of one learner fly one schedule");
   };
   if (other.control_period_s != first.control_period_s)
-    differ("control_period_s", std::to_string(first.control_period_s), std::to_string(other.control_period_s));
+    differ("control_period_s (" + std::to_string(other.control_period_s) + " vs " +
+           std::to_string(first.control_period_s) + " s)");
   if (other.step_count() != first.step_count())
-    differ("a step count of", std::to_string(first.step_count()), std::to_string(other.step_count()));
-  if (other.peer_timeout_s != first.peer_timeout_s)
-    differ("lockstep.peer_timeout_s", std::to_string(first.peer_timeout_s), std::to_string(other.peer_timeout_s));
-  if (other.state_source != first.state_source) differ("another state_source than", "", "");
+    differ("their step count (" + std::to_string(other.step_count()) + " vs " + std::to_string(first.step_count()) +
+           ")");
+  if (other.peer_timeout_s != first.peer_timeout_s) differ("lockstep.peer_timeout_s");
+  if (other.state_source != first.state_source) differ("state_source");
 }
 
 int run(const service::CommonOptions& common, const SharedOptions& shared, std::uint64_t snapshot_interval,
@@ -93,9 +93,8 @@ int run(const service::CommonOptions& common, const SharedOptions& shared, std::
                                 common.scenario_path + "'");
   for (const auto& [id, seed] : shared.seeds)
     if (std::find(shared.vehicles.begin(), shared.vehicles.end(), id) == shared.vehicles.end())
-      throw std::invalid_argument("--vehicle-seed " + std::to_string(id) + "=" + std::to_string(seed) +
-                                  ": vehicle " + std::to_string(id) + " is not in --vehicles " +
-                                  served_list(shared.vehicles));
+      throw std::invalid_argument("--vehicle-seed " + std::to_string(id) + "=" + std::to_string(seed) + ": vehicle " +
+                                  std::to_string(id) + " is not in --vehicles " + served_list(shared.vehicles));
   // The node (participant, schedule, first heartbeat) runs on the first vehicle's scenario.
   const service::CommonOptions first =
       serves_several ? vehicle_options(common, shared, shared.vehicles.front()) : common;
@@ -134,9 +133,10 @@ int run(const service::CommonOptions& common, const SharedOptions& shared, std::
   }
   const auto plants = static_cast<std::uint32_t>(vehicles.size());
   for (auto& v : vehicles) v->endpoints().wait_for_peers(node.peer_timeout(), plants);
-  for (auto& v : vehicles) v->heartbeat().set_state(trustfly_SERVICE_STATE_READY, serves_several
-                                                                                   ? mode_detail + "; listening"
-                                                                                   : "listening to the plant and the controller");
+  for (auto& v : vehicles)
+    v->heartbeat().set_state(trustfly_SERVICE_STATE_READY, serves_several
+                                                               ? mode_detail + "; listening"
+                                                               : "listening to the plant and the controller");
 
   service::Node::Steps role;
   // The vehicles one after the other: each answers what it has (a shared learner
@@ -206,8 +206,9 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::Range(std::uint32_t{0}, std::uint32_t{4294967295u}));
   std::vector<std::string> vehicle_seeds;
-  app.add_option("--vehicle-seed", vehicle_seeds,
-                 "with --vehicles: ID=SEED, that vehicle's run seed (repeatable; others: --seed, else their scenario's)");
+  app.add_option(
+      "--vehicle-seed", vehicle_seeds,
+      "with --vehicles: ID=SEED, that vehicle's run seed (repeatable; others: --seed, else their scenario's)");
   CLI11_PARSE(app, argc, argv);
   try {
     for (const auto& text : vehicle_seeds) {

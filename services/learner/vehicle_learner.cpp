@@ -14,7 +14,7 @@ namespace {
 
 esn::StateSample sample_of(const trustfly_VehicleState& m) {
   const Eigen::Vector3d measured_acceleration_ned_mps2(m.acceleration_ned_mps2[0], m.acceleration_ned_mps2[1],
-                                                      m.acceleration_ned_mps2[2]);
+                                                       m.acceleration_ned_mps2[2]);
   return sim::esn_state_sample(m.step, bridge::rigid_body_state(m), measured_acceleration_ned_mps2);
 }
 
@@ -51,11 +51,11 @@ VehicleLearner::VehicleLearner(service::Node& node, Setup setup)
 }
 
 void VehicleLearner::log_start(const std::string& mode, std::uint32_t domain_id) const {
-  spdlog::info("vehicle {}: scenario '{}', seed {}, reservoir {} x {} ({} features, fingerprint {:016x}), window {}, "
-               "{} mode, DDS domain {}",
-               spec_.vehicle_id, spec_.name, setup_.seed, params_.reservoir.layer_count,
-               params_.reservoir.units_per_layer, learner_.feature_count(), learner_.fingerprint(),
-               params_.readout.window_samples, mode, domain_id);
+  spdlog::info(
+      "vehicle {}: scenario '{}', seed {}, reservoir {} x {} ({} features, fingerprint {:016x}), window {}, "
+      "{} mode, DDS domain {}",
+      spec_.vehicle_id, spec_.name, setup_.seed, params_.reservoir.layer_count, params_.reservoir.units_per_layer,
+      learner_.feature_count(), learner_.fingerprint(), params_.readout.window_samples, mode, domain_id);
 }
 
 // States first: a command is checked against the newest state (bridge::ReceivedInputs).
@@ -131,10 +131,9 @@ void VehicleLearner::watch() {
   if (finished_) return;
   const auto now = Clock::now();
   if (!pairing_.has_state() && now - last_input_ > node_.silence_timeout())
-    throw std::runtime_error("vehicle " + std::to_string(spec_.vehicle_id) + ": no sample on topic '" +
-                             std::string(io_.states.spec().name) + "' for " +
-                             std::to_string(spec_.peer_timeout_s + 5.0) + " s, after " + std::to_string(processed_) +
-                             " states");
+    throw std::runtime_error(
+        "vehicle " + std::to_string(spec_.vehicle_id) + ": no sample on topic '" + std::string(io_.states.spec().name) +
+        "' for " + std::to_string(spec_.peer_timeout_s + 5.0) + " s, after " + std::to_string(processed_) + " states");
   if (!node_.realtime() && pairing_.has_state() && pairing_.front_step() == front_step_ &&
       now - front_since_ > command_patience_)
     throw std::runtime_error("vehicle " + std::to_string(spec_.vehicle_id) + ": no command of step " +
@@ -148,15 +147,15 @@ void VehicleLearner::finish(bool stopped, std::uint64_t writes_deferred) {
   // A scoped participant counts for its readers; own filters count for this vehicle's.
   const std::uint64_t foreign =
       filters_ ? filters_->foreign_dropped() : node_.participant().foreign_vehicle_samples_dropped();
-  setup_.heartbeat->set_state(trustfly_SERVICE_STATE_FINISHED,
-                              std::string(stopped ? "stopped" : "scenario ended") + setup_.finished_note +
-                                  dds::foreign_vehicle_note(foreign) +
-                                  checks_.tail());
-  spdlog::info("vehicle {}: learned from {} states ({} without their own command), {} retrains, {} snapshots "
-               "published (the others superseded before they were sent), last version {}; {} writes waited for the "
-               "main thread; {}",
-               spec_.vehicle_id, processed_, inexact_, trained_, published_, learner_.version(), writes_deferred,
-               checks_.summary());
+  setup_.heartbeat->set_state(trustfly_SERVICE_STATE_FINISHED, std::string(stopped ? "stopped" : "scenario ended") +
+                                                                   setup_.finished_note +
+                                                                   dds::foreign_vehicle_note(foreign) + checks_.tail());
+  spdlog::info(
+      "vehicle {}: learned from {} states ({} without their own command), {} retrains, {} snapshots "
+      "published (the others superseded before they were sent), last version {}; {} writes waited for the "
+      "main thread; {}",
+      spec_.vehicle_id, processed_, inexact_, trained_, published_, learner_.version(), writes_deferred,
+      checks_.summary());
 }
 
 }  // namespace tf::learner

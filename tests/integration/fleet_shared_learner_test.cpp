@@ -4,7 +4,8 @@
 // waits for its own vehicle's report of step k-1 before command k, so every vehicle flies
 // its `trustfly sim --fleet` run bit for bit, compensation included. The cost of sharing:
 // when that one process dies, every vehicle it served falls back to its base law (the
-// second test SIGKILLs it once both vehicles flew 150 steps with its readouts; both flights end on the base law, neither crashes).
+// second test SIGKILLs it once both vehicles flew 150 steps with its readouts; both flights end on the base law,
+// neither crashes).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -31,9 +32,9 @@ std::string trustfly() { return tf::testing::binary_path("services/trustfly/trus
 
 // Runs `argv` with stdout and stderr into <dir>/<tag>.out and .err; returns its exit code.
 std::optional<int> run(const std::vector<std::string>& argv, const Scratch& s, const std::string& tag) {
-  std::vector<std::string> args{"/bin/sh", "-c",
-                                "exec \"$0\" \"$@\" >" + (s.dir / (tag + ".out")).string() + " 2>" +
-                                    (s.dir / (tag + ".err")).string()};
+  std::vector<std::string> args{
+      "/bin/sh", "-c",
+      "exec \"$0\" \"$@\" >" + (s.dir / (tag + ".out")).string() + " 2>" + (s.dir / (tag + ".err")).string()};
   args.insert(args.end(), argv.begin(), argv.end());
   ChildProcess p(args);
   return p.wait(240s);
@@ -42,13 +43,17 @@ std::optional<int> run(const std::vector<std::string>& argv, const Scratch& s, c
 // Two vehicles of Table 5.2 A on different seeds, the ESN controller waiting for the learner.
 std::string manifest_text(const std::string& learners) {
   return "domain: 1\n"
-         "scenario: " + tf::testing::source_path("configs/scenarios/thesis-5.6.3.yaml") + "\n"
+         "scenario: " +
+         tf::testing::source_path("configs/scenarios/thesis-5.6.3.yaml") +
+         "\n"
          "vehicles:\n"
          "  - id: 1\n"
          "  - id: 2\n"
          "    offset_ned_m: [0, 5, 0]\n"
          "    seed: 2\n"
-         "learners: " + learners + "\n"
+         "learners: " +
+         learners +
+         "\n"
          "services:\n"
          "  controller: {executable: trustfly-controller, args: [--controller, esn, --learner, sync], cpu: [1]}\n"
          "  disturbance: {executable: trustfly-disturbance, cpu: [0]}\n"
@@ -63,8 +68,8 @@ TEST(FleetSharedLearner, OneLearnerProcessServesTwoVehiclesEachFliesItsEmbeddedR
   const std::string domain = std::to_string(tf::testing::test_domain_id(44));
   const auto manifest = s.write("fleet.yaml", manifest_text("shared"));
   const std::string duration = "4";
-  ASSERT_EQ(run({trustfly(), "up", manifest.string(), "--domain", domain, "--duration", duration, "--json",
-                 "--run-dir", (s.dir / "run").string(), "--log-dir", (s.dir / "logs").string()},
+  ASSERT_EQ(run({trustfly(), "up", manifest.string(), "--domain", domain, "--duration", duration, "--json", "--run-dir",
+                 (s.dir / "run").string(), "--log-dir", (s.dir / "logs").string()},
                 s, "up"),
             0)
       << read_file(s.dir / "up.err");
@@ -84,7 +89,8 @@ TEST(FleetSharedLearner, OneLearnerProcessServesTwoVehiclesEachFliesItsEmbeddedR
   for (const auto& service : up.at("services")) {
     if (service.at("name") != "learner") continue;
     const std::string detail = service.at("last_heartbeat_detail");
-    EXPECT_TRUE(std::regex_search(detail, std::regex(R"(^scenario ended; vehicle [12] of 1,2; \d+ samples of other vehicles dropped)")))
+    EXPECT_TRUE(std::regex_search(
+        detail, std::regex(R"(^scenario ended; vehicle [12] of 1,2; \d+ samples of other vehicles dropped)")))
         << detail;
   }
   // One process, a learner per vehicle inside it (its own reservoir seed: learner_seed(run seed)).
@@ -110,8 +116,8 @@ TEST(FleetSharedLearner, OneLearnerProcessServesTwoVehiclesEachFliesItsEmbeddedR
     EXPECT_EQ(mine.at("states"), 201) << mine;
     const auto& faults = mine.at("faults");
     EXPECT_GT(faults.at("snapshots_applied"), 100) << "vehicle " << v + 1 << " flew with its learner's readouts";
-    for (const std::string key : {"snapshots_refused", "snapshots_foreign", "reports_foreign", "learner_claims_foreign",
-                                  "fallbacks_seen"})
+    for (const std::string key :
+         {"snapshots_refused", "snapshots_foreign", "reports_foreign", "learner_claims_foreign", "fallbacks_seen"})
       EXPECT_EQ(faults.at(key), 0) << "vehicle " << v + 1 << ": " << key;
   }
   // The two vehicles fly different numbers (seeds, offsets): a learner that mixed their
@@ -130,11 +136,17 @@ TEST(FleetSharedLearner, WhenTheSharedLearnerDiesEveryVehicleItServedFliesOnWith
   const std::uint64_t steps = 1000;
   auto service = [&](const std::string& name, const std::string& core, const std::string& scenario,
                      std::vector<std::string> extra) {
-    std::vector<std::string> args{"/bin/sh", "-c",
-                                  "exec /usr/bin/taskset -c " + core + " \"$0\" \"$@\" 2>>" +
-                                      (s.dir / (name + ".err")).string(),
-                                  tf::testing::binary_path("services/" + name + "/trustfly-" + name),
-                                  "--scenario", scenario, "--domain", std::to_string(domain), "--duration", duration};
+    std::vector<std::string> args{
+        "/bin/sh",
+        "-c",
+        "exec /usr/bin/taskset -c " + core + " \"$0\" \"$@\" 2>>" + (s.dir / (name + ".err")).string(),
+        tf::testing::binary_path("services/" + name + "/trustfly-" + name),
+        "--scenario",
+        scenario,
+        "--domain",
+        std::to_string(domain),
+        "--duration",
+        duration};
     args.insert(args.end(), extra.begin(), extra.end());
     return std::make_unique<ChildProcess>(args);
   };
@@ -145,7 +157,9 @@ TEST(FleetSharedLearner, WhenTheSharedLearnerDiesEveryVehicleItServedFliesOnWith
             0)
       << read_file(s.dir / "scenarios.err");
   const std::string pattern = (s.dir / "fleet" / "vehicle-{id}.yaml").string();
-  auto scenario_of = [&](std::uint32_t id) { return (s.dir / "fleet" / ("vehicle-" + std::to_string(id) + ".yaml")).string(); };
+  auto scenario_of = [&](std::uint32_t id) {
+    return (s.dir / "fleet" / ("vehicle-" + std::to_string(id) + ".yaml")).string();
+  };
   ASSERT_TRUE(std::filesystem::exists(scenario_of(2))) << "trustfly sim --fleet --out writes the vehicles' scenarios";
 
   std::map<std::uint32_t, std::vector<trustfly_ControllerStatus>> rows;
@@ -162,15 +176,16 @@ TEST(FleetSharedLearner, WhenTheSharedLearnerDiesEveryVehicleItServedFliesOnWith
     auto learner = service("learner", "1", pattern, {"--vehicles", "1,2", "--vehicle-seed", "2=2"});
     std::vector<std::unique_ptr<ChildProcess>> peers, plants;
     for (std::uint32_t id : {1u, 2u}) {
-      const std::vector<std::string> seed = id == 2 ? std::vector<std::string>{"--seed", "2"} : std::vector<std::string>{};
+      const std::vector<std::string> seed =
+          id == 2 ? std::vector<std::string>{"--seed", "2"} : std::vector<std::string>{};
       auto controller_args = seed;
       controller_args.insert(controller_args.end(), {"--controller", "esn", "--learner", "sync"});
       peers.push_back(service("controller", "1", scenario_of(id), controller_args));
       peers.push_back(service("disturbance", "0", scenario_of(id), seed));
     }
     for (std::uint32_t id : {1u, 2u})
-      plants.push_back(service("plant", "0", scenario_of(id), id == 2 ? std::vector<std::string>{"--seed", "2"}
-                                                                       : std::vector<std::string>{}));
+      plants.push_back(service("plant", "0", scenario_of(id),
+                               id == 2 ? std::vector<std::string>{"--seed", "2"} : std::vector<std::string>{}));
     // Once both controllers have answered this step with their learner's readouts. The
     // vehicles run apart (each is its own lockstep loop), so each vehicle's step at the
     // kill is its own.
@@ -218,7 +233,8 @@ TEST(FleetSharedLearner, WhenTheSharedLearnerDiesEveryVehicleItServedFliesOnWith
     EXPECT_GT(compensated_before, 50u) << "it flew with the shared learner's readouts";
     EXPECT_GT(after, 0u);
     EXPECT_EQ(compensated_after, 0u) << "it kept flying the dead learner's readouts (killed at its step " << killed_at
-                                     << ")\n" << read_file(s.dir / "controller.err");
+                                     << ")\n"
+                                     << read_file(s.dir / "controller.err");
   }
   const std::string controllers = read_file(s.dir / "controller.err");
   EXPECT_NE(controllers.find("ESN compensation off"), std::string::npos) << controllers;
@@ -242,8 +258,9 @@ TEST(FleetSharedLearner, BadServedVehiclesAreRefusedNamingTheOption) {
   };
   const std::string one = (s.dir / "fleet" / "vehicle-1.yaml").string();
   const std::string pattern = (s.dir / "fleet" / "vehicle-{id}.yaml").string();
-  EXPECT_NE(learner({"--scenario", one, "--vehicles", "1,2"}).find("--scenario: with --vehicles, give each vehicle's "
-                                                                   "scenario file as a pattern with {id}"),
+  EXPECT_NE(learner({"--scenario", one, "--vehicles", "1,2"})
+                .find("--scenario: with --vehicles, give each vehicle's "
+                      "scenario file as a pattern with {id}"),
             std::string::npos);
   EXPECT_NE(learner({"--scenario", pattern, "--vehicles", "1,2", "--vehicle-seed", "3=7"})
                 .find("--vehicle-seed 3=7: vehicle 3 is not in --vehicles 1,2"),
@@ -253,6 +270,7 @@ TEST(FleetSharedLearner, BadServedVehiclesAreRefusedNamingTheOption) {
             std::string::npos);
   // A file that is another vehicle's: the learner would stamp and filter the wrong id.
   std::filesystem::copy_file(one, s.dir / "fleet" / "vehicle-9.yaml");
-  EXPECT_NE(learner({"--scenario", pattern, "--vehicles", "1,9"}).find("is the scenario of vehicle 1, expected vehicle 9"),
-            std::string::npos);
+  EXPECT_NE(
+      learner({"--scenario", pattern, "--vehicles", "1,9"}).find("is the scenario of vehicle 1, expected vehicle 9"),
+      std::string::npos);
 }

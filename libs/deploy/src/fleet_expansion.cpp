@@ -92,7 +92,8 @@ ExpandedFleet expand_fleet(const Manifest& m, const std::string& scenario_dir) {
     std::string ids;
     for (const FleetVehicle& v : m.fleet->vehicles) {
       ids += (ids.empty() ? "" : ",") + std::to_string(v.vehicle_id);
-      if (v.seed) s.args.insert(s.args.end(), {"--vehicle-seed", std::to_string(v.vehicle_id) + "=" + std::to_string(*v.seed)});
+      if (v.seed)
+        s.args.insert(s.args.end(), {"--vehicle-seed", std::to_string(v.vehicle_id) + "=" + std::to_string(*v.seed)});
     }
     set_option(s.args, "--vehicles", ids);
     out.manifest.services.push_back(std::move(s));
