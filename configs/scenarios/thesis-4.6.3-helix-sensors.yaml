@@ -53,8 +53,8 @@ controllers:
   # (adaptive bounded, log-map not) needs the deviation of libs/control README "Scheduled
   # attitude gains": K_r, K_w follow J_bar and (4.18) gets the matching regressor terms.
   # tests/sim/helix_adaptation_test.cpp flies the true-state helix with it (adaptive
-  # bounded, log-map diverging); below, the same deviation with gains retuned for the
-  # noisy estimated state.
+  # bounded, log-map diverging); below, the same gains with the inertia identified from
+  # torque for the noisy estimated state.
   adaptive:
     # Projection sets cover the jumps: m_bar in [0.04, 0.12] kg (true 0.063 -> 0.093),
     # column i of J_bar within a ball around the midpoint of [J_ii / 2, max_i] with
@@ -69,8 +69,16 @@ controllers:
     # matching terms in (4.18)) lets the adaptive law track through the jump; logmap
     # (no adaptation, so fixed gains) still fails, as the thesis reports.
     scale_attitude_gains_with_inertia_estimate: true
-    # 0.02 (the true-state helix's) lets gyro noise walk the inertia estimate to its
-    # bound during the hover, before any jump; 0.005 still adapts through the jumps.
-    gamma_inertia: 0.005
+    # Deviation (libs/control README, "Inertia from torque"): on the estimate the error-
+    # driven (4.18) with the scheduled gains' extension ran J_bar to its 51x bound in the
+    # first second of hover on every gamma_inertia tried (0.001-0.02), and 4 of 6 seeds
+    # crashed after the jump. Identifying diag(J_bar) from the commanded torque (lagged by
+    # the rotors' ~25 ms) and the filtered angular acceleration keeps J_bar at the truth in
+    # hover and follows the jump within ~1 s (tests/sim/adaptive_estimate_test.cpp).
+    identify_inertia_from_torque: true
+    inertia_identification_rate_per_s: 2
+    inertia_identification_filter_radps: 10
+    inertia_identification_excitation_radps2: 0.2
+    inertia_identification_torque_lag_s: 0.025
     c_per_s: 0.03                # (4.19) with the 10 rad/s yaw loop needs c < 0.041
     yaw_bandwidth_radps: 10      # the tiny yaw authority of the mini-drone saturates at 40 rad/s

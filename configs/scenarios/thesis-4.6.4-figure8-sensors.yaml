@@ -1,17 +1,21 @@
 # Thesis 4.6.4, maneuver #3, as the thesis flies it: the fast figure-8 of the Ch. 4
-# Parrot mini-drone "in addition to the parametric uncertainties in m and J" of 4.6.3
-# (the same jumps as thesis-4.6.3-helix.yaml), with sensor noise that reaches the
-# controllers and rotor dynamics. thesis-4.6.4-figure8.yaml is the same maneuver with the
-# nominal m, J and the thesis IMU on the measured state. Keys: docs/scenarios.md,
-# docs/estimation.md.
+# Parrot mini-drone "in addition to the parametric uncertainties in m and J", with sensor
+# noise that reaches the controllers and rotor dynamics. 4.6.4 gives neither the values
+# nor the times of the m and J changes; we take the 4.6.3 values and spacing (J to
+# diag(0.0030, 0.0037, 0.0051), then m to 0.093 kg 10 s later) once the figure-8 flies
+# (25 / 35 s). Not at 10 / 20 s: there the 51x inertia would coincide with the unblended
+# 5.6 m/s reference step, which the 51x vehicle cannot fly even with J known from t = 0
+# (log-map with the true J: crash at 12.1 s; docs/estimation.md). thesis-4.6.4-figure8.yaml
+# is the same maneuver with the nominal m, J and the thesis IMU on the measured state.
+# Keys: docs/scenarios.md, docs/estimation.md.
 name: thesis-4.6.4-figure8-sensors
 description: >
   Hover at the start point [8, 0, -4] m, then from 10 s track [8 cos(0.35 t), 8 sin(0.7 t),
-  -4] m, yaw 0 (t since 10 s). The true inertia jumps to diag(0.0030, 0.0037, 0.0051)
-  kg m^2 at 10 s and the true mass to 0.093 kg at 20 s; the controllers fly on the
-  estimator's state. The reference starts at 5.6 m/s east (no blend, as in the
-  thesis) just as the inertia jumps; neither law stays bounded here, on the estimate or on
-  the true state (docs/estimation.md).
+  -4] m, yaw 0 (t since 10 s). The reference starts at 5.6 m/s east (no blend, as in the
+  thesis). The true inertia jumps to diag(0.0030, 0.0037, 0.0051) kg m^2 at 25 s and the
+  true mass to 0.093 kg at 35 s, in the steady figure-8; the controllers fly on the
+  estimator's state. The adaptive law (inertia identified from torque) stays bounded, the
+  log-map law crashes after the inertia jump.
 vehicle: parrot-mini          # m 0.063 kg, J 1e-4 diag(0.5829, 0.7169, 1), g 9.8, rotor lag on
 seed: 1
 seeds: 5
@@ -39,8 +43,8 @@ estimator:
   initial_position_std_m: 0.001
   initial_velocity_std_mps: 0.005
 mass_schedule:
-  - {time_s: 10, inertia_diag_kgm2: [0.0030, 0.0037, 0.0051]}   # thesis 4.6.3, ~51x nominal
-  - {time_s: 20, mass_kg: 0.093}                                # thesis 4.6.3, +48 %
+  - {time_s: 25, inertia_diag_kgm2: [0.0030, 0.0037, 0.0051]}   # thesis 4.6.3 value, ~51x nominal
+  - {time_s: 35, mass_kg: 0.093}                                # thesis 4.6.3 value, +48 %
 trajectory:
   - {type: hover, position_ned_m: [8, 0, -4]}
   - {type: figure8_ch4, start_s: 10}
@@ -60,8 +64,13 @@ controllers:
     # damping; the documented deviation of thesis-4.6.3-helix.yaml (libs/control README,
     # "Scheduled attitude gains") schedules K_r, K_w with the inertia estimate.
     scale_attitude_gains_with_inertia_estimate: true
-    # 0.02 (the true-state helix's) lets gyro noise walk the inertia estimate to its
-    # bound during the hover, before any jump; 0.005 still adapts through the jumps.
-    gamma_inertia: 0.005
+    # Deviation (libs/control README, "Inertia from torque"), as thesis-4.6.3-helix-sensors:
+    # the error-driven (4.18) extension ran J_bar to its bound within 2 s of the reference
+    # step and the flight diverged 2.5-3 s after the jump on every gamma_inertia tried.
+    identify_inertia_from_torque: true
+    inertia_identification_rate_per_s: 2
+    inertia_identification_filter_radps: 10
+    inertia_identification_excitation_radps2: 0.2
+    inertia_identification_torque_lag_s: 0.025
     c_per_s: 0.03
     yaw_bandwidth_radps: 10

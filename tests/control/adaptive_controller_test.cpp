@@ -290,6 +290,64 @@ TEST(AdaptiveGeometric, LyapunovV5DecreasesAlongNoiseFreeClosedLoop) {
   EXPECT_LT(controller.status().attitude_error_angle_rad, 0.01);
 }
 
+// identify_inertia_from_torque on the plant (ideal actuators, tumbling attitude-only
+// reference, true J 3x the controller's start value): the torque-based law finds every
+// diagonal entry, and started at the true J it stays there through a 0.8 rad start error,
+// where the error-driven (4.18) with the scheduled gains' extension moves J_bar away.
+struct TumbleRun {
+  Mat3 J_bar_end;
+  double max_relative_deviation = 0.0;  ///< max over time and axes of |J_bar_ii / J_ii - 1|
+};
+TumbleRun fly_tumble(const Mat3& J_true, const Mat3& J_bar0, bool identify_from_torque, double seconds) {
+  dynamics::VehicleParams vehicle = testing::ideal_actuators(dynamics::presets::thesis_ch5());
+  vehicle.inertia_kgm2 = J_true;
+  const Mat3 J_nominal = Vec3(0.1, 0.12, 0.15).asDiagonal();
+  AdaptiveGeometricParams params = AdaptiveGeometricParams::for_vehicle(
+      vehicle.mass_kg, J_nominal, 2.0, 4.0, Vec3(0.5, 0.6, 0.75), 8.0, 2.0);
+  params.gravity_mps2 = vehicle.gravity_mps2;
+  params.initial_inertia_kgm2 = J_bar0;
+  params.scale_attitude_gains_with_inertia_estimate = true;
+  params.gamma_inertia = 0.05;
+  params.identify_inertia_from_torque = identify_from_torque;
+  params.inertia_identification_rate_per_s = 2.0;
+  AdaptiveGeometricController controller(params);
+  dynamics::RigidBodyState x0 = testing::hover_state(Vec3(0.0, 0.0, -1000.0),
+                                                     math::so3_exp(0.8 * Vec3(1.0, 2.0, -1.0).normalized()));
+  dynamics::PlantOptions options;
+  options.physics_step_max_s = 1e-3;
+  dynamics::Plant plant(vehicle, x0, options);
+  const testing::TumbleAttitude reference;
+  const PriorityAllocator allocator(plant.mixer(), 0.0, vehicle.rotor.max_speed_radps);
+  const double dt = 2e-3;
+  TumbleRun out;
+  for (int k = 0; k * dt < seconds; ++k) {
+    const dynamics::ThrustTorque cmd = controller.update(plant.state(), reference.sample(plant.time_s()), k == 0 ? 0.0 : dt);
+    const Vec3 ratio = controller.inertia_estimate_kgm2().diagonal().cwiseQuotient(J_true.diagonal());
+    out.max_relative_deviation = std::max(out.max_relative_deviation, (ratio.array() - 1.0).abs().maxCoeff());
+    plant.step(dt, allocator.allocate(cmd).rotor_speed_radps, {});
+  }
+  out.J_bar_end = controller.inertia_estimate_kgm2();
+  return out;
+}
+
+TEST(AdaptiveGeometric, InertiaFromTorqueFindsTheTrueInertia) {
+  const Mat3 J_nominal = Vec3(0.1, 0.12, 0.15).asDiagonal();
+  const Mat3 J_true = 3.0 * J_nominal;
+  const TumbleRun run = fly_tumble(J_true, J_nominal, true, 10.0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(run.J_bar_end(i, i), J_true(i, i), 0.03 * J_true(i, i)) << "axis " << i;
+  }
+  EXPECT_EQ(run.J_bar_end(0, 1), 0.0);  // off-diagonal entries keep J_bar(0)'s
+}
+
+TEST(AdaptiveGeometric, InertiaFromTorqueIgnoresTrackingErrorsTheErrorDrivenLawReadsAsInertia) {
+  const Mat3 J_true = Vec3(0.1, 0.12, 0.15).asDiagonal();
+  const TumbleRun from_torque = fly_tumble(J_true, J_true, true, 5.0);
+  const TumbleRun error_driven = fly_tumble(J_true, J_true, false, 5.0);
+  EXPECT_LT(from_torque.max_relative_deviation, 0.02);  // 1.2 %: the discrete filters
+  EXPECT_GT(error_driven.max_relative_deviation, 10.0 * from_torque.max_relative_deviation);
+}
+
 TEST(AdaptiveGeometric, LogMapConvergesTheShortWayFrom179Degrees) {
   const dynamics::VehicleParams vehicle = testing::ideal_actuators(dynamics::presets::parrot_mini());
   const Vec3 axis = Vec3(1.0, 0.5, 0.2).normalized();

@@ -26,6 +26,11 @@ trustfly_test(NAME plant_step_alloc_test
 trustfly_test(NAME estimated_flight_test
   SOURCES sim_test_support.cpp estimated_flight_test.cpp
   DEPS trustfly::scenario trustfly::bridge)
+# The adaptive law on the estimator through the thesis's m and J changes (issue #20):
+# the 4.6.3 helix and the 4.6.4 figure-8 bounded on six seeds each.
+trustfly_test(NAME adaptive_estimate_test
+  SOURCES sim_test_support.cpp adaptive_estimate_test.cpp
+  DEPS trustfly::scenario trustfly::bridge)
 # The JSON form of the summary (trustfly sim / report / up --json).
 trustfly_test(NAME summary_json_test
   SOURCES summary_json_test.cpp

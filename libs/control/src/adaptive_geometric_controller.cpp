@@ -271,6 +271,7 @@ void AdaptiveGeometricController::reset() {
   mass_estimate_kg_ = params_.initial_mass_kg;
   inertia_estimate_kgm2_ = params_.initial_inertia_kgm2;
   last_inertia_regressor_.setZero();
+  identification_ = InertiaIdentification{};
   compensation_ = DisturbanceCompensation{};
   status_ = ControllerStatus{};
   status_.mass_estimate_kg = mass_estimate_kg_;
@@ -387,12 +388,20 @@ dynamics::ThrustTorque AdaptiveGeometricController::update(const dynamics::Rigid
     last_inertia_regressor_.diagonal() +=
         k_r.cwiseProduct(Jl_inv_e).cwiseProduct(r_fb) + k_w.cwiseProduct(e).cwiseProduct(w_err);
   }
+  if (P.identify_inertia_from_torque) {
+    // Replaces (4.18) (and its extension): see identify_inertia_from_torque.
+    last_inertia_regressor_.setZero();
+    if (dt_s > 0.0) last_inertia_regressor_.diagonal() = identify_inertia_rate(w, dt_s);
+    identification_.last_torque_Nm = torque;
+  }
+  const double inertia_rate =
+      P.identify_inertia_from_torque ? P.inertia_identification_rate_per_s : P.gamma_inertia;
   if (P.adapt_inertia && dt_s > 0.0) {
     for (int i = 0; i < 3; ++i) {
       const auto step = projected_euler_step<3>(
           inertia_estimate_kgm2_.col(i), last_inertia_regressor_.col(i),
           P.inertia_projection_center_kgm2.col(i), P.inertia_projection[static_cast<std::size_t>(i)],
-          P.gamma_inertia, dt_s);
+          inertia_rate, dt_s);
       inertia_estimate_kgm2_.col(i) = step.value;
       s.saturation.inertia_projection_active |= step.active;
     }
@@ -423,6 +432,48 @@ dynamics::ThrustTorque AdaptiveGeometricController::update(const dynamics::Rigid
   out.thrust_N = thrust_N;
   out.torque_body_Nm = torque;
   return out;
+}
+
+Vec3 AdaptiveGeometricController::identify_inertia_rate(const Vec3& w, double dt_s) {
+  const AdaptiveGeometricParams& P = params_;
+  InertiaIdentification& id = identification_;
+  const Vec3 products(w.y() * w.z(), w.x() * w.z(), w.x() * w.y());
+  if (!id.started) {
+    // Start the filters on a history at rest: the current rates held, no torque. (A
+    // command given before the first step with dt > 0 has not been fed through F yet, so
+    // starting F[tau] at it would predict an acceleration that F[w'] = 0 does not show.)
+    id.started = true;
+    id.rate_filtered_radps = w;
+    id.products_filtered_rad2ps2 = products;
+    id.torque_lagged_Nm.setZero();
+    id.torque_filtered_Nm.setZero();
+    return Vec3::Zero();
+  }
+  const double a = P.inertia_identification_filter_radps;
+  const double alpha = 1.0 - std::exp(-a * dt_s);
+  const double T_lag = P.inertia_identification_torque_lag_s;
+  const double beta = T_lag > 0.0 ? 1.0 - std::exp(-dt_s / T_lag) : 1.0;
+  id.torque_lagged_Nm += beta * (id.last_torque_Nm - id.torque_lagged_Nm);
+  id.torque_filtered_Nm += alpha * (id.torque_lagged_Nm - id.torque_filtered_Nm);
+  id.rate_filtered_radps += alpha * (w - id.rate_filtered_radps);
+  id.products_filtered_rad2ps2 += alpha * (products - id.products_filtered_rad2ps2);
+  const Vec3 accel = a * (w - id.rate_filtered_radps);  // F[w']
+  const Vec3& g = id.products_filtered_rad2ps2;
+  Mat3 Phi;
+  Phi << accel.x(), -g.x(), g.x(),
+         g.y(), accel.y(), -g.y(),
+         -g.z(), g.z(), accel.z();
+  const Vec3 theta = inertia_estimate_kgm2_.diagonal();
+  const double nu = P.inertia_identification_excitation_radps2 * P.inertia_identification_excitation_radps2;
+  // Axis i's equation moves J_bar_ii only: the gyroscopic entries (small on a
+  // quadrotor) enter the prediction but not the gradient, so the large error of one axis
+  // right after a change of J does not drag the other axes' estimates along.
+  Vec3 rate = Vec3::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const double prediction_error_Nm = Phi.row(i).dot(theta) - id.torque_filtered_Nm(i);
+    rate(i) = -Phi(i, i) * prediction_error_Nm / (nu + Phi(i, i) * Phi(i, i));
+  }
+  return rate;
 }
 
 }  // namespace tf::control

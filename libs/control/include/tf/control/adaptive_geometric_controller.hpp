@@ -83,6 +83,36 @@ struct AdaptiveGeometricParams {
   /// varying gains; with adapt_inertia off J_bar = J_bar(0) and the gains are the fixed ones.
   bool scale_attitude_gains_with_inertia_estimate = false;
 
+  /// DEVIATION from (4.18), off by default: identify the diagonal of J_bar from the torque
+  /// and the angular acceleration it produced (an indirect law, the alternative the thesis's
+  /// remark after Thm 4.5.1 names) instead of from the tracking errors. Per body axis i,
+  /// with F(s) = a / (s + a) (a = inertia_identification_filter_radps) applied to every
+  /// signal and theta = diag(J):
+  ///   F[tau_i] = Phi_i theta,  Phi_x = [F[w_x'], -F[w_y w_z], F[w_y w_z]],
+  ///   Phi_y = [F[w_x w_z], F[w_y'], -F[w_x w_z]],  Phi_z = [-F[w_x w_y], F[w_x w_y], F[w_z']]
+  /// (rigid body (2.1d) with diagonal J; F[w'] = a (w - F[w]) needs no differentiation), and
+  ///   theta_bar' = -rate sum_i Phi_i^T (Phi_i theta_bar - F[tau_i]) / (nu + |Phi_i|^2),
+  ///   nu = inertia_identification_excitation_radps2^2,
+  /// projected per column as (4.18) (Prop. 4.5.2). tau is the torque commanded at the
+  /// previous update (it acts over the period since), lagged by
+  /// inertia_identification_torque_lag_s (the rotors' time constant). Why: the error-driven
+  /// law (4.18), and with scheduled gains its extension above, reads every error the model
+  /// (4.14) does not explain as a wrong J: on an estimated state the filter's start error
+  /// and the rotor lag made the scheduled loop ring in hover, the extension's k_w w~^2 >= 0
+  /// pushed J_bar up, the gains with it, the ringing grew, and J_bar reached its 51x bound
+  /// within 0.5 s (docs/estimation.md). The prediction error Phi theta_bar - F[tau] is not
+  /// sign-definite and is zero for J_bar = J whatever the tracking errors; the
+  /// normalisation makes the convergence rate `rate` (1/s) independent of the signal size,
+  /// and nu makes angular accelerations well below its root (noise) move J_bar little. No
+  /// Lyapunov argument of the thesis covers this law (certainty equivalence with a
+  /// normalised-gradient estimator and projection: J_bar bounded, the prediction error
+  /// square-integrable). Off: (4.18) as above.
+  bool identify_inertia_from_torque = false;
+  double inertia_identification_rate_per_s = 2.0;
+  double inertia_identification_filter_radps = 10.0;
+  double inertia_identification_excitation_radps2 = 0.2;
+  double inertia_identification_torque_lag_s = 0.0;
+
   /// Collective thrust at large attitude errors (deviation from T = |f| (4.7)). theta_f is
   /// the angle between the body thrust axis -R e3 and the commanded force f:
   ///   T = sigma |f| + (1 - sigma) min(|f|, m_bar g),
@@ -202,6 +232,17 @@ inline constexpr params::Field<AdaptiveGeometricParams> kAdaptiveFields[] = {
      {}, "deviation: K_r, K_w follow the inertia estimate per axis (libs/control/README.md)"},
     {"attitude_error_saturation_rad", "rad", &AdaptiveGeometricParams::attitude_error_saturation_rad,
      params::closed(1e-3, 3.141592653589793), "deviation: K_r r~ saturated at this |r~| (pi: off)"},
+    {"identify_inertia_from_torque", "", &AdaptiveGeometricParams::identify_inertia_from_torque, {},
+     "deviation: J_bar from torque and angular acceleration instead of (4.18) (libs/control/README.md)"},
+    {"inertia_identification_rate_per_s", "1/s", &AdaptiveGeometricParams::inertia_identification_rate_per_s,
+     params::open_closed(0.0, 1e3), "convergence rate of the torque-based inertia law"},
+    {"inertia_identification_filter_radps", "rad/s", &AdaptiveGeometricParams::inertia_identification_filter_radps,
+     params::open_closed(0.0, 1e4), "bandwidth a of the filter F = a / (s + a) of the torque-based inertia law"},
+    {"inertia_identification_excitation_radps2", "rad/s^2",
+     &AdaptiveGeometricParams::inertia_identification_excitation_radps2, params::open_closed(0.0, 1e6),
+     "angular acceleration below which the torque-based inertia law slows down (its noise floor)"},
+    {"inertia_identification_torque_lag_s", "s", &AdaptiveGeometricParams::inertia_identification_torque_lag_s,
+     params::closed(0.0, 10.0), "time constant from the commanded to the applied torque (rotor lag) in that law"},
 };
 
 /// What AdaptiveGeometricParams::for_vehicle designs the gains from (with the mass bounds).
@@ -257,6 +298,20 @@ class AdaptiveGeometricController final : public Controller {
   Eigen::Matrix3d last_inertia_regressor_ = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d last_Kr_ = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d last_Kw_ = Eigen::Matrix3d::Zero();
+  /// State of the torque-based inertia law (identify_inertia_from_torque): the filter
+  /// F of the rates, of the gyroscopic products [w_y w_z, w_x w_z, w_x w_y], of the lagged
+  /// torque, and the torque commanded at the last update.
+  struct InertiaIdentification {
+    bool started = false;
+    Eigen::Vector3d rate_filtered_radps = Eigen::Vector3d::Zero();
+    Eigen::Vector3d products_filtered_rad2ps2 = Eigen::Vector3d::Zero();
+    Eigen::Vector3d torque_lagged_Nm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d torque_filtered_Nm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d last_torque_Nm = Eigen::Vector3d::Zero();
+  };
+  /// One step of that law: the filters, then the rate of diag(J_bar) (before projection).
+  Eigen::Vector3d identify_inertia_rate(const Eigen::Vector3d& w_radps, double dt_s);
+  InertiaIdentification identification_;
   DisturbanceCompensation compensation_;
   ControllerStatus status_;
 };
