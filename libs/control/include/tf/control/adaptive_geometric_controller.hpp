@@ -91,8 +91,9 @@ struct AdaptiveGeometricParams {
   ///   F[tau_i] = Phi_i theta,  Phi_x = [F[w_x'], -F[w_y w_z], F[w_y w_z]],
   ///   Phi_y = [F[w_x w_z], F[w_y'], -F[w_x w_z]],  Phi_z = [-F[w_x w_y], F[w_x w_y], F[w_z']]
   /// (rigid body (2.1d) with diagonal J; F[w'] = a (w - F[w]) needs no differentiation), and
-  ///   theta_bar' = -rate sum_i Phi_i^T (Phi_i theta_bar - F[tau_i]) / (nu + |Phi_i|^2),
-  ///   nu = inertia_identification_excitation_radps2^2,
+  ///   J_bar_ii' = -rate Phi_ii (Phi_i theta_bar - F[tau_i]) / (nu + Phi_ii^2),
+  ///   nu = inertia_identification_excitation_radps2^2
+  /// (axis i's equation moves J_bar_ii only; the off-diagonal entries keep J_bar(0)'s),
   /// projected per column as (4.18) (Prop. 4.5.2). tau is the torque commanded at the
   /// previous update (it acts over the period since), lagged by
   /// inertia_identification_torque_lag_s (the rotors' time constant). Why: the error-driven
@@ -106,7 +107,8 @@ struct AdaptiveGeometricParams {
   /// and nu makes angular accelerations well below its root (noise) move J_bar little. No
   /// Lyapunov argument of the thesis covers this law (certainty equivalence with a
   /// normalised-gradient estimator and projection: J_bar bounded, the prediction error
-  /// square-integrable). Off: (4.18) as above.
+  /// square-integrable). Torque that does not act as commanded (the allocator's cuts, a
+  /// disturbance torque) enters the prediction error and biases J_bar. Off: (4.18) as above.
   bool identify_inertia_from_torque = false;
   double inertia_identification_rate_per_s = 2.0;
   double inertia_identification_filter_radps = 10.0;
