@@ -5,7 +5,7 @@
 find_package(Torch REQUIRED)
 trustfly_library(NAME pinn
   SOURCES src/annealing.cpp src/cce.cpp src/metrics.cpp src/linearized_model.cpp src/torch_trainer.cpp
-          src/table_3_3.cpp
+          src/table_3_3.cpp src/paired_test.cpp src/seeds_csv.cpp
   DEPS trustfly::dataset trustfly::dynamics trustfly::params
   PRIVATE_DEPS ${TORCH_LIBRARIES})
 # Torch headers are third-party: no warnings from them.

@@ -22,6 +22,7 @@
 #include "tf/dataset/dataset_statistics.hpp"
 #include "tf/dataset/table_csv.hpp"
 #include "tf/pinn/linearized_model.hpp"
+#include "tf/pinn/seeds_csv.hpp"
 #include "tf/pinn/table_3_3.hpp"
 
 namespace tf::cli {
@@ -40,9 +41,33 @@ struct ReproduceOptions {
   double flight_scale = 1.0;
   double time_budget_min = 0.0;  // 0: none; else no training starts after this much wall time
   std::string lr_schedule = "constant";
+  std::vector<std::string> from_seeds;  // non-empty: summarise these seeds files, train nothing
 };
 
+// The table and the findings of seeds already trained (several runs' table-3.3-seeds.csv).
+int summarise_seeds(const ReproduceOptions& o) {
+  const auto summaries = pinn::read_seeds_csv(o.from_seeds);
+  std::ostringstream heading;
+  heading << "Table 3.3 from";
+  for (const auto& f : o.from_seeds) heading << ' ' << f;
+  std::size_t fewest = 0, most = 0;
+  bool any_learned = false;
+  for (const auto& s : summaries)
+    if (s.model.structure != pinn::Structure::kLinearized) {
+      fewest = any_learned ? std::min(fewest, s.seeds.size()) : s.seeds.size();
+      most = std::max(most, s.seeds.size());
+      any_learned = true;
+    }
+  heading << ": " << fewest << " to " << most
+          << " seeds per learned model (epochs, learning rate and data set as in the runs that wrote the files)"
+          << (fewest < 5 ? "  ** REDUCED (fewer than 5 seeds) **" : "")
+          << "\n|dy| = mean |y - y_hat| of the normalised rotor commands on the test split; dm in degrees";
+  std::printf("%s", pinn::format_table_3_3(summaries, heading.str()).c_str());
+  return 0;
+}
+
 int run_table_3_3(ReproduceOptions o) {
+  if (!o.from_seeds.empty()) return summarise_seeds(o);
   if (o.seeds == 0) o.seeds = o.reduced ? 2 : 5;
   if (o.epochs == 0) o.epochs = o.reduced ? 20 : 300;
   if (o.seeds < 1 || o.epochs < 1 || o.jobs < 1)
@@ -168,14 +193,10 @@ int run_table_3_3(ReproduceOptions o) {
   std::printf("\n%s", table.c_str());
   std::ofstream(std::filesystem::path(o.out) / "table-3.3.txt") << table;
 
-  std::ofstream csv(std::filesystem::path(o.out) / "table-3.3-seeds.csv");
-  csv << "model,dataset,description,seed,train_rows,test_rows,dy,rmse,dm_roll,dm_pitch,dm_yaw,cpu_seconds_per_epoch,wall_seconds_per_epoch,final_mse\n";
-  for (const auto& s : summaries)
-    for (const auto& r : s.seeds)
-      csv << s.model.id << ',' << s.model.dataset << ',' << s.model.describe() << ',' << r.seed << ',' << s.train_rows << ','
-          << s.test_rows << ',' << r.evaluation.mean_abs_error << ',' << r.evaluation.rmse << ',' << r.evaluation.axes[0].dm_deg
-          << ',' << r.evaluation.axes[1].dm_deg << ',' << r.evaluation.axes[2].dm_deg << ',' << r.seconds_per_epoch << ','
-          << r.wall_seconds_per_epoch << ',' << r.final_mse << '\n';
+  {
+    std::ofstream csv(std::filesystem::path(o.out) / "table-3.3-seeds.csv");
+    pinn::write_seeds_csv(csv, summaries);
+  }
 
   // Figs. 3.2 and 3.8 (first seed): the label CCEs of D1's test split, DNN vs PINN.
   auto summary_of = [&](int id) -> const pinn::ModelSummary* {
@@ -238,6 +259,10 @@ void register_reproduce(CLI::App& app, Action& action) {
                   "done (seed-major order: every model's seed 1 first) and is flagged PARTIAL")
       ->check(CLI::Range(0.0, 1e5))
       ->capture_default_str();
+  cmd->add_option("--from-seeds", o->from_seeds,
+                  "train nothing: print the table and findings of these table-3.3-seeds.csv files together "
+                  "(comma-separated; a model's seeds may come from several runs on the same data)")
+      ->delimiter(',');
   cmd->callback([&action, o] { action = [o] { return run_table_3_3(*o); }; });
 }
 

@@ -4,14 +4,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 #include <random>
+
+#include <unistd.h>
 
 #include "tf/dynamics/presets.hpp"
 #include "tf/pinn/annealing.hpp"
 #include "tf/pinn/cce.hpp"
 #include "tf/pinn/linearized_model.hpp"
 #include "tf/pinn/metrics.hpp"
+#include "tf/pinn/paired_test.hpp"
+#include "tf/pinn/seeds_csv.hpp"
 #include "tf/pinn/table_3_3.hpp"
 #include "tf/pinn/trainer.hpp"
 
@@ -249,6 +256,169 @@ TEST(PairedComparison, PairsBySeedAndDecidesOnlyBeyondTheNoise) {
   c = paired_comparison(pinn5, dnn5);
   EXPECT_TRUE(c.decided);
   EXPECT_NE(c.describe().find("DNN better"), std::string::npos);
+}
+
+TEST(PairedTest, StudentQuantilesMatchTheIncompleteBeta) {
+  // The known answers: t with P(T <= t) = 0.975 and 0.95, solved from
+  // P(T <= t) = 1 - I_{df/(df+t^2)}(df/2, 1/2) / 2 with mpmath (python3, 30 digits).
+  const std::pair<std::size_t, double> t975[] = {{1, 12.7062}, {2, 4.3027}, {4, 2.7764}, {9, 2.2622},
+                                                 {11, 2.2010}, {19, 2.0930}, {30, 2.0423}};
+  const std::pair<std::size_t, double> t95[] = {{1, 6.3138}, {2, 2.9200}, {4, 2.1318}, {9, 1.8331},
+                                                {11, 1.7959}, {19, 1.7291}, {30, 1.6973}};
+  for (auto [df, t] : t975) EXPECT_NEAR(student_t_975(df), t, 6e-4) << df;
+  for (auto [df, t] : t95) EXPECT_NEAR(student_t_95(df), t, 6e-4) << df;
+  // Beyond the table the df = 30 value, larger than the true quantile: conservative.
+  EXPECT_DOUBLE_EQ(student_t_975(200), student_t_975(30));
+  EXPECT_GT(student_t_95(200), 1.6449);  // the normal quantile, df -> infinity
+  EXPECT_THROW(student_t_975(0), std::invalid_argument);
+}
+
+TEST(PairedTest, TTestAndTostAgainstHandComputedValues) {
+  // d = 1, 2, -1, 3, 0: mean 1, sd sqrt(10 / 4) = 1.58114, se = sd / sqrt 5 = 0.707107,
+  // t = 1.41421 < t(4; 0.975) = 2.776: no difference shown. TOST with margin 3:
+  // (1 + 3) / se = 5.65685 > 2.132 and (1 - 3) / se = -2.82843 < -2.132: equivalent;
+  // 90 % CI 1 -+ 2.132 se = [-0.507552, 2.507552] (python3 statistics.stdev).
+  const std::vector<double> d = {1, 2, -1, 3, 0};
+  auto r = paired_test(d, 3.0);
+  EXPECT_EQ(r.n, 5u);
+  EXPECT_NEAR(r.mean, 1.0, 1e-15);
+  EXPECT_NEAR(r.sd, 1.58113883008, 1e-10);
+  EXPECT_NEAR(r.standard_error, 0.707106781187, 1e-11);
+  EXPECT_NEAR(r.t, 1.41421356237, 1e-10);
+  EXPECT_DOUBLE_EQ(r.t_critical_two_sided, 2.776);
+  EXPECT_DOUBLE_EQ(r.t_critical_one_sided, 2.132);
+  EXPECT_FALSE(r.different);
+  EXPECT_NEAR(r.t_lower, 5.65685424949, 1e-10);
+  EXPECT_NEAR(r.t_upper, -2.82842712475, 1e-10);
+  EXPECT_NEAR(r.ci90_low, -0.50755165749, 1e-10);
+  EXPECT_NEAR(r.ci90_high, 2.50755165749, 1e-10);
+  EXPECT_TRUE(r.equivalent);
+  EXPECT_TRUE(r.decided());
+  // Margin 2: (1 - 2) / se = -1.41421 > -2.132, the CI reaches 2.51 > 2: not shown.
+  r = paired_test(d, 2.0);
+  EXPECT_FALSE(r.equivalent);
+  EXPECT_FALSE(r.decided());
+  // No margin: no TOST.
+  r = paired_test(d, kNotApplicable);
+  EXPECT_TRUE(std::isnan(r.margin));
+  EXPECT_FALSE(r.equivalent);
+  // d = 1.0, 1.1, 0.9, 1.0, 1.05: mean 1.01, sd 0.0741620, t = 30.4526: different; and with
+  // margin 2 also equivalent (t = 90.7549 and -29.8496): a real but small difference.
+  r = paired_test(std::vector<double>{1.0, 1.1, 0.9, 1.0, 1.05}, 2.0);
+  EXPECT_NEAR(r.t, 30.4526458024, 1e-8);
+  EXPECT_NEAR(r.t_upper, -29.8496231132, 1e-8);
+  EXPECT_TRUE(r.different);
+  EXPECT_TRUE(r.equivalent);
+  // Identical differences: se = 0.
+  r = paired_test(std::vector<double>{0.5, 0.5, 0.5}, 1.0);
+  EXPECT_TRUE(r.different);
+  EXPECT_TRUE(r.equivalent);
+  r = paired_test(std::vector<double>{0.0, 0.0}, kNotApplicable);
+  EXPECT_FALSE(r.different);
+  // One difference decides nothing.
+  r = paired_test(std::vector<double>{-5.0}, 1.0);
+  EXPECT_FALSE(r.decided());
+}
+
+namespace {
+
+ModelSummary seed_summary(int id, std::vector<std::pair<std::uint64_t, double>> dy, double dm = 0.0) {
+  GridModel model;
+  for (const auto& m : table_3_2_models())
+    if (m.id == id) model = m;
+  std::vector<SeedResult> seeds;
+  for (auto [seed, v] : dy) {
+    SeedResult r;
+    r.seed = seed;
+    r.evaluation.mean_abs_error = v;
+    for (auto& a : r.evaluation.axes) a.dm_deg = dm + 0.1 * static_cast<double>(seed);
+    seeds.push_back(r);
+  }
+  return summarize(model, seeds);
+}
+
+}  // namespace
+
+TEST(PairedComparison, EquivalenceWithinFivePercentOfTheDnn) {
+  // DNN 0.030 on every seed; PINN - DNN = +-1e-4 alternating on 12 seeds: mean 0, sd
+  // 1.04447e-4, se 3.01511e-5, 90 % CI +-1.796 se = +-5.4151e-5, inside the margin
+  // 0.05 x 0.030 = 1.5e-3: equivalent, so "PINN beats DNN" is decided and does not hold.
+  std::vector<std::pair<std::uint64_t, double>> dnn, pinn;
+  for (std::uint64_t k = 1; k <= 12; ++k) {
+    dnn.emplace_back(k, 0.030);
+    pinn.emplace_back(k, 0.030 + (k % 2 ? 1e-4 : -1e-4));
+  }
+  const auto d = seed_summary(7, dnn, 20.0);
+  const auto p = seed_summary(8, pinn, 5.0);
+  const auto c = paired_comparison(d, p);
+  EXPECT_EQ(c.pairs, 12u);
+  EXPECT_NEAR(c.dnn_mean, 0.030, 1e-15);
+  EXPECT_NEAR(c.test.margin, 1.5e-3, 1e-15);
+  EXPECT_NEAR(c.test.ci90_high, 1.796 * 1.04446593573e-4 / std::sqrt(12.0), 1e-12);
+  EXPECT_EQ(c.verdict(), PairedComparison::Verdict::kEquivalent);
+  EXPECT_NE(c.describe().find("equivalent within the margin"), std::string::npos) << c.describe();
+  // The dm comparison: PINN 15 deg lower on every seed (identical differences): decided.
+  EXPECT_EQ(paired_dm_comparison(d, p).verdict(), PairedComparison::Verdict::kPinnBetter);
+  const auto findings = check_findings({d, p});
+  ASSERT_EQ(findings.size(), 2u);
+  EXPECT_FALSE(findings[0].holds);
+  EXPECT_FALSE(findings[0].undecided);
+  EXPECT_TRUE(findings[1].holds);
+  // Margin 1.5e-3 but a spread the seeds cannot pin down: undecided, printed as such.
+  std::vector<std::pair<std::uint64_t, double>> noisy;
+  for (std::uint64_t k = 1; k <= 4; ++k) noisy.emplace_back(k, 0.030 + (k % 2 ? 4e-3 : -3e-3));
+  const auto f = check_findings({d, seed_summary(8, noisy, 5.0)});
+  EXPECT_TRUE(f[0].undecided);
+  EXPECT_NE(format_table_3_3({d, seed_summary(8, noisy, 5.0)}, "h").find("[undecided] PINN (model 8) beats DNN (model 7) in |dy|"),
+            std::string::npos);
+}
+
+TEST(SeedsCsv, RoundTripAndErrorsNameFileLineAndColumn) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pinn-seeds-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto d = seed_summary(7, {{1, 0.031}, {2, 0.029}}, 20.0);
+  auto p = seed_summary(8, {{1, 0.030}, {2, 0.0305}}, 5.0);
+  d.train_rows = p.train_rows = 3032;
+  d.test_rows = p.test_rows = 6064;
+  const auto first = (dir / "a.csv").string(), second = (dir / "b.csv").string();
+  {
+    std::ofstream out(first);
+    write_seeds_csv(out, {d, p});
+  }
+  {
+    auto d3 = seed_summary(7, {{3, 0.032}}, 20.0);
+    d3.train_rows = 3032;
+    d3.test_rows = 6064;
+    std::ofstream out(second);
+    write_seeds_csv(out, {d3});
+  }
+  const auto back = read_seeds_csv({first, second});
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].model.id, 7);
+  ASSERT_EQ(back[0].seeds.size(), 3u);
+  EXPECT_EQ(back[0].seeds[2].seed, 3u);
+  EXPECT_NEAR(back[0].dy_mean, (0.031 + 0.029 + 0.032) / 3.0, 1e-12);
+  EXPECT_NEAR(back[1].dm_mean[0], p.dm_mean[0], 1e-9);
+  EXPECT_EQ(back[1].train_rows, 3032u);
+  const auto expect_error = [](const std::vector<std::string>& files, const std::string& part) {
+    try {
+      read_seeds_csv(files);
+      ADD_FAILURE() << "no error, expected one with " << part;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  expect_error({first, first}, first + ":2: seed 1 of model 7 is also at " + first + ":2");
+  const auto write = [&](const std::string& row) {
+    std::ofstream(dir / "bad.csv") << kSeedsCsvHeader << "\n" << row << "\n";
+    return (dir / "bad.csv").string();
+  };
+  expect_error({write("7,d1,dnn+bn 20%,1,3032,6064,abc,0,0,0,0,0,0,0")}, "bad.csv:2: column dy: expected a number, got 'abc'");
+  expect_error({write("7,d2,dnn+bn 20%,1,3032,6064,0.1,0,0,0,0,0,0,0")}, "column dataset: model 7 is trained on d1, not d2");
+  expect_error({write("15,d1,x,1,3032,6064,0.1,0,0,0,0,0,0,0")}, "column model: no model 15");
+  expect_error({first, write("7,d1,dnn+bn 20%,4,9096,3032,0.1,0,0,0,0,0,0,0")}, "runs on different data");
+  expect_error({write("7,d1,1")}, "expected 14 comma-separated fields, got 3");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Training, RejectsBadOptionsWithTheFieldName) {

@@ -22,3 +22,27 @@ list(LENGTH rows n)
 if(NOT n EQUAL 28)
   message(FATAL_ERROR "expected 28 lines in table-3.3-seeds.csv, got ${n}")
 endif()
+# --from-seeds: the run's seeds file summarised again gives the run's table and findings
+# digit for digit (everything below the heading).
+execute_process(COMMAND ${TRUSTFLY} reproduce table-3.3 --from-seeds ${OUT}/table-3.3-seeds.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE again ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "trustfly reproduce --from-seeds failed (${rc}): ${err}")
+endif()
+file(READ ${OUT}/table-3.3.txt table)
+string(FIND "${table}" "data id" at)
+string(SUBSTRING "${table}" ${at} -1 table_body)
+string(FIND "${again}" "data id" at)
+string(SUBSTRING "${again}" ${at} -1 again_body)
+if(NOT table_body STREQUAL again_body)
+  message(FATAL_ERROR "--from-seeds differs from the run's table:\n${again_body}\nvs\n${table_body}")
+endif()
+if(NOT again MATCHES "\\[(holds|DOES NOT HOLD|undecided)\\] PINN \\(model 8\\) beats DNN \\(model 7\\) in \\|dy\\|")
+  message(FATAL_ERROR "--from-seeds printed no model 8 vs 7 finding:\n${again}")
+endif()
+# A file that is not a seeds file: refused, naming the file and what was expected.
+execute_process(COMMAND ${TRUSTFLY} reproduce table-3.3 --from-seeds ${OUT}/d1.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "d1.csv:1: expected the header")
+  message(FATAL_ERROR "--from-seeds on a data table: rc ${rc}, stderr: ${err}")
+endif()

@@ -169,13 +169,6 @@ const PublishedRow* published(int id) {
   return nullptr;
 }
 
-/// Two-sided 5 % critical value of Student's t with df degrees of freedom.
-double t_critical_5pct(std::size_t df) {
-  static const double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                 2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086};
-  return df == 0 ? kNotApplicable : df <= 20 ? table[df - 1] : 1.96;
-}
-
 const ModelSummary* find(const std::vector<ModelSummary>& v, int id) {
   for (const auto& s : v)
     if (s.model.id == id) return &s;
@@ -211,39 +204,78 @@ std::string format_table_3_3(const std::vector<ModelSummary>& ours, const std::s
     }
   }
   o << "\nfindings (thesis Sec. 3.4.3) on our data:\n";
-  for (const auto& f : check_findings(ours)) o << "  [" << (f.holds ? "holds" : "DOES NOT HOLD") << "] " << f.claim << ": " << f.detail << "\n";
+  for (const auto& f : check_findings(ours)) o << "  [" << (f.undecided ? "undecided" : f.holds ? "holds" : "DOES NOT HOLD") << "] " << f.claim << ": " << f.detail << "\n";
   return o.str();
 }
 
-std::string PairedComparison::describe() const {
-  std::string d = "PINN lower on " + std::to_string(pinn_better) + " of " + std::to_string(pairs) +
-                  " paired seeds, mean paired difference " + num(mean_difference, "%+.2e");
-  if (pairs < 2) return d + " (one pair: undecided)";
-  d += " (t = " + num(t_statistic, "%.2f") + ", 5 % critical " + num(t_critical, "%.2f") + ": ";
-  d += decided ? (mean_difference < 0.0 ? "PINN better)" : "DNN better)") : "undecided)";
-  return d;
+PairedComparison::Verdict PairedComparison::verdict() const {
+  if (test.different) return mean_difference < 0.0 ? Verdict::kPinnBetter : Verdict::kDnnBetter;
+  if (test.equivalent) return Verdict::kEquivalent;
+  return Verdict::kUndecided;
 }
 
-PairedComparison paired_comparison(const ModelSummary& dnn, const ModelSummary& pinn) {
+std::string PairedComparison::describe() const {
+  const char* fmt = unit.empty() ? "%+.2e" : "%+.2f";
+  const char* plain = unit.empty() ? "%.2e" : "%.2f";
+  std::string d = "PINN lower on " + std::to_string(pinn_better) + " of " + std::to_string(pairs) +
+                  " paired seeds, mean paired difference " + num(mean_difference, fmt) + unit;
+  if (pairs < 2) return d + " (" + std::to_string(pairs) + " pair: undecided)";
+  d += " (paired t = " + num(t_statistic, "%.2f") + ", two-sided 5 % critical " + num(t_critical, "%.2f");
+  if (test.margin > 0.0) {
+    d += "; TOST margin +-" + num(test.margin, plain) + unit + " (" + num(100.0 * kDyEquivalenceFraction, "%.0f") +
+         " % of the DNN's " + num(dnn_mean, plain) + unit + "): 90 % CI [" + num(test.ci90_low, fmt) + ", " +
+         num(test.ci90_high, fmt) + "]" + unit;
+  }
+  d += ": ";
+  switch (verdict()) {
+    case Verdict::kPinnBetter: d += "PINN better"; break;
+    case Verdict::kDnnBetter: d += "DNN better"; break;
+    case Verdict::kEquivalent: d += "equivalent within the margin"; break;
+    case Verdict::kUndecided: d += "undecided"; break;
+  }
+  if (test.different && test.equivalent) d += ", by less than the margin";
+  return d + ")";
+}
+
+namespace {
+
+PairedComparison compare(const ModelSummary& dnn, const ModelSummary& pinn, double (*metric)(const SeedResult&),
+                         double margin_fraction, std::string unit) {
   PairedComparison c;
+  c.unit = std::move(unit);
   std::vector<double> diff;
+  double dnn_sum = 0.0;
   for (const auto& p : pinn.seeds)
     for (const auto& d : dnn.seeds)
-      if (p.seed == d.seed) diff.push_back(p.evaluation.mean_abs_error - d.evaluation.mean_abs_error);
+      if (p.seed == d.seed) {
+        diff.push_back(metric(p) - metric(d));
+        dnn_sum += metric(d);
+      }
   c.pairs = diff.size();
   if (diff.empty()) return c;
-  for (double x : diff) {
-    c.mean_difference += x / static_cast<double>(diff.size());
-    c.pinn_better += x < 0.0 ? 1 : 0;
-  }
-  if (diff.size() < 2) return c;
-  double var = 0.0;
-  for (double x : diff) var += (x - c.mean_difference) * (x - c.mean_difference) / static_cast<double>(diff.size() - 1);
-  const double se = std::sqrt(var / static_cast<double>(diff.size()));
-  c.t_statistic = se > 0.0 ? c.mean_difference / se : (c.mean_difference == 0.0 ? 0.0 : std::copysign(1e9, c.mean_difference));
-  c.t_critical = t_critical_5pct(diff.size() - 1);
-  c.decided = std::abs(c.t_statistic) > c.t_critical;
+  for (double x : diff) c.pinn_better += x < 0.0 ? 1 : 0;
+  c.dnn_mean = dnn_sum / static_cast<double>(diff.size());
+  c.test = paired_test(diff, margin_fraction * c.dnn_mean);
+  c.mean_difference = c.test.mean;
+  c.t_statistic = c.test.t;
+  c.t_critical = c.test.t_critical_two_sided;
+  c.decided = c.test.decided();
   return c;
+}
+
+double dy_of(const SeedResult& r) { return r.evaluation.mean_abs_error; }
+double mean_dm_of(const SeedResult& r) {
+  return (r.evaluation.axes[0].dm_deg + r.evaluation.axes[1].dm_deg + r.evaluation.axes[2].dm_deg) / 3.0;
+}
+
+}  // namespace
+
+PairedComparison paired_comparison(const ModelSummary& dnn, const ModelSummary& pinn) {
+  return compare(dnn, pinn, dy_of, kDyEquivalenceFraction, "");
+}
+
+PairedComparison paired_dm_comparison(const ModelSummary& dnn, const ModelSummary& pinn) {
+  return compare(dnn, pinn, mean_dm_of, kNotApplicable, " deg");
 }
 
 std::vector<Finding> check_findings(const std::vector<ModelSummary>& ours) {
@@ -265,20 +297,25 @@ std::vector<Finding> check_findings(const std::vector<ModelSummary>& ours) {
     const auto* d = find(ours, dnn);
     const auto* p = find(ours, pinn);
     if (!d || !p) continue;
+    // "PINN beats DNN" holds when the paired seeds show the PINN lower; it does not hold
+    // when they show the DNN lower or the two equivalent; otherwise it is undecided.
+    const auto judge = [](Finding& f, const PairedComparison& c) {
+      f.holds = c.verdict() == PairedComparison::Verdict::kPinnBetter;
+      f.undecided = c.verdict() == PairedComparison::Verdict::kUndecided;
+      f.detail += "; " + c.describe();
+    };
     Finding f;
     f.claim = "PINN (model " + std::to_string(pinn) + ") beats DNN (model " + std::to_string(dnn) + ") in |dy|";
-    f.holds = p->dy_mean < d->dy_mean;
     f.detail = num(p->dy_mean) + " vs " + num(d->dy_mean);
-    const auto paired = paired_comparison(*d, *p);
-    if (paired.pairs > 0) f.detail += "; " + paired.describe();
+    judge(f, paired_comparison(*d, *p));
     out.push_back(f);
     Finding g;
     g.claim = "PINN (model " + std::to_string(pinn) + ") beats DNN (model " + std::to_string(dnn) +
               ") in mean dm over the three axes";
     const double dp = (p->dm_mean[0] + p->dm_mean[1] + p->dm_mean[2]) / 3.0;
     const double dd = (d->dm_mean[0] + d->dm_mean[1] + d->dm_mean[2]) / 3.0;
-    g.holds = dp < dd;
     g.detail = num(dp, "%.3f") + " vs " + num(dd, "%.3f") + " deg";
+    judge(g, paired_dm_comparison(*d, *p));
     out.push_back(g);
   }
   return out;

@@ -15,6 +15,7 @@
 #include "tf/dynamics/vehicle_params.hpp"
 #include "tf/pinn/annealing.hpp"
 #include "tf/pinn/metrics.hpp"
+#include "tf/pinn/paired_test.hpp"
 #include "tf/pinn/trainer.hpp"
 
 namespace tf::pinn {
@@ -86,22 +87,38 @@ std::string format_table_3_3(const std::vector<ModelSummary>& ours, const std::s
 struct Finding {
   std::string claim;
   bool holds = false;
+  bool undecided = false;  ///< the paired seeds neither show a difference nor equivalence
   std::string detail;
 };
 std::vector<Finding> check_findings(const std::vector<ModelSummary>& ours);
 
-/// |dy| of a PINN against its DNN over the seeds both ran (same seed: same initial weights
-/// and batch order): the paired differences PINN - DNN, and a two-sided paired t-test at
-/// 5 %. `decided` is false when the difference is within the seed-to-seed noise.
+/// The equivalence margin of the PINN-versus-DNN |dy| comparison: 5 % of the DNN's mean
+/// |dy| over the paired seeds. Declared before the seeds it decides were run: the thesis's
+/// PINN-versus-DNN |dy| differences that it reports as findings are 5-22 % (models 14 vs
+/// 13: 5.2 %, 4 vs 2: 9.7 %, 8 vs 7: 22 %), so a difference shown to be inside +-5 % is
+/// smaller than any of them, and 5 % is about the seed-to-seed sd of |dy| in our grids.
+inline constexpr double kDyEquivalenceFraction = 0.05;
+
+/// A PINN against its DNN over the seeds both ran (same seed: same initial weights and
+/// batch order): the paired differences PINN - DNN, a two-sided paired t-test at 5 % and,
+/// for |dy|, a TOST against kDyEquivalenceFraction (tf/pinn/paired_test.hpp).
 struct PairedComparison {
+  enum class Verdict { kPinnBetter, kDnnBetter, kEquivalent, kUndecided };
   std::size_t pairs = 0;
   std::size_t pinn_better = 0;
-  double mean_difference = 0.0;  ///< mean of |dy|_PINN - |dy|_DNN
+  double mean_difference = 0.0;  ///< mean of metric_PINN - metric_DNN
   double t_statistic = kNotApplicable;
-  double t_critical = kNotApplicable;
-  bool decided = false;
+  double t_critical = kNotApplicable;  ///< two-sided 5 %
+  bool decided = false;                ///< a difference or the equivalence is shown
+  PairedTest test;
+  double dnn_mean = kNotApplicable;    ///< the DNN's mean metric over the paired seeds
+  std::string unit;                    ///< "" for |dy|, " deg" for dm
+  Verdict verdict() const;
   std::string describe() const;
 };
+/// |dy|, with the TOST margin kDyEquivalenceFraction x the DNN's mean |dy|.
 PairedComparison paired_comparison(const ModelSummary& dnn, const ModelSummary& pinn);
+/// The mean of dm over the three axes, per seed; t-test only (no margin declared).
+PairedComparison paired_dm_comparison(const ModelSummary& dnn, const ModelSummary& pinn);
 
 }  // namespace tf::pinn
