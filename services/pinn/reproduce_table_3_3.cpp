@@ -96,8 +96,17 @@ int run_table_3_3(ReproduceOptions o) {
     // The linearised model (3.2) on the whole table: how far the data are from (3.2).
     const auto linearized = pinn::evaluate(generated.table, pinn::linearized_model_predict(generated.table, vehicle),
                                            pinn::AxisScale::from_vehicle(vehicle));
+    // And on the full-data test split (model 1's, the last 20 %), the rows the learned
+    // models of the full data are tested on: the basis of the "10x below (3.2)" ratio on
+    // every data set, not only D1 where the thesis lists (3.2).
+    const auto& full = pinn::table_3_2_models().front();
+    const auto test = pinn::chronological_split(generated.table, full.train_fraction, full.test_fraction).test;
+    const auto linearized_test =
+        pinn::evaluate(test, pinn::linearized_model_predict(test, vehicle), pinn::AxisScale::from_vehicle(vehicle));
     const auto statistics = dataset::format_statistics(dataset::dataset_statistics(generated.table)) +
-                            "linearized_model_mean_abs_error " + std::to_string(linearized.mean_abs_error) + "\n";
+                            "linearized_model_mean_abs_error " + std::to_string(linearized.mean_abs_error) + "\n" +
+                            "linearized_model_test_split_mean_abs_error " +
+                            std::to_string(linearized_test.mean_abs_error) + "\n";
     std::ofstream(std::filesystem::path(o.out) / (m.dataset + ".info.txt")) << statistics;
     std::string one_line = statistics;
     std::replace(one_line.begin(), one_line.end(), '\n', ' ');

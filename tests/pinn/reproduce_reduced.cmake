@@ -46,3 +46,11 @@ execute_process(COMMAND ${TRUSTFLY} reproduce table-3.3 --from-seeds ${OUT}/d1.c
 if(rc EQUAL 0 OR NOT err MATCHES "d1.csv:1: expected the header")
   message(FATAL_ERROR "--from-seeds on a data table: rc ${rc}, stderr: ${err}")
 endif()
+# Each data set's statistics carry the linearised model's |dy| on the full-data test split
+# (the basis of the "10x below (3.2)" ratio on D2 and D3, where the grid has no model 1).
+foreach(d d1 d2 d3)
+  file(READ ${OUT}/${d}.info.txt info)
+  if(NOT info MATCHES "linearized_model_test_split_mean_abs_error 0\\.[0-9]+")
+    message(FATAL_ERROR "${d}.info.txt has no linearized_model_test_split_mean_abs_error:\n${info}")
+  endif()
+endforeach()
