@@ -294,6 +294,11 @@ TEST(PairedTest, TTestAndTostAgainstHandComputedValues) {
   EXPECT_NEAR(r.ci90_high, 2.50755165749, 1e-10);
   EXPECT_TRUE(r.equivalent);
   EXPECT_TRUE(r.decided());
+  // Margin 2.6: (1 - 2.6) / se = -2.26274 < -2.132 (one-sided 5 %; it would not be below
+  // the two-sided -2.776): equivalent, the CI's 2.5076 is inside 2.6.
+  r = paired_test(d, 2.6);
+  EXPECT_NEAR(r.t_upper, -2.26274169980, 1e-10);
+  EXPECT_TRUE(r.equivalent);
   // Margin 2: (1 - 2) / se = -1.41421 > -2.132, the CI reaches 2.51 > 2: not shown.
   r = paired_test(d, 2.0);
   EXPECT_FALSE(r.equivalent);
