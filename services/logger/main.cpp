@@ -21,6 +21,7 @@
 #include "tf/service/security_options.hpp"
 #include "tf/service/service_runtime.hpp"
 #include "topic_filter.hpp"
+#include "tf/service/cli_checks.hpp"
 
 namespace {
 
@@ -117,7 +118,7 @@ int main(int argc, char** argv) {
   LoggerOptions o;
   app.add_option("--out", o.out,
                  "MCAP file to write (replaced if it exists); default under trustfly up: $TRUSTFLY_RUN_DIR/run.mcap");
-  app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
+  app.add_option("--domain", o.domain_id, "DDS domain id")->check(tf::service::dds_domain_id())->capture_default_str();
   app.add_option("--dds-config", o.dds_config,
                  "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
   tf::service::add_security_options(app, o.security, "logger");
@@ -135,7 +136,8 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", o.scenario, "the run's scenario file: recorded as the metadata record trustfly_run");
   app.add_option("--mode", o.mode, "lockstep: also record the first steps of streams matched late")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
-  app.add_option("--seed", o.seed, "the run's seed (metadata; default: the scenario's)");
+  app.add_option("--seed", o.seed, "the run's seed (metadata; default: the scenario's)")
+      ->check(tf::service::unsigned_integer());
   app.add_option("--duration", o.duration_s, "the run's duration override, s (metadata)");
   app.add_option("--peer-timeout", o.peer_timeout_s, "accepted from trustfly up; the logger waits for nobody");
   app.add_option("--controller", o.controller, "the controller flown, for the metadata (default: the scenario's)");

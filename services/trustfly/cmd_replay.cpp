@@ -19,6 +19,7 @@
 #include "tf/mcap/reader.hpp"
 #include "tf/service/security_options.hpp"
 #include "tf/service/service_runtime.hpp"
+#include "tf/service/cli_checks.hpp"
 
 namespace tf::cli {
 namespace {
@@ -157,7 +158,7 @@ void register_replay(CLI::App& app, Action& action) {
                   "pace by the subscriber's progress: send step s only after this topic delivered step s - --pace-lag");
   cmd->add_option("--pace-lag", o->player.pace_lag, "steps the replay may run ahead of --pace-topic")
       ->capture_default_str();
-  cmd->add_option("--domain", o->domain_id, "DDS domain id")->capture_default_str();
+  cmd->add_option("--domain", o->domain_id, "DDS domain id")->check(service::dds_domain_id())->capture_default_str();
   cmd->add_option("--dds-config", o->dds_config,
                   "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
   service::add_security_options(*cmd, o->security, "replay");

@@ -22,6 +22,7 @@
 #include "tf/sim/embedded_run.hpp"
 #include "tf/sim/span_metrics.hpp"
 #include "tf/sim/summary.hpp"
+#include "tf/service/cli_checks.hpp"
 
 namespace tf::cli {
 namespace {
@@ -173,13 +174,14 @@ void register_sim(CLI::App& app, const GlobalOptions&, Action& action) {
                   "(default: the scenario's)")
       ->delimiter(',');
   cmd->add_option("--seeds", options->seeds, "number of seeds (default: the scenario's 'seeds')");
-  cmd->add_option("--seed", options->seed, "first seed (default: the scenario's 'seed')");
+  cmd->add_option("--seed", options->seed, "first seed (default: the scenario's 'seed')")
+      ->check(service::unsigned_integer());
   cmd->add_flag("--json", options->json, "print a JSON list, one object per controller (with its report_spans MAE and published results)");
   cmd->add_option("--out", options->out_dir, "write per-run CSV time series, MCAP logs (run.mcap for one run) and the summary to this directory");
   cmd->add_option("--trace", options->trace_path,
                   "write the exact (hex-float) trace of the run, as trustfly-plant --trace does (one controller, one seed)");
   cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")
-      ->check(CLI::PositiveNumber);
+      ->check(service::positive_number());
   cmd->add_option("--model", options->model_path,
                   "model file of the fnn controller (trustfly model train; default: controllers.fnn.model)");
   cmd->add_option("--state-source", options->state_source,

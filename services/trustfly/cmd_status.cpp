@@ -16,6 +16,7 @@
 #include "tf/dds/endpoint.hpp"
 #include "tf/dds/heartbeat_cap.hpp"
 #include "tf/service/security_options.hpp"
+#include "tf/service/cli_checks.hpp"
 
 namespace tf::cli {
 namespace {
@@ -101,7 +102,7 @@ int run(const StatusOptions& o) {
 void register_status(CLI::App& app, const GlobalOptions&, Action& action) {
   auto options = std::make_shared<StatusOptions>();
   auto* cmd = app.add_subcommand("status", "list the live services of a DDS domain from their heartbeats");
-  cmd->add_option("--domain", options->domain, "DDS domain id")->capture_default_str();
+  cmd->add_option("--domain", options->domain, "DDS domain id")->check(service::dds_domain_id())->capture_default_str();
   cmd->add_option("--wait", options->wait_s, "listen this long for heartbeats, s (they come at 2 Hz)")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();

@@ -17,6 +17,7 @@
 #include "tf/dds/topic_table.hpp"
 #include "tf/idl/idl_text.hpp"
 #include "tf/service/security_options.hpp"
+#include "tf/service/cli_checks.hpp"
 
 namespace tf::cli {
 namespace {
@@ -141,7 +142,9 @@ void register_topics(CLI::App& app, Action& action) {
   cmd->add_flag("--discover", o->discover,
                 "list the participants (with vendor), topics, types and endpoints present on a DDS domain, "
                 "from the built-in topics; foreign DDS vendors included");
-  cmd->add_option("--domain", o->domain_id, "with --discover: DDS domain id")->capture_default_str();
+  cmd->add_option("--domain", o->domain_id, "with --discover: DDS domain id")
+      ->check(service::dds_domain_id())
+      ->capture_default_str();
   cmd->add_option("--wait", o->wait_s, "with --discover: seconds to listen before reporting")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -19,6 +19,7 @@
 #include "up_run.hpp"
 #include "up_setup.hpp"
 #include "up_summary.hpp"
+#include "tf/service/cli_checks.hpp"
 
 namespace tf::cli {
 namespace {
@@ -59,9 +60,9 @@ void register_up(CLI::App& app, const GlobalOptions&, Action& action) {
   cmd->add_option("--run-dir", options->run_dir,
                   "directory of the run's recording (TRUSTFLY_RUN_DIR; the logger writes run.mcap there); "
                   "default: runs/<UTC time> when the manifest has a logger");
-  cmd->add_option("--domain", options->domain, "override the manifest's DDS domain");
-  cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", options->seed, "override the run seed");
+  cmd->add_option("--domain", options->domain, "override the manifest's DDS domain")->check(service::dds_domain_id());
+  cmd->add_option("--duration", options->duration_s, "override the scenario's duration, s")->check(service::positive_number());
+  cmd->add_option("--seed", options->seed, "override the run seed")->check(service::unsigned_integer());
   cmd->add_option("--security", options->security_dir,
                   "DDS Security directory (`trustfly security init`) for every service; overrides the manifest's");
   cmd->add_flag("--dry-run", options->dry_run, "check the manifest and print the start plan; start nothing");

@@ -22,6 +22,7 @@
 #include "tf/service/service_runtime.hpp"
 #include "topic_streams.hpp"
 #include "web_page.hpp"
+#include "tf/service/cli_checks.hpp"
 
 namespace {
 
@@ -189,7 +190,7 @@ int main(int argc, char** argv) {
   CLI::App app{"trustfly-viewer: live view of a trustfly flight for Foxglove (WebSocket) and the browser",
                "trustfly-viewer"};
   ViewerOptions o;
-  app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
+  app.add_option("--domain", o.domain_id, "DDS domain id")->check(tf::service::dds_domain_id())->capture_default_str();
   app.add_option("--dds-config", o.dds_config,
                  "Cyclone DDS configuration (XML or file:// URI); default: $CYCLONEDDS_URI or built-in loopback");
   app.add_option("--log-level", o.log_level, "log level: " + tf::core::log_level_names())->capture_default_str();

@@ -19,3 +19,7 @@ add_dependencies(report_logger_test trustfly trustfly-logger trustfly-plant trus
 trustfly_test(NAME fleet_report_test SOURCES fleet_report_test.cpp DEPS trustfly::mcap trustfly::dds nlohmann_json::nlohmann_json
               LABELS integration TIMEOUT 300)
 add_dependencies(fleet_report_test trustfly trustfly-logger trustfly-plant trustfly-disturbance trustfly-controller)
+
+# Mistyped command-line values (negative seeds, domains past Cyclone's limit, durations <= 0).
+trustfly_test(NAME cli_args_test SOURCES cli_args_test.cpp LABELS integration TIMEOUT 120)
+add_dependencies(cli_args_test trustfly trustfly-plant)

@@ -12,6 +12,7 @@
 #include "tf/core/logging.hpp"
 #include "tf/core/wall_clock.hpp"
 #include "tf/scenario/scenario_loader.hpp"
+#include "tf/service/cli_checks.hpp"
 
 namespace tf::service {
 namespace {
@@ -21,8 +22,8 @@ void on_signal(int) { g_stop.store(true); }
 
 void add_common_options(CLI::App& app, CommonOptions& o, const std::string& identity) {
   app.add_option("--scenario", o.scenario_path, "scenario file (configs/scenarios/*.yaml)")->required();
-  app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
-  app.add_option("--seed", o.seed, "run seed (default: the scenario's)");
+  app.add_option("--domain", o.domain_id, "DDS domain id")->check(dds_domain_id())->capture_default_str();
+  app.add_option("--seed", o.seed, "run seed (default: the scenario's)")->check(unsigned_integer());
   app.add_option("--duration", o.duration_s, "override the scenario's duration, s");
   app.add_option("--mode", o.mode, "lockstep or realtime")->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
