@@ -51,3 +51,23 @@ TEST(CliArgs, GoodValuesStillPass) {
 
 }  // namespace
 }  // namespace tf::testing
+
+namespace tf::testing {
+namespace {
+
+TEST(CliArgs, MistypedSubcommandIsNamed) {
+  const CommandResult top = run_command(trustfly() + " frobnicate");
+  EXPECT_NE(top.exit_code, 0) << top.output;
+  EXPECT_NE(top.output.find("unknown subcommand 'frobnicate'"), std::string::npos) << top.output;
+  EXPECT_NE(top.output.find("sim"), std::string::npos) << "the subcommands are listed\n" << top.output;
+  const CommandResult nested = run_command(trustfly() + " log inf x.mcap");
+  EXPECT_NE(nested.exit_code, 0) << nested.output;
+  EXPECT_NE(nested.output.find("trustfly log: unknown subcommand 'inf'"), std::string::npos) << nested.output;
+  EXPECT_NE(nested.output.find("info"), std::string::npos) << nested.output;
+  const CommandResult none = run_command(trustfly() + " log");
+  EXPECT_NE(none.exit_code, 0) << none.output;
+  EXPECT_NE(none.output.find("A subcommand is required"), std::string::npos) << none.output;
+}
+
+}  // namespace
+}  // namespace tf::testing
