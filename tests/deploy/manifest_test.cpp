@@ -225,6 +225,18 @@ TEST(ManifestValidation, LauncherOwnedArgumentsAreRejected) {
   EXPECT_NE(e.find("'--domain' is set by the launcher"), std::string::npos) << e;
 }
 
+// `args: --controller esn` would reach the service as ONE argument "--controller esn",
+// which it refuses only when started; the dry run's plan printed it like two.
+TEST(ManifestValidation, ArgsAsOneStringWithSpacesIsRejected) {
+  const std::string e =
+      error_of(kHead + "services:\n  - executable: trustfly-controller\n    args: --controller esn\n");
+  EXPECT_NE(e.find("m.yaml:5:11: 'services[0].args': expected a list of arguments, e.g. [--controller, esn]"),
+            std::string::npos)
+      << e;
+  const Manifest one = load(kHead + "services:\n  - {executable: trustfly-controller, args: --verbose}\n");
+  EXPECT_EQ(one.services.at(0).args, std::vector<std::string>{"--verbose"});
+}
+
 TEST(ManifestValidation, MissingFilesAndUnknownForeignTopics) {
   const std::string scenario = error_of("domain: 1\nscenario: nope.yaml\nservices: []\n");
   EXPECT_NE(scenario.find("m.yaml:2:11: 'scenario': scenario file 'nope.yaml' does not exist"), std::string::npos)

@@ -116,6 +116,10 @@ ServiceSpec parse_service(const Node& node, std::string name, const std::string&
   s.name = name;
 
   if (const auto args = node.optional_child("args")) {
+    // A single string is one argument: "--controller esn" would reach the service as one.
+    if (!args->is_sequence() && args->as<std::string>().find_first_of(" \t") != std::string::npos)
+      args->fail("expected a list of arguments, e.g. [--controller, esn]; one string is one argument, got '" +
+                 args->as<std::string>() + "'");
     for (const auto& a : one_or_many(*args)) {
       const std::string text = a.as<std::string>();
       for (const auto& owned : launcher_owned_options()) {
