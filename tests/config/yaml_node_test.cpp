@@ -64,6 +64,10 @@ TEST(YamlNode, SyntaxErrorsAndMissingFiles) {
   EXPECT_NE(config_error_of([] { (void)Node::load_file("/nonexistent/x.yaml"); })
                 .find("/nonexistent/x.yaml: cannot open"),
             std::string::npos);
+  // A directory opens as an empty stream: say what it is, not "expected a YAML mapping".
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  EXPECT_NE(config_error_of([&] { (void)Node::load_file(dir); }).find(dir + ": is a directory, expected a YAML file"),
+            std::string::npos);
 }
 
 TEST(YamlNode, ADuplicatedKeyIsAnErrorNamingBothLines) {

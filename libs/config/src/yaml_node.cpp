@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -86,6 +87,8 @@ Node Node::load_string(const std::string& text, const std::string& name) {
 }
 
 Node Node::load_file(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw ConfigError(path + ": is a directory, expected a YAML file");
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the file");
   std::stringstream buffer;
