@@ -164,15 +164,21 @@ TEST(VehicleLoader, ValidateFailureIsReportedInTheFile) {
   // VehicleParams::validate() and re-reported at the file.
   const auto path = write_variant("triangle.yaml", "[0.0, 0.0, 1.0e-4]", "[0.0, 0.0, 5.0e-4]");
   const auto e = config_error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
-  EXPECT_NE(e.find("triangle.yaml:"), std::string::npos) << e;
-  EXPECT_NE(e.find("inertia"), std::string::npos) << e;
+  // At inertia_kgm2's value (its first row), not at the top of the file.
+  const int line = line_of(path, "inertia_kgm2:") + 1;
+  ASSERT_GT(line, 0);
+  EXPECT_NE(e.find("triangle.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("'inertia_kgm2': inertia_kgm2"), std::string::npos) << e;
 }
 
 TEST(VehicleLoader, MaxSpeedBelowMinSpeedIsAnError) {
   const auto path = write_variant("limits.yaml", "max_speed_radps: 2630.665315", "max_speed_radps: 300.0");
   const auto e = config_error_of([&] { (void)tf::scenario::load_vehicle_file(path); });
-  EXPECT_NE(e.find("limits.yaml:"), std::string::npos) << e;
-  EXPECT_NE(e.find("max_speed_radps"), std::string::npos) << e;
+  // At the line of rotor.max_speed_radps (the field validate() names), said once.
+  const int line = line_of(path, "max_speed_radps:");
+  ASSERT_GT(line, 0);
+  EXPECT_NE(e.find("limits.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("'rotor.max_speed_radps': expected"), std::string::npos) << e;
 }
 
 TEST(VehicleLoader, MissingRequiredKeyIsNamed) {

@@ -107,6 +107,31 @@ void Node::fail(std::string_view message) const {
   throw ConfigError(where() + ": '" + (path_.empty() ? std::string("(top level)") : path_) + "': " + std::string(message));
 }
 
+void Node::fail_at_named_key(std::string_view message) const {
+  const std::size_t end = message.find_first_not_of(
+      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.");
+  const std::string_view field = message.substr(0, end == std::string_view::npos ? message.size() : end);
+  Node at = *this;
+  std::size_t begin = 0;
+  bool whole = !field.empty();
+  while (begin < field.size()) {
+    const std::size_t dot = std::min(field.find('.', begin), field.size());
+    const std::string_view key = field.substr(begin, dot - begin);
+    const std::optional<Node> next = at.is_map() && !key.empty() ? at.optional_child(key) : std::nullopt;
+    if (!next) {
+      whole = false;
+      break;
+    }
+    at = *next;
+    begin = dot + 1;
+  }
+  if (at.mark_.line < 0) at = *this;  // a key without a position (cannot happen for parsed files)
+  // "rotor.max_speed_radps: expected ..." at 'rotor.max_speed_radps' reads without the repeat.
+  const std::string_view rest = message.substr(field.size());
+  if (whole && rest.rfind(": ", 0) == 0) at.fail(rest.substr(2));
+  at.fail(message);
+}
+
 bool Node::has(std::string_view key) const {
   return node_.IsMap() && node_[std::string(key)].IsDefined() && !node_[std::string(key)].IsNull();
 }

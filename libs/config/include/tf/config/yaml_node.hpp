@@ -71,6 +71,10 @@ class Node {
   const std::string& file() const { return *file_; }
   /// Throws ConfigError "<where>: '<path>': <message>".
   [[noreturn]] void fail(std::string_view message) const;
+  /// fail(), but at the key the message starts with when this mapping has it: a
+  /// validate() names its field ("rotor.max_speed_radps: expected ...", "inertia_kgm2
+  /// (asymmetry ...)"), and the error should point at that key's line, not at the section.
+  [[noreturn]] void fail_at_named_key(std::string_view message) const;
 
   const YAML::Node& yaml() const { return node_; }
 

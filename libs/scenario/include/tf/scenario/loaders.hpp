@@ -52,7 +52,7 @@ decltype(auto) validated_at(const config::Node& node, F&& f) {
   try {
     return f();
   } catch (const std::invalid_argument& e) {
-    node.fail(e.what());
+    node.fail_at_named_key(e.what());
   }
 }
 
