@@ -97,3 +97,25 @@ TEST(FlightExitCode, DivergedBeforeCrashedBeforeClean) {
 
 }  // namespace
 }  // namespace tf::sim
+
+namespace tf::sim {
+namespace {
+
+// A run stopped early (`trustfly up` after SIGINT) is as fast as the part it flew: the
+// factor is the flown time over the wall time, not the whole scenario's (a 60 s real-time
+// run stopped after 3.8 s printed "16 x real").
+TEST(Summary, RealtimeFactorOfAPartialRunIsOfTheFlownPart) {
+  ScenarioSpec spec;
+  spec.duration_s = 60.0;
+  spec.control_period_s = 0.1;
+  RunResult partial = run_with_error(0.5);  // 21 states: steps 0..20, 2 s of the 60
+  partial.wall_time_s = 2.0;
+  EXPECT_DOUBLE_EQ(summarize(spec, "esn", {partial}).realtime_factor, 1.0);
+  spec.duration_s = 2.0;  // the same states are then the whole run
+  EXPECT_DOUBLE_EQ(summarize(spec, "esn", {partial}).realtime_factor, 1.0);
+  partial.wall_time_s = 0.5;
+  EXPECT_DOUBLE_EQ(summarize(spec, "esn", {partial}).realtime_factor, 4.0);
+}
+
+}  // namespace
+}  // namespace tf::sim

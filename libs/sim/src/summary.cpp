@@ -40,7 +40,14 @@ ControllerSummary summarize(const ScenarioSpec& spec, const std::string& control
       s.mae_std_m[i] = std::sqrt(sq / (n - 1));
     }
   }
-  s.realtime_factor = s.wall_s > 0 ? spec.duration_s * n / s.wall_s : 0.0;
+  // Of the time flown: a run stopped early (fewer states than the scenario's) flew only
+  // its states' span, and dividing the whole duration by its wall time overstates it.
+  double flown_s = 0.0;
+  for (const auto& r : runs) {
+    const bool partial = r.metrics.samples > 0 && r.metrics.samples < spec.step_count() + 1;
+    flown_s += partial ? static_cast<double>(r.metrics.samples - 1) * spec.control_period_s : spec.duration_s;
+  }
+  s.realtime_factor = s.wall_s > 0 ? flown_s / s.wall_s : 0.0;
   return s;
 }
 
