@@ -84,6 +84,9 @@ TEST(Fields, LoaderNamesFileKeyAndDeclaredRange) {
             std::string::npos);
   EXPECT_NE(config_error_of([] { load("radius_m: 1\nradious_m: 1\n"); }).find("did you mean 'radius_m'"),
             std::string::npos);
+  // The value as written: with 6 digits 1000.0000001 read "got 1000", inside [0, 1000].
+  const std::string e = config_error_of([] { load("radius_m: 1\nspeed_radps: 1000.0000001\n"); });
+  EXPECT_NE(e.find("expected a number in [0, 1000], got 1000.0000001"), std::string::npos) << e;
 }
 
 TEST(Fields, ValidateChecksTheSameRangeInTheSharedWords) {

@@ -37,7 +37,10 @@ inline double number_in(const Node& node, const params::Range& range, bool integ
   const double v = node.as<double>();
   if (!range.contains(v) || (integer && v != std::floor(v))) {
     std::ostringstream msg;
-    msg << "expected " << range.expected_number(integer ? "an integer" : "a number") << ", got " << v;
+    // The value as written: the stream's 6 digits can round it into the range's words
+    // (1000.0000001 "got 1000" beside [0, 1000]; 4294967296 "got 4.29497e+09").
+    msg << "expected " << range.expected_number(integer ? "an integer" : "a number") << ", got "
+        << node.yaml().Scalar();
     node.fail(msg.str());
   }
   return v;
