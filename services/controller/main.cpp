@@ -22,6 +22,7 @@
 #include <spdlog/spdlog.h>
 
 #include "control_step.hpp"
+#include "fallback_log.hpp"
 #include "learner_session.hpp"
 #include "wire_limits.hpp"
 #include "tf/core/logging.hpp"
@@ -80,18 +81,23 @@ int run(const service::CommonOptions& common, const std::string& controller_name
   const std::uint64_t last_step = spec.step_count();
   std::uint64_t next_step = 0;
   bool was_fallback = false;
+  controller::FallbackLog fallback_log(spec.control_period_s, 1.0);
   auto report_fallback = [&] {
     const auto& ls = learning->learning_status();
     if (ls.fallback == was_fallback) return;
     was_fallback = ls.fallback;
+    const bool log = fallback_log.switched(ls.step);
     if (ls.fallback) {
       const char* why = ls.fallback_reason == sim::FallbackReason::kLearnerLost ? learner->lost_reason()
                                                                                  : sim::to_string(ls.fallback_reason);
-      spdlog::warn("step {}: ESN compensation off, flying the base law ({})", ls.step, why);
+      if (log)
+        spdlog::warn("step {}: ESN compensation off, flying the base law ({}){}", ls.step, why,
+                     fallback_log.skipped_suffix());
       node.running(std::string("fallback to the base law: ") + why);
     } else {
-      spdlog::info("step {}: fresh valid snapshots again, ESN compensation back on (v{})", ls.step,
-                   ls.applied_version);
+      if (log)
+        spdlog::info("step {}: fresh valid snapshots again, ESN compensation back on (v{}){}", ls.step,
+                     ls.applied_version, fallback_log.skipped_suffix());
       node.running();
     }
   };
@@ -163,9 +169,10 @@ int run(const service::CommonOptions& common, const std::string& controller_name
                latency.p50_s * 1e6, latency.p99_s * 1e6, latency.max_s * 1e6, latency.count, node.writes_deferred());
   if (learning) {
     const auto& ls = learning->learning_status();
-    spdlog::info("answered {} states; {} deadline misses; snapshots: {} applied, {} rejected, {} fallbacks; "
-                 "scenario ended",
-                 next_step, step.deadline_misses(), ls.snapshots_applied, ls.snapshots_rejected, ls.fallbacks);
+    spdlog::info("answered {} states; {} deadline misses; snapshots: {} applied, {} rejected, {} fallbacks{}; "
+                 "scenario ended, {}",
+                 next_step, step.deadline_misses(), ls.snapshots_applied, ls.snapshots_rejected, ls.fallbacks,
+                 fallback_log.skipped_suffix(), was_fallback ? "on the base law" : "compensating");
     controller::log_refusals(ls, learner ? &learner->snapshots() : nullptr, learner ? &learner->adoption() : nullptr,
                              learner ? learner->reports() : nullptr);
   } else {

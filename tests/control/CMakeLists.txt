@@ -11,3 +11,6 @@ trustfly_test(NAME control_test
     slow_loop_disturbance_test.cpp
     reference_envelope_test.cpp
   DEPS trustfly::control trustfly::dynamics trustfly::trajectory trustfly::math)
+
+# Which compensation on/off switches the controller service logs (services/controller).
+trustfly_test(NAME fallback_log_test SOURCES fallback_log_test.cpp LABELS unit)
