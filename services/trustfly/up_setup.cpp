@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
 #include <ctime>
 #include <thread>
 
@@ -38,6 +40,13 @@ fs::path new_run_directory(const fs::path& parent) {
     const fs::path dir = parent / (n == 1 ? std::string(stamp) : std::string(stamp) + "-" + std::to_string(n));
     if (fs::create_directory(dir)) return dir;
   }
+}
+
+// A fresh private directory under the system's temporary directory.
+fs::path scratch_directory() {
+  std::string pattern = (fs::temp_directory_path() / "trustfly-dry-run-XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot make a scratch directory " + pattern);
+  return pattern;
 }
 
 // The launcher loads the scenario too: a bad scenario fails here, before any process
@@ -103,17 +112,30 @@ UpSetup load_up(const UpOptions& options) {
   if (m.fleet) {
     // A fleet (tf/deploy/fleet_expansion.hpp): the vehicles' scenario files go into the run
     // directory (made now, also without a logger) and the manifest becomes the expanded set.
-    u.run_dir = options.run_dir.empty() ? new_run_directory("runs") : fs::path(options.run_dir);
-    fs::create_directories(u.run_dir);
-    const deploy::ExpandedFleet fleet = deploy::expand_fleet(m, fs::absolute(u.run_dir).string());
-    deploy::write_scenario_files(fleet.scenarios);
-    m = fleet.manifest;
-    spdlog::info("fleet of {} vehicles: {} services, vehicle scenarios in {}", m.fleet->vehicles.size(),
-                 m.services.size(), u.run_dir.string());
-    for (std::size_t i = 0; i < fleet.scenarios.size(); ++i) {
-      const auto& v = m.fleet->vehicles[i];
-      u.vehicles.push_back(load_vehicle(m, fleet.scenarios[i].path, v.vehicle_id, v.seed));
+    // A dry run checks them in a scratch directory it removes: it starts and leaves nothing.
+    const fs::path scenario_dir = options.dry_run ? scratch_directory()
+                                  : options.run_dir.empty() ? new_run_directory("runs")
+                                                            : fs::path(options.run_dir);
+    if (!options.dry_run) u.run_dir = scenario_dir;
+    fs::create_directories(scenario_dir);
+    const auto remove_scratch = [&] {
+      if (options.dry_run) fs::remove_all(scenario_dir);
+    };
+    try {
+      const deploy::ExpandedFleet fleet = deploy::expand_fleet(m, fs::absolute(scenario_dir).string());
+      deploy::write_scenario_files(fleet.scenarios);
+      m = fleet.manifest;
+      spdlog::info("fleet of {} vehicles: {} services, vehicle scenarios in {}{}", m.fleet->vehicles.size(),
+                   m.services.size(), scenario_dir.string(), options.dry_run ? " (dry run: removed after the check)" : "");
+      for (std::size_t i = 0; i < fleet.scenarios.size(); ++i) {
+        const auto& v = m.fleet->vehicles[i];
+        u.vehicles.push_back(load_vehicle(m, fleet.scenarios[i].path, v.vehicle_id, v.seed));
+      }
+    } catch (...) {
+      remove_scratch();
+      throw;
     }
+    remove_scratch();
   } else {
     u.vehicles.push_back(load_vehicle(m, m.scenario_path, 0, std::nullopt));
     u.vehicles.back().vehicle_id = u.vehicles.back().spec.vehicle_id;

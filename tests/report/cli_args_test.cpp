@@ -2,6 +2,8 @@
 // never wrapped into another value or handed to Cyclone to fail in its own words.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "cli_support.hpp"
@@ -47,6 +49,19 @@ TEST(CliArgs, GoodValuesStillPass) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("--domain 232"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--seed 5"), std::string::npos) << r.output;
+}
+
+// "--dry-run: start nothing": a fleet's vehicle scenarios are checked in a scratch
+// directory that is removed, not written into a new runs/<time>/ of the working directory.
+TEST(CliArgs, FleetDryRunLeavesNoRunDirectory) {
+  char dir[] = "/tmp/cli-args-dry-run-XXXXXX";
+  ASSERT_NE(::mkdtemp(dir), nullptr);
+  const CommandResult r =
+      run_command("cd " + std::string(dir) + " && " + trustfly() + " up " + source_path("deploy/fleet.yaml") + " --dry-run");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("plant-v2"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(std::string(dir) + "/runs")) << r.output;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
