@@ -107,6 +107,12 @@ TEST(FleetManifest, BadFleetsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of(kSet + "near_miss_radius_m: 1\n").find("only with 'vehicles:'"), std::string::npos);
   EXPECT_NE(error_of(kSet + "vehicles: 2\nnear_miss_radius_m: -1\n").find("near_miss_radius_m"), std::string::npos);
+  // A mistyped law is refused with the manifest, not when that vehicle's controller starts.
+  const std::string law = error_of(kSet + "vehicles: [{id: 1, controller: esnn}]\n");
+  EXPECT_NE(law.find("vehicles[0].controller"), std::string::npos) << law;
+  EXPECT_NE(law.find("expected one of none, nominal, adaptive, logmap, esn, adaptive+esn, fnn, esn-offline, got 'esnn'"),
+            std::string::npos)
+      << law;
 }
 
 TEST(FleetExpansion, PerVehicleSetsAndOneLogger) {

@@ -239,6 +239,15 @@ std::vector<double> Node::numbers(std::string_view key, std::size_t n) const {
 }
 
 std::string Node::choice(std::string_view key, std::initializer_list<std::string_view> choices) const {
+  return choice(key, std::span<const std::string_view>(choices.begin(), choices.size()));
+}
+
+std::string Node::choice_or(std::string_view key, std::string_view fallback,
+                            std::span<const std::string_view> choices) const {
+  return has(key) ? choice(key, choices) : std::string(fallback);
+}
+
+std::string Node::choice(std::string_view key, std::span<const std::string_view> choices) const {
   const Node c = child(key);
   const std::string v = c.as<std::string>();
   std::string list;

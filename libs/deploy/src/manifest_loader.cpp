@@ -11,6 +11,7 @@
 #include "tf/deploy/executables.hpp"
 #include "tf/deploy/fleet_expansion.hpp"
 #include "tf/deploy/start_order.hpp"
+#include "tf/sim/scenario.hpp"
 
 namespace tf::deploy {
 namespace {
@@ -182,10 +183,7 @@ FleetVehicle parse_vehicle(const Node& e, const LoadOptions& options) {
   v.vehicle_id = static_cast<std::uint32_t>(whole_number(e.child("id"), params::closed(0.0, 4294967295.0)));
   if (e.has("seed")) v.seed = static_cast<std::uint64_t>(whole_number(e.child("seed"), kSeedRange));
   if (e.has("offset_ned_m")) v.offset_ned_m = three_numbers(e, "offset_ned_m", 1e5);
-  if (e.has("controller")) {
-    v.controller = e.get<std::string>("controller");
-    if (v.controller->empty()) e.child("controller").fail("expected a controller name");
-  }
+  if (e.has("controller")) v.controller = e.choice("controller", sim::kControllerNames);
   if (const auto cpu = e.optional_child("cpu")) {
     if (!cpu->is_map()) cpu->fail("expected a mapping of service name -> CPU id(s), e.g. {plant: [0], controller: [1]}");
     for (const auto& entry : cpu->yaml()) {

@@ -130,8 +130,7 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
   settings.open_loop_rotor_speed_radps = dynamics::hover_rotor_speeds(vehicle, vehicle.mass_kg);
   if (node) {
     node->expect_keys({"default", "nominal", "adaptive", "esn", "fnn", "esn_offline", "none"});
-    settings.default_controller = node->choice_or("default", "nominal",
-                                                  {"none", "nominal", "adaptive", "logmap", "esn", "adaptive+esn", "fnn", "esn-offline"});
+    settings.default_controller = node->choice_or("default", "nominal", sim::kControllerNames);
     nominal_node = node->optional_child("nominal");
     adaptive_node = node->optional_child("adaptive");
     esn_node = node->optional_child("esn");
@@ -165,8 +164,9 @@ sim::ControllerSettings load_controllers(const std::optional<config::Node>& node
     if (name == "logmap") return std::make_unique<control::AdaptiveGeometricController>(adaptive.without_adaptation());
     if (name == "esn" || name == "adaptive+esn" || name == "fnn" || name == "esn-offline")
       throw std::invalid_argument("controller '" + name + "' needs the run context: use make_for_run");
-    throw std::invalid_argument("unknown controller '" + name +
-                                "'; expected one of: none, nominal, adaptive, logmap, esn, adaptive+esn, fnn, esn-offline");
+    std::string names;
+    for (const auto n : sim::kControllerNames) names += (names.empty() ? "" : ", ") + std::string(n);
+    throw std::invalid_argument("unknown controller '" + name + "'; expected one of: " + names);
   };
   // (5.10)-(5.12) around the nominal law (`esn`, the thesis) or the adaptive one; the
   // run seed draws the reservoir, the run's period is the labels' T_s.

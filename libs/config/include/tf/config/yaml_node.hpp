@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -59,6 +60,10 @@ class Node {
   std::string choice(std::string_view key, std::initializer_list<std::string_view> choices) const;
   std::string choice_or(std::string_view key, std::string_view fallback,
                         std::initializer_list<std::string_view> choices) const;
+  /// The same with the choices declared once elsewhere (e.g. sim::kControllerNames).
+  std::string choice(std::string_view key, std::span<const std::string_view> choices) const;
+  std::string choice_or(std::string_view key, std::string_view fallback,
+                        std::span<const std::string_view> choices) const;
 
   /// This node converted to T (double, int, std::uint64_t, bool, std::string).
   template <class T>

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -53,6 +54,11 @@ struct ControllerContext {
   /// Frozen readout of the `esn-offline` controller (ControllerSettings::offline_readout_path).
   std::string offline_readout_path{};
 };
+
+/// Every controller a scenario may be flown with (`controllers.default`, `trustfly sim
+/// --controller`, a fleet vehicle's `controller:`).
+inline constexpr std::array<std::string_view, 8> kControllerNames{"none", "nominal",      "adaptive", "logmap",
+                                                                  "esn",  "adaptive+esn", "fnn",      "esn-offline"};
 
 /// The gains of every controller the scenario may be flown with; `trustfly sim
 /// --controller` picks one by name, so comparisons use identical settings.
