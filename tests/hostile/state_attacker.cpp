@@ -159,8 +159,11 @@ int run(const Options& o) {
       const std::uint64_t old = k - limits.command_lag_max_steps - 5;
       forge_command(old, static_cast<double>(old) * Ts, InputReject::kOutOfOrder, [](auto&) {});
     }
-    const std::uint64_t ahead = k + limits.command_lead_max_steps + 200;  // as `far`
-    if (ahead <= last_step) forge_command(ahead, static_cast<double>(ahead) * Ts, InputReject::kStepJump, [](auto&) {});
+    // The scenario's last step: the farthest a command can be ahead without being past the
+    // end, so a learner that has run far past the k this attacker saw (a loaded machine
+    // delays the attacker, not the lockstep) still sees it more than command_lead_max_steps ahead.
+    if (k + limits.command_lead_max_steps + 200 <= last_step)
+      forge_command(last_step, static_cast<double>(last_step) * Ts, InputReject::kStepJump, [](auto&) {});
 
     if (report_writer) {
       for (const std::uint64_t step : {k, k + 1000}) {
