@@ -28,7 +28,9 @@
 #include "../integration/exact_trace.hpp"
 #include "../support/child_process.hpp"
 #include "../support/keep_all_qos.hpp"
+#include "../support/logged_process.hpp"
 #include "../support/paths.hpp"
+#include "../support/scratch_dir.hpp"
 #include "tf/dds/endpoint.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/sim/embedded_run.hpp"
@@ -38,34 +40,17 @@ using namespace std::chrono_literals;
 using tf::testing::ChildProcess;
 namespace fs = std::filesystem;
 
+using tf::testing::logged_argv;
+using tf::testing::read_file;
+
 namespace {
 
 const char* kScenario = "configs/scenarios/thesis-5.6.3.yaml";
 constexpr double kDurationS = 12.0;
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// argv of one process with its stdout and stderr in dir/name.{out,err}, pinned to `core`.
-std::vector<std::string> logged(const fs::path& dir, const std::string& name, const std::string& core,
-                                std::vector<std::string> argv) {
-  std::vector<std::string> args{"/bin/sh", "-c",
-                                "exec /usr/bin/taskset -c " + core + " \"$0\" \"$@\" >" +
-                                    (dir / (name + ".out")).string() + " 2>" + (dir / (name + ".err")).string()};
-  args.insert(args.end(), argv.begin(), argv.end());
-  return args;
-}
-
-std::vector<std::string> service(const std::string& name, std::uint32_t domain, std::vector<std::string> extra) {
-  std::vector<std::string> args = {tf::testing::binary_path("services/" + name + "/trustfly-" + name), "--scenario",
-                                   tf::testing::source_path(kScenario), "--domain", std::to_string(domain),
-                                   "--duration", std::to_string(kDurationS), "--mode", "lockstep"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return args;
+std::vector<std::string> service(const std::string& name, std::uint32_t domain,
+                                 const std::vector<std::string>& extra) {
+  return tf::testing::lockstep_service(name, kScenario, kDurationS, domain, extra);
 }
 
 // "states 12 (not finite 4, out of order 8)": how bridge::ReceivedInputs::describe reports
@@ -101,10 +86,10 @@ Flight fly(const fs::path& dir, std::uint32_t domain, const std::string& trace,
     auto drain = [&] {
       statuses.take_each([&](const trustfly_ControllerStatus& s, const dds_sample_info_t&) { rows.push_back(s); });
     };
-    ChildProcess learner(logged(dir, "learner", "1", service("learner", domain, {"--log-level", "info"})));
-    ChildProcess controller(logged(dir, "controller", "1",
+    ChildProcess learner(logged_argv(dir, "learner", "1", service("learner", domain, {"--log-level", "info"})));
+    ChildProcess controller(logged_argv(dir, "controller", "1",
                                    service("controller", domain, {"--controller", "esn", "--learner", "sync"})));
-    ChildProcess disturbance(logged(dir, "disturbance", "0", service("disturbance", domain, {})));
+    ChildProcess disturbance(logged_argv(dir, "disturbance", "0", service("disturbance", domain, {})));
     std::vector<std::string> attacker_argv{tf::testing::binary_path("tests/hostile/state-attacker"),
                                            "--domain",
                                            std::to_string(domain),
@@ -115,10 +100,10 @@ Flight fly(const fs::path& dir, std::uint32_t domain, const std::string& trace,
                                            "--timeout-s",
                                            "150"};
     attacker_argv.insert(attacker_argv.end(), attacker_args.begin(), attacker_args.end());
-    ChildProcess attacker(logged(dir, "attacker", "0", attacker_argv));
+    ChildProcess attacker(logged_argv(dir, "attacker", "0", attacker_argv));
     std::vector<std::string> plant_args;
     if (!trace.empty()) plant_args = {"--trace", trace};
-    ChildProcess plant(logged(dir, "plant", "0", service("plant", domain, plant_args)));
+    ChildProcess plant(logged_argv(dir, "plant", "0", service("plant", domain, plant_args)));
     const auto give_up = std::chrono::steady_clock::now() + 150s;
     while (!plant.wait(0ms) && std::chrono::steady_clock::now() < give_up) {
       statuses.wait(20ms);

@@ -20,7 +20,9 @@
 #include "../integration/exact_trace.hpp"
 #include "../support/child_process.hpp"
 #include "../support/keep_all_qos.hpp"
+#include "../support/logged_process.hpp"
 #include "../support/paths.hpp"
+#include "../support/scratch_dir.hpp"
 #include "tf/dds/endpoint.hpp"
 #include "tf/scenario/scenario_loader.hpp"
 #include "tf/sim/embedded_run.hpp"
@@ -28,6 +30,9 @@
 using namespace std::chrono_literals;
 using tf::testing::ChildProcess;
 namespace fs = std::filesystem;
+
+using tf::testing::logged_argv;
+using tf::testing::read_file;
 
 namespace {
 
@@ -37,35 +42,15 @@ constexpr int kSnapshots = 40;
 constexpr int kStates = 100;
 constexpr int kCommands = 50;
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::size_t occurrences(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
 }
 
-// argv of one process with its stdout and stderr in dir/name.{out,err}, pinned to `core`.
-std::vector<std::string> logged(const fs::path& dir, const std::string& name, const std::string& core,
-                                std::vector<std::string> argv) {
-  std::vector<std::string> args{"/bin/sh", "-c",
-                                "exec /usr/bin/taskset -c " + core + " \"$0\" \"$@\" >" +
-                                    (dir / (name + ".out")).string() + " 2>" + (dir / (name + ".err")).string()};
-  args.insert(args.end(), argv.begin(), argv.end());
-  return args;
-}
-
-std::vector<std::string> service(const std::string& name, std::uint32_t domain, std::vector<std::string> extra) {
-  std::vector<std::string> args = {tf::testing::binary_path("services/" + name + "/trustfly-" + name), "--scenario",
-                                   tf::testing::source_path(kScenario), "--domain", std::to_string(domain),
-                                   "--duration", std::to_string(kDurationS), "--mode", "lockstep"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return args;
+std::vector<std::string> service(const std::string& name, std::uint32_t domain,
+                                 const std::vector<std::string>& extra) {
+  return tf::testing::lockstep_service(name, kScenario, kDurationS, domain, extra);
 }
 
 // `readers`: the attacker sends once that many readers matched it.
@@ -95,21 +80,23 @@ TEST(HostileXcdr2, TruncatedXcdr2IsRefusedBeforeCycloneAndChangesNothing) {
     auto drain = [&] {
       statuses.take_each([&](const trustfly_ControllerStatus& s, const dds_sample_info_t&) { rows.push_back(s); });
     };
-    ChildProcess learner(logged(dir, "learner", "1", service("learner", domain, {"--log-level", "info"})));
-    ChildProcess controller(logged(dir, "controller", "1",
+    ChildProcess learner(logged_argv(dir, "learner", "1", service("learner", domain, {"--log-level", "info"})));
+    ChildProcess controller(logged_argv(dir, "controller", "1",
                                    service("controller", domain, {"--controller", "esn", "--learner", "sync"})));
-    ChildProcess disturbance(logged(dir, "disturbance", "0", service("disturbance", domain, {})));
+    ChildProcess disturbance(logged_argv(dir, "disturbance", "0", service("disturbance", domain, {})));
     // Before the flight (each attacker waits for its readers' acknowledgements): snapshots
     // at the controller, states at the controller and the learner; more states during it.
-    ChildProcess snapshots(logged(dir, "attacker-snapshot", "0", attacker(domain, "snapshot", kSnapshots, 1, "0.05")));
-    ChildProcess states(logged(dir, "attacker-state", "0", attacker(domain, "state", kStates, 2, "0.02")));
+    ChildProcess snapshots(
+        logged_argv(dir, "attacker-snapshot", "0", attacker(domain, "snapshot", kSnapshots, 1, "0.05")));
+    ChildProcess states(logged_argv(dir, "attacker-state", "0", attacker(domain, "state", kStates, 2, "0.02")));
     ASSERT_EQ(snapshots.wait(150s), 0) << read_file(dir / "attacker-snapshot.err");
     ASSERT_EQ(states.wait(150s), 0) << read_file(dir / "attacker-state.err");
     // Commands at the plant (and the learner), from when the plant exists until after the
     // flight has begun.
-    ChildProcess commands(logged(dir, "attacker-command", "0", attacker(domain, "command", kCommands, 2, "0.01")));
-    ChildProcess in_flight(logged(dir, "attacker-in-flight", "0", attacker(domain, "state", 200, 2, "0.01", "20")));
-    ChildProcess plant(logged(dir, "plant", "0", service("plant", domain, {"--trace", trace})));
+    ChildProcess commands(logged_argv(dir, "attacker-command", "0", attacker(domain, "command", kCommands, 2, "0.01")));
+    ChildProcess in_flight(
+        logged_argv(dir, "attacker-in-flight", "0", attacker(domain, "state", 200, 2, "0.01", "20")));
+    ChildProcess plant(logged_argv(dir, "plant", "0", service("plant", domain, {"--trace", trace})));
     const auto give_up = std::chrono::steady_clock::now() + 150s;
     while (!plant.wait(0ms) && std::chrono::steady_clock::now() < give_up) {
       statuses.wait(20ms);

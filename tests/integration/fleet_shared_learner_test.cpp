@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/child_process.hpp"
+#include "../support/logged_process.hpp"
 #include "../support/keep_all_qos.hpp"
 #include "../support/paths.hpp"
 #include "../support/scratch_dir.hpp"
@@ -32,12 +33,7 @@ std::string trustfly() { return tf::testing::binary_path("services/trustfly/trus
 
 // Runs `argv` with stdout and stderr into <dir>/<tag>.out and .err; returns its exit code.
 std::optional<int> run(const std::vector<std::string>& argv, const Scratch& s, const std::string& tag) {
-  std::vector<std::string> args{
-      "/bin/sh", "-c",
-      "exec \"$0\" \"$@\" >" + (s.dir / (tag + ".out")).string() + " 2>" + (s.dir / (tag + ".err")).string()};
-  args.insert(args.end(), argv.begin(), argv.end());
-  ChildProcess p(args);
-  return p.wait(240s);
+  return tf::testing::run_logged(s.dir, tag, argv, 240s);
 }
 
 // Two vehicles of Table 5.2 A on different seeds, the ESN controller waiting for the learner.

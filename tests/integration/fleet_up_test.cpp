@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/child_process.hpp"
+#include "../support/logged_process.hpp"
 #include "../support/paths.hpp"
 #include "../support/scratch_dir.hpp"
 
@@ -24,12 +25,7 @@ std::string trustfly() { return tf::testing::binary_path("services/trustfly/trus
 
 // Runs `argv` with stdout and stderr into <dir>/<tag>.out and .err; returns its exit code.
 std::optional<int> run(const std::vector<std::string>& argv, const Scratch& s, const std::string& tag) {
-  std::vector<std::string> args{"/bin/sh", "-c",
-                                "exec \"$0\" \"$@\" >" + (s.dir / (tag + ".out")).string() + " 2>" +
-                                    (s.dir / (tag + ".err")).string()};
-  args.insert(args.end(), argv.begin(), argv.end());
-  ChildProcess p(args);
-  return p.wait(180s);
+  return tf::testing::run_logged(s.dir, tag, argv, 180s);
 }
 
 }  // namespace
