@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "normaliser_slack.hpp"
+
 namespace tf::dds {
 namespace {
 
@@ -63,16 +65,11 @@ void decode_cdr(const dds_topic_descriptor_t& descriptor, std::span<const std::b
   if (payload_bytes == 0) throw CdrError("CDR of " + type_name(descriptor) + ": empty payload");
 
   // The normaliser byte-swaps in place and checks every length against the buffer, so
-  // it works on a private copy; a failure means truncated or inconsistent data.
-  //
-  // Cyclone 0.10.2's normaliser checks an XCDR2 8-byte value (4-byte aligned there) for
-  // 4 bytes only, and an array or sequence of n of them for 4n bytes, yet swaps and steps
-  // over 8 or 8n: a crafted big-endian sample makes it write up to 4n bytes past the
-  // buffer (found by tests/fuzz/wire_decode_fuzz; the upstream normaliser was rewritten
-  // since). So the copy carries that much slack, never read as data, and a normalised
-  // length past the payload refuses the sample.
-  const std::size_t slack_bytes = payload_bytes + 8;
-  std::vector<char> payload(payload_bytes + slack_bytes);
+  // it works on a private copy; a failure means truncated or inconsistent data. The copy
+  // carries the slack its XCDR2 overrun can reach (normaliser_slack.hpp; found by
+  // tests/fuzz/wire_decode_fuzz), and a normalised length past the payload refuses the
+  // sample.
+  std::vector<char> payload(normaliser_copy_bytes(payload_bytes));
   std::memcpy(payload.data(), cdr.data() + kHeaderBytes, payload_bytes);
   std::uint32_t consumed = 0;
   const bool swap = encapsulation.big_endian != host_is_big_endian();

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "normaliser_slack.hpp"
+
 namespace tf::dds::xcdr2_guard {
 namespace {
 
@@ -170,10 +172,9 @@ bool acceptable(const ddsi_sertype* type_common, bool key_only, const unsigned c
   const std::uint32_t payload = size - 4;
   if (payload < pad) return true;
   const std::uint32_t n = payload - pad;
-  // Slack for the overrun: at most 4 bytes per 8-byte value it was handed, and it was
-  // handed at most one per 4 payload bytes (decode_cdr in cdr_codec.cpp uses the same
-  // bound and is fuzzed with guard bytes).
-  std::vector<unsigned char> copy(std::size_t{n} * 2 + 64, 0);
+  // With the slack the overrun can reach (normaliser_slack.hpp; decode_cdr uses the same
+  // and is fuzzed with guard bytes).
+  std::vector<unsigned char> copy(normaliser_copy_bytes(n), 0);
   std::memcpy(copy.data(), cdr + 4, n);
   const bool little_endian = (cdr[1] & 1u) != 0;
   const bool swap = little_endian != (std::endian::native == std::endian::little);
